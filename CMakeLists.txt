@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(impctl VERSION 0.1.0 DESCRIPTION "Impedance control of robot manipulators" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(IMPCTL_BUILD_TESTS "Build the tests" ON)
+option(IMPCTL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# Warnings for project code only (imported targets such as Eigen are system includes).
+add_library(impctl_warnings INTERFACE)
+target_compile_options(impctl_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror
+  # GCC 12 reports std::string concatenation at -O2/-O3 as overlapping memcpy (GCC bug 105329,
+  # a false positive fixed in GCC 13); only that one diagnostic is turned off, only there.
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
+
+if(IMPCTL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+# The git commit the build came from, recorded in every output.
+execute_process(COMMAND git rev-parse --short=12 HEAD
+                WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                OUTPUT_VARIABLE IMPCTL_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET RESULT_VARIABLE _git_rc)
+if(NOT _git_rc EQUAL 0 OR IMPCTL_GIT_COMMIT STREQUAL "")
+  set(IMPCTL_GIT_COMMIT "unknown")
+endif()
+
+add_subdirectory(src)        # impctl::core   (Eigen + standard library only)
+add_subdirectory(adapters)   # impctl::yaml   (yaml-cpp)
+add_subdirectory(apps)       # impctl         (the command-line app)
+
+if(IMPCTL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

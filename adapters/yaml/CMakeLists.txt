@@ -1,0 +1,9 @@
+find_package(yaml-cpp 0.7 REQUIRED)
+
+add_library(impctl_yaml
+  src/analysis_config.cpp
+  src/overrides.cpp
+)
+add_library(impctl::yaml ALIAS impctl_yaml)
+target_include_directories(impctl_yaml PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(impctl_yaml PUBLIC impctl::core PRIVATE yaml-cpp impctl_warnings)

@@ -1,0 +1,54 @@
+#pragma once
+// Loading the 1-D analysis configuration (configs/paper-1d.yaml) from YAML, with overrides.
+//
+// A plant or impedance section gives either the physical form (mass, damping, stiffness) or the
+// second-order form of Eq. 7 (zeta, omega, gain), not both. Every problem is reported at once.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "impctl/analysis1d/analysis.hpp"
+#include "impctl/yaml/overrides.hpp"
+
+namespace impctl::yaml {
+
+/// One configurable value: its key, unit and meaning (the source of the --help text and docs).
+struct FieldInfo {
+  std::string key;
+  std::string unit;
+  std::string description;
+  bool required = false;
+};
+
+/// Every key of the 1-D analysis configuration.
+const std::vector<FieldInfo>& analysis_fields();
+
+struct LoadResult {
+  analysis1d::AnalysisConfig config;
+  ParamErrors errors;  ///< empty when config is valid
+  bool ok() const { return errors.empty(); }
+};
+
+/// A parsed configuration document, to which different overrides can be applied (sweeps).
+class AnalysisConfigSource {
+ public:
+  /// The built-in default: the paper's example of Sec. 3.5.
+  static AnalysisConfigSource builtin();
+  /// Parse a file. Problems (missing file, syntax) show up in load().
+  static AnalysisConfigSource from_file(const std::string& path);
+  static AnalysisConfigSource from_string(std::string_view yaml_text, std::string origin = "<string>");
+
+  /// The validated configuration with `overrides` applied in order.
+  LoadResult load(const std::vector<Override>& overrides = {}) const;
+
+ private:
+  std::string text_;
+  std::string origin_;
+  ParamErrors source_errors_;
+};
+
+/// A configuration as YAML text, in the layout of configs/paper-1d.yaml (physical form).
+std::string to_yaml(const analysis1d::AnalysisConfig& config);
+
+}  // namespace impctl::yaml

@@ -1,0 +1,380 @@
+#include "impctl/yaml/analysis_config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+
+namespace impctl::yaml {
+
+using analysis1d::AnalysisConfig;
+using analysis1d::MassSpringDamper;
+using analysis1d::SecondOrderForm;
+
+const std::vector<FieldInfo>& analysis_fields() {
+  static const std::vector<FieldInfo> fields = {
+      {"plant.mass", "kg", "true plant mass M_p (Eq. 6)", true},
+      {"plant.damping", "N s/m", "true plant damping B_p", true},
+      {"plant.stiffness", "N/m", "true plant stiffness K_p", true},
+      {"plant.zeta", "", "or: plant damping ratio zeta_p (Eq. 7), instead of mass/damping/stiffness", false},
+      {"plant.omega", "rad/s", "or: plant natural frequency omega_p", false},
+      {"plant.gain", "1/kg", "or: plant static gain G_p = 1/M_p", false},
+      {"impedance.mass", "kg", "desired inertia M_m (Eq. 4)", true},
+      {"impedance.damping", "N s/m", "desired damping B_m", true},
+      {"impedance.stiffness", "N/m", "desired stiffness K_m", true},
+      {"impedance.zeta", "", "or: desired damping ratio zeta_m, instead of mass/damping/stiffness", false},
+      {"impedance.omega", "rad/s", "or: desired natural frequency omega_m", false},
+      {"impedance.gain", "1/kg", "or: desired static gain G_m = 1/M_m", false},
+      {"pb.p_gain", "1/s^2", "PB-IC inner-loop proportional gain P_PB (Eq. 5)", true},
+      {"pb.d_gain", "1/s", "PB-IC inner-loop derivative gain D_PB", true},
+      {"im.p_gain", "1/s^2", "IM-IC inner-loop proportional gain P_IM (Eq. 20)", true},
+      {"im.d_gain", "1/s", "IM-IC inner-loop derivative gain D_IM", true},
+      {"im.integration_step", "s", "IM-IC integration step Delta t (Eq. 17)", true},
+      {"im.predictor", "", "IM-IC one-step integration: euler (the Appendix), semi_implicit_euler, rk4, exact", false},
+      {"errors.eps_M", "", "relative error of the estimated mass, (M_hat - M_p)/M_p (Eq. 28), > -1", false},
+      {"errors.eps_B", "", "relative error of the estimated damping", false},
+      {"errors.eps_K", "", "relative error of the estimated stiffness", false},
+      {"robustness.range", "", "[lower, upper] searched for each error's stable interval", false},
+      {"robustness.tolerance", "", "bisection tolerance of the numerical interval check", false},
+      {"robustness.scan_points", "", "grid points over the range before bisection", false},
+      {"accuracy.force_step", "N", "force step applied to the loop", false},
+      {"accuracy.x0_step", "m", "virtual-position step applied to the loop", false},
+      {"accuracy.offset", "m", "initial displacement of the plant from the model", false},
+      {"accuracy.duration", "s", "horizon of the time responses", false},
+      {"accuracy.samples", "", "samples of each time response", false},
+  };
+  return fields;
+}
+
+namespace {
+
+constexpr const char* kMissing = "(missing)";
+
+std::vector<std::string> field_keys() {
+  std::vector<std::string> keys;
+  for (const auto& f : analysis_fields()) keys.push_back(f.key);
+  return keys;
+}
+
+std::string unknown_key_message(const std::string& key) {
+  std::string msg = "unknown key";
+  if (auto guess = nearest(key, field_keys())) msg += " (did you mean " + *guess + "?)";
+  return msg;
+}
+
+const FieldInfo* find_field(const std::string& key) {
+  for (const auto& f : analysis_fields()) {
+    if (f.key == key) return &f;
+  }
+  return nullptr;
+}
+
+std::string describe(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "(empty)";
+  if (node.IsScalar()) return node.Scalar();
+  YAML::Emitter out;
+  out << YAML::Flow << node;
+  return out.c_str();
+}
+
+bool scalar_to_double(const std::string& text, double& value) {
+  static const std::pair<const char*, double> specials[] = {
+      {".nan", std::numeric_limits<double>::quiet_NaN()}, {".NaN", std::numeric_limits<double>::quiet_NaN()},
+      {".NAN", std::numeric_limits<double>::quiet_NaN()}, {".inf", std::numeric_limits<double>::infinity()},
+      {".Inf", std::numeric_limits<double>::infinity()},  {".INF", std::numeric_limits<double>::infinity()},
+      {"+.inf", std::numeric_limits<double>::infinity()}, {"-.inf", -std::numeric_limits<double>::infinity()},
+      {"-.Inf", -std::numeric_limits<double>::infinity()}, {"-.INF", -std::numeric_limits<double>::infinity()}};
+  for (const auto& [name, v] : specials) {
+    if (text == name) {
+      value = v;
+      return true;
+    }
+  }
+  std::string_view s = text;
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  if (s.empty()) return false;
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+  return ec == std::errc() && ptr == s.data() + s.size();
+}
+
+// Reads typed values out of a YAML tree, recording every problem with its dotted key.
+class Reader {
+ public:
+  explicit Reader(ParamErrors& errors) : errors_(errors) {}
+
+  void fail(const std::string& key, std::string value, std::string constraint) {
+    errors_.push_back({key, std::move(value), std::move(constraint)});
+  }
+
+  std::string constraint_with_unit(const std::string& key, const std::string& text) {
+    const FieldInfo* f = find_field(key);
+    return f && !f->unit.empty() ? text + " [" + f->unit + "]" : text;
+  }
+
+  // a number at section[name]; `required` reports absence
+  bool number(const YAML::Node& section, const std::string& prefix, const std::string& name, double& out,
+              bool required) {
+    const std::string key = prefix + "." + name;
+    const YAML::Node node = section[name];
+    if (!node.IsDefined() || node.IsNull()) {
+      if (required) fail(key, kMissing, constraint_with_unit(key, "required: a number"));
+      return false;
+    }
+    double value = 0.0;
+    if (!node.IsScalar() || !scalar_to_double(node.Scalar(), value)) {
+      fail(key, describe(node), constraint_with_unit(key, "must be a number"));
+      return false;
+    }
+    out = value;
+    return true;
+  }
+
+  bool integer(const YAML::Node& section, const std::string& prefix, const std::string& name, int& out) {
+    double value = 0.0;
+    if (!number(section, prefix, name, value, false)) return false;
+    if (!(std::isfinite(value) && value == std::floor(value) && std::abs(value) < 1e9)) {
+      fail(prefix + "." + name, describe(section[name]), "must be an integer");
+      return false;
+    }
+    out = static_cast<int>(value);
+    return true;
+  }
+
+  // the keys present in a section must be known
+  void check_keys(const YAML::Node& section, const std::string& prefix) {
+    if (!section.IsMap()) return;
+    for (const auto& item : section) {
+      const std::string key = prefix + "." + item.first.as<std::string>();
+      if (!find_field(key)) fail(key, describe(item.second), unknown_key_message(key));
+    }
+  }
+
+  // a section must be a mapping (or absent, if optional)
+  bool section(const YAML::Node& root, const std::string& name, bool required, YAML::Node& out) {
+    out = root[name];
+    if (!out.IsDefined() || out.IsNull()) {
+      if (required) fail(name, kMissing, "required section");
+      return false;
+    }
+    if (!out.IsMap()) {
+      fail(name, describe(out), "must be a mapping of keys to values");
+      return false;
+    }
+    check_keys(out, name);
+    return true;
+  }
+
+  // plant / impedance: physical form or second-order form
+  void mass_spring_damper(const YAML::Node& root, const std::string& name, MassSpringDamper& out) {
+    YAML::Node s;
+    if (!section(root, name, true, s)) return;
+    const bool physical = s["mass"] || s["damping"] || s["stiffness"];
+    const bool second_order = s["zeta"] || s["omega"] || s["gain"];
+    if (physical && second_order) {
+      fail(name, describe(s), "give either mass, damping, stiffness or zeta, omega, gain, not both");
+      return;
+    }
+    if (!second_order) {
+      number(s, name, "mass", out.mass, true);
+      number(s, name, "damping", out.damping, true);
+      number(s, name, "stiffness", out.stiffness, true);
+      return;
+    }
+    SecondOrderForm form;
+    const bool z = number(s, name, "zeta", form.zeta, true);
+    const bool w = number(s, name, "omega", form.omega, true);
+    const bool g = number(s, name, "gain", form.gain, true);
+    ParamChecker check(errors_);
+    const bool valid = z && w && g && check.nonnegative(name + ".zeta", form.zeta) &&
+                       check.nonnegative(name + ".omega", form.omega, "rad/s") &&
+                       check.positive(name + ".gain", form.gain, "1/kg");
+    if (valid) out = analysis1d::from_second_order(form);
+  }
+
+ private:
+  ParamErrors& errors_;
+};
+
+const std::set<std::string> kSections = {"plant", "impedance", "pb", "im", "errors", "robustness", "accuracy"};
+
+void read_config(const YAML::Node& root, AnalysisConfig& c, ParamErrors& errors) {
+  Reader r(errors);
+  if (!root.IsMap()) {
+    r.fail("(document)", describe(root), "must be a mapping with sections plant, impedance, pb, im");
+    return;
+  }
+  for (const auto& item : root) {
+    const std::string name = item.first.as<std::string>();
+    if (!kSections.count(name)) r.fail(name, describe(item.second), unknown_key_message(name));
+  }
+  analysis1d::Params& p = c.params;
+  r.mass_spring_damper(root, "plant", p.plant);
+  r.mass_spring_damper(root, "impedance", p.impedance);
+
+  YAML::Node s;
+  if (r.section(root, "pb", true, s)) {
+    r.number(s, "pb", "p_gain", p.pb.p_gain, true);
+    r.number(s, "pb", "d_gain", p.pb.d_gain, true);
+  }
+  if (r.section(root, "im", true, s)) {
+    r.number(s, "im", "p_gain", p.im.p_gain, true);
+    r.number(s, "im", "d_gain", p.im.d_gain, true);
+    r.number(s, "im", "integration_step", p.im_step, true);
+    const YAML::Node pred = s["predictor"];
+    if (pred.IsDefined() && !pred.IsNull()) {
+      const auto scheme = pred.IsScalar() ? scheme_from_key(pred.Scalar()) : std::nullopt;
+      if (scheme) {
+        p.im_predictor = *scheme;
+      } else {
+        r.fail("im.predictor", describe(pred), "must be one of euler, semi_implicit_euler, rk4, exact");
+      }
+    }
+  }
+  if (r.section(root, "errors", false, s)) {
+    r.number(s, "errors", "eps_M", p.errors.eps_m, false);
+    r.number(s, "errors", "eps_B", p.errors.eps_b, false);
+    r.number(s, "errors", "eps_K", p.errors.eps_k, false);
+  }
+  if (r.section(root, "robustness", false, s)) {
+    const YAML::Node range = s["range"];
+    if (range.IsDefined() && !range.IsNull()) {
+      double lo = 0.0;
+      double hi = 0.0;
+      if (range.IsSequence() && range.size() == 2 && range[0].IsScalar() && range[1].IsScalar() &&
+          scalar_to_double(range[0].Scalar(), lo) && scalar_to_double(range[1].Scalar(), hi)) {
+        c.robustness.range_lower = lo;
+        c.robustness.range_upper = hi;
+      } else {
+        r.fail("robustness.range", describe(range), "must be a pair of numbers [lower, upper]");
+      }
+    }
+    r.number(s, "robustness", "tolerance", c.robustness.tolerance, false);
+    r.integer(s, "robustness", "scan_points", c.robustness.scan_points);
+  }
+  if (r.section(root, "accuracy", false, s)) {
+    r.number(s, "accuracy", "force_step", c.accuracy.force_step, false);
+    r.number(s, "accuracy", "x0_step", c.accuracy.x0_step, false);
+    r.number(s, "accuracy", "offset", c.accuracy.offset, false);
+    r.number(s, "accuracy", "duration", c.accuracy.duration, false);
+    r.integer(s, "accuracy", "samples", c.accuracy.samples);
+  }
+}
+
+std::string syntax_error(const YAML::Exception& e) {
+  std::ostringstream os;
+  os << "must be valid YAML (line " << e.mark.line + 1 << ", column " << e.mark.column + 1 << ": " << e.msg << ")";
+  return os.str();
+}
+
+}  // namespace
+
+AnalysisConfigSource AnalysisConfigSource::builtin() {
+  return from_string(to_yaml(AnalysisConfig{}), "<built-in paper example>");
+}
+
+AnalysisConfigSource AnalysisConfigSource::from_file(const std::string& path) {
+  AnalysisConfigSource source;
+  source.origin_ = path;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    source.source_errors_.push_back({"--config", "'" + path + "'", "must be a readable YAML file"});
+    return source;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  source.text_ = text.str();
+  return source;
+}
+
+AnalysisConfigSource AnalysisConfigSource::from_string(std::string_view yaml_text, std::string origin) {
+  AnalysisConfigSource source;
+  source.text_ = std::string(yaml_text);
+  source.origin_ = std::move(origin);
+  return source;
+}
+
+LoadResult AnalysisConfigSource::load(const std::vector<Override>& overrides) const {
+  LoadResult result;
+  result.errors = source_errors_;
+  if (!result.errors.empty()) return result;
+
+  YAML::Node root;
+  try {
+    root = YAML::Load(text_);
+  } catch (const YAML::Exception& e) {
+    result.errors.push_back({origin_, "(file)", syntax_error(e)});
+    return result;
+  }
+  if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+
+  for (const auto& o : overrides) {
+    const FieldInfo* field = find_field(o.key);
+    if (!field) {
+      result.errors.push_back({"--set " + o.key, "'" + o.value + "'", unknown_key_message(o.key)});
+      continue;
+    }
+    YAML::Node value;
+    try {
+      value = YAML::Load(o.value);
+    } catch (const YAML::Exception& e) {
+      result.errors.push_back({o.key, "'" + o.value + "'", syntax_error(e)});
+      continue;
+    }
+    const auto dot = o.key.find('.');
+    const std::string section = o.key.substr(0, dot);
+    const std::string name = o.key.substr(dot + 1);
+    if (root.IsMap() && root[section].IsDefined() && !root[section].IsNull() && !root[section].IsMap()) {
+      result.errors.push_back({section, describe(root[section]), "must be a mapping of keys to values"});
+      continue;
+    }
+    if (root.IsMap()) root[section][name] = value;
+  }
+
+  read_config(root, result.config, result.errors);
+  if (result.errors.empty()) result.errors = analysis1d::validate(result.config);
+  return result;
+}
+
+std::string to_yaml(const AnalysisConfig& c) {
+  const auto n = [](double v) { return format_number(v); };
+  const analysis1d::Params& p = c.params;
+  std::ostringstream os;
+  os << "plant:        # true plant, Eq. 6: M_p xddot = -B_p xdot - K_p x - F_int - U\n"
+     << "  mass: " << n(p.plant.mass) << "          # kg\n"
+     << "  damping: " << n(p.plant.damping) << "       # N s/m\n"
+     << "  stiffness: " << n(p.plant.stiffness) << "     # N/m\n"
+     << "impedance:    # desired impedance, Eq. 4: M_m xddot = K_m (x_0 - x) + B_m (xdot_0 - xdot) - F_int\n"
+     << "  mass: " << n(p.impedance.mass) << "           # kg\n"
+     << "  damping: " << n(p.impedance.damping) << "        # N s/m\n"
+     << "  stiffness: " << n(p.impedance.stiffness) << "     # N/m\n"
+     << "pb:           # PB-IC inner loop, Eq. 13\n"
+     << "  p_gain: " << n(p.pb.p_gain) << "        # 1/s^2\n"
+     << "  d_gain: " << n(p.pb.d_gain) << "          # 1/s\n"
+     << "im:           # IM-IC inner loop and integration step, Eq. 23\n"
+     << "  p_gain: " << n(p.im.p_gain) << "          # 1/s^2\n"
+     << "  d_gain: " << n(p.im.d_gain) << "          # 1/s\n"
+     << "  integration_step: " << n(p.im_step) << "   # s, Delta t = dt\n"
+     << "  predictor: " << scheme_key(p.im_predictor) << "     # euler | semi_implicit_euler | rk4 | exact\n"
+     << "errors:       # estimation errors of the controller's plant model, Eq. 28\n"
+     << "  eps_M: " << n(p.errors.eps_m) << "\n"
+     << "  eps_B: " << n(p.errors.eps_b) << "\n"
+     << "  eps_K: " << n(p.errors.eps_k) << "\n"
+     << "robustness:\n"
+     << "  range: [" << n(c.robustness.range_lower) << ", " << n(c.robustness.range_upper) << "]\n"
+     << "  tolerance: " << n(c.robustness.tolerance) << "\n"
+     << "  scan_points: " << c.robustness.scan_points << "\n"
+     << "accuracy:\n"
+     << "  force_step: " << n(c.accuracy.force_step) << "     # N\n"
+     << "  x0_step: " << n(c.accuracy.x0_step) << "       # m\n"
+     << "  offset: " << n(c.accuracy.offset) << "        # m\n"
+     << "  duration: " << n(c.accuracy.duration) << "        # s\n"
+     << "  samples: " << c.accuracy.samples << "\n";
+  return os.str();
+}
+
+}  // namespace impctl::yaml

@@ -1,0 +1,171 @@
+// impctl analyze: the paper's 1-D accuracy/robustness analysis of one configuration.
+
+#include <iostream>
+#include <sstream>
+
+#include "commands.hpp"
+#include "impctl/analysis1d/sweep.hpp"
+#include "impctl/version.hpp"
+#include "impctl/yaml/analysis_config.hpp"
+#include "output.hpp"
+
+namespace impctl::app {
+
+namespace {
+using namespace impctl::analysis1d;
+
+// "(" / ")": excluded (stability lost, or the domain eps_M > -1); "[" / "]": the search range's end
+std::string interval_text(const StableInterval& s, int decimals) {
+  if (!s.nominal_stable) return "unstable";
+  const std::string lo = (s.lower_end == IntervalEnd::kSearchRange ? "[" : "(") + fixed(s.lower, decimals);
+  const std::string hi = fixed(s.upper, decimals) + (s.upper_end == IntervalEnd::kSearchRange ? "]" : ")");
+  return lo + ", " + hi;
+}
+
+std::string pad(const std::string& s, std::size_t width) {
+  // the ± sign is one column but two bytes
+  std::size_t columns = 0;
+  for (unsigned char c : s) columns += (c & 0xC0) != 0x80;
+  return columns >= width ? s + " " : s + std::string(width - columns, ' ');
+}
+
+std::string table(const AnalysisReport& report, const AnalysisConfig& c, const std::string& origin) {
+  const Params& p = c.params;
+  std::ostringstream os;
+  os << "impctl " << kVersion << " (" << kGitCommit << "): 1-D impedance-control analysis (Valency & Zacksenhouse 2003, Sec. 3-4)\n";
+  os << "config: " << origin << "   errors: eps_M=" << format_number(p.errors.eps_m)
+     << " eps_B=" << format_number(p.errors.eps_b) << " eps_K=" << format_number(p.errors.eps_k)
+     << "   IM-IC: Delta t=" << format_number(p.im_step) << " s, predictor " << scheme_key(p.im_predictor) << "\n";
+  os << "desired impedance (Eq. 9): lambda_m = " << pair_text(report.model.first, report.model.second, 3)
+     << "   omega_m = " << fixed(report.model.omega, 3) << " rad/s   zeta_m = " << fixed(report.model.zeta, 4) << "\n\n";
+
+  os << "Eigenvalues of the controller pair, and the stable interval of each error alone (others as configured)\n";
+  os << pad("method", 8) << pad("controller pair [1/s]", 22) << pad("omega_0", 9) << pad("zeta_0", 8) << pad("stable", 8)
+     << pad("eps_M", 18) << pad("eps_B", 18) << "eps_K\n";
+  for (const auto& m : report.methods) {
+    os << pad(std::string(method_name(m.method)), 8) << pad(pair_text(m.eigen.controller.first, m.eigen.controller.second, 3), 22)
+       << pad(fixed(m.eigen.controller.omega, 3), 9) << pad(fixed(m.eigen.controller.zeta, 4), 8)
+       << pad(m.eigen.stable ? "yes" : "NO", 8) << pad(interval_text(m.robustness[0], 4), 18)
+       << pad(interval_text(m.robustness[1], 4), 18) << interval_text(m.robustness[2], 4) << "\n";
+  }
+  os << "  ( or ) : stability is lost there (for eps_M, -1: the estimated mass reaches zero);  [ or ] : end of the search range ["
+     << format_number(c.robustness.range_lower) << ", " << format_number(c.robustness.range_upper) << "]\n\n";
+
+  const AccuracySettings& a = c.accuracy;
+  os << "Accuracy against the desired impedance (time responses over " << format_number(a.duration) << " s, exact)\n";
+  os << pad("method", 8) << pad("|dlambda| [1/s]", 16) << pad("domega/omega", 14) << pad("dzeta/zeta", 12)
+     << pad("F step " + format_number(a.force_step) + " N: rms/peak [m]", 30)
+     << pad("x0 step " + format_number(a.x0_step) + " m: rms/peak [m]", 31)
+     << "offset " << format_number(a.offset) << " m: rms/peak [m]\n";
+  const auto sci = [](double v) {
+    char b[32];
+    std::snprintf(b, sizeof(b), "%.3e", v);
+    return std::string(b);
+  };
+  for (const auto& m : report.methods) {
+    const Accuracy& acc = m.accuracy;
+    os << pad(std::string(method_name(m.method)), 8) << pad(fixed(acc.eigen_distance, 3), 16)
+       << pad(fixed(acc.omega0_rel_error, 4), 14) << pad(fixed(acc.zeta0_rel_error, 4), 12)
+       << pad(sci(acc.force_step.rms) + " / " + sci(acc.force_step.peak), 30)
+       << pad(sci(acc.x0_step.rms) + " / " + sci(acc.x0_step.peak), 31) << sci(acc.offset.rms) << " / "
+       << sci(acc.offset.peak) << "\n";
+  }
+  return os.str();
+}
+
+bool sweepable(const std::string& key) {
+  if (key == "im.predictor" || key == "robustness.range") return false;
+  for (const auto& f : yaml::analysis_fields()) {
+    if (f.key == key) return true;
+  }
+  return false;
+}
+
+std::string sweep_csv(const yaml::SweepSpec& spec, const std::vector<std::pair<double, AnalysisConfig>>& points) {
+  std::ostringstream os;
+  os << spec.name << ",method";
+  for (int i = 1; i <= 4; ++i) os << ",lambda" << i << "_re,lambda" << i << "_im";
+  os << ",max_real,stable\n";
+  for (const auto& [value, config] : points) {
+    for (Method m : kAllMethods) {
+      const EigenAnalysis e = analyze_eigenvalues(compose_closed_loop(config.params, m));
+      os << format_number(value) << "," << method_name(m);
+      for (const auto& z : {e.model.first, e.model.second, e.controller.first, e.controller.second}) {
+        os << "," << format_number(z.real()) << "," << format_number(z.imag());
+      }
+      os << "," << format_number(e.max_real_part) << "," << (e.stable ? 1 : 0) << "\n";
+    }
+  }
+  return os.str();
+}
+}  // namespace
+
+int run_analyze(const AnalyzeOptions& o) {
+  ParamErrors errors;
+  std::vector<yaml::Override> overrides;
+  for (const auto& text : o.sets) {
+    if (auto parsed = yaml::parse_override(text, "--set", errors)) overrides.push_back(*parsed);
+  }
+  std::optional<yaml::SweepSpec> sweep;
+  if (!o.sweep.empty()) {
+    sweep = yaml::parse_sweep(o.sweep, errors);
+    if (sweep && !sweepable(sweep->key)) {
+      std::string hint = "must be eps_M, eps_B, eps_K or a numeric config key";
+      if (auto guess = yaml::nearest(sweep->key, {"eps_M", "eps_B", "eps_K"})) hint += " (did you mean " + *guess + "?)";
+      errors.push_back({"--sweep", "'" + o.sweep + "'", hint});
+      sweep.reset();
+    }
+  }
+  if (!o.csv_path.empty() && o.sweep.empty()) {
+    errors.push_back({"--csv", "'" + o.csv_path + "'", "needs --sweep (the CSV holds the sweep)"});
+  }
+
+  const auto source = o.config_path.empty() ? yaml::AnalysisConfigSource::builtin()
+                                            : yaml::AnalysisConfigSource::from_file(o.config_path);
+  const std::string origin = o.config_path.empty() ? "built-in paper example (Sec. 3.5)" : o.config_path;
+  const yaml::LoadResult loaded = source.load(overrides);
+  errors.insert(errors.end(), loaded.errors.begin(), loaded.errors.end());
+  if (!errors.empty()) return report_errors(errors);
+
+  if (o.print_config) {
+    std::cout << yaml::to_yaml(loaded.config);
+    return kExitOk;
+  }
+
+  // every sweep point is loaded and validated before anything is written
+  std::vector<std::pair<double, AnalysisConfig>> points;
+  if (sweep) {
+    for (double value : linspace(sweep->start, sweep->stop, sweep->count)) {
+      std::vector<yaml::Override> with_value = overrides;
+      with_value.push_back({sweep->key, format_number(value)});
+      yaml::LoadResult point = source.load(with_value);
+      for (auto& e : point.errors) {
+        e.constraint += " (at --sweep " + sweep->name + "=" + format_number(value) + ")";
+        errors.push_back(e);
+      }
+      points.emplace_back(value, point.config);
+    }
+    if (!errors.empty()) return report_errors(errors);
+  }
+
+  const AnalysisReport report = analyze(loaded.config);
+  if (sweep) {
+    const std::string csv = sweep_csv(*sweep, points);
+    if (o.csv_path.empty()) {
+      std::cout << csv;
+      return kExitOk;
+    }
+    if (const std::string why = write_file_atomically(o.csv_path, csv); !why.empty()) {
+      return report_errors({{"--csv", "'" + o.csv_path + "'", why}});
+    }
+    std::cerr << "impctl: wrote " << o.csv_path << " (" << points.size() * kAllMethods.size() << " rows)\n";
+  }
+  if (o.json) {
+    std::cout << to_json(report, loaded.config).dump(2) << "\n";
+  } else {
+    std::cout << table(report, loaded.config, origin);
+  }
+  return kExitOk;
+}
+
+}  // namespace impctl::app

@@ -1,0 +1,26 @@
+#pragma once
+// The subcommands of the impctl app. Each returns the process exit status.
+
+#include <string>
+#include <vector>
+
+namespace impctl::app {
+
+struct AnalyzeOptions {
+  std::string config_path;          ///< empty: the built-in paper example
+  std::vector<std::string> sets;    ///< KEY=VALUE overrides, in order
+  bool json = false;                ///< JSON on stdout instead of the table
+  bool print_config = false;        ///< print the resolved config as YAML and stop
+  std::string sweep;                ///< NAME=START:STOP:COUNT
+  std::string csv_path;             ///< where the sweep goes ("" : stdout)
+};
+
+int run_analyze(const AnalyzeOptions& options);
+
+struct PaperOptions {
+  bool json = false;
+};
+
+int run_paper(const PaperOptions& options);
+
+}  // namespace impctl::app

@@ -1,0 +1,63 @@
+// impctl: the command-line front end of the impctl library.
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "commands.hpp"
+#include "impctl/version.hpp"
+#include "output.hpp"
+
+int main(int argc, char** argv) {
+  using namespace impctl::app;
+  CLI::App app{"impctl: impedance control of robot manipulators (DB-IC, PB-IC, IM-IC after Valency & Zacksenhouse 2003)"};
+  app.set_version_flag("--version", std::string(impctl::kVersion) + " (" + impctl::kGitCommit + ")");
+  app.require_subcommand(1);
+  app.footer("Exit status: 0 success, 2 bad input (every problem is printed, one per line), 1 internal error.\n"
+             "Docs: docs/analysis-1d.md, docs/notation.md, docs/paper-errata.md.");
+
+  AnalyzeOptions analyze;
+  CLI::App* a = app.add_subcommand("analyze", "The paper's 1-D accuracy/robustness analysis (Sec. 3, 4.3)");
+  a->add_option("--config", analyze.config_path,
+                "YAML configuration (layout: configs/paper-1d.yaml); default: the paper's example of Sec. 3.5");
+  a->add_option("--set", analyze.sets,
+                "Override one config value, KEY=VALUE (repeatable), e.g. --set impedance.damping=400 "
+                "--set robustness.range=[-2,2]")
+      ->allow_extra_args(false);
+  a->add_flag("--json", analyze.json, "Print the analysis as JSON (schema impctl.analyze/1, docs/analysis-1d.md)");
+  a->add_option("--sweep", analyze.sweep,
+                "Eigenvalues of all three methods over a range of one value, NAME=START:STOP:COUNT; NAME is eps_M, "
+                "eps_B, eps_K or a numeric config key (e.g. im.integration_step). Fig. 2: eps_B=-0.8:0.8:161");
+  a->add_option("--csv", analyze.csv_path, "Write the --sweep CSV to this file (default: stdout)");
+  a->add_flag("--print-config", analyze.print_config, "Print the resolved configuration as YAML and exit");
+  a->footer("Config keys (all in configs/paper-1d.yaml): plant.{mass,damping,stiffness} or plant.{zeta,omega,gain}; "
+            "impedance.{...} likewise; pb.{p_gain,d_gain}; im.{p_gain,d_gain,integration_step,predictor}; "
+            "errors.{eps_M,eps_B,eps_K}; robustness.{range,tolerance,scan_points}; "
+            "accuracy.{force_step,x0_step,offset,duration,samples}.");
+
+  PaperOptions paper;
+  CLI::App* p = app.add_subcommand("paper", "The paper's printed 1-D numbers (Eqs. 11-15, 24, Table 1) beside impctl's");
+  p->add_flag("--json", paper.json, "Print as JSON (schema impctl.paper/1)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "impctl: error: " << e.what() << "\n";
+    std::cerr << "impctl: run 'impctl --help' or 'impctl analyze --help' for the options\n";
+    return kExitBadInput;
+  }
+
+  try {
+    if (a->parsed()) return run_analyze(analyze);
+    if (p->parsed()) return run_paper(paper);
+  } catch (const std::exception& e) {
+    std::cerr << "impctl: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return kExitBadInput;
+}

@@ -1,0 +1,39 @@
+#pragma once
+// The whole 1-D analysis of one configuration: what `impctl analyze` prints.
+
+#include <array>
+
+#include "impctl/analysis1d/accuracy.hpp"
+#include "impctl/analysis1d/closed_forms.hpp"
+#include "impctl/analysis1d/robustness.hpp"
+
+namespace impctl::analysis1d {
+
+/// A configuration: the physics and gains (Params) and how to analyse them.
+struct AnalysisConfig {
+  Params params = paper_example();
+  RobustnessSettings robustness;
+  AccuracySettings accuracy;
+};
+
+/// Every problem of the configuration, including errors outside the robustness range.
+ParamErrors validate(const AnalysisConfig& c);
+
+struct MethodReport {
+  Method method = Method::kDynamicsBased;
+  ClosedLoop loop;
+  EigenAnalysis eigen;
+  CharPoly2 table1;                            ///< Table 1 closed form of the nominal pair
+  std::array<StableInterval, 3> robustness;    ///< eps_M, eps_B, eps_K (closed form)
+  Accuracy accuracy;
+};
+
+struct AnalysisReport {
+  EigenPair model;  ///< the impedance's pair (Eq. 9)
+  std::array<MethodReport, 3> methods;  ///< DB-IC, PB-IC, IM-IC
+};
+
+/// Precondition: validate(c) is empty.
+AnalysisReport analyze(const AnalysisConfig& c);
+
+}  // namespace impctl::analysis1d

@@ -1,0 +1,19 @@
+configure_file(${PROJECT_SOURCE_DIR}/include/impctl/version.hpp.in
+               ${PROJECT_BINARY_DIR}/generated/impctl/version.hpp @ONLY)
+
+add_library(impctl_core
+  analysis1d/params.cpp
+  analysis1d/closed_loop.cpp
+  analysis1d/eigen_analysis.cpp
+  analysis1d/closed_forms.cpp
+  analysis1d/robustness.cpp
+  analysis1d/accuracy.cpp
+  analysis1d/sweep.cpp
+  analysis1d/analysis.cpp
+  param_error.cpp
+)
+add_library(impctl::core ALIAS impctl_core)
+target_include_directories(impctl_core PUBLIC
+  ${PROJECT_SOURCE_DIR}/include
+  ${PROJECT_BINARY_DIR}/generated)
+target_link_libraries(impctl_core PUBLIC Eigen3::Eigen PRIVATE impctl_warnings)

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Installs the Debian packages impctl needs to build and test, if any are missing.
+# As root it runs apt-get; as any other user it prints the one command to run and stops.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config
+  libeigen3-dev          # core
+  libyaml-cpp-dev        # adapters/yaml
+  libcli11-dev nlohmann-json3-dev  # apps/impctl
+  libgtest-dev           # tests
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
+  [[ "$status" == "install ok installed" ]] || missing+=("$p")
+done
+
+if [[ ${#missing[@]} -eq 0 ]]; then
+  exit 0
+fi
+
+if [[ $(id -u) -ne 0 ]]; then
+  echo "impctl: these Debian packages are missing: ${missing[*]}" >&2
+  echo "impctl: run this once as root, then run make again:" >&2
+  echo "  apt-get update && apt-get install -y --no-install-recommends ${missing[*]}" >&2
+  exit 1
+fi
+
+if ! command -v apt-get >/dev/null 2>&1; then
+  echo "impctl: apt-get not found; install these packages with your package manager: ${missing[*]}" >&2
+  exit 1
+fi
+
+echo "impctl: installing missing Debian packages: ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}"
