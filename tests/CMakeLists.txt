@@ -1,1 +1,23 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+add_executable(impctl_tests
+  test_discretize.cpp
+  test_appendix.cpp
+  test_paper_example.cpp
+  test_closed_forms.cpp
+  test_robustness.cpp
+  test_accuracy.cpp
+  test_config.cpp
+)
+target_link_libraries(impctl_tests PRIVATE impctl::core impctl::yaml GTest::gtest_main impctl_warnings)
+target_compile_definitions(impctl_tests PRIVATE IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(impctl_tests DISCOVERY_TIMEOUT 60)
+
+find_package(nlohmann_json 3.10 REQUIRED)
+add_executable(impctl_cli_tests test_cli.cpp)
+target_link_libraries(impctl_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json impctl_warnings)
+target_compile_definitions(impctl_cli_tests PRIVATE IMPCTL_CLI="$<TARGET_FILE:impctl>"
+                                                    IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(impctl_cli_tests impctl)
+gtest_discover_tests(impctl_cli_tests DISCOVERY_TIMEOUT 60)

@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <string>
 
 #include "commands.hpp"
 #include "impctl/version.hpp"
@@ -38,6 +39,11 @@ int main(int argc, char** argv) {
   CLI::App* p = app.add_subcommand("paper", "The paper's printed 1-D numbers (Eqs. 11-15, 24, Table 1) beside impctl's");
   p->add_flag("--json", paper.json, "Print as JSON (schema impctl.paper/1)");
 
+  // an unknown command gets a message that names it (CLI11 would only say one is required)
+  if (argc > 1 && argv[1][0] != '-' && std::string(argv[1]) != "analyze" && std::string(argv[1]) != "paper") {
+    std::cerr << "impctl: error: unknown command '" << argv[1] << "': expected analyze or paper\n";
+    return kExitBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

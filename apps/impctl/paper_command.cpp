@@ -51,9 +51,9 @@ Row pair_row(std::string source, std::string quantity, const std::string& printe
   return Row{std::move(source), std::move(quantity), paper, mine, ok, std::move(note)};
 }
 
-Row computed_row(std::string source, std::string quantity, const std::complex<double>& computed, std::string note) {
-  return Row{std::move(source), std::move(quantity), "-",
-             fixed(computed.real(), 3) + " ± " + fixed(std::abs(computed.imag()), 3) + "i", false, std::move(note)};
+Row computed_row(std::string source, std::string quantity, const std::complex<double>& first,
+                 const std::complex<double>& second, std::string note) {
+  return Row{std::move(source), std::move(quantity), "-", pair_text(first, second, 3), false, std::move(note)};
 }
 
 std::vector<Row> rows() {
@@ -77,22 +77,25 @@ std::vector<Row> rows() {
 
   // Eqs. 14, 15, 24: the nominal controller pairs, from the composed closed loops
   const auto pair_of = [&](const Params& q, Method m) {
-    return analyze_eigenvalues(compose_closed_loop(q, m)).controller.first;
+    return analyze_eigenvalues(compose_closed_loop(q, m)).controller;
   };
-  out.push_back(pair_row("Eq. 14", "lambda_DB-IC [1/s]", "-5.83", "9.1", pair_of(p, Method::kDynamicsBased)));
-  out.push_back(pair_row("Eq. 15", "lambda_PB-IC [1/s]", "-46", "46.9", pair_of(p, Method::kPositionBased)));
-  out.push_back(pair_row("Eq. 24", "lambda_IM-IC [1/s]", "-10.1", "9.8", pair_of(p, Method::kInstantaneousModel),
+  out.push_back(pair_row("Eq. 14", "lambda_DB-IC [1/s]", "-5.83", "9.1", pair_of(p, Method::kDynamicsBased).first));
+  out.push_back(pair_row("Eq. 15", "lambda_PB-IC [1/s]", "-46", "46.9", pair_of(p, Method::kPositionBased).first));
+  out.push_back(pair_row("Eq. 24", "lambda_IM-IC [1/s]", "-10.1", "9.8", pair_of(p, Method::kInstantaneousModel).first,
                          "explicit-Euler prediction, as in the Appendix (Eqs. 36-37); see docs/paper-errata.md"));
   for (auto scheme : {IntegrationScheme::kSemiImplicitEuler, IntegrationScheme::kRk4, IntegrationScheme::kExact}) {
     Params q = p;
     q.im_predictor = scheme;
-    out.push_back(computed_row("Eq. 24", "lambda_IM-IC [1/s]", pair_of(q, Method::kInstantaneousModel),
+    const EigenPair variant = pair_of(q, Method::kInstantaneousModel);
+    out.push_back(computed_row("Eq. 24", "lambda_IM-IC [1/s]", variant.first, variant.second,
                                std::string("variant: ") + std::string(scheme_key(scheme)) + " prediction"));
   }
   const CharPoly2 printed_table1 = table1_im_as_printed(p);
-  out.push_back(computed_row("Eq. 24", "lambda_IM-IC [1/s]", pair_from_poly(printed_table1).first,
+  const EigenPair as_printed = pair_from_poly(printed_table1);
+  out.push_back(computed_row("Eq. 24", "lambda_IM-IC [1/s]", as_printed.first, as_printed.second,
                              "variant: Table 1's IM-IC row as printed (sign of the P term)"));
-  out.push_back(computed_row("Eq. 24", "lambda_IM-IC [1/s]", eq22_as_printed(p)[0],
+  const auto eq22 = eq22_as_printed(p);
+  out.push_back(computed_row("Eq. 24", "lambda_IM-IC [1/s]", eq22[0], eq22[1],
                              "variant: Eq. 22 as printed (radicand '- 1'; its roots are real)"));
 
   // Table 1: closed forms against the composed loops

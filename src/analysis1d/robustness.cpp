@@ -144,8 +144,8 @@ StableInterval stable_interval_bisection(const Params& p, Method method, const M
   if (!(dom.lower <= 0.0 && 0.0 <= dom.upper) || !stable_at(0.0)) return empty_interval();
 
   const double step = (t_upper - t_lower) / static_cast<double>(scan_points - 1);
-  // walk from 0 towards `limit` until unstable, then bisect; open domain ends are approached
-  // but never evaluated
+  // walk from 0 towards `limit` until unstable, then bisect. An open (domain) end is never
+  // evaluated: past the last grid point the walk halves its distance to it down to the tolerance
   auto search = [&](double limit, bool open, double direction, IntervalEnd& end) {
     double inside = 0.0;
     for (;;) {
@@ -153,10 +153,14 @@ StableInterval stable_interval_bisection(const Params& p, Method method, const M
       const bool past_limit = direction > 0 ? next >= limit : next <= limit;
       if (past_limit) {
         if (open) {
-          end = IntervalEnd::kDomain;
-          return limit;
+          if (std::abs(limit - inside) <= tolerance) {
+            end = IntervalEnd::kDomain;
+            return limit;
+          }
+          next = 0.5 * (inside + limit);
+        } else {
+          next = limit;
         }
-        next = limit;
       }
       if (!stable_at(next)) {
         double outside = next;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -77,9 +78,15 @@ const FieldInfo* find_field(const std::string& key) {
 std::string describe(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return "(empty)";
   if (node.IsScalar()) return node.Scalar();
-  YAML::Emitter out;
-  out << YAML::Flow << node;
-  return out.c_str();
+  // one line whatever the document's style: a mapping by its keys, a sequence by its items
+  std::string text = node.IsMap() ? "{" : "[";
+  bool first = true;
+  for (const auto& item : node) {
+    if (!first) text += ", ";
+    first = false;
+    text += node.IsMap() ? describe(item.first) : describe(item);
+  }
+  return text + (node.IsMap() ? "}" : "]");
 }
 
 bool scalar_to_double(const std::string& text, double& value) {
@@ -154,25 +161,27 @@ class Reader {
     }
   }
 
-  // a section must be a mapping (or absent, if optional)
-  bool section(const YAML::Node& root, const std::string& name, bool required, YAML::Node& out) {
-    out = root[name];
-    if (!out.IsDefined() || out.IsNull()) {
+  // a section must be a mapping (or absent, if optional). Returned by value: assigning one
+  // YAML::Node to another writes through to the referenced node instead of rebinding.
+  std::optional<YAML::Node> section(const YAML::Node& root, const std::string& name, bool required) {
+    const YAML::Node node = root[name];
+    if (!node.IsDefined() || node.IsNull()) {
       if (required) fail(name, kMissing, "required section");
-      return false;
+      return std::nullopt;
     }
-    if (!out.IsMap()) {
-      fail(name, describe(out), "must be a mapping of keys to values");
-      return false;
+    if (!node.IsMap()) {
+      fail(name, describe(node), "must be a mapping of keys to values");
+      return std::nullopt;
     }
-    check_keys(out, name);
-    return true;
+    check_keys(node, name);
+    return node;
   }
 
   // plant / impedance: physical form or second-order form
   void mass_spring_damper(const YAML::Node& root, const std::string& name, MassSpringDamper& out) {
-    YAML::Node s;
-    if (!section(root, name, true, s)) return;
+    const std::optional<YAML::Node> found = section(root, name, true);
+    if (!found) return;
+    const YAML::Node& s = *found;
     const bool physical = s["mass"] || s["damping"] || s["stiffness"];
     const bool second_order = s["zeta"] || s["omega"] || s["gain"];
     if (physical && second_order) {
@@ -216,12 +225,13 @@ void read_config(const YAML::Node& root, AnalysisConfig& c, ParamErrors& errors)
   r.mass_spring_damper(root, "plant", p.plant);
   r.mass_spring_damper(root, "impedance", p.impedance);
 
-  YAML::Node s;
-  if (r.section(root, "pb", true, s)) {
+  if (const auto pb = r.section(root, "pb", true)) {
+    const YAML::Node& s = *pb;
     r.number(s, "pb", "p_gain", p.pb.p_gain, true);
     r.number(s, "pb", "d_gain", p.pb.d_gain, true);
   }
-  if (r.section(root, "im", true, s)) {
+  if (const auto im = r.section(root, "im", true)) {
+    const YAML::Node& s = *im;
     r.number(s, "im", "p_gain", p.im.p_gain, true);
     r.number(s, "im", "d_gain", p.im.d_gain, true);
     r.number(s, "im", "integration_step", p.im_step, true);
@@ -235,12 +245,14 @@ void read_config(const YAML::Node& root, AnalysisConfig& c, ParamErrors& errors)
       }
     }
   }
-  if (r.section(root, "errors", false, s)) {
+  if (const auto errors_section = r.section(root, "errors", false)) {
+    const YAML::Node& s = *errors_section;
     r.number(s, "errors", "eps_M", p.errors.eps_m, false);
     r.number(s, "errors", "eps_B", p.errors.eps_b, false);
     r.number(s, "errors", "eps_K", p.errors.eps_k, false);
   }
-  if (r.section(root, "robustness", false, s)) {
+  if (const auto robustness = r.section(root, "robustness", false)) {
+    const YAML::Node& s = *robustness;
     const YAML::Node range = s["range"];
     if (range.IsDefined() && !range.IsNull()) {
       double lo = 0.0;
@@ -256,7 +268,8 @@ void read_config(const YAML::Node& root, AnalysisConfig& c, ParamErrors& errors)
     r.number(s, "robustness", "tolerance", c.robustness.tolerance, false);
     r.integer(s, "robustness", "scan_points", c.robustness.scan_points);
   }
-  if (r.section(root, "accuracy", false, s)) {
+  if (const auto accuracy = r.section(root, "accuracy", false)) {
+    const YAML::Node& s = *accuracy;
     r.number(s, "accuracy", "force_step", c.accuracy.force_step, false);
     r.number(s, "accuracy", "x0_step", c.accuracy.x0_step, false);
     r.number(s, "accuracy", "offset", c.accuracy.offset, false);
@@ -336,7 +349,9 @@ LoadResult AnalysisConfigSource::load(const std::vector<Override>& overrides) co
   }
 
   read_config(root, result.config, result.errors);
-  if (result.errors.empty()) result.errors = analysis1d::validate(result.config);
+  // values that did not parse kept their (valid) defaults, so this adds no duplicate
+  const ParamErrors invalid = analysis1d::validate(result.config);
+  result.errors.insert(result.errors.end(), invalid.begin(), invalid.end());
   return result;
 }
 

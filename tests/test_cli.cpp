@@ -1,0 +1,230 @@
+// The impctl command line, run as a user runs it.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("impctl_cli_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  CliRun run(const std::string& args) {
+    const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
+    const std::string cmd = "cd '" IMPCTL_SOURCE_DIR "' && '" IMPCTL_CLI "' " + args + " >'" + out.string() + "' 2>'" +
+                            err.string() + "' </dev/null";
+    const int raw = std::system(cmd.c_str());
+    CliRun r;
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    r.out = slurp(out);
+    r.err = slurp(err);
+    return r;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(Cli, AnalyzeJsonMatchesThePaperExample) {
+  const CliRun r = run("analyze --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["schema"], "impctl.analyze/1");
+  ASSERT_EQ(j["methods"].size(), 3u);
+  const auto& db = j["methods"][0];
+  EXPECT_EQ(db["method"], "DB-IC");
+  EXPECT_NEAR(db["controller"]["eigenvalues"][0][0].get<double>(), -5.8333333, 1e-6);
+  EXPECT_NEAR(db["controller"]["eigenvalues"][0][1].get<double>(), 9.0905934, 1e-6);
+  EXPECT_NEAR(db["robustness"]["eps_B"]["upper"].get<double>(), 0.0625, 1e-12);
+  EXPECT_EQ(db["robustness"]["eps_B"]["upper_end"], "stability_lost");
+  EXPECT_EQ(db["robustness"]["eps_M"]["lower_end"], "domain");
+  const auto& pb = j["methods"][1];
+  EXPECT_NEAR(pb["controller"]["eigenvalues"][0][0].get<double>(), -46.0, 1e-9);
+  EXPECT_EQ(pb["robustness"]["eps_K"]["upper_end"], "search_range");
+  const auto& im = j["methods"][2];
+  EXPECT_EQ(im["method"], "IM-IC");
+  EXPECT_NEAR(im["controller"]["eigenvalues"][0][0].get<double>(), -10.746111, 1e-6);
+  EXPECT_EQ(im["eigenvalues"].size(), 4u);
+  EXPECT_EQ(im["A"].size(), 4u);
+  EXPECT_EQ(im["B"][3].size(), 3u);
+  EXPECT_TRUE(im["stable"].get<bool>());
+  EXPECT_GT(im["accuracy"]["eigen_distance"].get<double>(), 0.0);
+  EXPECT_EQ(j["config"]["plant"]["mass"], 7.5);
+}
+
+TEST_F(Cli, ConfigFileAndOverrides) {
+  const CliRun base = run("analyze --json --config configs/paper-1d.yaml");
+  const CliRun builtin = run("analyze --json");
+  ASSERT_EQ(base.status, 0) << base.err;
+  EXPECT_EQ(nlohmann::json::parse(base.out)["methods"], nlohmann::json::parse(builtin.out)["methods"]);
+  const CliRun changed = run("analyze --json --set impedance.damping=400 --set errors.eps_M=0.5");
+  ASSERT_EQ(changed.status, 0) << changed.err;
+  const auto j = nlohmann::json::parse(changed.out);
+  EXPECT_EQ(j["config"]["impedance"]["damping"], 400.0);
+  EXPECT_EQ(j["config"]["errors"]["eps_M"], 0.5);
+  // DB-IC's pair with eps_M: s^2 + 1.5 (B_m/M_m) s + 1.5 (K_m/M_m)
+  EXPECT_NEAR(j["methods"][0]["controller"]["eigenvalues"][0][0].get<double>(), -1.5 * 400.0 / 30.0 / 2.0, 1e-9);
+}
+
+TEST_F(Cli, TableNamesEveryMethod) {
+  const CliRun r = run("analyze");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* s : {"DB-IC", "PB-IC", "IM-IC", "-5.833 ± 9.091i", "-46.000 ± 46.925i", "0.0625)"}) {
+    EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
+  }
+}
+
+TEST_F(Cli, SweepCsvHasHeaderAndRows) {
+  const fs::path csv = dir_ / "fig2.csv";
+  const CliRun r = run("analyze --sweep eps_B=-0.8:0.8:161 --csv '" + csv.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header,
+            "eps_B,method,lambda1_re,lambda1_im,lambda2_re,lambda2_im,lambda3_re,lambda3_im,lambda4_re,lambda4_im,"
+            "max_real,stable");
+  int rows = 0;
+  std::string line, last;
+  while (std::getline(in, line)) {
+    ++rows;
+    last = line;
+  }
+  EXPECT_EQ(rows, 161 * 3);
+  EXPECT_EQ(last.rfind("0.8,IM-IC,", 0), 0u) << last;
+  // a non-error key sweeps too
+  const CliRun dt = run("analyze --sweep im.integration_step=0.001:0.01:4");
+  ASSERT_EQ(dt.status, 0) << dt.err;
+  EXPECT_EQ(std::count(dt.out.begin(), dt.out.end(), '\n'), 1 + 4 * 3);
+}
+
+TEST_F(Cli, PaperComparison) {
+  const CliRun r = run("paper --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  int eq14 = 0, eq24 = 0;
+  for (const auto& row : j["rows"]) {
+    if (row["source"] == "Eq. 14") {
+      EXPECT_TRUE(row["agrees"].get<bool>());
+      ++eq14;
+    }
+    if (row["source"] == "Eq. 24" && row["paper"] != "-") {
+      EXPECT_FALSE(row["agrees"].get<bool>());  // see docs/paper-errata.md
+      ++eq24;
+    }
+  }
+  EXPECT_EQ(eq14, 1);
+  EXPECT_EQ(eq24, 1);
+}
+
+struct BadCase {
+  const char* args;
+  const char* field;  // must appear in stderr
+};
+
+TEST_F(Cli, BadInputExitsTwoAndNamesTheField) {
+  const fs::path yaml = dir_ / "bad.yaml";
+  std::ofstream(yaml) << "plant: {mass: 1, damping: 1, stiffness: 1}\nimpedance: {mass: 1, damping: 1}\n"
+                         "pb: {p_gain: 1, d_gain: 1}\nim: {p_gain: 1, d_gain: 1, integration_step: 0.01, sped: 2}\n";
+  const std::string bad_yaml = "--config '" + yaml.string() + "'";
+  const BadCase cases[] = {
+      {"analyze --set plant.mass=0", "plant.mass = 0"},
+      {"analyze --set plant.mass=-3", "plant.mass = -3"},
+      {"analyze --set impedance.damping=-1", "impedance.damping = -1"},
+      {"analyze --set plant.stiffness=-5", "plant.stiffness = -5"},
+      {"analyze --set im.integration_step=0", "im.integration_step = 0"},
+      {"analyze --set im.integration_step=-0.01", "im.integration_step = -0.01"},
+      {"analyze --set pb.p_gain=inf", "pb.p_gain = inf"},
+      {"analyze --set impedance.mass=nan", "impedance.mass = nan"},
+      {"analyze --set impedance.mas=3", "did you mean impedance.mass?"},
+      {"analyze --set noequals", "--set"},
+      {"analyze --sweep eps_B=-0.8:0.8", "--sweep"},
+      {"analyze --sweep eps_Q=0:1:3", "--sweep"},
+      {"analyze --sweep plant.mass=-1:1:3", "plant.mass = -1"},
+      {"analyze --frobnicate", "--frobnicate"},
+      {"analyze --config /nonexistent.yaml", "--config"},
+      {"analyze --csv out.csv", "--csv"},
+      {"frobnicate", "frobnicate"},
+  };
+  for (const auto& c : cases) {
+    const CliRun r = run(c.args);
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.field), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_TRUE(r.out.empty()) << c.args;
+  }
+  // a config with several problems: one line each
+  const CliRun r = run("analyze " + bad_yaml);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("impedance.stiffness"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("im.sped"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 2) << r.err;
+}
+
+TEST_F(Cli, BadInputLeavesOutputFilesAlone) {
+  const fs::path existing = dir_ / "existing.csv";
+  std::ofstream(existing) << "precious\n";
+  const fs::path fresh = dir_ / "fresh.csv";
+  for (const std::string& bad : {std::string("--set plant.mass=-1"), std::string("--set plant.mas=1"),
+                                 std::string("--sweep plant.mass=-1:1:3 --set x=1")}) {
+    const std::string sweep = bad.find("--sweep") == std::string::npos ? " --sweep eps_B=0:0.1:3" : "";
+    EXPECT_EQ(run("analyze " + bad + sweep + " --csv '" + existing.string() + "'").status, 2);
+    EXPECT_EQ(run("analyze " + bad + sweep + " --csv '" + fresh.string() + "'").status, 2);
+  }
+  EXPECT_EQ(slurp(existing), "precious\n");
+  EXPECT_FALSE(fs::exists(fresh));
+  // an unwritable destination is reported, with nothing left behind
+  const CliRun r = run("analyze --sweep eps_B=0:0.1:3 --csv '" + (dir_ / "no" / "such" / "dir.csv").string() + "'");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--csv"), std::string::npos);
+  int leftovers = 0;
+  for (const auto& e : fs::directory_iterator(dir_)) leftovers += e.path().string().find(".tmp.") != std::string::npos;
+  EXPECT_EQ(leftovers, 0);
+}
+
+TEST_F(Cli, HelpDocumentsEveryOption) {
+  const CliRun top = run("--help");
+  EXPECT_EQ(top.status, 0);
+  EXPECT_NE(top.out.find("analyze"), std::string::npos);
+  EXPECT_NE(top.out.find("paper"), std::string::npos);
+  const CliRun a = run("analyze --help");
+  EXPECT_EQ(a.status, 0);
+  for (const char* opt : {"--config", "--set", "--json", "--sweep", "--csv", "--print-config"}) {
+    EXPECT_NE(a.out.find(opt), std::string::npos) << opt;
+  }
+}
+
+TEST_F(Cli, PrintConfigRoundTrips) {
+  const CliRun printed = run("analyze --print-config --set impedance.damping=420");
+  ASSERT_EQ(printed.status, 0) << printed.err;
+  const fs::path yaml = dir_ / "printed.yaml";
+  std::ofstream(yaml) << printed.out;
+  const CliRun again = run("analyze --print-config --config '" + yaml.string() + "'");
+  EXPECT_EQ(again.out, printed.out);
+  EXPECT_NE(printed.out.find("damping: 420"), std::string::npos);
+}
+
+}  // namespace
