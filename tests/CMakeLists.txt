@@ -21,3 +21,7 @@ target_compile_definitions(impctl_cli_tests PRIVATE IMPCTL_CLI="$<TARGET_FILE:im
                                                     IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(impctl_cli_tests impctl)
 gtest_discover_tests(impctl_cli_tests DISCOVERY_TIMEOUT 60)
+
+add_test(NAME tools.ensure_deps_without_root COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_ensure_deps.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME docs.quoted_outputs_are_current
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tools/doc-outputs.sh --check $<TARGET_FILE:impctl>)
