@@ -74,6 +74,29 @@ TEST_F(Cli, AnalyzeJsonMatchesThePaperExample) {
   EXPECT_TRUE(im["stable"].get<bool>());
   EXPECT_GT(im["accuracy"]["eigen_distance"].get<double>(), 0.0);
   EXPECT_EQ(j["config"]["plant"]["mass"], 7.5);
+  // the bisection check agrees with the closed form on every interval
+  for (const auto& m : j["methods"]) {
+    for (const char* axis : {"eps_M", "eps_B", "eps_K"}) {
+      EXPECT_NEAR(m["robustness"][axis]["upper"].get<double>(), m["robustness_check"][axis]["upper"].get<double>(), 2e-9)
+          << m["method"] << " " << axis;
+      EXPECT_NEAR(m["robustness"][axis]["lower"].get<double>(), m["robustness_check"][axis]["lower"].get<double>(), 2e-9)
+          << m["method"] << " " << axis;
+      EXPECT_EQ(m["robustness"][axis]["upper_end"], m["robustness_check"][axis]["upper_end"]);
+    }
+  }
+}
+
+TEST_F(Cli, DirectionInterval) {
+  // along [1, 1, 0] DB-IC's damping coefficient is (1 + t) B_m/M_m - (B_p/M_p) t
+  const CliRun r = run("analyze --json --set 'robustness.direction=[1, 1, 0]'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const double bm = 350.0 / 30.0, bp = 1400.0 / 7.5;
+  EXPECT_NEAR(j["methods"][0]["robustness"]["direction"]["upper"].get<double>(), bm / (bp - bm), 1e-12);
+  EXPECT_EQ(j["methods"][0]["robustness"]["direction"]["upper_end"], "stability_lost");
+  const CliRun zero = run("analyze --set 'robustness.direction=[0, 0, 0]'");
+  EXPECT_EQ(zero.status, 2);
+  EXPECT_NE(zero.err.find("robustness.direction"), std::string::npos);
 }
 
 TEST_F(Cli, ConfigFileAndOverrides) {
@@ -139,6 +162,14 @@ TEST_F(Cli, PaperComparison) {
   }
   EXPECT_EQ(eq14, 1);
   EXPECT_EQ(eq24, 1);
+  int claims = 0;
+  for (const auto& row : j["rows"]) {
+    if (row["source"] == "Fig. 2" || row["source"] == "Sec. 4.3") {
+      EXPECT_TRUE(row["agrees"].get<bool>()) << row["source"];
+      ++claims;
+    }
+  }
+  EXPECT_EQ(claims, 2);
 }
 
 struct BadCase {

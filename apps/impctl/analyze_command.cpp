@@ -48,6 +48,13 @@ std::string table(const AnalysisReport& report, const AnalysisConfig& c, const s
        << pad(m.eigen.stable ? "yes" : "NO", 8) << pad(interval_text(m.robustness[0], 4), 18)
        << pad(interval_text(m.robustness[1], 4), 18) << interval_text(m.robustness[2], 4) << "\n";
   }
+  if (c.robustness.has_direction) {
+    const ModelErrors& d = c.robustness.direction;
+    os << "along eps = configured + t [" << format_number(d.eps_m) << ", " << format_number(d.eps_b) << ", "
+       << format_number(d.eps_k) << "], stable for t in:";
+    for (const auto& m : report.methods) os << "  " << method_name(m.method) << " " << interval_text(m.along_direction, 4);
+    os << "\n";
+  }
   os << "  ( or ) : stability is lost there (for eps_M, -1: the estimated mass reaches zero);  [ or ] : end of the search range ["
      << format_number(c.robustness.range_lower) << ", " << format_number(c.robustness.range_upper) << "]\n\n";
 

@@ -69,6 +69,9 @@ nlohmann::json to_json(const analysis1d::AnalysisConfig& c) {
           {"errors", {{"eps_M", p.errors.eps_m}, {"eps_B", p.errors.eps_b}, {"eps_K", p.errors.eps_k}}},
           {"robustness",
            {{"range", {c.robustness.range_lower, c.robustness.range_upper}},
+            {"direction", c.robustness.has_direction ? nlohmann::json{c.robustness.direction.eps_m, c.robustness.direction.eps_b,
+                                                                      c.robustness.direction.eps_k}
+                                                     : nlohmann::json()},
             {"tolerance", c.robustness.tolerance},
             {"scan_points", c.robustness.scan_points}}},
           {"accuracy",
@@ -101,6 +104,10 @@ nlohmann::json to_json(const analysis1d::AnalysisReport& report, const analysis1
         {"table1", {{"omega0", t1_omega}, {"zeta0", m.table1.a1 / (2.0 * t1_omega)}}},
         {"robustness",
          {{"eps_M", to_json(m.robustness[0])}, {"eps_B", to_json(m.robustness[1])}, {"eps_K", to_json(m.robustness[2])}}},
+        {"robustness_check",
+         {{"eps_M", to_json(m.robustness_check[0])},
+          {"eps_B", to_json(m.robustness_check[1])},
+          {"eps_K", to_json(m.robustness_check[2])}}},
         {"accuracy",
          {{"omega0_rel_error", m.accuracy.omega0_rel_error},
           {"zeta0_rel_error", m.accuracy.zeta0_rel_error},
@@ -114,6 +121,7 @@ nlohmann::json to_json(const analysis1d::AnalysisReport& report, const analysis1
     for (int i = 0; i < 4; ++i) a.push_back({m.loop.a(i, 0), m.loop.a(i, 1), m.loop.a(i, 2), m.loop.a(i, 3)});
     nlohmann::json b = nlohmann::json::array();
     for (int i = 0; i < 4; ++i) b.push_back({m.loop.b(i, 0), m.loop.b(i, 1), m.loop.b(i, 2)});
+    if (config.robustness.has_direction) methods.back()["robustness"]["direction"] = to_json(m.along_direction);
     methods.back()["A"] = a;
     methods.back()["B"] = b;
   }

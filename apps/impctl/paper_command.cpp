@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "impctl/analysis1d/analysis.hpp"
+#include "impctl/analysis1d/robustness.hpp"
 #include "impctl/version.hpp"
 #include "output.hpp"
 
@@ -110,6 +111,22 @@ std::vector<Row> rows() {
     out.push_back(w);
     out.push_back(z);
   }
+
+  // the qualitative claims of Sec. 3.5 / Fig. 2 and Sec. 4.3
+  const RobustnessSettings range;
+  const double db_b = stable_interval(p, Method::kDynamicsBased, ErrorAxis::kDamping, range).upper;
+  const double im_b = stable_interval(p, Method::kInstantaneousModel, ErrorAxis::kDamping, range).upper;
+  const double pb_b = stable_interval(p, Method::kPositionBased, ErrorAxis::kDamping, range).upper;
+  out.push_back(Row{"Fig. 2", "eps_B stability limit", "DB < IM < PB",
+                    fixed(db_b, 4) + " < " + fixed(im_b, 4) + " < " + fixed(pb_b, 4), db_b < im_b && im_b < pb_b,
+                    "DB-IC loses stability at the smallest damping error, PB-IC at the largest"});
+  const AccuracySettings acc;
+  const double db_d = accuracy(p, Method::kDynamicsBased, acc).eigen_distance;
+  const double im_d = accuracy(p, Method::kInstantaneousModel, acc).eigen_distance;
+  const double pb_d = accuracy(p, Method::kPositionBased, acc).eigen_distance;
+  out.push_back(Row{"Sec. 4.3", "|lambda_0 - lambda_m| [1/s]", "DB < IM < PB",
+                    fixed(db_d, 3) + " < " + fixed(im_d, 3) + " < " + fixed(pb_d, 3), db_d < im_d && im_d < pb_d,
+                    "IM-IC's pair lies between DB-IC's and PB-IC's, near DB-IC's"});
   return out;
 }
 }  // namespace
@@ -137,7 +154,7 @@ int run_paper(const PaperOptions& o) {
             << "): the paper's printed 1-D numbers (Sec. 3.5, 4.3) beside impctl's\n";
   std::cout << "agrees: impctl's value rounds to the printed digits\n\n";
   char line[512];
-  std::snprintf(line, sizeof(line), "%-8s %-26s %-16s %-22s %-7s %s\n", "source", "quantity", "paper", "impctl", "agrees",
+  std::snprintf(line, sizeof(line), "%-8s %-28s %-16s %-26s %-7s %s\n", "source", "quantity", "paper", "impctl", "agrees",
                 "note");
   std::cout << line;
   for (const auto& r : table) {
@@ -145,8 +162,8 @@ int run_paper(const PaperOptions& o) {
     // the ± sign takes two bytes for one column
     const int extra_paper = r.paper.find("±") != std::string::npos ? 1 : 0;
     const int extra_mine = r.impctl.find("±") != std::string::npos ? 1 : 0;
-    std::snprintf(line, sizeof(line), "%-8s %-26s %-*s %-*s %-7s %s\n", r.source.c_str(), r.quantity.c_str(),
-                  16 + extra_paper, r.paper.c_str(), 22 + extra_mine, r.impctl.c_str(), verdict, r.note.c_str());
+    std::snprintf(line, sizeof(line), "%-8s %-28s %-*s %-*s %-7s %s\n", r.source.c_str(), r.quantity.c_str(),
+                  16 + extra_paper, r.paper.c_str(), 26 + extra_mine, r.impctl.c_str(), verdict, r.note.c_str());
     std::cout << line;
   }
   return kExitOk;

@@ -42,6 +42,13 @@ AnalysisReport analyze(const AnalysisConfig& c) {
     r.robustness = {stable_interval(c.params, m, ErrorAxis::kMass, c.robustness),
                     stable_interval(c.params, m, ErrorAxis::kDamping, c.robustness),
                     stable_interval(c.params, m, ErrorAxis::kStiffness, c.robustness)};
+    r.robustness_check = {stable_interval_numeric(c.params, m, ErrorAxis::kMass, c.robustness),
+                          stable_interval_numeric(c.params, m, ErrorAxis::kDamping, c.robustness),
+                          stable_interval_numeric(c.params, m, ErrorAxis::kStiffness, c.robustness)};
+    if (c.robustness.has_direction) {
+      r.along_direction = stable_interval_closed_form(c.params, m, c.robustness.direction, c.robustness.range_lower,
+                                                      c.robustness.range_upper);
+    }
     r.accuracy = accuracy(c.params, m, c.accuracy);
     report.model = r.eigen.model;
   }

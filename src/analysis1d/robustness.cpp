@@ -102,6 +102,14 @@ ParamErrors validate(const RobustnessSettings& s) {
     check.fail("robustness.range", shown, "must be [lower, upper] with lower < upper");
   }
   check.positive("robustness.tolerance", s.tolerance);
+  if (s.has_direction) {
+    const bool finite = check.finite("robustness.direction", s.direction.eps_m) &&
+                        check.finite("robustness.direction", s.direction.eps_b) &&
+                        check.finite("robustness.direction", s.direction.eps_k);
+    if (finite && s.direction.eps_m == 0.0 && s.direction.eps_b == 0.0 && s.direction.eps_k == 0.0) {
+      check.fail("robustness.direction", "[0, 0, 0]", "must be a non-zero [d_M, d_B, d_K]");
+    }
+  }
   if (s.scan_points < 3) {
     check.fail("robustness.scan_points", std::to_string(s.scan_points), "must be an integer >= 3");
   }

@@ -41,6 +41,7 @@ const std::vector<FieldInfo>& analysis_fields() {
       {"errors.eps_B", "", "relative error of the estimated damping", false},
       {"errors.eps_K", "", "relative error of the estimated stiffness", false},
       {"robustness.range", "", "[lower, upper] searched for each error's stable interval", false},
+      {"robustness.direction", "", "optional [d_M, d_B, d_K]: also the stable interval of t along eps + t d", false},
       {"robustness.tolerance", "", "bisection tolerance of the numerical interval check", false},
       {"robustness.scan_points", "", "grid points over the range before bisection", false},
       {"accuracy.force_step", "N", "force step applied to the loop", false},
@@ -265,6 +266,18 @@ void read_config(const YAML::Node& root, AnalysisConfig& c, ParamErrors& errors)
         r.fail("robustness.range", describe(range), "must be a pair of numbers [lower, upper]");
       }
     }
+    const YAML::Node direction = s["direction"];
+    if (direction.IsDefined() && !direction.IsNull()) {
+      double d[3] = {0.0, 0.0, 0.0};
+      bool ok = direction.IsSequence() && direction.size() == 3;
+      for (std::size_t i = 0; ok && i < 3; ++i) ok = direction[i].IsScalar() && scalar_to_double(direction[i].Scalar(), d[i]);
+      if (ok) {
+        c.robustness.has_direction = true;
+        c.robustness.direction = {d[0], d[1], d[2]};
+      } else {
+        r.fail("robustness.direction", describe(direction), "must be three numbers [d_M, d_B, d_K]");
+      }
+    }
     r.number(s, "robustness", "tolerance", c.robustness.tolerance, false);
     r.integer(s, "robustness", "scan_points", c.robustness.scan_points);
   }
@@ -381,6 +394,9 @@ std::string to_yaml(const AnalysisConfig& c) {
      << "  eps_K: " << n(p.errors.eps_k) << "\n"
      << "robustness:\n"
      << "  range: [" << n(c.robustness.range_lower) << ", " << n(c.robustness.range_upper) << "]\n"
+     << (c.robustness.has_direction ? "  direction: [" + n(c.robustness.direction.eps_m) + ", " +
+                                          n(c.robustness.direction.eps_b) + ", " + n(c.robustness.direction.eps_k) + "]\n"
+                                    : std::string())
      << "  tolerance: " << n(c.robustness.tolerance) << "\n"
      << "  scan_points: " << c.robustness.scan_points << "\n"
      << "accuracy:\n"

@@ -25,6 +25,8 @@ struct MethodReport {
   EigenAnalysis eigen;
   CharPoly2 table1;                            ///< Table 1 closed form of the nominal pair
   std::array<StableInterval, 3> robustness;    ///< eps_M, eps_B, eps_K (closed form)
+  std::array<StableInterval, 3> robustness_check;  ///< the same by scan and bisection (the independent check)
+  StableInterval along_direction;              ///< t interval along robustness.direction, if set
   Accuracy accuracy;
 };
 

@@ -27,6 +27,10 @@ struct RobustnessSettings {
   double range_upper = 5.0;
   double tolerance = 1e-9;    ///< bisection tolerance on the error
   int scan_points = 2001;     ///< grid points over the range before bisection
+  /// Optional line eps(t) = eps_config + t d to report besides the three axes; t is searched over
+  /// the same range. Not used unless has_direction.
+  bool has_direction = false;
+  ModelErrors direction;
 };
 
 ParamErrors validate(const RobustnessSettings& s);
