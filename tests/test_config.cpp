@@ -138,3 +138,52 @@ TEST(Overrides, EditDistanceAndNearest) {
 
 }  // namespace
 }  // namespace impctl::yaml
+
+namespace impctl::yaml {
+namespace {
+
+// Every key of the schema: an invalid value is rejected with that key named. The list comes
+// from analysis_fields(), so a key added there is covered here without a new test.
+class EveryField : public ::testing::TestWithParam<std::string> {};
+
+std::string invalid_value_for(const std::string& key) {
+  if (key == "im.predictor") return "midpoint";
+  if (key == "robustness.range") return "[nan, 1]";
+  if (key == "robustness.direction") return "[nan, 0, 0]";
+  if (key.find("scan_points") != std::string::npos || key.find("samples") != std::string::npos) return "1";
+  return "nan";
+}
+
+TEST_P(EveryField, InvalidValueIsRejectedByName) {
+  const std::string key = GetParam();
+  const bool second_order = key.ends_with(".zeta") || key.ends_with(".omega") || key.ends_with(".gain");
+  // second-order keys need a section written in that form
+  const std::string base = second_order ? R"(
+plant: {zeta: 4.3205, omega: 21.6025, gain: 0.1333}
+impedance: {zeta: 0.5401, omega: 10.8012, gain: 0.0333}
+pb: {p_gain: 4318, d_gain: 92}
+im: {p_gain: 13, d_gain: 87, integration_step: 0.01}
+)"
+                                        : std::string(kMinimal);
+  ASSERT_TRUE(AnalysisConfigSource::from_string(base).load().ok());
+  const LoadResult r = AnalysisConfigSource::from_string(base).load({{key, invalid_value_for(key)}});
+  ASSERT_FALSE(r.ok()) << key;
+  EXPECT_TRUE(std::any_of(r.errors.begin(), r.errors.end(), [&](const ParamError& e) { return e.field == key; }))
+      << key << ":\n" << all(r.errors);
+}
+
+std::vector<std::string> all_keys() {
+  std::vector<std::string> keys;
+  for (const auto& f : analysis_fields()) keys.push_back(f.key);
+  return keys;
+}
+
+INSTANTIATE_TEST_SUITE_P(Schema, EveryField, ::testing::ValuesIn(all_keys()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string name = info.param;
+                           std::replace(name.begin(), name.end(), '.', '_');
+                           return name;
+                         });
+
+}  // namespace
+}  // namespace impctl::yaml

@@ -16,7 +16,7 @@ using namespace impctl::analysis1d;
 
 // "(" / ")": excluded (stability lost, or the domain eps_M > -1); "[" / "]": the search range's end
 std::string interval_text(const StableInterval& s, int decimals) {
-  if (!s.nominal_stable) return "unstable";
+  if (!s.nominal_stable) return "none (not stable)";
   const std::string lo = (s.lower_end == IntervalEnd::kSearchRange ? "[" : "(") + fixed(s.lower, decimals);
   const std::string hi = fixed(s.upper, decimals) + (s.upper_end == IntervalEnd::kSearchRange ? "]" : ")");
   return lo + ", " + hi;

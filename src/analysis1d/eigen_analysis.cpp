@@ -26,7 +26,7 @@ EigenPair pair_from_poly(const CharPoly2& poly) {
   pair.omega_sq = poly.a0;
   pair.max_real = pair.first.real();
   if (poly.a0 >= 0.0) {
-    pair.omega = std::sqrt(poly.a0);
+    pair.omega = std::sqrt(poly.a0) + 0.0;  // + 0.0: sqrt(-0.0) is -0.0
     pair.zeta = pair.omega > 0.0 ? poly.a1 / (2.0 * pair.omega)
                                  : std::copysign(std::numeric_limits<double>::infinity(), poly.a1);
   } else {
