@@ -11,6 +11,7 @@ add_library(impctl_core
   analysis1d/sweep.cpp
   analysis1d/analysis.cpp
   param_error.cpp
+  robot/planar_two_link.cpp
 )
 add_library(impctl::core ALIAS impctl_core)
 target_include_directories(impctl_core PUBLIC

@@ -9,6 +9,7 @@ add_executable(impctl_tests
   test_robustness.cpp
   test_accuracy.cpp
   test_config.cpp
+  test_planar_two_link.cpp
 )
 target_link_libraries(impctl_tests PRIVATE impctl::core impctl::yaml GTest::gtest_main impctl_warnings)
 target_compile_definitions(impctl_tests PRIVATE IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
