@@ -12,6 +12,7 @@ add_library(impctl_core
   analysis1d/analysis.cpp
   param_error.cpp
   robot/planar_two_link.cpp
+  sim/planar_scenario.cpp
 )
 add_library(impctl::core ALIAS impctl_core)
 target_include_directories(impctl_core PUBLIC

@@ -63,6 +63,11 @@ class PlanarTwoLink final : public RobotModel<2, 2> {
   /// The branch nearer to `reference` (the continuous choice for a moving target).
   IkResult<2> inverse_kinematics_near(const TaskVector& x, const JointVector& reference) const noexcept;
 
+  /// RobotModel's inverse: the analytic one, on the branch nearer to the seed.
+  IkResult<2> inverse_kinematics(const TaskVector& x, const JointVector& seed) const noexcept override {
+    return inverse_kinematics_near(x, seed);
+  }
+
   /// Kinetic and potential energy [J] (the potential relative to the base height).
   double kinetic_energy(const JointVector& q, const JointVector& qdot) const noexcept;
   double potential_energy(const JointVector& q) const noexcept;

@@ -1,0 +1,269 @@
+#pragma once
+// A closed-loop contact simulation: the true robot integrated with a fixed RK4 step finer than
+// the control period, the controller sampled at its period with zero-order hold (and an optional
+// computation delay of whole samples), a wall, and a force sensor. Beside it runs the ideal
+// reference: the desired impedance itself in contact with the same wall, driven by the same
+// x_0(t) (the "model trajectory" of Fig. 5). The impedance error of a run is the robot's
+// end-effector trajectory minus the reference's.
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "impctl/control/controller.hpp"
+#include "impctl/control/impedance_model.hpp"
+#include "impctl/control/virtual_trajectory.hpp"
+#include "impctl/robot/robot_model.hpp"
+#include "impctl/sim/force_sensor.hpp"
+#include "impctl/sim/wall.hpp"
+
+namespace impctl {
+
+struct SimulationSettings {
+  double duration = 4.0;         ///< [s]
+  double plant_step = 1e-4;      ///< RK4 step of the true robot and of the reference [s]
+  double control_period = 1e-3;  ///< [s], a whole multiple of plant_step
+  int computation_delay = 0;     ///< the torque computed at sample k is applied from sample k + delay
+  double divergence_speed = 100.0;  ///< |xdot| [m/s] beyond which a run counts as diverged
+
+  ParamErrors validate(const std::string& prefix = "simulation.") const {
+    ParamErrors errors;
+    ParamChecker check(errors);
+    check.positive(prefix + "duration", duration, "s");
+    const bool step_ok = check.positive(prefix + "plant_step", plant_step, "s");
+    const bool period_ok = check.positive(prefix + "control_period", control_period, "s");
+    if (step_ok && period_ok) {
+      const double ratio = control_period / plant_step;
+      if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || std::round(ratio) < 1.0) {
+        check.fail(prefix + "control_period", format_number(control_period),
+                   "must be a whole multiple of simulation.plant_step = " + format_number(plant_step) + " s");
+      }
+    }
+    if (computation_delay < 0 || computation_delay > 1000) {
+      check.fail(prefix + "computation_delay", std::to_string(computation_delay), "must be an integer in [0, 1000]");
+    }
+    check.positive(prefix + "divergence_speed", divergence_speed, "m/s");
+    return errors;
+  }
+};
+
+/// One control instant.
+template <int Nq, int Nx>
+struct SimulationSample {
+  double t = 0.0;
+  Eigen::Matrix<double, Nq, 1> q, qdot;
+  Eigen::Matrix<double, Nx, 1> x, xdot;          ///< the robot's end effector
+  Eigen::Matrix<double, Nx, 1> x_model, xdot_model;  ///< the ideal reference
+  Eigen::Matrix<double, Nx, 1> x0;               ///< the virtual trajectory
+  Eigen::Matrix<double, Nx, 1> force;            ///< true F_int [N]
+  Eigen::Matrix<double, Nx, 1> force_measured;   ///< as the controller saw it [N]
+  Eigen::Matrix<double, Nq, 1> tau;              ///< applied torque [N m]
+  Eigen::Matrix<double, Nx, 1> reference;        ///< the controller's task reference (NaN for DB-IC)
+  bool in_contact = false;
+  bool x0_inside = false;
+};
+
+struct RunMetrics {
+  double rms_impedance_error = 0.0;   ///< RMS over samples of |x - x_model| [m]
+  double peak_impedance_error = 0.0;  ///< [m]
+  int contact_losses = 0;             ///< contact -> free transitions while x_0 is inside the wall
+  double time_out_of_contact = 0.0;   ///< while x_0 is inside, after the phase's first contact [s]
+  double peak_force = 0.0;            ///< max |F_int| [N]
+  double steady_force = 0.0;          ///< mean |F_int| over the last quarter of the inside phases [N]
+  double model_peak_force = 0.0;      ///< the same for the ideal reference [N]
+  double model_steady_force = 0.0;    ///< [N]
+  int model_contact_losses = 0;
+  bool diverged = false;
+  double diverged_at = 0.0;           ///< [s], if diverged
+  std::string status = "ok";          ///< "ok" or why the run stopped early
+};
+
+template <int Nq, int Nx>
+struct SimulationResult {
+  std::vector<SimulationSample<Nq, Nx>> samples;
+  RunMetrics metrics;
+};
+
+template <int Nq, int Nx>
+class Simulation {
+ public:
+  using JointVector = Eigen::Matrix<double, Nq, 1>;
+  using TaskVector = Eigen::Matrix<double, Nx, 1>;
+
+  /// `plant` is the true robot; the controller holds its own (estimated) model.
+  Simulation(const RobotModel<Nq, Nx>& plant, const Wall<Nx>& wall, const ImpedanceParams<Nx>& impedance,
+             const VirtualTrajectory<Nx>& trajectory, const ForceSensorParams& sensor, const SimulationSettings& s)
+      : plant_(plant), wall_(wall), impedance_(impedance, s.plant_step, IntegrationScheme::kExact),
+        trajectory_(trajectory), sensor_(sensor), s_(s) {}
+
+  SimulationResult<Nq, Nx> run(ImpedanceController<Nq, Nx>& controller, const JointVector& q_start) const {
+    SimulationResult<Nq, Nx> result;
+    const int substeps = static_cast<int>(std::lround(s_.control_period / s_.plant_step));
+    const int samples = static_cast<int>(std::floor(s_.duration / s_.control_period + 1e-9)) + 1;
+    result.samples.reserve(static_cast<std::size_t>(samples));
+
+    ForceSensor<Nx> sensor(sensor_, s_.control_period);
+    JointVector q = q_start, qdot = JointVector::Zero();
+    TaskVector xm = plant_.forward_kinematics(q), xdm = TaskVector::Zero();  // the ideal reference
+    std::vector<JointVector> pending(static_cast<std::size_t>(s_.computation_delay) + 1,
+                                     plant_.bias(q, qdot));  // torque queue; starts holding gravity
+
+    ControllerInput<Nq, Nx> in;
+    ControllerOutput<Nq, Nx> out;
+    in.q = q;
+    in.qdot = qdot;
+    in.f_int = sensor.measure(contact_force(q, qdot));
+    controller.reset(in);
+
+    for (int k = 0; k < samples; ++k) {
+      const double t = k * s_.control_period;
+      // sample: measure and compute
+      SimulationSample<Nq, Nx> sample;
+      sample.t = t;
+      sample.q = q;
+      sample.qdot = qdot;
+      sample.x = plant_.forward_kinematics(q);
+      sample.xdot = plant_.jacobian(q) * qdot;
+      sample.force = contact_force(q, qdot);
+      sample.force_measured = sensor.measure(sample.force);
+      in.q = q;
+      in.qdot = qdot;
+      in.f_int = sample.force_measured;
+      in.t = t;
+      controller.update(in, out);
+      // computation delay: the torque computed now is applied `delay` samples later
+      for (std::size_t i = 0; i + 1 < pending.size(); ++i) pending[i] = pending[i + 1];
+      pending.back() = out.tau;
+      const JointVector tau = pending.front();
+      TaskVector x0, xd0;
+      trajectory_.sample(t, x0, xd0);
+      sample.x0 = x0;
+      sample.tau = tau;
+      sample.reference = out.x_d;
+      sample.x_model = xm;
+      sample.xdot_model = xdm;
+      sample.in_contact = wall_.in_contact(sample.x);
+      sample.x0_inside = wall_.in_contact(x0);
+      const bool finite = q.allFinite() && qdot.allFinite() && tau.allFinite();
+      if (!finite || !(sample.xdot.norm() < s_.divergence_speed)) {
+        result.metrics.diverged = true;
+        result.metrics.diverged_at = t;
+        result.metrics.status = finite ? "diverged: end-effector speed above simulation.divergence_speed"
+                                       : "diverged: non-finite state or torque";
+        if (finite) result.samples.push_back(sample);
+        break;
+      }
+      result.samples.push_back(sample);
+      // advance the plant and the reference to the next sample, torque held (zero-order hold)
+      for (int i = 0; i < substeps; ++i) {
+        const double ti = t + i * s_.plant_step;
+        rk4_plant(q, qdot, tau);
+        reference_step(xm, xdm, ti);
+      }
+    }
+    result.metrics = metrics(result.samples, result.metrics);
+    return result;
+  }
+
+  /// F_int at the robot's state [N]
+  TaskVector contact_force(const JointVector& q, const JointVector& qdot) const {
+    return wall_.force(plant_.forward_kinematics(q), plant_.jacobian(q) * qdot);
+  }
+
+ private:
+  // qddot = H^-1 [tau - h - J^T F_int(x, xdot)]          (Eq. 1, F_int on the environment)
+  JointVector forward_dynamics(const JointVector& q, const JointVector& qdot, const JointVector& tau) const {
+    const TaskVector f = contact_force(q, qdot);
+    return plant_.inertia(q).ldlt().solve(tau - plant_.bias(q, qdot) - plant_.jacobian(q).transpose() * f);
+  }
+
+  void rk4_plant(JointVector& q, JointVector& qdot, const JointVector& tau) const {
+    const double h = s_.plant_step;
+    const JointVector a1 = forward_dynamics(q, qdot, tau);
+    const JointVector q2 = q + 0.5 * h * qdot, v2 = qdot + 0.5 * h * a1;
+    const JointVector a2 = forward_dynamics(q2, v2, tau);
+    const JointVector q3 = q + 0.5 * h * v2, v3 = qdot + 0.5 * h * a2;
+    const JointVector a3 = forward_dynamics(q3, v3, tau);
+    const JointVector q4 = q + h * v3, v4 = qdot + h * a3;
+    const JointVector a4 = forward_dynamics(q4, v4, tau);
+    q += h / 6.0 * (qdot + 2.0 * v2 + 2.0 * v3 + v4);
+    qdot += h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
+  }
+
+  // the desired impedance against the wall: M xddot = K (x_0 - x) + B (xdot_0 - xdot) - F_wall(x, xdot)
+  void reference_step(TaskVector& x, TaskVector& xd, double t) const {
+    const double h = s_.plant_step;
+    TaskVector x0, xd0;
+    trajectory_.sample(t, x0, xd0);  // x_0 held over the plant step
+    auto acc = [&](const TaskVector& p, const TaskVector& v) {
+      return impedance_.acceleration(p, v, x0, xd0, wall_.force(p, v));
+    };
+    const TaskVector a1 = acc(x, xd);
+    const TaskVector p2 = x + 0.5 * h * xd, v2 = xd + 0.5 * h * a1;
+    const TaskVector a2 = acc(p2, v2);
+    const TaskVector p3 = x + 0.5 * h * v2, v3 = xd + 0.5 * h * a2;
+    const TaskVector a3 = acc(p3, v3);
+    const TaskVector p4 = x + h * v3, v4 = xd + h * a3;
+    const TaskVector a4 = acc(p4, v4);
+    x += h / 6.0 * (xd + 2.0 * v2 + 2.0 * v3 + v4);
+    xd += h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
+  }
+
+  RunMetrics metrics(const std::vector<SimulationSample<Nq, Nx>>& samples, RunMetrics m) const {
+    if (samples.empty()) return m;
+    double sum_sq = 0.0;
+    // contact bookkeeping per inside phase (x_0 inside the wall)
+    bool robot_touched = false, model_touched = false;
+    bool prev_robot = false, prev_model = false;
+    std::vector<std::size_t> phase_ends;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      const auto& s = samples[i];
+      const double e = (s.x - s.x_model).norm();
+      sum_sq += e * e;
+      m.peak_impedance_error = std::max(m.peak_impedance_error, e);
+      m.peak_force = std::max(m.peak_force, s.force.norm());
+      const bool model_contact = wall_.in_contact(s.x_model);
+      m.model_peak_force = std::max(m.model_peak_force, wall_.force(s.x_model, s.xdot_model).norm());
+      if (!s.x0_inside) {
+        robot_touched = model_touched = false;
+        if (i > 0 && samples[i - 1].x0_inside) phase_ends.push_back(i);
+      } else {
+        if (prev_robot && !s.in_contact && robot_touched) ++m.contact_losses;
+        if (prev_model && !model_contact && model_touched) ++m.model_contact_losses;
+        robot_touched |= s.in_contact;
+        model_touched |= model_contact;
+        if (robot_touched && !s.in_contact) m.time_out_of_contact += s_.control_period;
+      }
+      prev_robot = s.in_contact;
+      prev_model = model_contact;
+    }
+    m.rms_impedance_error = std::sqrt(sum_sq / static_cast<double>(samples.size()));
+    // steady force: the last quarter of each completed inside phase
+    double force_sum = 0.0, model_sum = 0.0;
+    int count = 0;
+    for (std::size_t end : phase_ends) {
+      std::size_t start = end;
+      while (start > 0 && samples[start - 1].x0_inside) --start;
+      for (std::size_t i = end - (end - start) / 4; i < end; ++i) {
+        force_sum += samples[i].force.norm();
+        model_sum += wall_.force(samples[i].x_model, samples[i].xdot_model).norm();
+        ++count;
+      }
+    }
+    if (count > 0) {
+      m.steady_force = force_sum / count;
+      m.model_steady_force = model_sum / count;
+    }
+    return m;
+  }
+
+  const RobotModel<Nq, Nx>& plant_;
+  const Wall<Nx>& wall_;
+  ImpedanceModel<Nx> impedance_;
+  const VirtualTrajectory<Nx>& trajectory_;
+  ForceSensorParams sensor_;
+  SimulationSettings s_;
+};
+
+}  // namespace impctl
