@@ -10,6 +10,7 @@ add_executable(impctl_tests
   test_accuracy.cpp
   test_config.cpp
   test_planar_two_link.cpp
+  test_controllers.cpp
 )
 target_link_libraries(impctl_tests PRIVATE impctl::core impctl::yaml GTest::gtest_main impctl_warnings)
 target_compile_definitions(impctl_tests PRIVATE IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -26,3 +27,7 @@ gtest_discover_tests(impctl_cli_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME tools.ensure_deps_without_root COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_ensure_deps.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME docs.quoted_outputs_are_current
          COMMAND bash ${PROJECT_SOURCE_DIR}/tools/doc-outputs.sh --check $<TARGET_FILE:impctl>)
+
+add_executable(impctl_no_allocation_tests test_no_allocation.cpp)
+target_link_libraries(impctl_no_allocation_tests PRIVATE impctl::core GTest::gtest_main impctl_warnings)
+gtest_discover_tests(impctl_no_allocation_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,222 @@
+// The three controllers: torques by hand, closed-loop behaviour against the ideal impedance,
+// the steady contact force against its closed form, and the sign convention.
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "impctl/control/db_ic.hpp"
+#include "impctl/control/im_ic.hpp"
+#include "impctl/control/pb_ic.hpp"
+#include "impctl/sim/planar_scenario.hpp"
+
+namespace impctl {
+namespace {
+
+using Vec2 = Eigen::Vector2d;
+using Mat2 = Eigen::Matrix2d;
+
+struct Fixture {
+  PlanarScenario s = PlanarScenario::paper_nominal();
+  PlanarTwoLink arm{s.robot};
+  ContactTaskTrajectory trajectory{s.task};
+  ControllerInput<2, 2> in;
+  Fixture() {
+    in.q = Vec2(0.3, 1.4);
+    in.qdot = Vec2(0.5, -0.8);
+    in.f_int = Vec2(40.0, -7.0);
+    in.t = 0.7;  // inside phase: x_0 = (x_inside, y_low + speed (0.7 - 0.1))
+  }
+  void x0_at(double t, Vec2& x0, Vec2& xd0) const { trajectory.sample(t, x0, xd0); }
+};
+
+// Everything below is Eq. 3 / 5 / 19 / 20 written out with exact inverses (J.inverse(),
+// M.inverse()), independently of the library's damped solves.
+TEST(Controllers, DynamicsBasedTorqueByHand) {
+  Fixture f;
+  const ImpedanceModel<2> model(f.s.impedance, 1e-3, IntegrationScheme::kExact);
+  DynamicsBasedController<2, 2> db(f.arm, model, f.trajectory);
+  ControllerOutput<2, 2> out;
+  db.update(f.in, out);
+
+  Vec2 x0, xd0;
+  f.x0_at(f.in.t, x0, xd0);
+  const Mat2 j = f.arm.jacobian(f.in.q);
+  const Mat2 m = f.s.impedance.mass, b = f.s.impedance.damping, k = f.s.impedance.stiffness;
+  const Vec2 xddot = m.inverse() * (k * (x0 - f.arm.forward_kinematics(f.in.q)) + b * (xd0 - j * f.in.qdot) - f.in.f_int);
+  const Vec2 tau = j.transpose() * f.in.f_int + f.arm.bias(f.in.q, f.in.qdot) +
+                   f.arm.inertia(f.in.q) * j.inverse() * (xddot - f.arm.jacobian_dot_qdot(f.in.q, f.in.qdot));
+  EXPECT_LT((out.tau - tau).norm(), 1e-9 * tau.norm()) << out.tau.transpose() << " vs " << tau.transpose();
+  EXPECT_FALSE(out.has_reference);
+}
+
+TEST(Controllers, PositionBasedTorqueByHand) {
+  Fixture f;
+  const ImpedanceModel<2> model(f.s.impedance, 1e-3, IntegrationScheme::kExact);
+  PositionBasedController<2, 2> pb(f.arm, model, f.trajectory, f.s.pb_loop);
+  ControllerInput<2, 2> start = f.in;
+  start.q = Vec2(0.35, 1.3);  // the model starts elsewhere than the robot is now
+  start.qdot = Vec2(0.2, 0.1);
+  pb.reset(start);
+  ControllerOutput<2, 2> out;
+  pb.update(f.in, out);
+
+  // the model state is the reset state; its acceleration from Eq. 4
+  Vec2 x0, xd0;
+  f.x0_at(f.in.t, x0, xd0);
+  const Vec2 xm = f.arm.forward_kinematics(start.q), xdm = f.arm.jacobian(start.q) * start.qdot;
+  const Mat2 m = f.s.impedance.mass, b = f.s.impedance.damping, k = f.s.impedance.stiffness;
+  const Vec2 xddm = m.inverse() * (k * (x0 - xm) + b * (xd0 - xdm) - f.in.f_int);
+  // Eq. 19 at the desired configuration
+  const Vec2 qd = start.q;  // L^-1(x_m) on the same branch
+  const Mat2 jd = f.arm.jacobian(qd);
+  const Vec2 qdd = jd.inverse() * xdm;
+  const Vec2 qddd = jd.inverse() * (xddm - f.arm.jacobian_dot_qdot(qd, qdd));
+  // Eq. 5
+  const Vec2 tau = f.arm.jacobian(f.in.q).transpose() * f.in.f_int + f.arm.bias(f.in.q, f.in.qdot) +
+                   f.arm.inertia(f.in.q) * (qddd + f.s.pb_loop.d_gain * (qdd - f.in.qdot) + f.s.pb_loop.p_gain * (qd - f.in.q));
+  EXPECT_LT((out.q_d - qd).norm(), 1e-9);
+  EXPECT_LT((out.qdot_d - qdd).norm(), 1e-8);
+  EXPECT_LT((out.tau - tau).norm(), 1e-8 * tau.norm()) << out.tau.transpose() << " vs " << tau.transpose();
+  EXPECT_TRUE(out.has_reference);
+}
+
+TEST(Controllers, InstantaneousModelTorqueByHand) {
+  Fixture f;
+  const double dt = 0.01;
+  const ImpedanceModel<2> model(f.s.impedance, dt, IntegrationScheme::kEuler);
+  InstantaneousModelController<2, 2> im(f.arm, model, f.trajectory, f.s.im_loop);
+  ControllerOutput<2, 2> out;
+  im.update(f.in, out);
+
+  Vec2 x0, xd0;
+  f.x0_at(f.in.t, x0, xd0);
+  const Mat2 m = f.s.impedance.mass, b = f.s.impedance.damping, k = f.s.impedance.stiffness;
+  auto acc = [&](const Vec2& x, const Vec2& v) { return Vec2(m.inverse() * (k * (x0 - x) + b * (xd0 - v) - f.in.f_int)); };
+  // Eq. 16 started at the robot, one explicit-Euler step (Eq. 17), Eq. 18 there
+  const Vec2 x = f.arm.forward_kinematics(f.in.q), v = f.arm.jacobian(f.in.q) * f.in.qdot;
+  const Vec2 x_im = x + dt * v, v_im = v + dt * acc(x, v);
+  const Vec2 a_im = acc(x_im, v_im);
+  // Eq. 19
+  const Vec2 qd = f.arm.inverse_kinematics_near(x_im, f.in.q).q;
+  const Mat2 jd = f.arm.jacobian(qd);
+  const Vec2 qdd = jd.inverse() * v_im;
+  const Vec2 qddd = jd.inverse() * (a_im - f.arm.jacobian_dot_qdot(qd, qdd));
+  // Eq. 20
+  const Vec2 tau = f.arm.jacobian(f.in.q).transpose() * f.in.f_int + f.arm.bias(f.in.q, f.in.qdot) +
+                   f.arm.inertia(f.in.q) * (qddd + f.s.im_loop.d_gain * (qdd - f.in.qdot) + f.s.im_loop.p_gain * (qd - f.in.q));
+  EXPECT_LT((out.x_d - x_im).norm(), 1e-12);
+  EXPECT_LT((out.tau - tau).norm(), 1e-8 * tau.norm()) << out.tau.transpose() << " vs " << tau.transpose();
+}
+
+TEST(Controllers, WithoutFeedforwardTheInnerLoopDropsQddotD) {
+  Fixture f;
+  const ImpedanceModel<2> model(f.s.impedance, 0.01, IntegrationScheme::kEuler);
+  InnerLoopParams<2> loop = f.s.im_loop;
+  InstantaneousModelController<2, 2> with(f.arm, model, f.trajectory, loop);
+  loop.acceleration_feedforward = false;
+  InstantaneousModelController<2, 2> without(f.arm, model, f.trajectory, loop);
+  ControllerOutput<2, 2> a, b;
+  with.update(f.in, a);
+  without.update(f.in, b);
+  EXPECT_LT((a.tau - b.tau - f.arm.inertia(f.in.q) * a.qddot_d).norm(), 1e-9 * a.tau.norm());
+}
+
+TEST(ImpedanceModel, StepSchemesAgreeWithTheExponential) {
+  const PlanarScenario s = PlanarScenario::paper_nominal();
+  const Vec2 x0(0.5, 0.1), xd0(0.0, 0.2), f(30.0, 0.0);
+  Vec2 xe(0.45, 0.0), ve(0.1, 0.0);
+  Vec2 xr = xe, vr = ve;
+  ImpedanceModel<2>(s.impedance, 1e-3, IntegrationScheme::kExact).step(xe, ve, x0, xd0, f);
+  ImpedanceModel<2>(s.impedance, 1e-3, IntegrationScheme::kRk4).step(xr, vr, x0, xd0, f);
+  EXPECT_LT((xe - xr).norm(), 1e-12);
+  EXPECT_LT((ve - vr).norm(), 1e-9);
+  // and the exact step is the exponential of the continuous model
+  Eigen::Matrix<double, 5, 5> z = Eigen::Matrix<double, 5, 5>::Zero();
+  const Mat2 mi = s.impedance.mass.inverse();
+  z.block<2, 2>(0, 2).setIdentity();
+  z.block<2, 2>(2, 0) = -mi * s.impedance.stiffness;
+  z.block<2, 2>(2, 2) = -mi * s.impedance.damping;
+  z.block<2, 1>(2, 4) = mi * (s.impedance.stiffness * x0 + s.impedance.damping * xd0 - f);
+  Eigen::Matrix<double, 5, 1> start;
+  start << 0.45, 0.0, 0.1, 0.0, 1.0;
+  const Eigen::Matrix<double, 5, 1> end = (z * 1e-3).exp() * start;
+  EXPECT_LT((end.head<2>() - xe).norm(), 1e-14);
+}
+
+TEST(ImpedanceModel, ValidationRejectsNonSpdMatrices) {
+  ImpedanceParams<2> p;
+  p.mass << 1, 2, 2, 1;            // symmetric, indefinite
+  p.damping << 1, 0.5, 0, 1;       // not symmetric
+  p.stiffness << 1, 0, 0, std::nan("");
+  const ParamErrors e = p.validate();
+  ASSERT_EQ(e.size(), 3u);
+  EXPECT_NE(e[0].message().find("impedance.mass"), std::string::npos);
+  EXPECT_NE(e[0].message().find("positive definite"), std::string::npos);
+  EXPECT_NE(e[1].message().find("symmetric"), std::string::npos);
+  EXPECT_NE(e[2].message().find("finite"), std::string::npos);
+}
+
+TEST(Wall, PushesOnlyWhenPenetratedAlongItsNormal) {
+  WallParams<2> p;
+  p.point = Vec2(0.5, 0.0);
+  p.normal = Vec2(1.0, 0.0);
+  p.stiffness = 1e5;
+  p.damping = 100.0;
+  const Wall<2> wall(p);
+  EXPECT_EQ(wall.force(Vec2(0.49, 0.3), Vec2(1.0, 0.0)), Vec2::Zero());
+  const Vec2 f = wall.force(Vec2(0.501, 0.3), Vec2(0.0, 2.0));  // sliding: no normal speed
+  EXPECT_NEAR(f.x(), 100.0, 1e-9);  // F_int on the wall, along +n
+  EXPECT_DOUBLE_EQ(f.y(), 0.0);
+  EXPECT_EQ(wall.force(Vec2(0.501, 0.0), Vec2(-5.0, 0.0)), Vec2::Zero());  // leaving fast: never pulls
+}
+
+// closed-loop runs of the paper's nominal task, shortened
+PlanarScenario short_nominal(double control_period) {
+  PlanarScenario s = PlanarScenario::paper_nominal();
+  s.simulation.duration = 1.2;
+  s.simulation.control_period = control_period;
+  return s;
+}
+
+TEST(ClosedLoop, PerfectModelFollowsTheIdealImpedance) {
+  const PlanarScenario s = short_nominal(1e-4);  // control period = plant step
+  const RunMetrics db = run_planar(s, Method::kDynamicsBased).metrics;
+  const RunMetrics im = run_planar(s, Method::kInstantaneousModel).metrics;
+  const RunMetrics pb = run_planar(s, Method::kPositionBased).metrics;
+  // within 0.1 mm over a task whose contact force peaks near 500 N
+  EXPECT_LT(db.peak_impedance_error, 1e-4);
+  EXPECT_LT(im.peak_impedance_error, 1e-4);
+  // PB-IC's robot leaves its model when contact pushes it off, and the inner loop, not the
+  // impedance, brings it back: its error is larger (measured: 2.8 times DB-IC's RMS, 4.8e-5 m)
+  EXPECT_GT(pb.rms_impedance_error, db.rms_impedance_error);
+  EXPECT_GT(pb.peak_impedance_error, db.peak_impedance_error);
+  EXPECT_FALSE(db.diverged || im.diverged || pb.diverged);
+}
+
+TEST(ClosedLoop, SteadyForceIsTheSpringsInSeries) {
+  // F = K_m K_e / (K_m + K_e) * (x_inside - x_wall) along the normal
+  const PlanarScenario s = short_nominal(1e-3);
+  const double km = 62500.0, ke = s.wall.stiffness;
+  const double expected = km * ke / (km + ke) * (s.task.x_inside - s.wall.point.x());
+  for (Method m : kAllMethods) {
+    const RunMetrics r = run_planar(s, m).metrics;
+    EXPECT_NEAR(r.model_steady_force, expected, 1e-3 * expected) << method_name(m);
+    EXPECT_NEAR(r.steady_force, expected, 0.01 * expected) << method_name(m);
+  }
+}
+
+TEST(ClosedLoop, TheWallPushesTheModelBack) {
+  // the ideal reference settles between the wall and x_0: inside the wall, short of x_0
+  const PlanarScenario s = short_nominal(1e-3);
+  const auto r = run_planar(s, Method::kDynamicsBased);
+  const auto& inside = r.samples[static_cast<std::size_t>(0.9 / 1e-3)];  // late in the first inside phase
+  ASSERT_TRUE(inside.x0_inside);
+  EXPECT_GT(inside.x_model.x(), s.wall.point.x());
+  EXPECT_LT(inside.x_model.x(), s.task.x_inside);
+  EXPECT_GT(inside.force.x(), 0.0);
+  EXPECT_EQ(r.metrics.model_contact_losses, 0);
+}
+
+}  // namespace
+}  // namespace impctl
