@@ -11,8 +11,10 @@ add_executable(impctl_tests
   test_config.cpp
   test_planar_two_link.cpp
   test_controllers.cpp
+  test_scenarios.cpp
 )
-target_link_libraries(impctl_tests PRIVATE impctl::core impctl::yaml GTest::gtest_main impctl_warnings)
+find_package(nlohmann_json 3.10 REQUIRED)
+target_link_libraries(impctl_tests PRIVATE impctl::core impctl::yaml GTest::gtest_main nlohmann_json::nlohmann_json impctl_warnings)
 target_compile_definitions(impctl_tests PRIVATE IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(impctl_tests DISCOVERY_TIMEOUT 60)
 

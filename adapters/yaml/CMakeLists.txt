@@ -3,6 +3,8 @@ find_package(yaml-cpp 0.7 REQUIRED)
 add_library(impctl_yaml
   src/analysis_config.cpp
   src/overrides.cpp
+  src/yaml_util.cpp
+  src/scenario_config.cpp
 )
 add_library(impctl::yaml ALIAS impctl_yaml)
 target_include_directories(impctl_yaml PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

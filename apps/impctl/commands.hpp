@@ -24,3 +24,18 @@ struct PaperOptions {
 int run_paper(const PaperOptions& options);
 
 }  // namespace impctl::app
+
+namespace impctl::app {
+
+struct SimulateOptions {
+  std::string scenario_path;
+  std::string controller = "all";  ///< db, pb, im or all
+  std::vector<std::string> sets;
+  std::string csv_path;
+  bool json = false;
+  bool print_config = false;
+};
+
+int run_simulate(const SimulateOptions& options);
+
+}  // namespace impctl::app

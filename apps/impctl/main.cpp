@@ -35,13 +35,25 @@ int main(int argc, char** argv) {
             "errors.{eps_M,eps_B,eps_K}; robustness.{range,tolerance,scan_points}; "
             "accuracy.{force_step,x0_step,offset,duration,samples}.");
 
+  SimulateOptions simulate;
+  CLI::App* sim = app.add_subcommand("simulate", "The planar contact task of Sec. 5 (Figs. 4-9) under DB-IC, PB-IC, IM-IC");
+  sim->add_option("scenario", simulate.scenario_path, "Scenario YAML (configs/paper-2d-*.yaml)")->required();
+  sim->add_option("--controller", simulate.controller, "db, pb, im or all (default: all)");
+  sim->add_option("--set", simulate.sets, "Override one scenario value, KEY=VALUE (repeatable), e.g. --set wall.stiffness=2e5");
+  sim->add_option("--csv", simulate.csv_path,
+                  "Write the time series: method,t,q1,q2,qdot1,qdot2,x,y,xdot,ydot,x_model,y_model,x0,y0,Fx,Fy,tau1,tau2,"
+                  "ref_x,ref_y,in_contact (docs/simulation.md)");
+  sim->add_flag("--json", simulate.json, "Print the metrics as JSON (schema impctl.simulate/1)");
+  sim->add_flag("--print-config", simulate.print_config, "Print the resolved scenario as YAML and exit");
+
   PaperOptions paper;
   CLI::App* p = app.add_subcommand("paper", "The paper's printed 1-D numbers (Eqs. 11-15, 24, Table 1) beside impctl's");
   p->add_flag("--json", paper.json, "Print as JSON (schema impctl.paper/1)");
 
   // an unknown command gets a message that names it (CLI11 would only say one is required)
-  if (argc > 1 && argv[1][0] != '-' && std::string(argv[1]) != "analyze" && std::string(argv[1]) != "paper") {
-    std::cerr << "impctl: error: unknown command '" << argv[1] << "': expected analyze or paper\n";
+  if (argc > 1 && argv[1][0] != '-' && std::string(argv[1]) != "analyze" && std::string(argv[1]) != "paper" &&
+      std::string(argv[1]) != "simulate") {
+    std::cerr << "impctl: error: unknown command '" << argv[1] << "': expected analyze, simulate or paper\n";
     return kExitBadInput;
   }
   try {
@@ -61,6 +73,7 @@ int main(int argc, char** argv) {
   try {
     if (a->parsed()) return run_analyze(analyze);
     if (p->parsed()) return run_paper(paper);
+    if (sim->parsed()) return run_simulate(simulate);
   } catch (const std::exception& e) {
     std::cerr << "impctl: internal error: " << e.what() << "\n";
     return 1;

@@ -41,7 +41,7 @@ ParamErrors PlanarScenario::validate() const {
   add(im_loop.validate("im."));
   ParamChecker check(errors);
   check.nonnegative("im.integration_step", im_step, "s");
-  check.nonnegative("jacobian_damping", jacobian_damping, "m");
+  check.nonnegative("controllers.jacobian_damping", jacobian_damping, "m");
   if (errors.empty()) {
     const IkResult<2> start = planar_start(*this);
     if (start.status != IkStatus::kOk) {

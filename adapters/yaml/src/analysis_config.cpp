@@ -1,5 +1,7 @@
 #include "impctl/yaml/analysis_config.hpp"
 
+#include "yaml_util.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -55,19 +57,13 @@ const std::vector<FieldInfo>& analysis_fields() {
 
 namespace {
 
-constexpr const char* kMissing = "(missing)";
-
 std::vector<std::string> field_keys() {
   std::vector<std::string> keys;
   for (const auto& f : analysis_fields()) keys.push_back(f.key);
   return keys;
 }
 
-std::string unknown_key_message(const std::string& key) {
-  std::string msg = "unknown key";
-  if (auto guess = nearest(key, field_keys())) msg += " (did you mean " + *guess + "?)";
-  return msg;
-}
+std::string unknown_key_message(const std::string& key) { return detail::unknown_key_message(key, field_keys()); }
 
 const FieldInfo* find_field(const std::string& key) {
   for (const auto& f : analysis_fields()) {
@@ -76,39 +72,9 @@ const FieldInfo* find_field(const std::string& key) {
   return nullptr;
 }
 
-std::string describe(const YAML::Node& node) {
-  if (!node.IsDefined() || node.IsNull()) return "(empty)";
-  if (node.IsScalar()) return node.Scalar();
-  // one line whatever the document's style: a mapping by its keys, a sequence by its items
-  std::string text = node.IsMap() ? "{" : "[";
-  bool first = true;
-  for (const auto& item : node) {
-    if (!first) text += ", ";
-    first = false;
-    text += node.IsMap() ? describe(item.first) : describe(item);
-  }
-  return text + (node.IsMap() ? "}" : "]");
-}
-
-bool scalar_to_double(const std::string& text, double& value) {
-  static const std::pair<const char*, double> specials[] = {
-      {".nan", std::numeric_limits<double>::quiet_NaN()}, {".NaN", std::numeric_limits<double>::quiet_NaN()},
-      {".NAN", std::numeric_limits<double>::quiet_NaN()}, {".inf", std::numeric_limits<double>::infinity()},
-      {".Inf", std::numeric_limits<double>::infinity()},  {".INF", std::numeric_limits<double>::infinity()},
-      {"+.inf", std::numeric_limits<double>::infinity()}, {"-.inf", -std::numeric_limits<double>::infinity()},
-      {"-.Inf", -std::numeric_limits<double>::infinity()}, {"-.INF", -std::numeric_limits<double>::infinity()}};
-  for (const auto& [name, v] : specials) {
-    if (text == name) {
-      value = v;
-      return true;
-    }
-  }
-  std::string_view s = text;
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  if (s.empty()) return false;
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
-  return ec == std::errc() && ptr == s.data() + s.size();
-}
+using detail::describe;
+using detail::kMissing;
+using detail::scalar_to_double;
 
 // Reads typed values out of a YAML tree, recording every problem with its dotted key.
 class Reader {
@@ -291,11 +257,6 @@ void read_config(const YAML::Node& root, AnalysisConfig& c, ParamErrors& errors)
   }
 }
 
-std::string syntax_error(const YAML::Exception& e) {
-  std::ostringstream os;
-  os << "must be valid YAML (line " << e.mark.line + 1 << ", column " << e.mark.column + 1 << ": " << e.msg << ")";
-  return os.str();
-}
 
 }  // namespace
 
@@ -329,37 +290,9 @@ LoadResult AnalysisConfigSource::load(const std::vector<Override>& overrides) co
   result.errors = source_errors_;
   if (!result.errors.empty()) return result;
 
-  YAML::Node root;
-  try {
-    root = YAML::Load(text_);
-  } catch (const YAML::Exception& e) {
-    result.errors.push_back({origin_, "(file)", syntax_error(e)});
-    return result;
-  }
-  if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-
-  for (const auto& o : overrides) {
-    const FieldInfo* field = find_field(o.key);
-    if (!field) {
-      result.errors.push_back({"--set " + o.key, "'" + o.value + "'", unknown_key_message(o.key)});
-      continue;
-    }
-    YAML::Node value;
-    try {
-      value = YAML::Load(o.value);
-    } catch (const YAML::Exception& e) {
-      result.errors.push_back({o.key, "'" + o.value + "'", syntax_error(e)});
-      continue;
-    }
-    const auto dot = o.key.find('.');
-    const std::string section = o.key.substr(0, dot);
-    const std::string name = o.key.substr(dot + 1);
-    if (root.IsMap() && root[section].IsDefined() && !root[section].IsNull() && !root[section].IsMap()) {
-      result.errors.push_back({section, describe(root[section]), "must be a mapping of keys to values"});
-      continue;
-    }
-    if (root.IsMap()) root[section][name] = value;
-  }
+  bool parsed = false;
+  const YAML::Node root = detail::parse_with_overrides(text_, origin_, overrides, field_keys(), result.errors, parsed);
+  if (!parsed) return result;
 
   read_config(root, result.config, result.errors);
   // values that did not parse kept their (valid) defaults, so this adds no duplicate

@@ -1,0 +1,345 @@
+#include "impctl/yaml/scenario_config.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+#include "yaml_util.hpp"
+
+namespace impctl::yaml {
+
+namespace {
+
+using detail::describe;
+using detail::scalar_to_double;
+
+// Reads one field's value; every problem names the field.
+struct Ctx {
+  PlanarScenario& s;
+  ParamErrors& errors;
+  std::string key;
+
+  void fail(const YAML::Node& node, const std::string& constraint) { errors.push_back({key, describe(node), constraint}); }
+
+  bool number(const YAML::Node& n, double& out) {
+    double v = 0.0;
+    if (!n.IsScalar() || !scalar_to_double(n.Scalar(), v)) {
+      fail(n, "must be a number");
+      return false;
+    }
+    out = v;
+    return true;
+  }
+  bool integer(const YAML::Node& n, int& out) {
+    double v = 0.0;
+    if (!n.IsScalar() || !scalar_to_double(n.Scalar(), v) || !std::isfinite(v) || v != std::floor(v) || std::abs(v) > 1e9) {
+      fail(n, "must be an integer");
+      return false;
+    }
+    out = static_cast<int>(v);
+    return true;
+  }
+  bool boolean(const YAML::Node& n, bool& out) {
+    if (n.IsScalar() && (n.Scalar() == "true" || n.Scalar() == "false")) {
+      out = n.Scalar() == "true";
+      return true;
+    }
+    fail(n, "must be true or false");
+    return false;
+  }
+  bool vec2(const YAML::Node& n, Eigen::Vector2d& out) {
+    double a = 0.0, b = 0.0;
+    if (n.IsSequence() && n.size() == 2 && n[0].IsScalar() && n[1].IsScalar() && scalar_to_double(n[0].Scalar(), a) &&
+        scalar_to_double(n[1].Scalar(), b)) {
+      out = Eigen::Vector2d(a, b);
+      return true;
+    }
+    fail(n, "must be a pair of numbers [a, b]");
+    return false;
+  }
+  // a number (times I), a diagonal [a, b] or a full [[a, b], [c, d]]
+  bool mat2(const YAML::Node& n, Eigen::Matrix2d& out) {
+    double a = 0.0;
+    if (n.IsScalar() && scalar_to_double(n.Scalar(), a)) {
+      out = a * Eigen::Matrix2d::Identity();
+      return true;
+    }
+    Eigen::Vector2d d;
+    if (n.IsSequence() && n.size() == 2 && n[0].IsScalar()) {
+      ParamErrors scratch;
+      Ctx quiet{s, scratch, key};
+      if (quiet.vec2(n, d)) {
+        out = d.asDiagonal();
+        return true;
+      }
+    }
+    if (n.IsSequence() && n.size() == 2 && n[0].IsSequence() && n[1].IsSequence()) {
+      ParamErrors scratch;
+      Ctx quiet{s, scratch, key};
+      Eigen::Vector2d r0, r1;
+      if (quiet.vec2(n[0], r0) && quiet.vec2(n[1], r1)) {
+        out << r0.transpose(), r1.transpose();
+        return true;
+      }
+    }
+    fail(n, "must be a number, a diagonal [a, b] or a matrix [[a, b], [c, d]]");
+    return false;
+  }
+  bool scheme(const YAML::Node& n, IntegrationScheme& out) {
+    const auto v = n.IsScalar() ? scheme_from_key(n.Scalar()) : std::nullopt;
+    if (!v) {
+      fail(n, "must be one of euler, semi_implicit_euler, rk4, exact");
+      return false;
+    }
+    out = *v;
+    return true;
+  }
+};
+
+using Apply = std::function<void(Ctx&, const YAML::Node&)>;
+struct Field {
+  FieldInfo info;
+  Apply apply;
+};
+
+// a robot section (robot. or controller_model.)
+void add_robot_fields(std::vector<Field>& f, const std::string& prefix, PlanarTwoLinkParams& (*arm)(PlanarScenario&),
+                      const std::string& whose) {
+  const auto num = [&](const char* name, const char* unit, std::string what, double PlanarTwoLinkParams::*member) {
+    f.push_back({{prefix + name, unit, whose + what, false},
+                 [arm, member](Ctx& c, const YAML::Node& n) { c.number(n, arm(c.s).*member); }});
+  };
+  num("link1_length", "m", "link 1 length l1 (Eq. 25)", &PlanarTwoLinkParams::link1_length);
+  num("link2_length", "m", "link 2 length l2", &PlanarTwoLinkParams::link2_length);
+  num("link1_mass", "kg", "link 1 mass m1", &PlanarTwoLinkParams::link1_mass);
+  num("link2_mass", "kg", "link 2 mass m2", &PlanarTwoLinkParams::link2_mass);
+  num("end_mass", "kg", "end load m_end, a point mass at the tip", &PlanarTwoLinkParams::end_mass);
+  num("link1_com_ratio", "", "link 1 centre of mass / l1 (0.5: uniform)", &PlanarTwoLinkParams::link1_com_ratio);
+  num("link2_com_ratio", "", "link 2 centre of mass / l2", &PlanarTwoLinkParams::link2_com_ratio);
+  num("link1_gyration_ratio", "", "link 1 radius of gyration about its centre of mass / l1 (0.2887: slender rod)",
+      &PlanarTwoLinkParams::link1_gyration_ratio);
+  num("link2_gyration_ratio", "", "link 2 radius of gyration / l2", &PlanarTwoLinkParams::link2_gyration_ratio);
+  f.push_back({{prefix + "gravity", "m/s^2", whose + "gravity in the base frame [gx, gy] (0: a horizontal plane)", false},
+               [arm](Ctx& c, const YAML::Node& n) { c.vec2(n, arm(c.s).gravity); }});
+}
+
+PlanarTwoLinkParams& robot_of(PlanarScenario& s) { return s.robot; }
+PlanarTwoLinkParams& belief_of(PlanarScenario& s) { return s.controller_model; }
+
+const std::vector<Field>& fields() {
+  static const std::vector<Field> table = [] {
+    std::vector<Field> f;
+    add_robot_fields(f, "robot.", &robot_of, "true arm: ");
+    add_robot_fields(f, "controller_model.", &belief_of, "controllers' model (default: as robot): ");
+    const auto mat = [&](const std::string& key, const char* unit, const char* what, Eigen::Matrix2d ImpedanceParams<2>::*m) {
+      f.push_back({{key, unit, what, false}, [m](Ctx& c, const YAML::Node& n) { c.mat2(n, c.s.impedance.*m); }});
+    };
+    mat("impedance.mass", "kg", "desired inertia M (Eq. 26)", &ImpedanceParams<2>::mass);
+    mat("impedance.damping", "N s/m", "desired damping B", &ImpedanceParams<2>::damping);
+    mat("impedance.stiffness", "N/m", "desired stiffness K", &ImpedanceParams<2>::stiffness);
+    const auto task = [&](const char* name, const char* unit, const char* what, double ContactTaskParams::*m) {
+      f.push_back({{std::string("task.") + name, unit, what, false}, [m](Ctx& c, const YAML::Node& n) { c.number(n, c.s.task.*m); }});
+    };
+    task("x_outside", "m", "x_0 outside the wall (Fig. 4)", &ContactTaskParams::x_outside);
+    task("x_inside", "m", "x_0 inside the wall", &ContactTaskParams::x_inside);
+    task("y_low", "m", "lowest y_0", &ContactTaskParams::y_low);
+    task("y_high", "m", "highest y_0", &ContactTaskParams::y_high);
+    task("period", "s", "one cycle: inside and up, then outside and down", &ContactTaskParams::period);
+    task("start_time", "s", "rest at (x_outside, y_low) before the first cycle", &ContactTaskParams::start_time);
+    f.push_back({{"wall.point", "m", "a point of the wall surface [x, y]", false},
+                 [](Ctx& c, const YAML::Node& n) { c.vec2(n, c.s.wall.point); }});
+    f.push_back({{"wall.normal", "", "unit normal into the wall [nx, ny]", false},
+                 [](Ctx& c, const YAML::Node& n) { c.vec2(n, c.s.wall.normal); }});
+    f.push_back({{"wall.stiffness", "N/m", "wall stiffness K_e (Sec. 5.1)", false},
+                 [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.wall.stiffness); }});
+    f.push_back({{"wall.damping", "N s/m", "wall damping", false},
+                 [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.wall.damping); }});
+    f.push_back({{"sensor.noise_std", "N", "force noise, per axis (seeded)", false},
+                 [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.sensor.noise_std); }});
+    f.push_back({{"sensor.cutoff_hz", "Hz", "first-order low-pass of the force (0: none)", false},
+                 [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.sensor.cutoff_hz); }});
+    f.push_back({{"sensor.delay_samples", "", "force measurement delay in control periods", false},
+                 [](Ctx& c, const YAML::Node& n) { c.integer(n, c.s.sensor.delay_samples); }});
+    f.push_back({{"sensor.seed", "", "seed of the noise", false}, [](Ctx& c, const YAML::Node& n) {
+                   int seed = 0;
+                   if (c.integer(n, seed)) c.s.sensor.seed = static_cast<std::uint64_t>(seed);
+                 }});
+    f.push_back({{"simulation.duration", "s", "simulated time", false},
+                 [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.simulation.duration); }});
+    f.push_back({{"simulation.plant_step", "s", "RK4 step of the arm and of the ideal reference", false},
+                 [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.simulation.plant_step); }});
+    f.push_back({{"simulation.control_period", "s", "controller sample time dt, a multiple of plant_step", false},
+                 [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.simulation.control_period); }});
+    f.push_back({{"simulation.computation_delay", "", "whole control periods between measuring and applying", false},
+                 [](Ctx& c, const YAML::Node& n) { c.integer(n, c.s.simulation.computation_delay); }});
+    f.push_back({{"simulation.divergence_speed", "m/s", "end-effector speed that stops a run as diverged", false},
+                 [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.simulation.divergence_speed); }});
+    const auto loop = [&](const std::string& m, InnerLoopParams<2> PlanarScenario::*l, const char* eq) {
+      f.push_back({{m + ".p_gain", "1/s^2", std::string("inner-loop P, joint space (") + eq + ")", false},
+                   [l](Ctx& c, const YAML::Node& n) { c.mat2(n, (c.s.*l).p_gain); }});
+      f.push_back({{m + ".d_gain", "1/s", "inner-loop D, joint space", false},
+                   [l](Ctx& c, const YAML::Node& n) { c.mat2(n, (c.s.*l).d_gain); }});
+      f.push_back({{m + ".acceleration_feedforward", "", "qddot_d in the inner loop (false: as an industrial servo)", false},
+                   [l](Ctx& c, const YAML::Node& n) { c.boolean(n, (c.s.*l).acceleration_feedforward); }});
+    };
+    loop("pb", &PlanarScenario::pb_loop, "Eq. 27");
+    f.push_back({{"pb.model_integration", "", "PB-IC's model over one control period: exact, rk4, semi_implicit_euler, euler", false},
+                 [](Ctx& c, const YAML::Node& n) { c.scheme(n, c.s.pb_scheme); }});
+    loop("im", &PlanarScenario::im_loop, "Eq. 27");
+    f.push_back({{"im.integration_step", "s", "IM-IC Delta t (0: the control period)", false},
+                 [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.im_step); }});
+    f.push_back({{"im.predictor", "", "IM-IC's one-step integration: exact, rk4, semi_implicit_euler, euler", false},
+                 [](Ctx& c, const YAML::Node& n) { c.scheme(n, c.s.im_scheme); }});
+    f.push_back({{"start.elbow", "", "elbow branch of the start configuration: up or down", false},
+                 [](Ctx& c, const YAML::Node& n) {
+                   if (n.IsScalar() && (n.Scalar() == "up" || n.Scalar() == "down")) {
+                     c.s.start_elbow = n.Scalar() == "up" ? ElbowBranch::kUp : ElbowBranch::kDown;
+                   } else {
+                     c.fail(n, "must be up or down");
+                   }
+                 }});
+    f.push_back({{"controllers.jacobian_damping", "m", "lambda of the damped inverse J^T (J J^T + lambda^2 I)^-1", false},
+                 [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.jacobian_damping); }});
+    return f;
+  }();
+  return table;
+}
+
+std::vector<std::string> keys() {
+  std::vector<std::string> k;
+  for (const auto& f : fields()) k.push_back(f.info.key);
+  return k;
+}
+
+}  // namespace
+
+const std::vector<FieldInfo>& scenario_fields() {
+  static const std::vector<FieldInfo> infos = [] {
+    std::vector<FieldInfo> v;
+    for (const auto& f : fields()) v.push_back(f.info);
+    return v;
+  }();
+  return infos;
+}
+
+ScenarioSource ScenarioSource::from_file(const std::string& path) {
+  ScenarioSource source;
+  source.origin_ = path;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    source.source_errors_.push_back({"scenario", "'" + path + "'", "must be a readable YAML file"});
+    return source;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  source.text_ = text.str();
+  return source;
+}
+
+ScenarioSource ScenarioSource::from_string(std::string_view yaml_text, std::string origin) {
+  ScenarioSource source;
+  source.text_ = std::string(yaml_text);
+  source.origin_ = std::move(origin);
+  return source;
+}
+
+ScenarioLoadResult ScenarioSource::load(const std::vector<Override>& overrides) const {
+  ScenarioLoadResult result;
+  result.errors = source_errors_;
+  if (!result.errors.empty()) return result;
+  bool parsed = false;
+  const std::vector<std::string> all_keys = keys();
+  const YAML::Node root = detail::parse_with_overrides(text_, origin_, overrides, all_keys, result.errors, parsed);
+  if (!parsed) return result;
+  if (!root.IsMap()) {
+    result.errors.push_back({"(document)", describe(root), "must be a mapping of sections"});
+    return result;
+  }
+
+  // unknown sections and keys
+  for (const auto& section : root) {
+    const std::string name = section.first.as<std::string>();
+    if (!section.second.IsMap()) {
+      const bool known = std::any_of(all_keys.begin(), all_keys.end(), [&](const std::string& k) { return k.rfind(name + ".", 0) == 0; });
+      result.errors.push_back({name, describe(section.second),
+                               known ? "must be a mapping of keys to values" : detail::unknown_key_message(name, all_keys)});
+      continue;
+    }
+    for (const auto& item : section.second) {
+      const std::string key = name + "." + item.first.as<std::string>();
+      if (std::find(all_keys.begin(), all_keys.end(), key) == all_keys.end()) {
+        result.errors.push_back({key, describe(item.second), detail::unknown_key_message(key, all_keys)});
+      }
+    }
+  }
+
+  // the fields, in table order; controller_model starts as the robot once robot.* is read
+  bool belief_copied = false;
+  for (const auto& f : fields()) {
+    const std::string& key = f.info.key;
+    if (!belief_copied && key.rfind("controller_model.", 0) == 0) {
+      result.scenario.controller_model = result.scenario.robot;
+      belief_copied = true;
+    }
+    const auto dot = key.find('.');
+    const YAML::Node section = root[key.substr(0, dot)];
+    if (!section.IsDefined() || !section.IsMap()) continue;
+    const YAML::Node value = section[key.substr(dot + 1)];
+    if (!value.IsDefined() || value.IsNull()) continue;
+    Ctx ctx{result.scenario, result.errors, key};
+    f.apply(ctx, value);
+  }
+  // values that did not parse kept their valid defaults: no duplicate reports
+  const ParamErrors invalid = result.scenario.validate();
+  result.errors.insert(result.errors.end(), invalid.begin(), invalid.end());
+  return result;
+}
+
+std::string to_yaml(const PlanarScenario& s) {
+  const auto n = [](double v) { return format_number(v); };
+  const auto v2 = [&](const Eigen::Vector2d& v) { return "[" + n(v.x()) + ", " + n(v.y()) + "]"; };
+  const auto m2 = [&](const Eigen::Matrix2d& m) {
+    if (m(0, 1) == 0.0 && m(1, 0) == 0.0) return "[" + n(m(0, 0)) + ", " + n(m(1, 1)) + "]";
+    return "[[" + n(m(0, 0)) + ", " + n(m(0, 1)) + "], [" + n(m(1, 0)) + ", " + n(m(1, 1)) + "]]";
+  };
+  std::ostringstream os;
+  const auto arm = [&](const char* name, const PlanarTwoLinkParams& p) {
+    os << name << ":\n"
+       << "  link1_length: " << n(p.link1_length) << "\n  link2_length: " << n(p.link2_length) << "\n"
+       << "  link1_mass: " << n(p.link1_mass) << "\n  link2_mass: " << n(p.link2_mass) << "\n"
+       << "  end_mass: " << n(p.end_mass) << "\n"
+       << "  link1_com_ratio: " << n(p.link1_com_ratio) << "\n  link2_com_ratio: " << n(p.link2_com_ratio) << "\n"
+       << "  link1_gyration_ratio: " << n(p.link1_gyration_ratio) << "\n"
+       << "  link2_gyration_ratio: " << n(p.link2_gyration_ratio) << "\n"
+       << "  gravity: " << v2(p.gravity) << "\n";
+  };
+  arm("robot", s.robot);
+  arm("controller_model", s.controller_model);
+  os << "impedance:\n  mass: " << m2(s.impedance.mass) << "\n  damping: " << m2(s.impedance.damping)
+     << "\n  stiffness: " << m2(s.impedance.stiffness) << "\n";
+  os << "task:\n  x_outside: " << n(s.task.x_outside) << "\n  x_inside: " << n(s.task.x_inside)
+     << "\n  y_low: " << n(s.task.y_low) << "\n  y_high: " << n(s.task.y_high) << "\n  period: " << n(s.task.period)
+     << "\n  start_time: " << n(s.task.start_time) << "\n";
+  os << "wall:\n  point: " << v2(s.wall.point) << "\n  normal: " << v2(s.wall.normal)
+     << "\n  stiffness: " << n(s.wall.stiffness) << "\n  damping: " << n(s.wall.damping) << "\n";
+  os << "sensor:\n  noise_std: " << n(s.sensor.noise_std) << "\n  cutoff_hz: " << n(s.sensor.cutoff_hz)
+     << "\n  delay_samples: " << s.sensor.delay_samples << "\n  seed: " << s.sensor.seed << "\n";
+  os << "simulation:\n  duration: " << n(s.simulation.duration) << "\n  plant_step: " << n(s.simulation.plant_step)
+     << "\n  control_period: " << n(s.simulation.control_period)
+     << "\n  computation_delay: " << s.simulation.computation_delay
+     << "\n  divergence_speed: " << n(s.simulation.divergence_speed) << "\n";
+  const auto loop = [&](const char* name, const InnerLoopParams<2>& l) {
+    os << name << ":\n  p_gain: " << m2(l.p_gain) << "\n  d_gain: " << m2(l.d_gain)
+       << "\n  acceleration_feedforward: " << (l.acceleration_feedforward ? "true" : "false") << "\n";
+  };
+  loop("pb", s.pb_loop);
+  os << "  model_integration: " << scheme_key(s.pb_scheme) << "\n";
+  loop("im", s.im_loop);
+  os << "  integration_step: " << n(s.im_step) << "\n  predictor: " << scheme_key(s.im_scheme) << "\n";
+  os << "start:\n  elbow: " << (s.start_elbow == ElbowBranch::kUp ? "up" : "down") << "\n";
+  os << "controllers:\n  jacobian_damping: " << n(s.jacobian_damping) << "\n";
+  return os.str();
+}
+
+}  // namespace impctl::yaml

@@ -1,0 +1,96 @@
+#include "yaml_util.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <limits>
+#include <sstream>
+
+namespace impctl::yaml::detail {
+
+std::string describe(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "(empty)";
+  if (node.IsScalar()) return node.Scalar();
+  std::string text = node.IsMap() ? "{" : "[";
+  bool first = true;
+  for (const auto& item : node) {
+    if (!first) text += ", ";
+    first = false;
+    text += node.IsMap() ? describe(item.first) : describe(item);
+  }
+  return text + (node.IsMap() ? "}" : "]");
+}
+
+bool scalar_to_double(const std::string& text, double& value) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  static const std::pair<const char*, double> specials[] = {
+      {".nan", kNaN}, {".NaN", kNaN}, {".NAN", kNaN},   {".inf", kInf},   {".Inf", kInf},
+      {".INF", kInf}, {"+.inf", kInf}, {"-.inf", -kInf}, {"-.Inf", -kInf}, {"-.INF", -kInf}};
+  for (const auto& [name, v] : specials) {
+    if (text == name) {
+      value = v;
+      return true;
+    }
+  }
+  std::string_view s = text;
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  if (s.empty()) return false;
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+  return ec == std::errc() && ptr == s.data() + s.size();
+}
+
+std::string unknown_key_message(const std::string& key, const std::vector<std::string>& keys) {
+  std::string msg = "unknown key";
+  if (auto guess = nearest(key, keys)) msg += " (did you mean " + *guess + "?)";
+  return msg;
+}
+
+std::string syntax_error(const YAML::Exception& e) {
+  std::ostringstream os;
+  os << "must be valid YAML (line " << e.mark.line + 1 << ", column " << e.mark.column + 1 << ": " << e.msg << ")";
+  return os.str();
+}
+
+YAML::Node parse_with_overrides(const std::string& text, const std::string& origin,
+                                const std::vector<Override>& overrides, const std::vector<std::string>& keys,
+                                ParamErrors& errors, bool& parsed) {
+  YAML::Node root;
+  parsed = false;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    errors.push_back({origin, "(file)", syntax_error(e)});
+    return root;
+  }
+  parsed = true;
+  if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+
+  for (const auto& o : overrides) {
+    if (std::find(keys.begin(), keys.end(), o.key) == keys.end()) {
+      errors.push_back({"--set " + o.key, "'" + o.value + "'", unknown_key_message(o.key, keys)});
+      continue;
+    }
+    YAML::Node value;
+    try {
+      value = YAML::Load(o.value);
+    } catch (const YAML::Exception& e) {
+      errors.push_back({o.key, "'" + o.value + "'", syntax_error(e)});
+      continue;
+    }
+    const auto dot = o.key.find('.');
+    const std::string section = o.key.substr(0, dot);
+    if (root.IsMap() && root[section].IsDefined() && !root[section].IsNull() && !root[section].IsMap()) {
+      errors.push_back({section, describe(root[section]), "must be a mapping of keys to values"});
+      continue;
+    }
+    if (!root.IsMap()) continue;
+    if (dot == std::string::npos) {
+      root[section] = value;
+    } else {
+      root[section][o.key.substr(dot + 1)] = value;
+    }
+  }
+  return root;
+}
+
+}  // namespace impctl::yaml::detail

@@ -1,0 +1,36 @@
+#pragma once
+// Shared by the YAML loaders: reading scalars, describing nodes in one line, and applying
+// "--set key=value" overrides to a parsed document.
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+#include <vector>
+
+#include "impctl/param_error.hpp"
+#include "impctl/yaml/overrides.hpp"
+
+namespace impctl::yaml::detail {
+
+inline constexpr const char* kMissing = "(missing)";
+
+/// A node in one line: a scalar as written, a mapping by its keys, a sequence by its items.
+std::string describe(const YAML::Node& node);
+
+/// A YAML or C++ number: "1e5", "-0.5", ".nan", ".inf", "nan", "inf".
+bool scalar_to_double(const std::string& text, double& value);
+
+/// "did you mean" text for an unknown key among `keys`.
+std::string unknown_key_message(const std::string& key, const std::vector<std::string>& keys);
+
+/// "must be valid YAML (line L, column C: ...)"
+std::string syntax_error(const YAML::Exception& e);
+
+/// Parses `text` (an empty document is an empty mapping) and applies `overrides`, each of whose
+/// keys must be in `keys` (dotted section.name). Problems go to `errors`; the root is returned
+/// even when there are some, so that the rest can still be checked.
+YAML::Node parse_with_overrides(const std::string& text, const std::string& origin,
+                                const std::vector<Override>& overrides, const std::vector<std::string>& keys,
+                                ParamErrors& errors, bool& parsed);
+
+}  // namespace impctl::yaml::detail

@@ -1,0 +1,132 @@
+// impctl simulate: the planar contact task of Sec. 5 under DB-IC, PB-IC and IM-IC.
+
+#include <iostream>
+#include <sstream>
+
+#include "commands.hpp"
+#include "impctl/version.hpp"
+#include "impctl/yaml/scenario_config.hpp"
+#include "output.hpp"
+
+namespace impctl::app {
+
+namespace {
+
+std::string csv_header() {
+  return "method,t,q1,q2,qdot1,qdot2,x,y,xdot,ydot,x_model,y_model,x0,y0,Fx,Fy,tau1,tau2,ref_x,ref_y,in_contact\n";
+}
+
+void csv_rows(std::ostringstream& os, Method m, const SimulationResult<2, 2>& r) {
+  const auto n = [](double v) { return format_number(v); };
+  for (const auto& s : r.samples) {
+    os << method_name(m) << "," << n(s.t) << "," << n(s.q(0)) << "," << n(s.q(1)) << "," << n(s.qdot(0)) << ","
+       << n(s.qdot(1)) << "," << n(s.x(0)) << "," << n(s.x(1)) << "," << n(s.xdot(0)) << "," << n(s.xdot(1)) << ","
+       << n(s.x_model(0)) << "," << n(s.x_model(1)) << "," << n(s.x0(0)) << "," << n(s.x0(1)) << "," << n(s.force(0))
+       << "," << n(s.force(1)) << "," << n(s.tau(0)) << "," << n(s.tau(1)) << "," << n(s.reference(0)) << ","
+       << n(s.reference(1)) << "," << (s.in_contact ? 1 : 0) << "\n";
+  }
+}
+
+nlohmann::json metrics_json(const RunMetrics& m) {
+  return {{"rms_impedance_error", m.rms_impedance_error},
+          {"peak_impedance_error", m.peak_impedance_error},
+          {"contact_losses", m.contact_losses},
+          {"time_out_of_contact", m.time_out_of_contact},
+          {"peak_force", m.peak_force},
+          {"steady_force", m.steady_force},
+          {"model_peak_force", m.model_peak_force},
+          {"model_steady_force", m.model_steady_force},
+          {"model_contact_losses", m.model_contact_losses},
+          {"diverged", m.diverged},
+          {"diverged_at", m.diverged ? nlohmann::json(m.diverged_at) : nlohmann::json()},
+          {"status", m.status}};
+}
+
+std::string row(const std::string& name, const RunMetrics& m) {
+  char line[256];
+  std::snprintf(line, sizeof(line), "%-7s %-13s %-14s %-8d %-12s %-10s %-11s %s\n", name.c_str(),
+                fixed(1e3 * m.rms_impedance_error, 3).c_str(), fixed(1e3 * m.peak_impedance_error, 3).c_str(),
+                m.contact_losses, fixed(m.time_out_of_contact, 3).c_str(), fixed(m.peak_force, 1).c_str(),
+                fixed(m.steady_force, 1).c_str(), m.status.c_str());
+  return line;
+}
+
+}  // namespace
+
+int run_simulate(const SimulateOptions& o) {
+  ParamErrors errors;
+  std::vector<yaml::Override> overrides;
+  for (const auto& text : o.sets) {
+    if (auto parsed = yaml::parse_override(text, "--set", errors)) overrides.push_back(*parsed);
+  }
+  std::vector<Method> methods;
+  if (o.controller == "all") {
+    methods.assign(kAllMethods.begin(), kAllMethods.end());
+  } else if (auto m = method_from_key(o.controller)) {
+    methods.push_back(*m);
+  } else {
+    errors.push_back({"--controller", "'" + o.controller + "'", "must be one of db, pb, im, all"});
+  }
+  const yaml::ScenarioLoadResult loaded = yaml::ScenarioSource::from_file(o.scenario_path).load(overrides);
+  errors.insert(errors.end(), loaded.errors.begin(), loaded.errors.end());
+  if (!errors.empty()) return report_errors(errors);
+  const PlanarScenario& s = loaded.scenario;
+
+  if (o.print_config) {
+    std::cout << yaml::to_yaml(s);
+    return kExitOk;
+  }
+
+  std::vector<std::pair<Method, SimulationResult<2, 2>>> runs;
+  for (Method m : methods) runs.emplace_back(m, run_planar(s, m));
+
+  if (!o.csv_path.empty()) {
+    std::ostringstream csv;
+    csv << csv_header();
+    for (const auto& [m, r] : runs) csv_rows(csv, m, r);
+    if (const std::string why = write_file_atomically(o.csv_path, csv.str()); !why.empty()) {
+      return report_errors({{"--csv", "'" + o.csv_path + "'", why}});
+    }
+  }
+
+  if (o.json) {
+    nlohmann::json out_runs = nlohmann::json::array();
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      out_runs.push_back({{"method", std::string(method_name(runs[i].first))},
+                          {"key", std::string(method_key(runs[i].first))},
+                          {"samples", runs[i].second.samples.size()},
+                          {"metrics", metrics_json(runs[i].second.metrics)}});
+    }
+    std::cout << nlohmann::json{{"impctl", {{"version", kVersion}, {"commit", kGitCommit}}},
+                                {"schema", "impctl.simulate/1"},
+                                {"scenario_file", o.scenario_path},
+                                {"scenario_yaml", yaml::to_yaml(s)},
+                                {"runs", out_runs}}
+                     .dump(2)
+              << "\n";
+    return kExitOk;
+  }
+
+  std::ostringstream os;
+  os << "impctl " << kVersion << " (" << kGitCommit << "): planar contact task (Valency & Zacksenhouse 2003, Sec. 5)\n";
+  os << "scenario: " << o.scenario_path << "   wall K_e = " << format_number(s.wall.stiffness)
+     << " N/m   end load " << format_number(s.robot.end_mass) << " kg (controllers believe "
+     << format_number(s.controller_model.end_mass) << " kg)   dt = " << format_number(s.simulation.control_period)
+     << " s   delay " << s.simulation.computation_delay << "\n\n";
+  os << "method  rms err [mm]  peak err [mm]  losses   time out [s] peak F [N] steady F [N] status\n";
+  if (!runs.empty()) {
+    const RunMetrics& first = runs.front().second.metrics;
+    char line[256];
+    std::snprintf(line, sizeof(line), "%-7s %-13s %-14s %-8d %-12s %-10s %-11s %s\n", "model", "-", "-",
+                  first.model_contact_losses, "-", fixed(first.model_peak_force, 1).c_str(),
+                  fixed(first.model_steady_force, 1).c_str(), "the ideal impedance against the wall (Fig. 5)");
+    os << line;
+  }
+  for (const auto& [m, r] : runs) os << row(std::string(method_name(m)), r.metrics);
+  os << "  err: |x - x_model| of the end effector;  losses: contact -> free while x_0 is inside the wall\n";
+  if (!o.csv_path.empty()) os << "time series: " << o.csv_path << "\n";
+  std::cout << os.str();
+  return kExitOk;
+}
+
+}  // namespace impctl::app
