@@ -259,3 +259,59 @@ TEST_F(Cli, PrintConfigRoundTrips) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(Cli, SimulateJsonAndCsv) {
+  const fs::path csv = dir_ / "run.csv";
+  const CliRun r = run("simulate configs/paper-2d-nominal.yaml --json --csv '" + csv.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["schema"], "impctl.simulate/1");
+  ASSERT_EQ(j["runs"].size(), 3u);
+  for (const auto& run : j["runs"]) {
+    EXPECT_EQ(run["metrics"]["contact_losses"], 0) << run["method"];
+    EXPECT_NEAR(run["metrics"]["model_steady_force"].get<double>(), 62500.0 * 1e5 / 162500.0 * 0.005, 0.5);
+    EXPECT_EQ(run["samples"], 4001);
+  }
+  std::ifstream in(csv);
+  std::string header, line;
+  std::getline(in, header);
+  EXPECT_EQ(header, "method,t,q1,q2,qdot1,qdot2,x,y,xdot,ydot,x_model,y_model,x0,y0,Fx,Fy,tau1,tau2,ref_x,ref_y,in_contact");
+  int rows = 0;
+  while (std::getline(in, line)) ++rows;
+  EXPECT_EQ(rows, 3 * 4001);
+  // one controller, overridden
+  const CliRun one = run("simulate configs/paper-2d-nominal.yaml --controller pb --set wall.stiffness=2e5 --json");
+  ASSERT_EQ(one.status, 0) << one.err;
+  const auto jo = nlohmann::json::parse(one.out);
+  ASSERT_EQ(jo["runs"].size(), 1u);
+  EXPECT_EQ(jo["runs"][0]["method"], "PB-IC");
+  EXPECT_NE(jo["scenario_yaml"].get<std::string>().find("stiffness: 2e+05"), std::string::npos);
+}
+
+TEST_F(Cli, SimulateBadInputExitsTwoAndWritesNothing) {
+  const fs::path existing = dir_ / "existing.csv";
+  std::ofstream(existing) << "precious\n";
+  const fs::path fresh = dir_ / "fresh.csv";
+  const BadCase cases[] = {
+      {"simulate configs/paper-2d-nominal.yaml --set wall.stifness=1", "did you mean wall.stiffness?"},
+      {"simulate configs/paper-2d-nominal.yaml --set 'impedance.mass=[[1,2],[2,1]]'", "impedance.mass"},
+      {"simulate configs/paper-2d-nominal.yaml --set simulation.control_period=0.00125", "simulation.control_period = 0.00125"},
+      {"simulate configs/paper-2d-nominal.yaml --set task.x_outside=2", "reachable"},
+      {"simulate configs/paper-2d-nominal.yaml --controller xx", "--controller = 'xx'"},
+      {"simulate /nonexistent.yaml", "scenario = '/nonexistent.yaml'"},
+      {"simulate", "scenario"},
+  };
+  for (const auto& c : cases) {
+    for (const fs::path& out : {existing, fresh}) {
+      const CliRun r = run(std::string(c.args) + " --csv '" + out.string() + "'");
+      EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
+      EXPECT_NE(r.err.find(c.field), std::string::npos) << c.args << "\n" << r.err;
+    }
+  }
+  EXPECT_EQ(slurp(existing), "precious\n");
+  EXPECT_FALSE(fs::exists(fresh));
+}
+
+}  // namespace

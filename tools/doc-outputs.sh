@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Keeps the command outputs quoted in the docs true.
 #
-# A block in a Markdown file that is preceded by a marker line
+# A block in a Markdown file that is preceded by a marker line (an impctl command, or a script
+# of tools/ that takes the binary as its argument)
 #     <!-- output: impctl analyze --set errors.eps_B=0.06 -->
 #     ```text
 #     ...
@@ -20,9 +21,13 @@ files=("$@")
 [[ ${#files[@]} -gt 0 ]] || files=(README.md docs/*.md)
 
 render() {  # the command's output as it stands in a doc
-  local cmd=${1#impctl }
-  # shellcheck disable=SC2086
-  eval "\"$impctl\" $cmd" | sed -E '/^impctl [0-9]+\.[0-9]+\.[0-9]+ \(/d; s/[[:space:]]+$//'
+  local cmd=$1
+  if [[ $cmd == impctl\ * ]]; then
+    # shellcheck disable=SC2086
+    eval "\"$impctl\" ${cmd#impctl }"
+  else  # a script of tools/, given the binary
+    bash "$cmd" "$impctl"
+  fi | sed -E '/^impctl [0-9]+\.[0-9]+\.[0-9]+ \(/d; s/[[:space:]]+$//'
 }
 
 status=0

@@ -13,5 +13,17 @@ echo "impctl: the 1-D analysis of the paper's example (configs/paper-1d.yaml)"
 "$impctl" analyze --config configs/paper-1d.yaml | tee "$out/analysis-1d.txt"
 "$impctl" analyze --config configs/paper-1d.yaml --json > "$out/analysis-1d.json"
 "$impctl" analyze --config configs/paper-1d.yaml --sweep eps_B=-0.8:0.8:161 --csv "$out/fig2-eps_B-sweep.csv" > /dev/null
+
 echo
-echo "impctl: results written to $out/: paper-1d-comparison.{txt,json}, analysis-1d.{txt,json}, fig2-eps_B-sweep.csv"
+echo "impctl: the planar contact task of Sec. 5 (configs/paper-2d-*.yaml)"
+for scenario in configs/paper-2d-*.yaml; do
+  name=$(basename "$scenario" .yaml)
+  echo
+  "$impctl" simulate "$scenario" --csv "$out/$name.csv" | tee "$out/$name.txt"
+  "$impctl" simulate "$scenario" --json > "$out/$name.json"
+done
+echo
+echo "impctl: the experiments of docs/reproduction.md"
+tools/reproduction-experiments.sh "$impctl" | tee "$out/reproduction-experiments.txt"
+echo
+echo "impctl: everything is in $out/ (paper-1d-*, analysis-1d.*, fig2-eps_B-sweep.csv, paper-2d-*.{txt,json,csv}, reproduction-experiments.txt)"

@@ -34,6 +34,7 @@ struct SimulateOptions {
   std::string csv_path;
   bool json = false;
   bool print_config = false;
+  bool list_keys = false;
 };
 
 int run_simulate(const SimulateOptions& options);

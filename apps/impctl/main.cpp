@@ -37,7 +37,8 @@ int main(int argc, char** argv) {
 
   SimulateOptions simulate;
   CLI::App* sim = app.add_subcommand("simulate", "The planar contact task of Sec. 5 (Figs. 4-9) under DB-IC, PB-IC, IM-IC");
-  sim->add_option("scenario", simulate.scenario_path, "Scenario YAML (configs/paper-2d-*.yaml)")->required();
+  sim->add_option("scenario", simulate.scenario_path, "Scenario YAML (configs/paper-2d-*.yaml)");
+  sim->add_flag("--list-keys", simulate.list_keys, "List every scenario key with its unit and meaning, and exit");
   sim->add_option("--controller", simulate.controller, "db, pb, im or all (default: all)");
   sim->add_option("--set", simulate.sets, "Override one scenario value, KEY=VALUE (repeatable), e.g. --set wall.stiffness=2e5");
   sim->add_option("--csv", simulate.csv_path,

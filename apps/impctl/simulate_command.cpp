@@ -54,7 +54,17 @@ std::string row(const std::string& name, const RunMetrics& m) {
 }  // namespace
 
 int run_simulate(const SimulateOptions& o) {
+  if (o.list_keys) {
+    for (const auto& f : yaml::scenario_fields()) {
+      std::cout << f.key << (f.unit.empty() ? "" : " [" + f.unit + "]") << ": " << f.description << "\n";
+    }
+    return kExitOk;
+  }
   ParamErrors errors;
+  if (o.scenario_path.empty()) {
+    errors.push_back({"scenario", "(missing)", "required: a scenario YAML file, e.g. configs/paper-2d-nominal.yaml"});
+    return report_errors(errors);
+  }
   std::vector<yaml::Override> overrides;
   for (const auto& text : o.sets) {
     if (auto parsed = yaml::parse_override(text, "--set", errors)) overrides.push_back(*parsed);
