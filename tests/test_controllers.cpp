@@ -53,7 +53,8 @@ TEST(Controllers, DynamicsBasedTorqueByHand) {
 TEST(Controllers, PositionBasedTorqueByHand) {
   Fixture f;
   const ImpedanceModel<2> model(f.s.impedance, 1e-3, IntegrationScheme::kExact);
-  PositionBasedController<2, 2> pb(f.arm, model, f.trajectory, f.s.pb_loop);
+  const PdInverseDynamicsLoop<2, 2> loop(f.s.pb_loop);
+  PositionBasedController<2, 2> pb(f.arm, model, f.trajectory, loop);
   ControllerInput<2, 2> start = f.in;
   start.q = Vec2(0.35, 1.3);  // the model starts elsewhere than the robot is now
   start.qdot = Vec2(0.2, 0.1);
@@ -85,7 +86,8 @@ TEST(Controllers, InstantaneousModelTorqueByHand) {
   Fixture f;
   const double dt = 0.01;
   const ImpedanceModel<2> model(f.s.impedance, dt, IntegrationScheme::kEuler);
-  InstantaneousModelController<2, 2> im(f.arm, model, f.trajectory, f.s.im_loop);
+  const PdInverseDynamicsLoop<2, 2> loop(f.s.im_loop);
+  InstantaneousModelController<2, 2> im(f.arm, model, f.trajectory, loop);
   ControllerOutput<2, 2> out;
   im.update(f.in, out);
 
@@ -112,14 +114,38 @@ TEST(Controllers, InstantaneousModelTorqueByHand) {
 TEST(Controllers, WithoutFeedforwardTheInnerLoopDropsQddotD) {
   Fixture f;
   const ImpedanceModel<2> model(f.s.impedance, 0.01, IntegrationScheme::kEuler);
-  InnerLoopParams<2> loop = f.s.im_loop;
-  InstantaneousModelController<2, 2> with(f.arm, model, f.trajectory, loop);
-  loop.acceleration_feedforward = false;
-  InstantaneousModelController<2, 2> without(f.arm, model, f.trajectory, loop);
+  InnerLoopParams<2> params = f.s.im_loop;
+  const PdInverseDynamicsLoop<2, 2> with_ff(params);
+  params.acceleration_feedforward = false;
+  const PdInverseDynamicsLoop<2, 2> without_ff(params);
+  InstantaneousModelController<2, 2> with(f.arm, model, f.trajectory, with_ff);
+  InstantaneousModelController<2, 2> without(f.arm, model, f.trajectory, without_ff);
   ControllerOutput<2, 2> a, b;
   with.update(f.in, a);
   without.update(f.in, b);
   EXPECT_LT((a.tau - b.tau - f.arm.inertia(f.in.q) * a.qddot_d).norm(), 1e-9 * a.tau.norm());
+}
+
+// a user's own inner loop plugs in: here one that commands a constant torque
+class ConstantTorqueLoop final : public InnerLoop<2, 2> {
+ public:
+  Eigen::Vector2d torque(const RobotModel<2, 2>&, const ControllerInput<2, 2>&,
+                         const ControllerOutput<2, 2>&) const noexcept override {
+    return {1.5, -2.5};
+  }
+};
+
+TEST(Controllers, TheInnerLoopIsReplaceable) {
+  Fixture f;
+  const ImpedanceModel<2> model(f.s.impedance, 1e-3, IntegrationScheme::kExact);
+  const ConstantTorqueLoop loop;
+  PositionBasedController<2, 2> pb(f.arm, model, f.trajectory, loop);
+  pb.reset(f.in);
+  ControllerOutput<2, 2> out;
+  pb.update(f.in, out);
+  EXPECT_EQ(out.tau, Eigen::Vector2d(1.5, -2.5));
+  EXPECT_TRUE(out.has_reference);  // the reference is still computed for the loop
+  EXPECT_TRUE(out.q_d.allFinite());
 }
 
 TEST(ImpedanceModel, StepSchemesAgreeWithTheExponential) {

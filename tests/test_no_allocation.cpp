@@ -17,6 +17,12 @@ std::atomic<long> g_allocations{0};
 std::atomic<bool> g_counting{false};
 }  // namespace
 
+// The replacements below pair malloc with free by design; GCC sees the inlined operator new's
+// malloc meet a delete expression and warns of a mismatch that is not there.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
+
 void* operator new(std::size_t size) {
   if (g_counting.load()) g_allocations.fetch_add(1);
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
@@ -59,8 +65,9 @@ TEST(NoAllocation, ControllerUpdates) {
   const ContactTaskTrajectory trajectory(s.task);
   const ImpedanceModel<2> model(s.impedance, 1e-3, IntegrationScheme::kExact);
   DynamicsBasedController<2, 2> db(arm, model, trajectory);
-  PositionBasedController<2, 2> pb(arm, model, trajectory, s.pb_loop);
-  InstantaneousModelController<2, 2> im(arm, model, trajectory, s.im_loop);
+  const PdInverseDynamicsLoop<2, 2> pb_loop(s.pb_loop), im_loop(s.im_loop);
+  PositionBasedController<2, 2> pb(arm, model, trajectory, pb_loop);
+  InstantaneousModelController<2, 2> im(arm, model, trajectory, im_loop);
   ImpedanceController<2, 2>* controllers[] = {&db, &pb, &im};
 
   ControllerInput<2, 2> in;

@@ -68,17 +68,19 @@ SimulationResult<2, 2> run_planar(const PlanarScenario& s, Method method) {
   const ImpedanceModel<2> pb_model(s.impedance, dt, s.pb_scheme);
   const ImpedanceModel<2> im_model(s.impedance, s.im_step > 0.0 ? s.im_step : dt, s.im_scheme);
 
+  const PdInverseDynamicsLoop<2, 2> pb_loop(s.pb_loop);
+  const PdInverseDynamicsLoop<2, 2> im_loop(s.im_loop);
   std::unique_ptr<ImpedanceController<2, 2>> controller;
   switch (method) {
     case Method::kDynamicsBased:
       controller = std::make_unique<DynamicsBasedController<2, 2>>(belief, pb_model, trajectory, s.jacobian_damping);
       break;
     case Method::kPositionBased:
-      controller = std::make_unique<PositionBasedController<2, 2>>(belief, pb_model, trajectory, s.pb_loop, s.jacobian_damping);
+      controller = std::make_unique<PositionBasedController<2, 2>>(belief, pb_model, trajectory, pb_loop, s.jacobian_damping);
       break;
     case Method::kInstantaneousModel:
       controller =
-          std::make_unique<InstantaneousModelController<2, 2>>(belief, im_model, trajectory, s.im_loop, s.jacobian_damping);
+          std::make_unique<InstantaneousModelController<2, 2>>(belief, im_model, trajectory, im_loop, s.jacobian_damping);
       break;
   }
   const Simulation<2, 2> sim(plant, wall, s.impedance, trajectory, s.sensor, s.simulation);

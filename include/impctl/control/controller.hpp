@@ -84,16 +84,36 @@ struct InnerLoopParams {
   }
 };
 
+/// The inner position loop of PB-IC and IM-IC: from the joint reference (q_d, qdot_d, qddot_d
+/// in `ref`) and the measurement to a torque. Replaceable: a user's own position controller
+/// implements this. Real-time safe: torque() must be.
 template <int Nq, int Nx>
-Eigen::Matrix<double, Nq, 1> inner_loop_torque(const RobotModel<Nq, Nx>& model, const InnerLoopParams<Nq>& loop,
-                                               const ControllerInput<Nq, Nx>& in,
-                                               const ControllerOutput<Nq, Nx>& ref) noexcept {
-  const double a = loop.acceleration_feedforward ? 1.0 : 0.0;
-  // tau = J^T F_int + h(q, qdot) + H(q) [a qddot_d + D (qdot_d - qdot) + P (q_d - q)]
-  const Eigen::Matrix<double, Nq, 1> command =
-      a * ref.qddot_d + loop.d_gain * (ref.qdot_d - in.qdot) + loop.p_gain * (ref.q_d - in.q);
-  return model.jacobian(in.q).transpose() * in.f_int + model.bias(in.q, in.qdot) + model.inertia(in.q) * command;
-}
+class InnerLoop {
+ public:
+  virtual ~InnerLoop() = default;
+  virtual Eigen::Matrix<double, Nq, 1> torque(const RobotModel<Nq, Nx>& model, const ControllerInput<Nq, Nx>& in,
+                                              const ControllerOutput<Nq, Nx>& ref) const noexcept = 0;
+};
+
+/// PD with dynamic compensation (Eqs. 5 and 20), with or without the acceleration feed-forward.
+template <int Nq, int Nx>
+class PdInverseDynamicsLoop final : public InnerLoop<Nq, Nx> {
+ public:
+  explicit PdInverseDynamicsLoop(const InnerLoopParams<Nq>& p) : p_(p) {}
+  const InnerLoopParams<Nq>& params() const noexcept { return p_; }
+
+  Eigen::Matrix<double, Nq, 1> torque(const RobotModel<Nq, Nx>& model, const ControllerInput<Nq, Nx>& in,
+                                      const ControllerOutput<Nq, Nx>& ref) const noexcept override {
+    const double a = p_.acceleration_feedforward ? 1.0 : 0.0;
+    // tau = J^T F_int + h(q, qdot) + H(q) [a qddot_d + D (qdot_d - qdot) + P (q_d - q)]
+    const Eigen::Matrix<double, Nq, 1> command =
+        a * ref.qddot_d + p_.d_gain * (ref.qdot_d - in.qdot) + p_.p_gain * (ref.q_d - in.q);
+    return model.jacobian(in.q).transpose() * in.f_int + model.bias(in.q, in.qdot) + model.inertia(in.q) * command;
+  }
+
+ private:
+  InnerLoopParams<Nq> p_;
+};
 
 }  // namespace impctl
 

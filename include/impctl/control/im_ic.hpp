@@ -24,7 +24,7 @@ class InstantaneousModelController final : public ImpedanceController<Nq, Nx> {
 
   /// `instantaneous_model.step()` is Delta t.
   InstantaneousModelController(const RobotModel<Nq, Nx>& model, const ImpedanceModel<Nx>& instantaneous_model,
-                               const VirtualTrajectory<Nx>& trajectory, const InnerLoopParams<Nq>& loop,
+                               const VirtualTrajectory<Nx>& trajectory, const InnerLoop<Nq, Nx>& loop,
                                double jacobian_damping = 1e-6)
       : model_(model), impedance_(instantaneous_model), trajectory_(trajectory), loop_(loop),
         jacobian_damping_(jacobian_damping) {}
@@ -42,14 +42,14 @@ class InstantaneousModelController final : public ImpedanceController<Nq, Nx> {
     impedance_.step(x_im, xdot_im, x0, xdot0, in.f_int);
     const Eigen::Matrix<double, Nx, 1> xddot_im = impedance_.acceleration(x_im, xdot_im, x0, xdot0, in.f_int);
     joint_reference<Nq, Nx>(model_, x_im, xdot_im, xddot_im, in.q, jacobian_damping_, out);
-    out.tau = inner_loop_torque<Nq, Nx>(model_, loop_, in, out);
+    out.tau = loop_.torque(model_, in, out);
   }
 
  private:
   const RobotModel<Nq, Nx>& model_;
   const ImpedanceModel<Nx>& impedance_;
   const VirtualTrajectory<Nx>& trajectory_;
-  InnerLoopParams<Nq> loop_;
+  const InnerLoop<Nq, Nx>& loop_;
   double jacobian_damping_;
 };
 

@@ -25,7 +25,7 @@ class PositionBasedController final : public ImpedanceController<Nq, Nx> {
 
   /// `impedance.step()` is the control period: the model advances by it each update.
   PositionBasedController(const RobotModel<Nq, Nx>& model, const ImpedanceModel<Nx>& impedance,
-                          const VirtualTrajectory<Nx>& trajectory, const InnerLoopParams<Nq>& loop,
+                          const VirtualTrajectory<Nx>& trajectory, const InnerLoop<Nq, Nx>& loop,
                           double jacobian_damping = 1e-6)
       : model_(model), impedance_(impedance), trajectory_(trajectory), loop_(loop), jacobian_damping_(jacobian_damping) {}
 
@@ -44,7 +44,7 @@ class PositionBasedController final : public ImpedanceController<Nq, Nx> {
     const Eigen::Matrix<double, Nx, 1> xddot_m = impedance_.acceleration(x_m_, xdot_m_, x0, xdot0, in.f_int);
     joint_reference<Nq, Nx>(model_, x_m_, xdot_m_, xddot_m, q_d_, jacobian_damping_, out);
     q_d_ = out.q_d;
-    out.tau = inner_loop_torque<Nq, Nx>(model_, loop_, in, out);
+    out.tau = loop_.torque(model_, in, out);
     // advance the model to the next control instant, force held
     impedance_.step(x_m_, xdot_m_, x0, xdot0, in.f_int);
   }
@@ -55,7 +55,7 @@ class PositionBasedController final : public ImpedanceController<Nq, Nx> {
   const RobotModel<Nq, Nx>& model_;
   const ImpedanceModel<Nx>& impedance_;
   const VirtualTrajectory<Nx>& trajectory_;
-  InnerLoopParams<Nq> loop_;
+  const InnerLoop<Nq, Nx>& loop_;
   double jacobian_damping_;
   Eigen::Matrix<double, Nx, 1> x_m_ = Eigen::Matrix<double, Nx, 1>::Zero();
   Eigen::Matrix<double, Nx, 1> xdot_m_ = Eigen::Matrix<double, Nx, 1>::Zero();
