@@ -267,14 +267,7 @@ AnalysisConfigSource AnalysisConfigSource::builtin() {
 AnalysisConfigSource AnalysisConfigSource::from_file(const std::string& path) {
   AnalysisConfigSource source;
   source.origin_ = path;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    source.source_errors_.push_back({"--config", "'" + path + "'", "must be a readable YAML file"});
-    return source;
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  source.text_ = text.str();
+  if (auto text = detail::read_text_file(path, "--config", source.source_errors_)) source.text_ = std::move(*text);
   return source;
 }
 

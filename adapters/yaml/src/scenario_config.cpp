@@ -226,14 +226,7 @@ const std::vector<FieldInfo>& scenario_fields() {
 ScenarioSource ScenarioSource::from_file(const std::string& path) {
   ScenarioSource source;
   source.origin_ = path;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    source.source_errors_.push_back({"scenario", "'" + path + "'", "must be a readable YAML file"});
-    return source;
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  source.text_ = text.str();
+  if (auto text = detail::read_text_file(path, "scenario", source.source_errors_)) source.text_ = std::move(*text);
   return source;
 }
 

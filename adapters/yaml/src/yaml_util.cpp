@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <fstream>
 #include <limits>
 #include <sstream>
 
@@ -37,6 +38,17 @@ bool scalar_to_double(const std::string& text, double& value) {
   if (s.empty()) return false;
   const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
   return ec == std::errc() && ptr == s.data() + s.size();
+}
+
+std::optional<std::string> read_text_file(const std::string& path, const std::string& field, ParamErrors& errors) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    errors.push_back({field, "'" + path + "'", "must be a readable YAML file"});
+    return std::nullopt;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 std::string unknown_key_message(const std::string& key, const std::vector<std::string>& keys) {

@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,9 @@ std::string unknown_key_message(const std::string& key, const std::vector<std::s
 
 /// "must be valid YAML (line L, column C: ...)"
 std::string syntax_error(const YAML::Exception& e);
+
+/// The whole file, or nullopt after appending an error naming `field` and the path.
+std::optional<std::string> read_text_file(const std::string& path, const std::string& field, ParamErrors& errors);
 
 /// Parses `text` (an empty document is an empty mapping) and applies `overrides`, each of whose
 /// keys must be in `keys` (dotted section.name). Problems go to `errors`; the root is returned
