@@ -1,1 +1,2 @@
 add_subdirectory(yaml)
+add_subdirectory(json)

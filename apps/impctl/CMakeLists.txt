@@ -1,5 +1,4 @@
 find_package(CLI11 REQUIRED)
-find_package(nlohmann_json 3.10 REQUIRED)
 
 add_executable(impctl
   main.cpp
@@ -8,4 +7,4 @@ add_executable(impctl
   simulate_command.cpp
   output.cpp
 )
-target_link_libraries(impctl PRIVATE impctl::core impctl::yaml CLI11::CLI11 nlohmann_json::nlohmann_json impctl_warnings)
+target_link_libraries(impctl PRIVATE impctl::core impctl::yaml impctl::json CLI11::CLI11 impctl_warnings)

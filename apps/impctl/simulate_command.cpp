@@ -27,20 +27,6 @@ void csv_rows(std::ostringstream& os, Method m, const SimulationResult<2, 2>& r)
   }
 }
 
-nlohmann::json metrics_json(const RunMetrics& m) {
-  return {{"rms_impedance_error", m.rms_impedance_error},
-          {"peak_impedance_error", m.peak_impedance_error},
-          {"contact_losses", m.contact_losses},
-          {"time_out_of_contact", m.time_out_of_contact},
-          {"peak_force", m.peak_force},
-          {"steady_force", m.steady_force},
-          {"model_peak_force", m.model_peak_force},
-          {"model_steady_force", m.model_steady_force},
-          {"model_contact_losses", m.model_contact_losses},
-          {"diverged", m.diverged},
-          {"diverged_at", m.diverged ? nlohmann::json(m.diverged_at) : nlohmann::json()},
-          {"status", m.status}};
-}
 
 std::string row(const std::string& name, const RunMetrics& m) {
   char line[256];
@@ -105,9 +91,9 @@ int run_simulate(const SimulateOptions& o) {
       out_runs.push_back({{"method", std::string(method_name(runs[i].first))},
                           {"key", std::string(method_key(runs[i].first))},
                           {"samples", runs[i].second.samples.size()},
-                          {"metrics", metrics_json(runs[i].second.metrics)}});
+                          {"metrics", to_json(runs[i].second.metrics)}});
     }
-    std::cout << nlohmann::json{{"impctl", {{"version", kVersion}, {"commit", kGitCommit}}},
+    std::cout << nlohmann::json{{"impctl", version_json()},
                                 {"schema", "impctl.simulate/1"},
                                 {"scenario_file", o.scenario_path},
                                 {"scenario_yaml", yaml::to_yaml(s)},
