@@ -4,12 +4,21 @@ project(impctl VERSION 0.1.0 DESCRIPTION "Impedance control of robot manipulator
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the static libraries also go into the Python module
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
 option(IMPCTL_BUILD_TESTS "Build the tests" ON)
 option(IMPCTL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The Python package is a shared module loaded by the system Python; under the sanitizers it
+# would need the ASan runtime preloaded into python3, so the sanitizer build leaves it out.
+if(IMPCTL_SANITIZE)
+  set(_python_default OFF)
+else()
+  set(_python_default ON)
+endif()
+option(IMPCTL_BUILD_PYTHON "Build the Python package (pybind11)" ${_python_default})
 
 # Warnings for project code only (imported targets such as Eigen are system includes).
 add_library(impctl_warnings INTERFACE)
@@ -37,6 +46,10 @@ endif()
 add_subdirectory(src)        # impctl::core   (Eigen + standard library only)
 add_subdirectory(adapters)   # impctl::yaml   (yaml-cpp)
 add_subdirectory(apps)       # impctl         (the command-line app)
+if(IMPCTL_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_subdirectory(python)   # impctl         (the Python package)
+endif()
 
 if(IMPCTL_BUILD_TESTS)
   enable_testing()

@@ -33,3 +33,10 @@ add_test(NAME docs.quoted_outputs_are_current
 add_executable(impctl_no_allocation_tests test_no_allocation.cpp)
 target_link_libraries(impctl_no_allocation_tests PRIVATE impctl::core GTest::gtest_main impctl_warnings)
 gtest_discover_tests(impctl_no_allocation_tests DISCOVERY_TIMEOUT 60)
+
+if(IMPCTL_BUILD_PYTHON)
+  add_test(NAME python.pytest
+           COMMAND ${IMPCTL_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
+  set_tests_properties(python.pytest PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${IMPCTL_PYTHON_PATH};IMPCTL_CLI=$<TARGET_FILE:impctl>;IMPCTL_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+endif()

@@ -9,6 +9,8 @@ packages=(
   libyaml-cpp-dev        # adapters/yaml
   libcli11-dev nlohmann-json3-dev  # apps/impctl
   libgtest-dev           # tests
+  pybind11-dev python3-dev python3-numpy   # python/
+  python3-matplotlib python3-pytest        # the report, the Python tests
 )
 
 missing=()

@@ -80,13 +80,6 @@ std::string table(const AnalysisReport& report, const AnalysisConfig& c, const s
   return os.str();
 }
 
-bool sweepable(const std::string& key) {
-  if (key == "im.predictor" || key == "robustness.range") return false;
-  for (const auto& f : yaml::analysis_fields()) {
-    if (f.key == key) return true;
-  }
-  return false;
-}
 
 std::string sweep_csv(const yaml::SweepSpec& spec, const std::vector<std::pair<double, AnalysisConfig>>& points) {
   std::ostringstream os;
@@ -116,7 +109,7 @@ int run_analyze(const AnalyzeOptions& o) {
   std::optional<yaml::SweepSpec> sweep;
   if (!o.sweep.empty()) {
     sweep = yaml::parse_sweep(o.sweep, errors);
-    if (sweep && !sweepable(sweep->key)) {
+    if (sweep && !yaml::sweepable(sweep->key)) {
       std::string hint = "must be eps_M, eps_B, eps_K or a numeric config key";
       if (auto guess = yaml::nearest(sweep->key, {"eps_M", "eps_B", "eps_K"})) hint += " (did you mean " + *guess + "?)";
       errors.push_back({"--sweep", "'" + o.sweep + "'", hint});
@@ -142,16 +135,7 @@ int run_analyze(const AnalyzeOptions& o) {
   // every sweep point is loaded and validated before anything is written
   std::vector<std::pair<double, AnalysisConfig>> points;
   if (sweep) {
-    for (double value : linspace(sweep->start, sweep->stop, sweep->count)) {
-      std::vector<yaml::Override> with_value = overrides;
-      with_value.push_back({sweep->key, format_number(value)});
-      yaml::LoadResult point = source.load(with_value);
-      for (auto& e : point.errors) {
-        e.constraint += " (at --sweep " + sweep->name + "=" + format_number(value) + ")";
-        errors.push_back(e);
-      }
-      points.emplace_back(value, point.config);
-    }
+    points = yaml::load_sweep(source, overrides, *sweep, errors);
     if (!errors.empty()) return report_errors(errors);
   }
 

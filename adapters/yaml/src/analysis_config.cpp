@@ -1,5 +1,6 @@
 #include "impctl/yaml/analysis_config.hpp"
 
+#include "impctl/analysis1d/sweep.hpp"
 #include "yaml_util.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -292,6 +293,28 @@ LoadResult AnalysisConfigSource::load(const std::vector<Override>& overrides) co
   const ParamErrors invalid = analysis1d::validate(result.config);
   result.errors.insert(result.errors.end(), invalid.begin(), invalid.end());
   return result;
+}
+
+bool sweepable(const std::string& key) {
+  if (key == "im.predictor" || key == "robustness.range" || key == "robustness.direction") return false;
+  return find_field(key) != nullptr;
+}
+
+std::vector<std::pair<double, AnalysisConfig>> load_sweep(const AnalysisConfigSource& source,
+                                                          const std::vector<Override>& overrides, const SweepSpec& spec,
+                                                          ParamErrors& errors) {
+  std::vector<std::pair<double, AnalysisConfig>> points;
+  for (double value : analysis1d::linspace(spec.start, spec.stop, spec.count)) {
+    std::vector<Override> with_value = overrides;
+    with_value.push_back({spec.key, format_number(value)});
+    LoadResult point = source.load(with_value);
+    for (auto& e : point.errors) {
+      e.constraint += " (at --sweep " + spec.name + "=" + format_number(value) + ")";
+      errors.push_back(e);
+    }
+    points.emplace_back(value, point.config);
+  }
+  return points;
 }
 
 std::string to_yaml(const AnalysisConfig& c) {

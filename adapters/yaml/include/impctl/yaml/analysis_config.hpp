@@ -48,6 +48,15 @@ class AnalysisConfigSource {
   ParamErrors source_errors_;
 };
 
+/// A key that --sweep accepts: eps_M, eps_B, eps_K (via errors.*) or any numeric config key.
+bool sweepable(const std::string& key);
+
+/// The configuration at each value of a sweep (`overrides`, then spec.key = value), every value
+/// loaded and validated; the problems of all values go to `errors`, each tagged with its value.
+std::vector<std::pair<double, analysis1d::AnalysisConfig>> load_sweep(const AnalysisConfigSource& source,
+                                                                       const std::vector<Override>& overrides,
+                                                                       const SweepSpec& spec, ParamErrors& errors);
+
 /// A configuration as YAML text, in the layout of configs/paper-1d.yaml (physical form).
 std::string to_yaml(const analysis1d::AnalysisConfig& config);
 

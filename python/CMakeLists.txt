@@ -1,0 +1,22 @@
+# The Python package `impctl`, built against the system Python (/usr/bin/python3) with pybind11.
+# The package is assembled in ${CMAKE_BINARY_DIR}/python/impctl: PYTHONPATH=build/release/python.
+if(EXISTS /usr/bin/python3 AND NOT DEFINED Python_EXECUTABLE)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
+find_package(pybind11 2.10 CONFIG REQUIRED)
+
+pybind11_add_module(_impctl bindings.cpp)
+target_link_libraries(_impctl PRIVATE impctl::core impctl::yaml impctl::json)
+target_compile_options(_impctl PRIVATE -Wall -Wextra -Werror)
+set(IMPCTL_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/impctl)
+set_target_properties(_impctl PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${IMPCTL_PYTHON_DIR})
+
+file(GLOB IMPCTL_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/impctl/*.py)
+foreach(source ${IMPCTL_PY_SOURCES})
+  get_filename_component(name ${source} NAME)
+  configure_file(${source} ${IMPCTL_PYTHON_DIR}/${name} COPYONLY)
+endforeach()
+set(IMPCTL_PYTHON_PATH ${CMAKE_BINARY_DIR}/python PARENT_SCOPE)
+set(IMPCTL_PYTHON_EXECUTABLE ${Python_EXECUTABLE} PARENT_SCOPE)

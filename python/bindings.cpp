@@ -1,0 +1,203 @@
+// The Python module impctl._impctl: a thin translation of the C++ library. Documents come back
+// as the same JSON the command line prints (impctl::io), time series as numpy arrays. Bad input
+// raises _impctl.ConfigError with the lines the command line prints.
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <stdexcept>
+
+#include "impctl/analysis1d/sweep.hpp"
+#include "impctl/json/analysis_json.hpp"
+#include "impctl/json/paper_json.hpp"
+#include "impctl/version.hpp"
+#include "impctl/yaml/analysis_config.hpp"
+#include "impctl/yaml/scenario_config.hpp"
+
+namespace py = pybind11;
+using namespace impctl;
+
+namespace {
+
+struct ConfigError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+[[noreturn]] void fail(const ParamErrors& errors) {
+  std::string text;
+  for (const auto& e : errors) text += (text.empty() ? "" : "\n") + std::string("impctl: error: ") + e.message();
+  throw ConfigError(text);
+}
+
+std::vector<yaml::Override> overrides_of(const std::vector<std::string>& sets, ParamErrors& errors) {
+  std::vector<yaml::Override> out;
+  for (const auto& s : sets) {
+    if (auto o = yaml::parse_override(s, "--set", errors)) out.push_back(*o);
+  }
+  return out;
+}
+
+yaml::AnalysisConfigSource analysis_source(const std::string& config) {
+  return config.empty() ? yaml::AnalysisConfigSource::builtin() : yaml::AnalysisConfigSource::from_file(config);
+}
+
+analysis1d::AnalysisConfig load_analysis(const std::string& config, const std::vector<std::string>& sets) {
+  ParamErrors errors;
+  const auto overrides = overrides_of(sets, errors);
+  const auto loaded = analysis_source(config).load(overrides);
+  errors.insert(errors.end(), loaded.errors.begin(), loaded.errors.end());
+  if (!errors.empty()) fail(errors);
+  return loaded.config;
+}
+
+template <int Rows, int Cols>
+py::array_t<double> matrix(const Eigen::Matrix<double, Rows, Cols>& m) {
+  py::array_t<double> a({Rows, Cols});
+  auto v = a.mutable_unchecked<2>();
+  for (int i = 0; i < Rows; ++i)
+    for (int j = 0; j < Cols; ++j) v(i, j) = m(i, j);
+  return a;
+}
+
+std::string analyze_json(const std::string& config, const std::vector<std::string>& sets) {
+  const auto c = load_analysis(config, sets);
+  return io::to_json(analysis1d::analyze(c), c).dump();
+}
+
+py::dict sweep(const std::string& config, const std::vector<std::string>& sets, const std::string& name, double start,
+               double stop, int count) {
+  ParamErrors errors;
+  const auto overrides = overrides_of(sets, errors);
+  const std::string text = name + "=" + format_number(start) + ":" + format_number(stop) + ":" + std::to_string(count);
+  const auto spec = yaml::parse_sweep(text, errors);
+  if (spec && !yaml::sweepable(spec->key)) errors.push_back({"sweep", "'" + name + "'", "must be eps_M, eps_B, eps_K or a numeric config key"});
+  const auto source = analysis_source(config);
+  const auto base = source.load(overrides);
+  errors.insert(errors.end(), base.errors.begin(), base.errors.end());
+  if (!errors.empty()) fail(errors);
+  const auto points = yaml::load_sweep(source, overrides, *spec, errors);
+  if (!errors.empty()) fail(errors);
+
+  const auto n = static_cast<py::ssize_t>(points.size());
+  py::array_t<double> values(n);
+  py::array_t<std::complex<double>> eig({n, py::ssize_t{3}, py::ssize_t{4}});
+  py::array_t<double> max_real({n, py::ssize_t{3}});
+  auto v = values.mutable_unchecked<1>();
+  auto e = eig.mutable_unchecked<3>();
+  auto r = max_real.mutable_unchecked<2>();
+  for (py::ssize_t i = 0; i < n; ++i) {
+    v(i) = points[static_cast<std::size_t>(i)].first;
+    for (std::size_t k = 0; k < kAllMethods.size(); ++k) {
+      const auto a = analysis1d::analyze_eigenvalues(
+          analysis1d::compose_closed_loop(points[static_cast<std::size_t>(i)].second.params, kAllMethods[k]));
+      const std::complex<double> z[4] = {a.model.first, a.model.second, a.controller.first, a.controller.second};
+      for (py::ssize_t j = 0; j < 4; ++j) e(i, static_cast<py::ssize_t>(k), j) = z[j];
+      r(i, static_cast<py::ssize_t>(k)) = a.max_real_part;
+    }
+  }
+  py::list methods;
+  for (Method m : kAllMethods) methods.append(std::string(method_name(m)));
+  py::dict out;
+  out["name"] = name;
+  out["values"] = values;
+  out["methods"] = methods;
+  out["eigenvalues"] = eig;
+  out["max_real"] = max_real;
+  return out;
+}
+
+py::tuple closed_loop(const std::string& config, const std::vector<std::string>& sets, const std::string& method) {
+  const auto c = load_analysis(config, sets);
+  const auto m = method_from_key(method);
+  if (!m) fail({{"method", "'" + method + "'", "must be one of db, pb, im"}});
+  const auto loop = analysis1d::compose_closed_loop(c.params, *m);
+  return py::make_tuple(matrix<4, 4>(loop.a), matrix<4, 3>(loop.b));
+}
+
+py::list simulate(const std::string& scenario, const std::vector<std::string>& sets, const std::string& controller) {
+  ParamErrors errors;
+  const auto overrides = overrides_of(sets, errors);
+  std::vector<Method> methods;
+  if (controller == "all") {
+    methods.assign(kAllMethods.begin(), kAllMethods.end());
+  } else if (auto m = method_from_key(controller)) {
+    methods.push_back(*m);
+  } else {
+    errors.push_back({"controller", "'" + controller + "'", "must be one of db, pb, im, all"});
+  }
+  const auto loaded = yaml::ScenarioSource::from_file(scenario).load(overrides);
+  errors.insert(errors.end(), loaded.errors.begin(), loaded.errors.end());
+  if (!errors.empty()) fail(errors);
+
+  py::list runs;
+  for (Method m : methods) {
+    SimulationResult<2, 2> r;
+    {
+      py::gil_scoped_release release;
+      r = run_planar(loaded.scenario, m);
+    }
+    const auto n = static_cast<py::ssize_t>(r.samples.size());
+    auto series = [&](auto get, int width) {
+      py::array_t<double> a({n, static_cast<py::ssize_t>(width)});
+      auto v = a.template mutable_unchecked<2>();
+      for (py::ssize_t i = 0; i < n; ++i) {
+        const Eigen::VectorXd x = get(r.samples[static_cast<std::size_t>(i)]);
+        for (int j = 0; j < width; ++j) v(i, j) = x(j);
+      }
+      return a;
+    };
+    py::array_t<double> t(n);
+    py::array_t<bool> contact(n);
+    auto tv = t.mutable_unchecked<1>();
+    auto cv = contact.mutable_unchecked<1>();
+    for (py::ssize_t i = 0; i < n; ++i) {
+      tv(i) = r.samples[static_cast<std::size_t>(i)].t;
+      cv(i) = r.samples[static_cast<std::size_t>(i)].in_contact;
+    }
+    using S = SimulationSample<2, 2>;
+    py::dict run;
+    run["method"] = std::string(method_name(m));
+    run["key"] = std::string(method_key(m));
+    run["metrics_json"] = io::to_json(r.metrics).dump();
+    run["t"] = t;
+    run["q"] = series([](const S& s) { return Eigen::VectorXd(s.q); }, 2);
+    run["qdot"] = series([](const S& s) { return Eigen::VectorXd(s.qdot); }, 2);
+    run["x"] = series([](const S& s) { return Eigen::VectorXd(s.x); }, 2);
+    run["xdot"] = series([](const S& s) { return Eigen::VectorXd(s.xdot); }, 2);
+    run["x_model"] = series([](const S& s) { return Eigen::VectorXd(s.x_model); }, 2);
+    run["x0"] = series([](const S& s) { return Eigen::VectorXd(s.x0); }, 2);
+    run["force"] = series([](const S& s) { return Eigen::VectorXd(s.force); }, 2);
+    run["force_measured"] = series([](const S& s) { return Eigen::VectorXd(s.force_measured); }, 2);
+    run["tau"] = series([](const S& s) { return Eigen::VectorXd(s.tau); }, 2);
+    run["reference"] = series([](const S& s) { return Eigen::VectorXd(s.reference); }, 2);
+    run["in_contact"] = contact;
+    runs.append(run);
+  }
+  return runs;
+}
+
+std::string scenario_yaml(const std::string& scenario, const std::vector<std::string>& sets) {
+  ParamErrors errors;
+  const auto overrides = overrides_of(sets, errors);
+  const auto loaded = yaml::ScenarioSource::from_file(scenario).load(overrides);
+  errors.insert(errors.end(), loaded.errors.begin(), loaded.errors.end());
+  if (!errors.empty()) fail(errors);
+  return yaml::to_yaml(loaded.scenario);
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_impctl, m) {
+  m.doc() = "impctl's C++ core; use the impctl package, not this module";
+  py::register_exception<ConfigError>(m, "ConfigError", PyExc_ValueError);
+  m.attr("__version__") = kVersion;
+  m.attr("git_commit") = kGitCommit;
+  m.def("analyze_json", &analyze_json, py::arg("config"), py::arg("sets"));
+  m.def("paper_json", [] { return io::paper_json().dump(); });
+  m.def("sweep", &sweep, py::arg("config"), py::arg("sets"), py::arg("name"), py::arg("start"), py::arg("stop"),
+        py::arg("count"));
+  m.def("closed_loop", &closed_loop, py::arg("config"), py::arg("sets"), py::arg("method"));
+  m.def("simulate", &simulate, py::arg("scenario"), py::arg("sets"), py::arg("controller"));
+  m.def("scenario_yaml", &scenario_yaml, py::arg("scenario"), py::arg("sets"));
+}

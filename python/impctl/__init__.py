@@ -1,0 +1,173 @@
+"""impctl: impedance control of robot manipulators, after Valency & Zacksenhouse (2003).
+
+The Python face of the C++ library. It gives the same numbers as the ``impctl`` command line
+(the same code computes both), with time series as numpy arrays.
+
+    import impctl
+    report = impctl.analyze()                                  # the paper's 1-D example
+    report["methods"][2]["controller"]["eigenvalues"]          # IM-IC's pair
+    sweep = impctl.sweep("eps_B", -0.8, 0.8, 161)              # the data of Fig. 2
+    r = impctl.simulate("configs/paper-2d-nominal.yaml", controller="im")
+    r.t, r.x, r.force, r.metrics
+
+Bad input raises :class:`ConfigError`, whose message holds the lines the command line prints,
+each naming the field, its value and the constraint.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from typing import Dict, List, Mapping, Optional, Sequence, Union
+
+import numpy as np
+
+from . import _impctl
+
+__version__ = _impctl.__version__
+git_commit = _impctl.git_commit
+
+Overrides = Union[None, Mapping[str, object], Sequence[str]]
+
+
+class ConfigError(ValueError):
+    """Bad input. ``str(e)`` is what the command line prints; ``e.errors`` lists its lines."""
+
+    def __init__(self, message: str):
+        super().__init__(message)
+        self.errors: List[str] = [line.removeprefix("impctl: error: ") for line in message.splitlines()]
+
+
+def _sets(overrides: Overrides) -> List[str]:
+    """``{"impedance.damping": 400}`` or ``["impedance.damping=400"]`` to KEY=VALUE strings."""
+    if overrides is None:
+        return []
+    if isinstance(overrides, Mapping):
+        out = []
+        for key, value in overrides.items():
+            if isinstance(value, (list, tuple, np.ndarray)):
+                value = "[" + ", ".join(_yaml_value(v) for v in value) + "]"
+            else:
+                value = _yaml_value(value)
+            out.append(f"{key}={value}")
+        return out
+    return [str(s) for s in overrides]
+
+
+def _yaml_value(v: object) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, (list, tuple, np.ndarray)):
+        return "[" + ", ".join(_yaml_value(x) for x in v) + "]"
+    if isinstance(v, float):
+        return repr(v)
+    return str(v)
+
+
+def _call(fn, *args):
+    try:
+        return fn(*args)
+    except _impctl.ConfigError as e:
+        raise ConfigError(str(e)) from None
+
+
+def analyze(config: Optional[str] = None, set: Overrides = None) -> dict:
+    """The 1-D accuracy/robustness analysis (Sec. 3, 4.3): the document of ``impctl analyze --json``.
+
+    Args:
+        config: a YAML file in the layout of ``configs/paper-1d.yaml``; ``None``: the paper's
+            example (Sec. 3.5).
+        set: overrides, ``{"impedance.damping": 400, "robustness.range": [-2, 2]}``.
+
+    Returns:
+        A dict of schema ``impctl.analyze/1`` (docs/analysis-1d.md). For each method, it holds
+        the eigenvalues, the controller pair, the stable intervals of eps_M, eps_B and eps_K, the
+        accuracy figures, and the composed A and B.
+    """
+    return json.loads(_call(_impctl.analyze_json, config or "", _sets(set)))
+
+
+def paper() -> dict:
+    """The paper's printed 1-D numbers beside impctl's: the document of ``impctl paper --json``."""
+    return json.loads(_impctl.paper_json())
+
+
+def sweep(name: str, start: float, stop: float, count: int, config: Optional[str] = None,
+          set: Overrides = None) -> dict:
+    """Eigenvalues of the three methods as one value varies (Fig. 2 is ``sweep("eps_B", -0.8, 0.8, 161)``).
+
+    Args:
+        name: ``eps_M``, ``eps_B``, ``eps_K`` or any numeric config key (``im.integration_step``).
+        start, stop, count: ``count`` values from ``start`` to ``stop``, both included.
+
+    Returns:
+        ``values`` (count,), ``methods`` (["DB-IC", "PB-IC", "IM-IC"]), ``eigenvalues``
+        (count, 3, 4) complex, the model's pair first and then the controller's (as in the CSV
+        of ``--sweep``), and ``max_real`` (count, 3).
+    """
+    return _call(_impctl.sweep, config or "", _sets(set), name, float(start), float(stop), int(count))
+
+
+def closed_loop(method: str, config: Optional[str] = None, set: Overrides = None):
+    """A (4 x 4) and B (4 x 3) of a 1-D closed loop, X = [x_m, x_p, xdot_m, xdot_p], V = [x_0, xdot_0, F_int].
+
+    Args:
+        method: ``"db"``, ``"pb"`` or ``"im"``.
+    """
+    return _call(_impctl.closed_loop, config or "", _sets(set), method)
+
+
+@dataclass
+class SimulationResult:
+    """One controller's run of a planar scenario; arrays have one row per control sample."""
+
+    method: str                  #: "DB-IC", "PB-IC" or "IM-IC"
+    key: str                     #: "db", "pb" or "im"
+    metrics: dict                #: as in ``impctl simulate --json`` (docs/simulation.md)
+    t: np.ndarray                #: (n,) [s]
+    q: np.ndarray                #: (n, 2) [rad]
+    qdot: np.ndarray             #: (n, 2) [rad/s]
+    x: np.ndarray                #: (n, 2) end effector [m]
+    xdot: np.ndarray             #: (n, 2) [m/s]
+    x_model: np.ndarray          #: (n, 2) the ideal impedance against the same wall [m]
+    x0: np.ndarray               #: (n, 2) the virtual trajectory [m]
+    force: np.ndarray            #: (n, 2) true F_int, on the wall [N]
+    force_measured: np.ndarray   #: (n, 2) as the controller saw it [N]
+    tau: np.ndarray              #: (n, 2) applied torque [N m]
+    reference: np.ndarray        #: (n, 2) the controller's task reference (NaN for DB-IC) [m]
+    in_contact: np.ndarray       #: (n,) bool
+
+    @property
+    def impedance_error(self) -> np.ndarray:
+        """|x - x_model| per sample [m]."""
+        return np.linalg.norm(self.x - self.x_model, axis=1)
+
+
+def simulate(scenario: str, controller: str = "all", set: Overrides = None):
+    """The planar contact task of Sec. 5 (Figs. 4-9).
+
+    Args:
+        scenario: a scenario YAML (``configs/paper-2d-*.yaml``).
+        controller: ``"db"``, ``"pb"``, ``"im"``, or ``"all"``.
+        set: overrides, ``{"wall.stiffness": 2e5, "robot.end_mass": 8}``.
+
+    Returns:
+        A :class:`SimulationResult`, or for ``"all"`` a list of three (DB-IC, PB-IC, IM-IC).
+    """
+    runs = _call(_impctl.simulate, scenario, _sets(set), controller)
+    results = []
+    for r in runs:
+        fields = {k: r[k] for k in ("t", "q", "qdot", "x", "xdot", "x_model", "x0", "force", "force_measured",
+                                    "tau", "reference", "in_contact")}
+        results.append(SimulationResult(method=r["method"], key=r["key"], metrics=json.loads(r["metrics_json"]),
+                                        **fields))
+    return results if controller == "all" else results[0]
+
+
+def scenario_yaml(scenario: str, set: Overrides = None) -> str:
+    """The resolved scenario (every key) as YAML, as ``impctl simulate --print-config`` prints it."""
+    return _call(_impctl.scenario_yaml, scenario, _sets(set))
+
+
+__all__ = ["ConfigError", "SimulationResult", "analyze", "closed_loop", "paper", "scenario_yaml", "simulate",
+           "sweep", "__version__", "git_commit"]

@@ -1,0 +1,126 @@
+"""The Python package against the command line: the same inputs give the same values."""
+
+import csv
+import io
+import json
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+import impctl
+
+CLI = os.environ["IMPCTL_CLI"]
+SOURCE = os.environ["IMPCTL_SOURCE_DIR"]
+
+
+def cli(*args):
+    out = subprocess.run([CLI, *args], cwd=SOURCE, capture_output=True, text=True, check=True)
+    return out.stdout
+
+
+def config(name):
+    return os.path.join(SOURCE, "configs", name)
+
+
+def test_analyze_equals_the_cli_json():
+    assert impctl.analyze()["methods"] == json.loads(cli("analyze", "--json"))["methods"]
+    mine = impctl.analyze(config("paper-1d.yaml"), set={"impedance.damping": 400, "errors.eps_M": 0.5})
+    theirs = json.loads(cli("analyze", "--json", "--config", config("paper-1d.yaml"), "--set",
+                            "impedance.damping=400", "--set", "errors.eps_M=0.5"))
+    assert mine["methods"] == theirs["methods"]
+    assert mine["config"] == theirs["config"]
+
+
+def test_analyze_values_of_the_paper():
+    r = impctl.analyze()
+    db, pb, im = r["methods"]
+    assert db["controller"]["eigenvalues"][0] == pytest.approx([-35.0 / 6.0, 9.0905934288631], abs=1e-9)
+    assert pb["robustness"]["eps_B"]["upper"] == pytest.approx(46.0 / (1400.0 / 7.5 / 2.0), abs=1e-12)
+    assert im["robustness"]["eps_B"]["upper_end"] == "stability_lost"
+
+
+def test_paper_equals_the_cli():
+    assert impctl.paper()["rows"] == json.loads(cli("paper", "--json"))["rows"]
+
+
+def test_sweep_equals_the_cli_csv():
+    s = impctl.sweep("eps_B", -0.8, 0.8, 11)
+    assert s["values"].shape == (11,)
+    assert s["eigenvalues"].shape == (11, 3, 4)
+    assert s["methods"] == ["DB-IC", "PB-IC", "IM-IC"]
+    rows = list(csv.DictReader(io.StringIO(cli("analyze", "--sweep", "eps_B=-0.8:0.8:11"))))
+    assert len(rows) == 33
+    for i, row in enumerate(rows):
+        v, m = divmod(i, 3)
+        assert float(row["eps_B"]) == s["values"][v]
+        assert row["method"] == s["methods"][m]
+        for k in range(4):
+            z = s["eigenvalues"][v, m, k]
+            assert float(row[f"lambda{k + 1}_re"]) == z.real
+            assert float(row[f"lambda{k + 1}_im"]) == z.imag
+        assert float(row["max_real"]) == s["max_real"][v, m]
+
+
+def test_closed_loop_equals_the_json_matrices():
+    a, b = impctl.closed_loop("im")
+    doc = impctl.analyze()["methods"][2]
+    assert a.shape == (4, 4) and b.shape == (4, 3)
+    assert np.array_equal(a, np.array(doc["A"]))
+    assert np.array_equal(b, np.array(doc["B"]))
+
+
+def test_simulate_equals_the_cli_metrics():
+    runs = impctl.simulate(config("paper-2d-double-load.yaml"))
+    theirs = json.loads(cli("simulate", config("paper-2d-double-load.yaml"), "--json"))["runs"]
+    assert [r.method for r in runs] == ["DB-IC", "PB-IC", "IM-IC"]
+    for mine, other in zip(runs, theirs):
+        assert mine.metrics == other["metrics"]
+        assert mine.t.shape == (other["samples"],)
+
+
+def test_simulate_time_series():
+    r = impctl.simulate(config("paper-2d-nominal.yaml"), controller="im", set={"simulation.duration": 1.2})
+    n = r.t.shape[0]
+    assert n == 1201
+    for name in ("q", "qdot", "x", "xdot", "x_model", "x0", "force", "force_measured", "tau", "reference"):
+        assert getattr(r, name).shape == (n, 2), name
+    assert np.allclose(np.diff(r.t), 1e-3)
+    assert r.in_contact.dtype == bool and r.in_contact.any()
+    # the contact force is along the wall's normal only, and never pulls
+    assert np.all(r.force[:, 1] == 0.0) and np.all(r.force[:, 0] >= 0.0)
+    assert r.impedance_error.max() == pytest.approx(r.metrics["peak_impedance_error"], rel=1e-12)
+    # DB-IC has no task reference
+    db = impctl.simulate(config("paper-2d-nominal.yaml"), controller="db", set={"simulation.duration": 0.2})
+    assert np.isnan(db.reference).all()
+
+
+@pytest.mark.parametrize("call, field", [
+    (lambda: impctl.analyze(set={"plant.mass": -1}), "plant.mass = -1"),
+    (lambda: impctl.analyze(set=["impedance.dampng=3"]), "did you mean impedance.damping?"),
+    (lambda: impctl.analyze("/nonexistent.yaml"), "--config = '/nonexistent.yaml'"),
+    (lambda: impctl.sweep("eps_Q", 0, 1, 3), "sweep"),
+    (lambda: impctl.sweep("plant.mass", -1, 1, 3), "plant.mass = -1"),
+    (lambda: impctl.closed_loop("xx"), "method = 'xx'"),
+    (lambda: impctl.simulate(config("paper-2d-nominal.yaml"), controller="xx"), "controller = 'xx'"),
+    (lambda: impctl.simulate(config("paper-2d-nominal.yaml"), set={"wall.stifness": 1}), "did you mean wall.stiffness?"),
+    (lambda: impctl.simulate(config("paper-2d-nominal.yaml"), set={"impedance.mass": [[1, 2], [2, 1]]}), "impedance.mass"),
+    (lambda: impctl.simulate("/nonexistent.yaml"), "scenario = '/nonexistent.yaml'"),
+])
+def test_bad_input_raises_with_the_field_named(call, field):
+    with pytest.raises(impctl.ConfigError) as e:
+        call()
+    assert field in str(e.value)
+    assert all(line.startswith("impctl: error: ") for line in str(e.value).splitlines())
+    assert isinstance(e.value, ValueError)
+
+
+def test_same_message_as_the_cli():
+    out = subprocess.run([CLI, "analyze", "--set", "plant.mass=-1", "--set", "im.integration_step=0"], cwd=SOURCE,
+                         capture_output=True, text=True)
+    assert out.returncode == 2
+    with pytest.raises(impctl.ConfigError) as e:
+        impctl.analyze(set={"plant.mass": -1, "im.integration_step": 0})
+    assert str(e.value) == out.stderr.strip()
+    assert len(e.value.errors) == 2
