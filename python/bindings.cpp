@@ -168,6 +168,7 @@ py::list simulate(const std::string& scenario, const std::vector<std::string>& s
     run["x_model"] = series([](const S& s) { return Eigen::VectorXd(s.x_model); }, 2);
     run["x0"] = series([](const S& s) { return Eigen::VectorXd(s.x0); }, 2);
     run["force"] = series([](const S& s) { return Eigen::VectorXd(s.force); }, 2);
+    run["force_model"] = series([](const S& s) { return Eigen::VectorXd(s.force_model); }, 2);
     run["force_measured"] = series([](const S& s) { return Eigen::VectorXd(s.force_measured); }, 2);
     run["tau"] = series([](const S& s) { return Eigen::VectorXd(s.tau); }, 2);
     run["reference"] = series([](const S& s) { return Eigen::VectorXd(s.reference); }, 2);

@@ -26,4 +26,8 @@ echo
 echo "impctl: the experiments of docs/reproduction.md"
 tools/reproduction-experiments.sh "$impctl" | tee "$out/reproduction-experiments.txt"
 echo
+echo "impctl: the report (python3 -m impctl.report)"
+PYTHONPATH="$(dirname "$impctl")/../../python" /usr/bin/python3 -m impctl.report --out "$out/report"
+echo
 echo "impctl: everything is in $out/ (paper-1d-*, analysis-1d.*, fig2-eps_B-sweep.csv, paper-2d-*.{txt,json,csv}, reproduction-experiments.txt)"
+echo "impctl: open the report: $out/report/index.html"

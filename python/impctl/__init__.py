@@ -132,6 +132,7 @@ class SimulationResult:
     x_model: np.ndarray          #: (n, 2) the ideal impedance against the same wall [m]
     x0: np.ndarray               #: (n, 2) the virtual trajectory [m]
     force: np.ndarray            #: (n, 2) true F_int, on the wall [N]
+    force_model: np.ndarray      #: (n, 2) the ideal impedance's F_int against the same wall [N]
     force_measured: np.ndarray   #: (n, 2) as the controller saw it [N]
     tau: np.ndarray              #: (n, 2) applied torque [N m]
     reference: np.ndarray        #: (n, 2) the controller's task reference (NaN for DB-IC) [m]
@@ -157,7 +158,7 @@ def simulate(scenario: str, controller: str = "all", set: Overrides = None):
     runs = _call(_impctl.simulate, scenario, _sets(set), controller)
     results = []
     for r in runs:
-        fields = {k: r[k] for k in ("t", "q", "qdot", "x", "xdot", "x_model", "x0", "force", "force_measured",
+        fields = {k: r[k] for k in ("t", "q", "qdot", "x", "xdot", "x_model", "x0", "force", "force_model", "force_measured",
                                     "tau", "reference", "in_contact")}
         results.append(SimulationResult(method=r["method"], key=r["key"], metrics=json.loads(r["metrics_json"]),
                                         **fields))

@@ -57,6 +57,7 @@ struct SimulationSample {
   Eigen::Matrix<double, Nx, 1> x_model, xdot_model;  ///< the ideal reference
   Eigen::Matrix<double, Nx, 1> x0;               ///< the virtual trajectory
   Eigen::Matrix<double, Nx, 1> force;            ///< true F_int [N]
+  Eigen::Matrix<double, Nx, 1> force_model;      ///< the ideal reference's F_int [N]
   Eigen::Matrix<double, Nx, 1> force_measured;   ///< as the controller saw it [N]
   Eigen::Matrix<double, Nq, 1> tau;              ///< applied torque [N m]
   Eigen::Matrix<double, Nx, 1> reference;        ///< the controller's task reference (NaN for DB-IC)
@@ -143,6 +144,7 @@ class Simulation {
       sample.reference = out.x_d;
       sample.x_model = xm;
       sample.xdot_model = xdm;
+      sample.force_model = wall_.force(xm, xdm);
       sample.in_contact = wall_.in_contact(sample.x);
       sample.x0_inside = wall_.in_contact(x0);
       const bool finite = q.allFinite() && qdot.allFinite() && tau.allFinite();
@@ -224,7 +226,7 @@ class Simulation {
       m.peak_impedance_error = std::max(m.peak_impedance_error, e);
       m.peak_force = std::max(m.peak_force, s.force.norm());
       const bool model_contact = wall_.in_contact(s.x_model);
-      m.model_peak_force = std::max(m.model_peak_force, wall_.force(s.x_model, s.xdot_model).norm());
+      m.model_peak_force = std::max(m.model_peak_force, s.force_model.norm());
       if (!s.x0_inside) {
         robot_touched = model_touched = false;
         if (i > 0 && samples[i - 1].x0_inside) phase_ends.push_back(i);
@@ -247,7 +249,7 @@ class Simulation {
       while (start > 0 && samples[start - 1].x0_inside) --start;
       for (std::size_t i = end - (end - start) / 4; i < end; ++i) {
         force_sum += samples[i].force.norm();
-        model_sum += wall_.force(samples[i].x_model, samples[i].xdot_model).norm();
+        model_sum += samples[i].force_model.norm();
         ++count;
       }
     }

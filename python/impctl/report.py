@@ -1,0 +1,434 @@
+"""The reproduction report: every result of Valency & Zacksenhouse (2003) beside impctl's.
+
+    python3 -m impctl.report --out out/report [--quick]
+
+The report is `index.html`, with its figures (PNG and SVG) beside it and no network use. Every
+number in it comes from this run, through the same library as the `impctl` command line. The
+numbers in the tables are also written to `report.json`, which the tests compare with the
+command line's JSON.
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime
+import html
+import json
+import os
+import re
+import sys
+import time
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+import impctl  # noqa: E402
+
+METHODS = ["DB-IC", "PB-IC", "IM-IC"]
+COLORS = {"DB-IC": "#d62728", "PB-IC": "#1f77b4", "IM-IC": "#2ca02c", "model": "#555555"}
+
+
+def _source_dir() -> str:
+    here = os.path.dirname(os.path.abspath(__file__))
+    for candidate in (os.environ.get("IMPCTL_SOURCE_DIR", ""), os.getcwd(), os.path.join(here, "..", "..", "..")):
+        if candidate and os.path.isfile(os.path.join(candidate, "configs", "paper-2d-nominal.yaml")):
+            return os.path.abspath(candidate)
+    raise SystemExit("impctl.report: cannot find configs/paper-2d-nominal.yaml; run from the repository root "
+                     "or set IMPCTL_SOURCE_DIR")
+
+
+class Report:
+    def __init__(self, out_dir: str, quick: bool):
+        self.out = out_dir
+        self.quick = quick
+        self.src = _source_dir()
+        self.sections: list[str] = []
+        self.figures: list[str] = []
+        self.data: dict = {}
+        self.started = time.monotonic()
+
+    # helpers ------------------------------------------------------------------------------
+    def config(self, name: str) -> str:
+        return os.path.join(self.src, "configs", name)
+
+    def progress(self, what: str) -> None:
+        print(f"impctl report: {what} ({time.monotonic() - self.started:.1f} s)", flush=True)
+
+    def figure(self, fig, name: str, caption: str) -> None:
+        for ext in ("png", "svg"):
+            fig.savefig(os.path.join(self.out, f"{name}.{ext}"), dpi=120, bbox_inches="tight")
+        plt.close(fig)
+        self.figures += [f"{name}.png", f"{name}.svg"]
+        self.sections.append(
+            f'<figure><img src="{name}.png" alt="{html.escape(caption)}">'
+            f'<figcaption>{html.escape(caption)} (<a href="{name}.svg">SVG</a>)</figcaption></figure>')
+
+    def table(self, header: list[str], rows: list[list[object]], cls: str = "") -> None:
+        head = "".join(f"<th>{html.escape(str(h))}</th>" for h in header)
+        body = "".join("<tr>" + "".join(f"<td>{html.escape(str(c))}</td>" for c in row) + "</tr>" for row in rows)
+        self.sections.append(f'<table class="{cls}"><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>')
+
+    def heading(self, text: str, level: int = 2) -> None:
+        self.sections.append(f"<h{level}>{html.escape(text)}</h{level}>")
+
+    def para(self, text: str) -> None:
+        self.sections.append(f"<p>{text}</p>")
+
+    # the 1-D analysis -----------------------------------------------------------------------
+    def one_d(self) -> None:
+        self.progress("the 1-D analysis")
+        self.heading("1. The linear one-dimensional analysis (Sec. 3, 4.3)")
+        paper = impctl.paper()
+        self.data["paper"] = paper["rows"]
+        self.heading("Table 1, Eqs. 11-15 and 24: the paper against impctl", 3)
+        self.para("<i>agrees</i>: impctl's value rounds to the digits the paper prints. The Eq. 24 variants "
+                  "show what each reading of the paper gives (see the errata).")
+        self.table(["source", "quantity", "paper", "impctl", "agrees", "note"],
+                   [[r["source"], r["quantity"], r["paper"], r["impctl"],
+                     "-" if r["agrees"] is None else ("yes" if r["agrees"] else "NO"), r["note"]]
+                    for r in paper["rows"]])
+
+        report = impctl.analyze()
+        self.data["analyze"] = report
+        self.heading("Stable intervals of each model error alone", 3)
+        rows = []
+        for m in report["methods"]:
+            cells = [m["method"]]
+            for axis in ("eps_M", "eps_B", "eps_K"):
+                iv = m["robustness"][axis]
+                lo = ("(" if iv["lower_end"] != "search_range" else "[") + f"{iv['lower']:.4f}"
+                hi = f"{iv['upper']:.4f}" + (")" if iv["upper_end"] != "search_range" else "]")
+                cells.append(f"{lo}, {hi}")
+            cells.append(f"{m['accuracy']['eigen_distance']:.3f}")
+            rows.append(cells)
+        self.table(["method", "eps_M", "eps_B", "eps_K", "|λ0 − λm| [1/s]"], rows)
+        self.para("( or ): stability is lost there (for ε<sub>M</sub>, −1: the estimated mass reaches zero); "
+                  "[ or ]: the end of the search range [−5, 5]. Closed form; a bisection on the numerical "
+                  "eigenvalues agrees to 1e-9 (tests/test_robustness.cpp).")
+
+        # Table 2: closed form against the eigenvalues of the composed loops
+        self.heading("Table 2 checked", 3)
+        plant = report["config"]["plant"]
+        zp, wp = plant["zeta"], plant["omega"]
+        rows = []
+        checks = []
+        for eps in (-0.5, 0.3):
+            for axis in ("eps_M", "eps_B", "eps_K"):
+                perturbed = impctl.analyze(set={f"errors.{axis}": eps})
+                for nominal, m in zip(report["methods"], perturbed["methods"]):
+                    z0, w0 = nominal["controller"]["zeta"], nominal["controller"]["omega"]
+                    if axis == "eps_M":
+                        zeta, w2 = np.sqrt(1 + eps) * z0, (1 + eps) * w0 ** 2
+                    elif axis == "eps_B":
+                        zeta, w2 = (1 - zp * wp / (z0 * w0) * eps) * z0, w0 ** 2
+                    else:
+                        ratio = 1 - wp ** 2 / w0 ** 2 * eps
+                        w2 = ratio * w0 ** 2
+                        zeta = z0 / np.sqrt(ratio) if ratio > 0 else float("nan")
+                    got_z, got_w2 = m["controller"]["zeta"], m["controller"]["omega_sq"]
+                    ok = abs(got_w2 - w2) <= 1e-9 * max(1, abs(w2)) and (
+                        got_z is None or np.isnan(zeta) or abs(got_z - zeta) <= 1e-9 * max(1, abs(zeta)))
+                    checks.append(ok)
+                    rows.append([f"{axis} = {eps}", m["method"], f"{zeta:.6f}", "-" if got_z is None else f"{got_z:.6f}",
+                                 f"{w2:.4f}", f"{got_w2:.4f}", "yes" if ok else "NO"])
+        self.data["table2_all_agree"] = all(checks)
+        self.table(["error", "method", "ζ (Table 2)", "ζ (eigenvalues)", "ω² (Table 2)", "ω² (eigenvalues)", "agree"],
+                   rows)
+
+        self.heading("Errata", 3)
+        errata = self.errata()
+        self.data["errata"] = errata
+        self.sections.append("<ul>" + "".join(f"<li>{html.escape(e)}</li>" for e in errata) + "</ul>")
+        self.para("The corrected forms and the reasons are in docs/paper-errata.md.")
+
+        # Fig. 2
+        self.progress("Fig. 2")
+        n = 41 if self.quick else 161
+        sweep = impctl.sweep("eps_B", -0.8, 0.8, n)
+        self.data["fig2"] = {"values": sweep["values"].tolist(), "count": n}
+        fig, ax = plt.subplots(figsize=(7.5, 5))
+        ax.axvline(0.0, color="k", lw=0.8)
+        ax.text(1.0, 0.97, "stability boundary", rotation=90, va="top", ha="left", fontsize=8,
+                transform=ax.get_xaxis_transform())
+        nominal_index = int(np.argmin(np.abs(sweep["values"])))
+        for k, m in enumerate(sweep["methods"]):
+            z = sweep["eigenvalues"][:, k, 2:]  # the controller pair
+            for j in range(2):
+                ax.plot(z[:, j].real, z[:, j].imag, "-", color=COLORS[m], lw=1.5, label=m if j == 0 else None)
+            ax.plot(z[nominal_index].real, z[nominal_index].imag, "s", color=COLORS[m], ms=8, mfc="none", mew=2)
+        zm = sweep["eigenvalues"][nominal_index, 0, :2]
+        ax.plot(zm.real, zm.imag, "x", color=COLORS["model"], ms=9, mew=2, label="desired impedance (Eq. 9)")
+        ax.set_xlim(-120, 30)
+        ax.set_ylim(-70, 70)
+        ax.set_xlabel("real part [1/s]")
+        ax.set_ylabel("imaginary part [1/s]")
+        ax.set_title("Fig. 2 redrawn: the controller's eigenvalues as ε_B sweeps [−0.8, 0.8]")
+        ax.legend(loc="lower left", fontsize=8)
+        ax.grid(alpha=0.3)
+        self.figure(fig, "fig2-eigenvalue-loci",
+                    f"Fig. 2: the controller pair of each method as the damping error ε_B sweeps [−0.8, 0.8] "
+                    f"({n} values); squares: ε_B = 0. Right of the vertical line the loop is unstable. The "
+                    f"left branches leave the plot (real roots down to about −220 1/s for PB-IC).")
+
+    def wall_x(self, scenario: str) -> float:
+        # the wall's point, from the resolved scenario (its normal is +x in every shipped scenario)
+        text = self.data["scenario_yaml"][scenario]
+        wall = text[text.index("\nwall:"):]
+        return float(re.search(r"point: \[([^,\]]+)", wall).group(1))
+
+    def errata(self) -> list[str]:
+        path = os.path.join(self.src, "docs", "paper-errata.md")
+        with open(path, encoding="utf-8") as f:
+            text = f.read()
+        return [re.sub(r"[*`]", "", m) for m in re.findall(r"^\*\*(E\d+\.[^*]+)\*\*", text, flags=re.M)]
+
+    # the 2-D simulations --------------------------------------------------------------------
+    def two_d(self) -> None:
+        self.heading("2. The planar contact task (Sec. 5, Figs. 4-9)")
+        self.para("The arm of Eq. 25 against a wall, each controller with its own model of the arm, beside the "
+                  "ideal impedance against the same wall (the model trajectory of Fig. 5). impctl's choices for "
+                  "what the paper leaves open, and the experiments behind the variant scenarios, are in "
+                  "docs/reproduction.md.")
+        quick = {"simulation.duration": 2.1} if self.quick else None
+        scenarios = ["paper-2d-nominal.yaml", "paper-2d-double-load.yaml", "paper-2d-double-stiffness.yaml",
+                     "paper-2d-double-load-fast-approach.yaml", "paper-2d-double-stiffness-servo.yaml"]
+        runs = {}
+        for s in scenarios:
+            self.progress(f"simulating {s}")
+            runs[s] = {r.method: r for r in impctl.simulate(self.config(s), set=quick)}
+        self.data["scenarios"] = {s: {m: r.metrics for m, r in rs.items()} for s, rs in runs.items()}
+        self.data["scenario_yaml"] = {s: impctl.scenario_yaml(self.config(s), set=quick) for s in scenarios}
+
+        claims = [
+            ("Fig. 5", "the model keeps contact and settles on the force", "paper-2d-nominal.yaml", "model",
+             lambda m: m["model_contact_losses"] == 0),
+            ("Fig. 6", "IM-IC, double load: slight deviation, keeps contact", "paper-2d-double-load-fast-approach.yaml",
+             "IM-IC", lambda m: m["contact_losses"] == 0),
+            ("Fig. 7", "DB-IC, double load: loses contact for a while", "paper-2d-double-load-fast-approach.yaml",
+             "DB-IC", lambda m: m["contact_losses"] > 0),
+            ("Fig. 8", "IM-IC, double stiffness: keeps contact", "paper-2d-double-stiffness.yaml", "IM-IC",
+             lambda m: m["contact_losses"] == 0),
+            ("Fig. 9", "PB-IC, double stiffness: contact instability", "paper-2d-double-stiffness-servo.yaml",
+             "PB-IC", lambda m: m["contact_losses"] >= 2),
+        ]
+        as_printed = {"Fig. 6": "paper-2d-double-load.yaml", "Fig. 7": "paper-2d-double-load.yaml",
+                      "Fig. 9": "paper-2d-double-stiffness.yaml"}
+        rows = []
+        claim_data = []
+        for fig, text, scenario, method, holds in claims:
+            metrics = runs[scenario]["DB-IC" if method == "model" else method].metrics
+            printed = as_printed.get(fig, scenario)
+            printed_metrics = runs[printed]["DB-IC" if method == "model" else method].metrics
+            ok_printed = holds(printed_metrics)
+            ok = holds(metrics)
+            verdict = "reproduced" if ok_printed else ("reproduced with the variant" if ok else "not reproduced")
+            losses = metrics["model_contact_losses"] if method == "model" else metrics["contact_losses"]
+            rows.append([fig, text, method, printed, "yes" if ok_printed else "no", scenario, losses,
+                         f"{1e3 * metrics['rms_impedance_error']:.3f}", f"{metrics['peak_force']:.1f}", verdict])
+            claim_data.append({"figure": fig, "method": method, "as_printed_scenario": printed,
+                               "holds_as_printed": ok_printed, "scenario": scenario, "holds": ok,
+                               "contact_losses": losses, "rms_impedance_error": metrics["rms_impedance_error"],
+                               "peak_force": metrics["peak_force"]})
+        self.data["claims"] = claim_data
+        self.heading("The claims", 3)
+        self.table(["figure", "the paper says", "method", "scenario as printed", "holds", "scenario that shows it",
+                    "contact losses", "rms error [mm]", "peak force [N]", "verdict"], rows)
+
+        self.heading("Metrics of every scenario", 3)
+        rows = []
+        for s in scenarios:
+            for m in METHODS:
+                x = runs[s][m].metrics
+                rows.append([s, m, f"{1e3 * x['rms_impedance_error']:.3f}", f"{1e3 * x['peak_impedance_error']:.3f}",
+                             x["contact_losses"], f"{x['time_out_of_contact']:.3f}", f"{x['peak_force']:.1f}",
+                             f"{x['steady_force']:.1f}", x["status"]])
+        self.table(["scenario", "method", "rms err [mm]", "peak err [mm]", "losses", "time out [s]", "peak F [N]",
+                    "steady F [N]", "status"], rows)
+
+        self.progress("Figs. 5-9")
+        figs = [
+            ("fig5-model", "Fig. 5: the model trajectory", "paper-2d-nominal.yaml", ["model"]),
+            ("fig6-imic-double-load", "Fig. 6: IM-IC, double load (variant: 10 cm approach, Δt = 10 ms)",
+             "paper-2d-double-load-fast-approach.yaml", ["IM-IC"]),
+            ("fig7-dbic-double-load", "Fig. 7: DB-IC, double load (variant: 10 cm approach)",
+             "paper-2d-double-load-fast-approach.yaml", ["DB-IC"]),
+            ("fig7-as-printed", "Fig. 7 as printed: DB-IC, double load, the chosen approach",
+             "paper-2d-double-load.yaml", ["DB-IC"]),
+            ("fig8-imic-double-stiffness", "Fig. 8: IM-IC, double wall stiffness", "paper-2d-double-stiffness.yaml",
+             ["IM-IC"]),
+            ("fig9-pbic-double-stiffness", "Fig. 9: PB-IC, double wall stiffness (variant: no acceleration feed-forward)",
+             "paper-2d-double-stiffness-servo.yaml", ["PB-IC"]),
+            ("fig9-as-printed", "Fig. 9 as printed: PB-IC with Eq. 5's feed-forward, double wall stiffness",
+             "paper-2d-double-stiffness.yaml", ["PB-IC"]),
+        ]
+        for name, title, scenario, methods in figs:
+            self.contact_figure(name, title, scenario, runs[scenario], methods)
+
+    def contact_figure(self, name, title, scenario, runs, methods) -> None:
+        wall_x = self.wall_x(scenario)
+        fig, (ax, af) = plt.subplots(1, 2, figsize=(11, 4.2), gridspec_kw={"width_ratios": [1, 1.6]})
+        ref = runs["DB-IC"]
+        ax.axvspan(wall_x, wall_x + 0.05, color="#dddddd", zorder=0)
+        ax.axvline(wall_x, color="k", lw=1)
+        ax.plot(ref.x0[:, 0], ref.x0[:, 1], ":", color="#999999", lw=1, label="virtual trajectory x₀")
+        ax.plot(ref.x_model[:, 0], ref.x_model[:, 1], "--", color=COLORS["model"], lw=1.5, label="ideal model")
+        af.plot(ref.t, ref.force_model[:, 0], "--", color=COLORS["model"], lw=1.5, label="ideal model")
+        for m in methods:
+            if m == "model":
+                continue
+            r = runs[m]
+            ax.plot(r.x[:, 0], r.x[:, 1], "-", color=COLORS[m], lw=1.2, label=m)
+            af.plot(r.t, r.force[:, 0], "-", color=COLORS[m], lw=1.2, label=m)
+        ax.set_xlim(min(ref.x0[:, 0].min(), ref.x[:, 0].min()) - 0.02, wall_x + 0.03)
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("y [m]")
+        ax.set_title("path (wall shaded)")
+        ax.legend(fontsize=7, loc="upper left")
+        ax.grid(alpha=0.3)
+        af.set_xlabel("time [s]")
+        af.set_ylabel("contact force on the wall [N]")
+        af.set_title("contact force")
+        af.legend(fontsize=7)
+        af.grid(alpha=0.3)
+        fig.suptitle(f"{title}  ({scenario})", fontsize=10)
+        self.figure(fig, name, f"{title}. Left: the end-effector path against the wall (x = 0.5 m); right: the "
+                               f"normal contact force against time. Scenario {scenario}.")
+
+    # the dilemma itself ---------------------------------------------------------------------
+    def trade_off(self) -> None:
+        self.heading("3. What the paper lacks: the trade-off, drawn")
+        self.progress("the trade-off (1-D)")
+        points = {"DB-IC": [], "PB-IC": [], "IM-IC (gains, Δt = 10 ms)": [], "IM-IC (Δt, Eq. 23 gains)": []}
+        base = impctl.analyze()["methods"]
+        points["DB-IC"].append(_robust_accuracy(base[0]))
+        settling = np.geomspace(0.05, 2.0, 8 if self.quick else 25)
+        for ts in settling:
+            w = 4.6 / (0.7 * ts)
+            r = impctl.analyze(set={"pb.p_gain": w * w, "pb.d_gain": 2 * 0.7 * w})["methods"][1]
+            points["PB-IC"].append(_robust_accuracy(r) + (f"t_s = {ts:.2f} s",))
+        for d in np.linspace(0.0, 300.0, 8 if self.quick else 31):
+            r = impctl.analyze(set={"im.d_gain": float(d)})["methods"][2]
+            points["IM-IC (gains, Δt = 10 ms)"].append(_robust_accuracy(r) + (f"D = {d:.0f}",))
+        for dt in np.geomspace(1e-4, 2e-2, 6 if self.quick else 21):
+            r = impctl.analyze(set={"im.integration_step": float(dt)})["methods"][2]
+            points["IM-IC (Δt, Eq. 23 gains)"].append(_robust_accuracy(r) + (f"Δt = {dt:.4f} s",))
+        self.data["trade_off_1d"] = {k: [list(p[:2]) for p in v] for k, v in points.items()}
+        fig, ax = plt.subplots(figsize=(7.5, 5))
+        styles = {"DB-IC": ("*", COLORS["DB-IC"]), "PB-IC": ("o-", COLORS["PB-IC"]),
+                  "IM-IC (gains, Δt = 10 ms)": ("^-", COLORS["IM-IC"]), "IM-IC (Δt, Eq. 23 gains)": ("v--", "#8c564b")}
+        for label, pts in points.items():
+            xs = [p[0] for p in pts]
+            ys = [p[1] for p in pts]
+            style, color = styles[label]
+            ax.plot(xs, ys, style, color=color, ms=12 if label == "DB-IC" else 4, label=label)
+        ax.set_xscale("symlog", linthresh=1.0)
+        ax.set_xlabel("accuracy loss: |λ₀ − λm|, distance of the controller pair from the impedance's [1/s]")
+        ax.set_ylabel("robustness: largest tolerated damping error ε_B")
+        ax.set_title("The accuracy/robustness dilemma, 1-D (Sec. 3.5 plant and impedance)")
+        ax.grid(alpha=0.3, which="both")
+        ax.legend(fontsize=8)
+        self.figure(fig, "trade-off-1d",
+                    "Robustness against accuracy. PB-IC over its settling time t_s (ζ = 0.7, Eq. 13's rule), IM-IC "
+                    "over D_IM (P_IM = 13, Δt = 10 ms) and over Δt (Eq. 23's gains), and DB-IC's single point. "
+                    "Up is more robust, left is more accurate.")
+
+        self.progress("the trade-off (simulation)")
+        loads = np.array([4.0, 6.0, 8.0, 10.0]) if self.quick else np.linspace(2.0, 10.0, 9)
+        quick = {"simulation.duration": 2.1} if self.quick else {}
+        series = {m: [] for m in METHODS}
+        losses = {m: [] for m in METHODS}
+        for load in loads:
+            for r in impctl.simulate(self.config("paper-2d-double-load-fast-approach.yaml"),
+                                     set={**quick, "robot.end_mass": float(load)}):
+                series[r.method].append(1e3 * r.metrics["rms_impedance_error"])
+                losses[r.method].append(r.metrics["contact_losses"])
+        self.data["trade_off_simulation"] = {"true_end_mass": loads.tolist(), "rms_mm": series, "losses": losses}
+        fig, ax = plt.subplots(figsize=(7.5, 4.5))
+        for m in METHODS:
+            ax.plot(loads, series[m], "o-", color=COLORS[m], label=m)
+            for x, y, n in zip(loads, series[m], losses[m]):
+                if n:
+                    ax.annotate(f"{n} lost", (x, y), textcoords="offset points", xytext=(4, 4), fontsize=7,
+                                color=COLORS[m])
+        ax.axvline(4.0, color="k", lw=0.8, ls=":")
+        ax.set_xlabel("true end load [kg] (the controllers believe 4 kg)")
+        ax.set_ylabel("RMS impedance error [mm]")
+        ax.set_title("Impedance error against a model error (paper-2d-double-load-fast-approach.yaml)")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+        self.figure(fig, "trade-off-simulation",
+                    "The same dilemma by simulation: the impedance error of each method as the true load departs "
+                    "from the believed 4 kg; labels count contact losses.")
+
+    # ---------------------------------------------------------------------------------------
+    def write(self) -> str:
+        os.makedirs(self.out, exist_ok=True)
+        self.one_d()
+        self.two_d()
+        self.trade_off()
+        seconds = time.monotonic() - self.started
+        self.data["impctl"] = {"version": impctl.__version__, "commit": impctl.git_commit}
+        self.data["seconds"] = seconds
+        self.data["quick"] = self.quick
+        self.data["figures"] = self.figures
+        params = "".join(f"<details><summary>{html.escape(s)}</summary><pre>{html.escape(y)}</pre></details>"
+                         for s, y in self.data["scenario_yaml"].items())
+        stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+        page = f"""<!doctype html>
+<html lang="en"><head><meta charset="utf-8"><title>impctl: reproduction of Valency &amp; Zacksenhouse (2003)</title>
+<style>
+body {{ font-family: sans-serif; max-width: 1150px; margin: 2em auto; padding: 0 1em; color: #222; }}
+table {{ border-collapse: collapse; margin: 0.5em 0 1.5em; font-size: 0.85em; }}
+th, td {{ border: 1px solid #ccc; padding: 3px 7px; text-align: left; vertical-align: top; }}
+th {{ background: #f0f0f0; }}
+figure {{ margin: 1em 0 2em; }} img {{ max-width: 100%; }} figcaption {{ font-size: 0.85em; color: #444; }}
+pre {{ font-size: 0.75em; background: #f8f8f8; padding: 0.5em; }}
+</style></head><body>
+<h1>impctl: reproduction of "Accuracy/Robustness Dilemma in Impedance Control"</h1>
+<p>Valency &amp; Zacksenhouse, ASME J. Dyn. Sys. Meas. Control, 2003. impctl {html.escape(impctl.__version__)}
+(commit {html.escape(impctl.git_commit)}), written {stamp} in {seconds:.1f} s{' (quick configuration)' if self.quick else ''}.
+Every number on this page comes from this run.</p>
+{''.join(self.sections)}
+<h2>4. Parameters of each scenario</h2>
+{params}
+<p>The 1-D example is configs/paper-1d.yaml (the built-in default). The notation and signs are in docs/notation.md.</p>
+</body></html>
+"""
+        index = os.path.join(self.out, "index.html")
+        tmp = index + ".tmp"
+        with open(tmp, "w", encoding="utf-8") as f:
+            f.write(page)
+        os.replace(tmp, index)
+        with open(os.path.join(self.out, "report.json"), "w", encoding="utf-8") as f:
+            json.dump(self.data, f, indent=1, default=_jsonable)
+        return index
+
+
+def _robust_accuracy(method_doc: dict) -> tuple:
+    iv = method_doc["robustness"]["eps_B"]
+    return (method_doc["accuracy"]["eigen_distance"], iv["upper"])
+
+
+def _jsonable(o):
+    if isinstance(o, np.ndarray):
+        return o.tolist()
+    if isinstance(o, (np.floating, np.integer)):
+        return o.item()
+    raise TypeError(type(o))
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="python3 -m impctl.report", description=__doc__.splitlines()[0])
+    parser.add_argument("--out", default="out/report", help="output folder (default out/report)")
+    parser.add_argument("--quick", action="store_true", help="a shortened configuration (fewer points, shorter runs)")
+    args = parser.parse_args(argv)
+    index = Report(args.out, args.quick).write()
+    print(f"impctl report: {index}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

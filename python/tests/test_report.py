@@ -1,0 +1,95 @@
+"""The report generator on a shortened configuration: the page, its figures, and its numbers
+against the command line's JSON."""
+
+import html
+import json
+import os
+import re
+import shutil
+import struct
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+
+import pytest
+
+CLI = os.environ["IMPCTL_CLI"]
+SOURCE = os.environ["IMPCTL_SOURCE_DIR"]
+
+
+@pytest.fixture(scope="module")
+def report(tmp_path_factory):
+    out = tmp_path_factory.mktemp("report")
+    subprocess.run([sys.executable, "-m", "impctl.report", "--out", str(out), "--quick"], cwd=SOURCE, check=True,
+                   capture_output=True, text=True)
+    with open(out / "report.json", encoding="utf-8") as f:
+        data = json.load(f)
+    with open(out / "index.html", encoding="utf-8") as f:
+        page = f.read()
+    return out, data, page
+
+
+def cli(*args):
+    return json.loads(subprocess.run([CLI, *args], cwd=SOURCE, capture_output=True, text=True, check=True).stdout)
+
+
+def test_every_named_figure_exists_and_is_an_image(report):
+    out, data, page = report
+    named = set(re.findall(r'(?:src|href)="([^"]+\.(?:png|svg))"', page))
+    assert len(named) >= 2 * 10
+    assert named == set(data["figures"])
+    for name in named:
+        path = out / name
+        assert path.is_file(), name
+        if name.endswith(".png"):
+            with open(path, "rb") as f:
+                head = f.read(24)
+            assert head[:8] == b"\x89PNG\r\n\x1a\n", name
+            width, height = struct.unpack(">II", head[16:24])
+            assert width > 300 and height > 200, name
+        else:
+            root = ET.parse(path).getroot()
+            assert root.tag.endswith("svg"), name
+
+
+def test_tables_equal_the_cli_json(report):
+    out, data, page = report
+    assert data["paper"] == cli("paper", "--json")["rows"]
+    assert data["analyze"]["methods"] == cli("analyze", "--json")["methods"]
+    for scenario, runs in data["scenarios"].items():
+        theirs = cli("simulate", os.path.join("configs", scenario), "--json", "--set", "simulation.duration=2.1")
+        for run in theirs["runs"]:
+            assert runs[run["method"]] == run["metrics"], (scenario, run["method"])
+    # and the page shows them
+    for row in data["paper"]:
+        assert html.escape(row["impctl"]) in page
+    db = data["analyze"]["methods"][0]["robustness"]["eps_B"]
+    assert f"{db['upper']:.4f}" in page
+    assert data["table2_all_agree"]
+
+
+def test_claims_and_provenance(report):
+    out, data, page = report
+    claims = {c["figure"]: c for c in data["claims"]}
+    assert set(claims) == {"Fig. 5", "Fig. 6", "Fig. 7", "Fig. 8", "Fig. 9"}
+    assert claims["Fig. 5"]["holds_as_printed"] and claims["Fig. 8"]["holds_as_printed"]
+    assert claims["Fig. 7"]["holds"] and not claims["Fig. 7"]["holds_as_printed"]
+    assert claims["Fig. 9"]["holds"] and not claims["Fig. 9"]["holds_as_printed"]
+    assert data["impctl"]["commit"] in page
+    assert len(data["errata"]) >= 10
+    assert "paper-2d-double-load-fast-approach.yaml" in page
+
+
+def test_headless_browser_screenshot(report, tmp_path):
+    chromium = shutil.which("chromium")
+    if chromium is None:
+        pytest.skip("Chromium is not installed (apt-get install chromium): no screenshot test")
+    out, _, _ = report
+    shot = tmp_path / "report.png"
+    subprocess.run([chromium, "--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+                    "--disable-component-update", "--disable-sync", "--no-first-run",
+                    f"--user-data-dir={tmp_path / 'profile'}", f"--screenshot={shot}", "--window-size=1200,3000",
+                    (out / "index.html").as_uri()], check=True, capture_output=True, timeout=120)
+    with open(shot, "rb") as f:
+        assert f.read(8) == b"\x89PNG\r\n\x1a\n"
+    assert shot.stat().st_size > 20000  # a rendered page, not a blank one
