@@ -51,6 +51,8 @@ if(IMPCTL_BUILD_PYTHON)
   add_subdirectory(python)   # impctl         (the Python package)
 endif()
 
+add_subdirectory(examples)   # short programs that use the library
+
 if(IMPCTL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

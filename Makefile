@@ -7,7 +7,7 @@ SANITIZE := build/sanitize
 OUT     := out
 IMPCTL  := $(RELEASE)/apps/impctl/impctl
 
-.PHONY: all deps build build-sanitize test test-release test-sanitize reproduce clean
+.PHONY: all deps build build-app build-sanitize test test-release test-sanitize reproduce clean
 
 all: build
 
@@ -17,6 +17,11 @@ deps:
 build: deps
 	@cmake -S . -B $(RELEASE) -DCMAKE_BUILD_TYPE=Release >/dev/null
 	@cmake --build $(RELEASE) -j $(JOBS)
+
+# what make reproduce needs: the app and the Python package, not the tests
+build-app: deps
+	@cmake -S . -B $(RELEASE) -DCMAKE_BUILD_TYPE=Release >/dev/null
+	@cmake --build $(RELEASE) -j $(JOBS) --target impctl _impctl
 
 build-sanitize: deps
 	@cmake -S . -B $(SANITIZE) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DIMPCTL_SANITIZE=ON >/dev/null
@@ -31,7 +36,7 @@ test-sanitize: build-sanitize
 
 test: test-release test-sanitize
 
-reproduce: build
+reproduce: build-app
 	@tools/reproduce.sh $(IMPCTL) $(OUT)
 
 clean:

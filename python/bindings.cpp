@@ -115,7 +115,13 @@ py::tuple closed_loop(const std::string& config, const std::vector<std::string>&
   return py::make_tuple(matrix<4, 4>(loop.a), matrix<4, 3>(loop.b));
 }
 
-py::list simulate(const std::string& scenario, const std::vector<std::string>& sets, const std::string& controller) {
+// a path, or (when `is_text`) the YAML/JSON text of a scenario
+yaml::ScenarioSource scenario_source(const std::string& scenario, bool is_text) {
+  return is_text ? yaml::ScenarioSource::from_string(scenario, "<python scenario>") : yaml::ScenarioSource::from_file(scenario);
+}
+
+py::list simulate(const std::string& scenario, bool is_text, const std::vector<std::string>& sets,
+                  const std::string& controller) {
   ParamErrors errors;
   const auto overrides = overrides_of(sets, errors);
   std::vector<Method> methods;
@@ -126,7 +132,7 @@ py::list simulate(const std::string& scenario, const std::vector<std::string>& s
   } else {
     errors.push_back({"controller", "'" + controller + "'", "must be one of db, pb, im, all"});
   }
-  const auto loaded = yaml::ScenarioSource::from_file(scenario).load(overrides);
+  const auto loaded = scenario_source(scenario, is_text).load(overrides);
   errors.insert(errors.end(), loaded.errors.begin(), loaded.errors.end());
   if (!errors.empty()) fail(errors);
 
@@ -178,10 +184,10 @@ py::list simulate(const std::string& scenario, const std::vector<std::string>& s
   return runs;
 }
 
-std::string scenario_yaml(const std::string& scenario, const std::vector<std::string>& sets) {
+std::string scenario_yaml(const std::string& scenario, bool is_text, const std::vector<std::string>& sets) {
   ParamErrors errors;
   const auto overrides = overrides_of(sets, errors);
-  const auto loaded = yaml::ScenarioSource::from_file(scenario).load(overrides);
+  const auto loaded = scenario_source(scenario, is_text).load(overrides);
   errors.insert(errors.end(), loaded.errors.begin(), loaded.errors.end());
   if (!errors.empty()) fail(errors);
   return yaml::to_yaml(loaded.scenario);
@@ -199,6 +205,6 @@ PYBIND11_MODULE(_impctl, m) {
   m.def("sweep", &sweep, py::arg("config"), py::arg("sets"), py::arg("name"), py::arg("start"), py::arg("stop"),
         py::arg("count"));
   m.def("closed_loop", &closed_loop, py::arg("config"), py::arg("sets"), py::arg("method"));
-  m.def("simulate", &simulate, py::arg("scenario"), py::arg("sets"), py::arg("controller"));
-  m.def("scenario_yaml", &scenario_yaml, py::arg("scenario"), py::arg("sets"));
+  m.def("simulate", &simulate, py::arg("scenario"), py::arg("is_text"), py::arg("sets"), py::arg("controller"));
+  m.def("scenario_yaml", &scenario_yaml, py::arg("scenario"), py::arg("is_text"), py::arg("sets"));
 }

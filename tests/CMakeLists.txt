@@ -40,3 +40,8 @@ if(IMPCTL_BUILD_PYTHON)
   set_tests_properties(python.pytest PROPERTIES
     ENVIRONMENT "PYTHONPATH=${IMPCTL_PYTHON_PATH};IMPCTL_CLI=$<TARGET_FILE:impctl>;IMPCTL_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
 endif()
+
+# the examples run, and say what they should (C++ and Python twins give the same numbers)
+add_test(NAME examples.cpp_and_python_twins
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_examples.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:analyze_my_plant>
+                 "${IMPCTL_PYTHON_EXECUTABLE}" "${IMPCTL_PYTHON_PATH}")

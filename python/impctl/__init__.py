@@ -144,18 +144,34 @@ class SimulationResult:
         return np.linalg.norm(self.x - self.x_model, axis=1)
 
 
-def simulate(scenario: str, controller: str = "all", set: Overrides = None):
+Scenario = Union[None, str, Mapping[str, object]]
+
+
+def _scenario(scenario: Scenario):
+    """(text or path, is_text): a dict is sent as JSON, which is YAML; None is the built-in scenario."""
+    if scenario is None:
+        return "", True
+    if isinstance(scenario, Mapping):
+        return json.dumps(scenario, default=lambda o: o.tolist() if isinstance(o, np.ndarray) else str(o)), True
+    return str(scenario), False
+
+
+def simulate(scenario: Scenario = None, controller: str = "all", set: Overrides = None):
     """The planar contact task of Sec. 5 (Figs. 4-9).
 
     Args:
-        scenario: a scenario YAML (``configs/paper-2d-*.yaml``).
+        scenario: a scenario YAML file (``configs/paper-2d-*.yaml``); or a scenario built in
+            Python as a dict of sections, ``{"robot": {"end_mass": 8}, "wall": {"stiffness": 2e5}}``
+            (what it leaves out is the paper's nominal scenario); or ``None``, that nominal
+            scenario itself.
         controller: ``"db"``, ``"pb"``, ``"im"``, or ``"all"``.
         set: overrides, ``{"wall.stiffness": 2e5, "robot.end_mass": 8}``.
 
     Returns:
         A :class:`SimulationResult`, or for ``"all"`` a list of three (DB-IC, PB-IC, IM-IC).
     """
-    runs = _call(_impctl.simulate, scenario, _sets(set), controller)
+    text, is_text = _scenario(scenario)
+    runs = _call(_impctl.simulate, text, is_text, _sets(set), controller)
     results = []
     for r in runs:
         fields = {k: r[k] for k in ("t", "q", "qdot", "x", "xdot", "x_model", "x0", "force", "force_model", "force_measured",
@@ -165,9 +181,10 @@ def simulate(scenario: str, controller: str = "all", set: Overrides = None):
     return results if controller == "all" else results[0]
 
 
-def scenario_yaml(scenario: str, set: Overrides = None) -> str:
+def scenario_yaml(scenario: Scenario = None, set: Overrides = None) -> str:
     """The resolved scenario (every key) as YAML, as ``impctl simulate --print-config`` prints it."""
-    return _call(_impctl.scenario_yaml, scenario, _sets(set))
+    text, is_text = _scenario(scenario)
+    return _call(_impctl.scenario_yaml, text, is_text, _sets(set))
 
 
 __all__ = ["ConfigError", "SimulationResult", "analyze", "closed_loop", "paper", "scenario_yaml", "simulate",

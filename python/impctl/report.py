@@ -302,21 +302,22 @@ class Report:
         self.heading("3. What the paper lacks: the trade-off, drawn")
         self.progress("the trade-off (1-D)")
         points = {"DB-IC": [], "PB-IC": [], "IM-IC (gains, Δt = 10 ms)": [], "IM-IC (Δt, Eq. 23 gains)": []}
-        base = impctl.analyze()["methods"]
+        wide = {"robustness.range": [-5, 50]}
+        base = impctl.analyze(set=wide)["methods"]
         points["DB-IC"].append(_robust_accuracy(base[0]))
         settling = np.geomspace(0.05, 2.0, 8 if self.quick else 25)
         for ts in settling:
             w = 4.6 / (0.7 * ts)
-            r = impctl.analyze(set={"pb.p_gain": w * w, "pb.d_gain": 2 * 0.7 * w})["methods"][1]
+            r = impctl.analyze(set={**wide, "pb.p_gain": w * w, "pb.d_gain": 2 * 0.7 * w})["methods"][1]
             points["PB-IC"].append(_robust_accuracy(r) + (f"t_s = {ts:.2f} s",))
         for d in np.linspace(0.0, 300.0, 8 if self.quick else 31):
-            r = impctl.analyze(set={"im.d_gain": float(d)})["methods"][2]
+            r = impctl.analyze(set={**wide, "im.d_gain": float(d)})["methods"][2]
             points["IM-IC (gains, Δt = 10 ms)"].append(_robust_accuracy(r) + (f"D = {d:.0f}",))
         for dt in np.geomspace(1e-4, 2e-2, 6 if self.quick else 21):
-            r = impctl.analyze(set={"im.integration_step": float(dt)})["methods"][2]
+            r = impctl.analyze(set={**wide, "im.integration_step": float(dt)})["methods"][2]
             points["IM-IC (Δt, Eq. 23 gains)"].append(_robust_accuracy(r) + (f"Δt = {dt:.4f} s",))
-        self.data["trade_off_1d"] = {k: [list(p[:2]) for p in v] for k, v in points.items()}
-        fig, ax = plt.subplots(figsize=(7.5, 5))
+        self.data["trade_off_1d"] = {k: [list(p[:3]) for p in v] for k, v in points.items()}
+        fig, (ax, ak) = plt.subplots(1, 2, figsize=(12, 5))
         styles = {"DB-IC": ("*", COLORS["DB-IC"]), "PB-IC": ("o-", COLORS["PB-IC"]),
                   "IM-IC (gains, Δt = 10 ms)": ("^-", COLORS["IM-IC"]), "IM-IC (Δt, Eq. 23 gains)": ("v--", "#8c564b")}
         for label, pts in points.items():
@@ -324,14 +325,22 @@ class Report:
             ys = [p[1] for p in pts]
             style, color = styles[label]
             ax.plot(xs, ys, style, color=color, ms=12 if label == "DB-IC" else 4, label=label)
-        ax.set_xscale("symlog", linthresh=1.0)
-        ax.set_xlabel("accuracy loss: |λ₀ − λm|, distance of the controller pair from the impedance's [1/s]")
+            ak.plot(xs, [p[2] for p in pts], style, color=color, ms=12 if label == "DB-IC" else 4, label=label)
+        for a in (ax, ak):
+            a.set_xscale("symlog", linthresh=1.0)
+            a.set_xlabel("accuracy loss |λ₀ − λm| [1/s]")
+            a.grid(alpha=0.3, which="both")
+        ak.set_yscale("log")
+        ak.set_ylabel("robustness: largest tolerated stiffness error ε_K")
+        ak.set_title("stiffness error")
         ax.set_ylabel("robustness: largest tolerated damping error ε_B")
-        ax.set_title("The accuracy/robustness dilemma, 1-D (Sec. 3.5 plant and impedance)")
-        ax.grid(alpha=0.3, which="both")
+        ax.set_title("damping error")
         ax.legend(fontsize=8)
+        fig.suptitle("The accuracy/robustness dilemma, 1-D (Sec. 3.5 plant and impedance; |λ₀ − λm|: distance of "
+                     "the controller pair from the impedance's)", fontsize=10)
         self.figure(fig, "trade-off-1d",
-                    "Robustness against accuracy. PB-IC over its settling time t_s (ζ = 0.7, Eq. 13's rule), IM-IC "
+                    "Robustness (the largest damping and stiffness errors each method tolerates; the "
+                    "stiffness search range is widened to [−5, 50]) against accuracy. PB-IC over its settling time t_s (ζ = 0.7, Eq. 13's rule), IM-IC "
                     "over D_IM (P_IM = 13, Δt = 10 ms) and over Δt (Eq. 23's gains), and DB-IC's single point. "
                     "Up is more robust, left is more accurate.")
 
@@ -408,8 +417,8 @@ Every number on this page comes from this run.</p>
 
 
 def _robust_accuracy(method_doc: dict) -> tuple:
-    iv = method_doc["robustness"]["eps_B"]
-    return (method_doc["accuracy"]["eigen_distance"], iv["upper"])
+    return (method_doc["accuracy"]["eigen_distance"], method_doc["robustness"]["eps_B"]["upper"],
+            method_doc["robustness"]["eps_K"]["upper"])
 
 
 def _jsonable(o):

@@ -96,6 +96,17 @@ def test_simulate_time_series():
     assert np.isnan(db.reference).all()
 
 
+def test_a_scenario_built_in_python():
+    built = impctl.simulate({"robot": {"end_mass": 8}, "controller_model": {"end_mass": 4},
+                             "simulation": {"duration": 1.2}}, controller="db")
+    from_file = impctl.simulate(config("paper-2d-double-load.yaml"), controller="db", set={"simulation.duration": 1.2})
+    assert built.metrics == from_file.metrics
+    assert impctl.scenario_yaml(None) == impctl.scenario_yaml(config("paper-2d-nominal.yaml"))
+    with pytest.raises(impctl.ConfigError) as e:
+        impctl.simulate({"wall": {"stifness": 1}})
+    assert "did you mean wall.stiffness?" in str(e.value)
+
+
 @pytest.mark.parametrize("call, field", [
     (lambda: impctl.analyze(set={"plant.mass": -1}), "plant.mass = -1"),
     (lambda: impctl.analyze(set=["impedance.dampng=3"]), "did you mean impedance.damping?"),

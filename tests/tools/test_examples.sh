@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# The examples run; each Python twin prints what its C++ program prints; the plot is written.
+set -euo pipefail
+src=$1 bin=$2 python=${3:-} pythonpath=${4:-}
+cd "$src"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+cpp_analysis=$("$bin/analyze_my_plant")
+echo "$cpp_analysis"
+grep -q "^DB-IC: pair" <<<"$cpp_analysis" && grep -q "^IM-IC: pair" <<<"$cpp_analysis"
+cpp_sim=$("$bin/simulate_contact" "$tmp/run.csv")
+echo "$cpp_sim"
+[[ $(wc -l < "$tmp/run.csv") -eq 4002 ]] || { echo "FAIL: the CSV has $(wc -l < "$tmp/run.csv") lines"; exit 1; }
+
+if [[ -n $python && -n $pythonpath ]]; then
+  py_analysis=$(PYTHONPATH=$pythonpath "$python" examples/analyze_my_plant.py)
+  [[ "$py_analysis" == "$cpp_analysis" ]] || { echo "FAIL: analyze_my_plant.py differs:"; echo "$py_analysis"; exit 1; }
+  py_sim=$(PYTHONPATH=$pythonpath "$python" examples/simulate_contact.py "$tmp/plot.png")
+  [[ "$py_sim" == "$cpp_sim" ]] || { echo "FAIL: simulate_contact.py differs:"; echo "$py_sim"; exit 1; }
+  [[ $(head -c 4 "$tmp/plot.png" | od -An -c | tr -d ' ') == '211PNG' ]] || { echo "FAIL: no PNG plot"; exit 1; }
+fi
+echo ok
