@@ -12,6 +12,7 @@ add_executable(impctl_tests
   test_planar_two_link.cpp
   test_controllers.cpp
   test_scenarios.cpp
+  test_guarded_controller.cpp
 )
 find_package(nlohmann_json 3.10 REQUIRED)
 target_link_libraries(impctl_tests PRIVATE impctl::core impctl::yaml GTest::gtest_main nlohmann_json::nlohmann_json impctl_warnings)

@@ -8,6 +8,7 @@
 #include <new>
 
 #include "impctl/control/db_ic.hpp"
+#include "impctl/control/guarded_controller.hpp"
 #include "impctl/control/im_ic.hpp"
 #include "impctl/control/pb_ic.hpp"
 #include "impctl/sim/planar_scenario.hpp"
@@ -68,7 +69,9 @@ TEST(NoAllocation, ControllerUpdates) {
   const PdInverseDynamicsLoop<2, 2> pb_loop(s.pb_loop), im_loop(s.im_loop);
   PositionBasedController<2, 2> pb(arm, model, trajectory, pb_loop);
   InstantaneousModelController<2, 2> im(arm, model, trajectory, im_loop);
-  ImpedanceController<2, 2>* controllers[] = {&db, &pb, &im};
+  GuardedController<2, 2> guarded_db(db, GuardParams<2>{}), guarded_pb(pb, GuardParams<2>{}),
+      guarded_im(im, GuardParams<2>{});
+  ImpedanceController<2, 2>* controllers[] = {&db, &pb, &im, &guarded_db, &guarded_pb, &guarded_im};
 
   ControllerInput<2, 2> in;
   in.q = Eigen::Vector2d(0.3, 1.4);
@@ -80,8 +83,10 @@ TEST(NoAllocation, ControllerUpdates) {
     c->reset(in);
     for (int k = 0; k < 1000; ++k) {
       in.t = 1e-3 * k;
+      in.q(0) = k == 500 ? std::nan("") : 0.3;  // one bad reading: the guards' fault path too
       c->update(in, out);
     }
+    in.q(0) = 0.3;
     EXPECT_EQ(guard.count(), 0) << method_name(c->method());
     EXPECT_TRUE(out.tau.allFinite());
   }

@@ -1,0 +1,214 @@
+#pragma once
+// A guard around any ImpedanceController: what reaches the robot is finite and within limits,
+// whatever the measurement.
+//
+// Each cycle, in this order:
+//   1. the input: q, qdot, F_int and t finite; |F_int| within the sensor range; t not going back;
+//      the step since the last cycle a whole number n >= 1 of control periods (within
+//      period_tolerance), with n - 1 <= max_missed_cycles; measurement_age <= max_measurement_age;
+//      the same non-zero F_int, bit for bit, for no more than stuck_force_samples cycles.
+//   2. if all passed and no fault is latched: the wrapped controller, whose torque and reference
+//      must be finite.
+//   3. a failed check latches a Fault (its reason) in the same cycle. While latched the output is
+//      the hold: tau = -D_hold qdot (zero where qdot is not finite) and, for the position
+//      interface, the last safe joint reference at rest. Only reset() leaves it.
+//   4. always: |tau_i| <= max_torque_i; |tau_i - tau_i(previous)| <= max_torque_rate_i * period
+//      (from zero torque on the first cycle after reset()); |q_d,i - q_d,i(previous)| <=
+//      max_reference_rate_i * period (on the first cycle, from the configuration at reset()).
+// A valid input whose command is within the limits passes through bit-unchanged. The
+// diagnostics (which limit acted, why a fault) are in the output, never printed.
+// Real-time safe: yes (no allocation, no exceptions, no I/O, no clock: the caller passes t).
+//
+// impctl is a client-side library, not a safety-rated system: this is the behaviour of a good
+// client driver, not a substitute for the robot's own safety layer.
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "impctl/control/controller.hpp"
+
+namespace impctl {
+
+template <int Nq>
+struct GuardParams {
+  using JointVector = Eigen::Matrix<double, Nq, 1>;
+  double control_period = 1e-3;       ///< [s]
+  double period_tolerance = 0.25;     ///< of a period, on each time step
+  int max_missed_cycles = 2;          ///< whole periods that may be skipped between two cycles
+  double max_measurement_age = 5e-3;  ///< [s]
+  double force_range = 1e4;           ///< the sensor's range, on |F_int| [N]
+  int stuck_force_samples = 100;      ///< identical non-zero readings that mean a stuck sensor (0: off)
+  JointVector max_torque = JointVector::Constant(87.0);         ///< [N m] (libfranka's large joints)
+  JointVector max_torque_rate = JointVector::Constant(1000.0);  ///< [N m/s] (libfranka)
+  JointVector max_reference_rate = JointVector::Constant(2.5);  ///< [rad/s], on q_d
+  JointVector hold_damping = JointVector::Constant(10.0);       ///< D_hold [N m s/rad]
+
+  ParamErrors validate(const std::string& prefix = "guard.") const {
+    ParamErrors errors;
+    ParamChecker check(errors);
+    check.positive(prefix + "control_period", control_period, "s");
+    if (!(std::isfinite(period_tolerance) && period_tolerance > 0.0 && period_tolerance < 0.5)) {
+      check.fail(prefix + "period_tolerance", format_number(period_tolerance), "must be a number in (0, 0.5)");
+    }
+    if (max_missed_cycles < 0) check.fail(prefix + "max_missed_cycles", std::to_string(max_missed_cycles), "must be >= 0");
+    check.positive(prefix + "max_measurement_age", max_measurement_age, "s");
+    check.positive(prefix + "force_range", force_range, "N");
+    if (stuck_force_samples < 0) {
+      check.fail(prefix + "stuck_force_samples", std::to_string(stuck_force_samples), "must be >= 0 (0: off)");
+    }
+    const auto positive_vector = [&](const char* name, const JointVector& v, const char* unit) {
+      for (int i = 0; i < Nq; ++i) {
+        if (!(std::isfinite(v(i)) && v(i) > 0.0)) {
+          check.fail(prefix + name + "[" + std::to_string(i) + "]", format_number(v(i)),
+                     std::string("must be a finite number > 0 [") + unit + "]");
+        }
+      }
+    };
+    positive_vector("max_torque", max_torque, "N m");
+    positive_vector("max_torque_rate", max_torque_rate, "N m/s");
+    positive_vector("max_reference_rate", max_reference_rate, "rad/s");
+    for (int i = 0; i < Nq; ++i) {
+      if (!(std::isfinite(hold_damping(i)) && hold_damping(i) >= 0.0)) {
+        check.fail(prefix + "hold_damping[" + std::to_string(i) + "]", format_number(hold_damping(i)),
+                   "must be a finite number >= 0 [N m s/rad]");
+      }
+    }
+    return errors;
+  }
+};
+
+template <int Nq, int Nx>
+class GuardedController final : public ImpedanceController<Nq, Nx> {
+ public:
+  using Input = ControllerInput<Nq, Nx>;
+  using Output = ControllerOutput<Nq, Nx>;
+  using JointVector = Eigen::Matrix<double, Nq, 1>;
+
+  /// Precondition: params.validate() is empty. `inner` must outlive the guard.
+  GuardedController(ImpedanceController<Nq, Nx>& inner, const GuardParams<Nq>& params) : inner_(inner), p_(params) {}
+
+  Method method() const noexcept override { return inner_.method(); }
+  Fault fault() const noexcept { return fault_; }
+
+  /// Activation, or recovery from a fault: clears the fault; the torque-rate limit starts from
+  /// zero torque. The wrapped controller is reset at the measured state when it is finite.
+  void reset(const Input& in) noexcept override {
+    fault_ = Fault::kNone;
+    last_t_ = std::numeric_limits<double>::quiet_NaN();
+    last_tau_.setZero();
+    // the first reference after activation is rate-limited from where the robot is
+    seeded_ = in.q.allFinite();
+    if (seeded_) last_q_d_ = in.q;
+    reference_interface_ = false;
+    stuck_count_ = 0;
+    last_force_.setConstant(std::numeric_limits<double>::quiet_NaN());
+    if (in.q.allFinite() && in.qdot.allFinite() && in.f_int.allFinite()) inner_.reset(in);
+  }
+
+  void update(const Input& in, Output& out) noexcept override {
+    GuardDiagnostics d;
+    Fault found = check_input(in, d);
+    if (fault_ == Fault::kNone && found == Fault::kNone) {
+      inner_.update(in, out);
+      const bool finite = out.tau.allFinite() && (!out.has_reference || (out.q_d.allFinite() && out.qdot_d.allFinite() &&
+                                                                          out.qddot_d.allFinite()));
+      if (!finite) found = Fault::kNonFiniteCommand;
+    }
+    if (fault_ == Fault::kNone && found != Fault::kNone) fault_ = found;  // latch in this cycle
+    if (fault_ != Fault::kNone) hold(in, out);
+    limit(out, d);
+    d.fault = fault_;
+    d.holding = fault_ != Fault::kNone;
+    out.guard = d;
+  }
+
+ private:
+  Fault check_input(const Input& in, GuardDiagnostics& d) noexcept {
+    if (!in.q.allFinite()) return Fault::kNonFiniteJointPosition;
+    if (!in.qdot.allFinite()) return Fault::kNonFiniteJointVelocity;
+    if (!in.f_int.allFinite()) return Fault::kNonFiniteForce;
+    if (!std::isfinite(in.t) || !std::isfinite(in.measurement_age)) return Fault::kNonFiniteTime;
+    if (in.f_int.norm() > p_.force_range) return Fault::kForceOutOfRange;
+    Fault f = Fault::kNone;
+    if (std::isfinite(last_t_)) {
+      const double step = in.t - last_t_;
+      if (step < 0.0) {
+        f = Fault::kTimeWentBackwards;
+      } else {
+        const double periods = std::round(step / p_.control_period);
+        if (periods < 1.0 || std::abs(step - periods * p_.control_period) > p_.period_tolerance * p_.control_period) {
+          f = Fault::kBadTimeStep;
+        } else {
+          d.missed_cycles = static_cast<int>(periods) - 1;
+          if (d.missed_cycles > p_.max_missed_cycles) f = Fault::kMissedCycles;
+        }
+      }
+    }
+    if (f == Fault::kNone && !(in.measurement_age <= p_.max_measurement_age)) f = Fault::kStaleMeasurement;
+    // a stuck sensor repeats a non-zero reading bit for bit
+    const bool repeated = in.f_int == last_force_ && !in.f_int.isZero(0.0);
+    stuck_count_ = repeated ? stuck_count_ + 1 : 0;
+    last_force_ = in.f_int;
+    if (f == Fault::kNone && p_.stuck_force_samples > 0 && stuck_count_ >= p_.stuck_force_samples) {
+      f = Fault::kStuckForceSensor;
+    }
+    if (in.t >= last_t_ || !std::isfinite(last_t_)) last_t_ = in.t;  // time never moves back
+    return f;
+  }
+
+  // the documented safe output: damping only, and the last safe reference at rest
+  void hold(const Input& in, Output& out) const noexcept {
+    for (int i = 0; i < Nq; ++i) out.tau(i) = std::isfinite(in.qdot(i)) ? -p_.hold_damping(i) * in.qdot(i) : 0.0;
+    if (reference_interface_ && seeded_) {
+      out.has_reference = true;
+      out.q_d = last_q_d_;
+      out.qdot_d.setZero();
+      out.qddot_d.setZero();
+    } else {
+      out.has_reference = false;
+    }
+  }
+
+  void limit(Output& out, GuardDiagnostics& d) noexcept {
+    for (int i = 0; i < Nq; ++i) {
+      const std::uint32_t bit = 1u << i;
+      double tau = out.tau(i);
+      if (!std::isfinite(tau)) tau = 0.0;  // never reached: hold() is finite; kept as a last line
+      const double clamped = std::clamp(tau, -p_.max_torque(i), p_.max_torque(i));
+      if (clamped != tau) d.torque_limited |= bit;
+      const double step = p_.max_torque_rate(i) * p_.control_period;
+      const double rated = std::clamp(clamped, last_tau_(i) - step, last_tau_(i) + step);
+      if (rated != clamped) d.rate_limited |= bit;
+      out.tau(i) = rated;
+      last_tau_(i) = rated;
+    }
+    if (out.has_reference) {
+      reference_interface_ = true;
+      if (seeded_) {
+        for (int i = 0; i < Nq; ++i) {
+          const double step = p_.max_reference_rate(i) * p_.control_period;
+          const double q = std::clamp(out.q_d(i), last_q_d_(i) - step, last_q_d_(i) + step);
+          if (q != out.q_d(i)) d.reference_limited |= 1u << i;
+          out.q_d(i) = q;
+        }
+      }
+      last_q_d_ = out.q_d;
+      seeded_ = true;
+    }
+  }
+
+  ImpedanceController<Nq, Nx>& inner_;
+  GuardParams<Nq> p_;
+  Fault fault_ = Fault::kNone;
+  double last_t_ = std::numeric_limits<double>::quiet_NaN();
+  JointVector last_tau_ = JointVector::Zero();
+  JointVector last_q_d_ = JointVector::Zero();
+  bool seeded_ = false;               // last_q_d_ holds a safe reference (or the configuration at reset)
+  bool reference_interface_ = false;  // the wrapped controller gives a joint reference
+  int stuck_count_ = 0;
+  Eigen::Matrix<double, Nx, 1> last_force_ = Eigen::Matrix<double, Nx, 1>::Constant(std::numeric_limits<double>::quiet_NaN());
+};
+
+}  // namespace impctl

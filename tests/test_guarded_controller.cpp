@@ -1,0 +1,303 @@
+// The guard around the controllers: pass-through, every input fault, the limits, the watchdog,
+// and a seeded property test of a million updates per method.
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <limits>
+#include <random>
+
+#include "impctl/control/db_ic.hpp"
+#include "impctl/control/guarded_controller.hpp"
+#include "impctl/control/im_ic.hpp"
+#include "impctl/control/pb_ic.hpp"
+#include "impctl/sim/planar_scenario.hpp"
+
+namespace impctl {
+namespace {
+
+using Vec2 = Eigen::Vector2d;
+using In = ControllerInput<2, 2>;
+using Out = ControllerOutput<2, 2>;
+constexpr double kDt = 1e-3;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// the three controllers on the paper's arm, each built twice (bare and guarded)
+struct Stack {
+  PlanarScenario s = PlanarScenario::paper_nominal();
+  PlanarTwoLink arm{s.robot};
+  ContactTaskTrajectory trajectory{s.task};
+  ImpedanceModel<2> model{s.impedance, kDt, IntegrationScheme::kExact};
+  PdInverseDynamicsLoop<2, 2> pb_loop{s.pb_loop}, im_loop{s.im_loop};
+  std::unique_ptr<ImpedanceController<2, 2>> make(Method m) {
+    switch (m) {
+      case Method::kDynamicsBased: return std::make_unique<DynamicsBasedController<2, 2>>(arm, model, trajectory);
+      case Method::kPositionBased: return std::make_unique<PositionBasedController<2, 2>>(arm, model, trajectory, pb_loop);
+      case Method::kInstantaneousModel:
+        return std::make_unique<InstantaneousModelController<2, 2>>(arm, model, trajectory, im_loop);
+    }
+    return nullptr;
+  }
+};
+
+In valid_input(int k) {
+  In in;
+  in.q = Vec2(0.3 + 0.01 * std::sin(0.01 * k), 1.4);
+  in.qdot = Vec2(0.1 * std::cos(0.01 * k), -0.05);
+  in.f_int = Vec2(k % 300 < 150 ? 0.0 : 40.0 + k % 7, 0.0);
+  in.t = kDt * k;
+  return in;
+}
+
+GuardParams<2> generous() {
+  GuardParams<2> g;
+  g.max_torque.setConstant(1e9);
+  g.max_torque_rate.setConstant(1e15);
+  g.max_reference_rate.setConstant(1e9);
+  return g;
+}
+
+TEST(Guard, ParamsValidate) {
+  EXPECT_TRUE(GuardParams<2>{}.validate().empty());
+  GuardParams<2> g;
+  g.control_period = 0;
+  g.max_torque(1) = -1;
+  g.hold_damping(0) = kNaN;
+  g.period_tolerance = 0.7;
+  const ParamErrors e = g.validate();
+  ASSERT_EQ(e.size(), 4u);
+  EXPECT_EQ(e[0].field, "guard.control_period");
+  EXPECT_EQ(e[1].field, "guard.period_tolerance");
+  EXPECT_EQ(e[2].field, "guard.max_torque[1]");
+  EXPECT_EQ(e[3].field, "guard.hold_damping[0]");
+}
+
+TEST(Guard, ValidInputWithinLimitsPassesThroughBitUnchanged) {
+  Stack st;
+  for (Method m : kAllMethods) {
+    auto bare = st.make(m);
+    auto inner = st.make(m);
+    GuardedController<2, 2> guard(*inner, generous());
+    bare->reset(valid_input(0));
+    guard.reset(valid_input(0));
+    for (int k = 0; k < 2000; ++k) {
+      Out a, b;
+      bare->update(valid_input(k), a);
+      guard.update(valid_input(k), b);
+      ASSERT_EQ(b.guard.fault, Fault::kNone) << method_name(m) << " " << k;
+      ASSERT_EQ(a.tau, b.tau) << method_name(m) << " " << k;  // bit for bit
+      if (a.has_reference) {
+        ASSERT_EQ(a.q_d, b.q_d);
+      }
+      ASSERT_EQ(b.guard.torque_limited | b.guard.rate_limited | b.guard.reference_limited, 0u);
+    }
+  }
+}
+
+struct BadInput {
+  const char* name;
+  std::function<void(In&)> spoil;
+  Fault expected;
+};
+
+TEST(Guard, EveryInputFaultLatchesInItsCycleAndHolds) {
+  const BadInput cases[] = {
+      {"NaN q", [](In& in) { in.q(1) = kNaN; }, Fault::kNonFiniteJointPosition},
+      {"inf qdot", [](In& in) { in.qdot(0) = std::numeric_limits<double>::infinity(); }, Fault::kNonFiniteJointVelocity},
+      {"signalling NaN force", [](In& in) { in.f_int(0) = std::numeric_limits<double>::signaling_NaN(); },
+       Fault::kNonFiniteForce},
+      {"force beyond the sensor range", [](In& in) { in.f_int(0) = 2e4; }, Fault::kForceOutOfRange},
+      {"NaN time", [](In& in) { in.t = kNaN; }, Fault::kNonFiniteTime},
+      {"time goes back", [](In& in) { in.t -= 2 * kDt; }, Fault::kTimeWentBackwards},
+      {"zero time step", [](In& in) { in.t -= kDt; }, Fault::kBadTimeStep},
+      {"half a period", [](In& in) { in.t -= 0.5 * kDt; }, Fault::kBadTimeStep},
+      {"four periods: three missed", [](In& in) { in.t += 3 * kDt; }, Fault::kMissedCycles},
+      {"stale measurement", [](In& in) { in.measurement_age = 0.05; }, Fault::kStaleMeasurement},
+  };
+  Stack st;
+  for (Method m : kAllMethods) {
+    for (const auto& c : cases) {
+      auto inner = st.make(m);
+      GuardedController<2, 2> guard(*inner, GuardParams<2>{});
+      guard.reset(valid_input(0));
+      Out out;
+      for (int k = 0; k < 20; ++k) guard.update(valid_input(k), out);
+      ASSERT_EQ(out.guard.fault, Fault::kNone);
+      In bad = valid_input(20);
+      c.spoil(bad);
+      guard.update(bad, out);
+      const std::string what = std::string(method_name(m)) + ": " + c.name;
+      EXPECT_EQ(out.guard.fault, c.expected) << what << " gave " << fault_name(out.guard.fault);
+      EXPECT_TRUE(out.guard.holding) << what;
+      EXPECT_TRUE(out.tau.allFinite()) << what;
+      // latched: a good input does not leave the hold
+      guard.update(valid_input(21), out);
+      EXPECT_EQ(out.guard.fault, c.expected) << what;
+      // the hold is damping only (rate-limited towards it from the last torque)
+      for (int k = 22; k < 400; ++k) guard.update(valid_input(k), out);
+      EXPECT_LT((out.tau + GuardParams<2>{}.hold_damping.cwiseProduct(valid_input(399).qdot)).norm(), 1e-12) << what;
+      // only reset() leaves it
+      guard.reset(valid_input(400));
+      guard.update(valid_input(400), out);
+      EXPECT_EQ(out.guard.fault, Fault::kNone) << what;
+    }
+  }
+}
+
+TEST(Guard, MissedCyclesWithinTheAllowanceAreAccepted) {
+  Stack st;
+  auto inner = st.make(Method::kDynamicsBased);
+  GuardedController<2, 2> guard(*inner, GuardParams<2>{});  // max_missed_cycles = 2
+  guard.reset(valid_input(0));
+  Out out;
+  guard.update(valid_input(0), out);
+  guard.update(valid_input(3), out);  // two missed
+  EXPECT_EQ(out.guard.fault, Fault::kNone);
+  EXPECT_EQ(out.guard.missed_cycles, 2);
+}
+
+TEST(Guard, StuckForceSensor) {
+  Stack st;
+  auto inner = st.make(Method::kDynamicsBased);
+  GuardParams<2> g;
+  g.stuck_force_samples = 10;
+  GuardedController<2, 2> guard(*inner, g);
+  guard.reset(valid_input(0));
+  Out out;
+  for (int k = 0; k < 50; ++k) {  // zero force repeated: free space, not a stuck sensor
+    In in = valid_input(k);
+    in.f_int.setZero();
+    guard.update(in, out);
+  }
+  EXPECT_EQ(out.guard.fault, Fault::kNone);
+  for (int k = 50; k < 70; ++k) {
+    In in = valid_input(k);
+    in.f_int = Vec2(33.25, 0.0);  // the same non-zero reading every cycle
+    guard.update(in, out);
+    EXPECT_EQ(out.guard.fault == Fault::kStuckForceSensor, k >= 60) << k;
+  }
+}
+
+// a controller that outputs what the test scripts
+class Scripted final : public ImpedanceController<2, 2> {
+ public:
+  Vec2 tau = Vec2::Zero();
+  Vec2 q_d = Vec2::Zero();
+  bool reference = false;
+  Method method() const noexcept override { return Method::kPositionBased; }
+  void reset(const In&) noexcept override {}
+  void update(const In&, Out& out) noexcept override {
+    out.tau = tau;
+    out.has_reference = reference;
+    out.q_d = q_d;
+    out.qdot_d.setZero();
+    out.qddot_d.setZero();
+  }
+};
+
+TEST(Guard, TorqueRateAndReferenceLimits) {
+  Scripted inner;
+  GuardParams<2> g;  // 87 N m, 1000 N m/s -> 1 N m per 1 ms cycle, 2.5 rad/s -> 2.5 mrad per cycle
+  GuardedController<2, 2> guard(inner, g);
+  In in = valid_input(0);
+  guard.reset(in);
+  Out out;
+  inner.tau = Vec2(500.0, -0.5);
+  guard.update(in, out);
+  // first cycle from zero torque: the rate limit, joint 0 also beyond the torque limit
+  EXPECT_DOUBLE_EQ(out.tau(0), 1.0);
+  EXPECT_DOUBLE_EQ(out.tau(1), -0.5);
+  EXPECT_EQ(out.guard.torque_limited, 1u);
+  EXPECT_EQ(out.guard.rate_limited, 1u);
+  for (int k = 1; k < 200; ++k) guard.update(valid_input(k), out);
+  EXPECT_DOUBLE_EQ(out.tau(0), 87.0);  // ramped to the torque limit, no further
+  EXPECT_EQ(out.guard.fault, Fault::kNone);
+  // a reference jump is rate-limited from the configuration at reset
+  Scripted ref;
+  ref.reference = true;
+  GuardedController<2, 2> position(ref, g);
+  position.reset(valid_input(0));
+  ref.q_d = valid_input(0).q + Vec2(1.0, -1.0);
+  position.update(valid_input(0), out);
+  EXPECT_NEAR(out.q_d(0), valid_input(0).q(0) + 2.5e-3, 1e-15);
+  EXPECT_NEAR(out.q_d(1), valid_input(0).q(1) - 2.5e-3, 1e-15);
+  EXPECT_EQ(out.guard.reference_limited, 3u);
+  // a non-finite command is a fault, and the hold keeps the last safe reference
+  const Vec2 safe = out.q_d;
+  ref.tau = Vec2(kNaN, 0.0);
+  position.update(valid_input(1), out);
+  EXPECT_EQ(out.guard.fault, Fault::kNonFiniteCommand);
+  EXPECT_EQ(out.q_d, safe);
+  EXPECT_TRUE(out.qdot_d.isZero());
+  EXPECT_TRUE(out.tau.allFinite());
+}
+
+// A million updates per method, seeded: valid inputs mixed with every kind of bad one. Every
+// output is finite and within the limits, faults are reported, and recovery needs reset().
+TEST(Guard, PropertyAMillionUpdatesPerMethod) {
+  Stack st;
+  const GuardParams<2> g;
+  std::mt19937_64 rng(20031590685ULL);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double specials[] = {kNaN,
+                             std::numeric_limits<double>::signaling_NaN(),
+                             std::numeric_limits<double>::infinity(),
+                             -std::numeric_limits<double>::infinity(),
+                             1e300,
+                             -1e300,
+                             std::numeric_limits<double>::denorm_min(),
+                             std::numeric_limits<double>::max()};
+  constexpr int kUpdates = 1000000;
+  for (Method m : kAllMethods) {
+    auto inner = st.make(m);
+    GuardedController<2, 2> guard(*inner, g);
+    guard.reset(valid_input(0));
+    Vec2 last_tau = Vec2::Zero();
+    Vec2 last_q_d = valid_input(0).q;
+    double t = 0.0;
+    long faults = 0, violations = 0, resets = 0;
+    Out out;
+    for (int k = 0; k < kUpdates; ++k) {
+      t += kDt;
+      In in = valid_input(k % 100000);
+      in.t = t;
+      const double r = u(rng);
+      if (r < 0.01) {  // a special value somewhere
+        double* fields[] = {&in.q(0), &in.q(1), &in.qdot(0), &in.qdot(1), &in.f_int(0), &in.f_int(1), &in.t};
+        *fields[static_cast<std::size_t>(u(rng) * 7) % 7] = specials[static_cast<std::size_t>(u(rng) * 8) % 8];
+      } else if (r < 0.012) {
+        in.q = Vec2(0.2, 0.0);  // stretched: J singular
+      } else if (r < 0.014) {
+        in.q = Vec2(0.1, 3.14159265358979);  // folded: J singular
+      } else if (r < 0.016) {
+        in.t += kDt * (u(rng) - 0.5);  // a bad time step
+      } else if (r < 0.017) {
+        in.measurement_age = 1.0;
+      }
+      guard.update(in, out);
+      if (out.guard.fault != Fault::kNone) ++faults;
+      const bool finite = out.tau.allFinite() && (!out.has_reference || out.q_d.allFinite());
+      const bool in_limits = (out.tau.cwiseAbs().array() <= g.max_torque.array()).all() &&
+                             ((out.tau - last_tau).cwiseAbs().array() <= g.max_torque_rate.array() * kDt * (1 + 1e-12)).all();
+      const bool ref_ok = !out.has_reference ||
+                          ((out.q_d - last_q_d).cwiseAbs().array() <= g.max_reference_rate.array() * kDt * (1 + 1e-12) + 1e-15).all();
+      if (!finite || !in_limits || !ref_ok) ++violations;
+      last_tau = out.tau;
+      if (out.has_reference) last_q_d = out.q_d;
+      if (out.guard.fault != Fault::kNone && u(rng) < 0.05) {  // recover now and then, at a valid state
+        In good = valid_input(k % 100000);
+        good.t = t;
+        guard.reset(good);
+        last_tau.setZero();
+        last_q_d = good.q;
+        ++resets;
+      }
+    }
+    EXPECT_EQ(violations, 0) << method_name(m);
+    EXPECT_GT(faults, 1000) << method_name(m);
+    EXPECT_GT(resets, 100) << method_name(m);
+    RecordProperty(std::string(method_key(m)) + "_fault_cycles", std::to_string(faults));
+  }
+}
+
+}  // namespace
+}  // namespace impctl
