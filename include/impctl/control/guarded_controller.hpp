@@ -141,8 +141,10 @@ class GuardedController final : public ImpedanceController<Nq, Nx> {
         if (periods < 1.0 || std::abs(step - periods * p_.control_period) > p_.period_tolerance * p_.control_period) {
           f = Fault::kBadTimeStep;
         } else {
-          d.missed_cycles = static_cast<int>(periods) - 1;
-          if (d.missed_cycles > p_.max_missed_cycles) f = Fault::kMissedCycles;
+          // compared as doubles: a huge step must not overflow the int (undefined behaviour)
+          const double missed = periods - 1.0;
+          d.missed_cycles = missed < 1e6 ? static_cast<int>(missed) : 1000000;
+          if (missed > static_cast<double>(p_.max_missed_cycles)) f = Fault::kMissedCycles;
         }
       }
     }
