@@ -30,6 +30,14 @@ struct ConfigError : std::runtime_error {
   throw ConfigError(text);
 }
 
+// legal but likely unstable in discrete time: Python's RuntimeWarning, the CLI's stderr line
+void warn(const ParamErrors& warnings) {
+  for (const auto& w : warnings) {
+    const std::string text = "impctl: warning: " + w.message();
+    if (PyErr_WarnEx(PyExc_RuntimeWarning, text.c_str(), 1) != 0) throw py::error_already_set();
+  }
+}
+
 std::vector<yaml::Override> overrides_of(const std::vector<std::string>& sets, ParamErrors& errors) {
   std::vector<yaml::Override> out;
   for (const auto& s : sets) {
@@ -48,6 +56,7 @@ analysis1d::AnalysisConfig load_analysis(const std::string& config, const std::v
   const auto loaded = analysis_source(config).load(overrides);
   errors.insert(errors.end(), loaded.errors.begin(), loaded.errors.end());
   if (!errors.empty()) fail(errors);
+  warn(loaded.warnings);
   return loaded.config;
 }
 
@@ -76,6 +85,7 @@ py::dict sweep(const std::string& config, const std::vector<std::string>& sets, 
   const auto base = source.load(overrides);
   errors.insert(errors.end(), base.errors.begin(), base.errors.end());
   if (!errors.empty()) fail(errors);
+  warn(base.warnings);
   const auto points = yaml::load_sweep(source, overrides, *spec, errors);
   if (!errors.empty()) fail(errors);
 
@@ -135,6 +145,7 @@ py::list simulate(const std::string& scenario, bool is_text, const std::vector<s
   const auto loaded = scenario_source(scenario, is_text).load(overrides);
   errors.insert(errors.end(), loaded.errors.begin(), loaded.errors.end());
   if (!errors.empty()) fail(errors);
+  warn(loaded.warnings);
 
   py::list runs;
   for (Method m : methods) {
@@ -154,12 +165,17 @@ py::list simulate(const std::string& scenario, bool is_text, const std::vector<s
       return a;
     };
     py::array_t<double> t(n);
-    py::array_t<bool> contact(n);
+    py::array_t<bool> contact(n), holding(n), injected(n);
     auto tv = t.mutable_unchecked<1>();
     auto cv = contact.mutable_unchecked<1>();
+    auto hv = holding.mutable_unchecked<1>();
+    auto fv = injected.mutable_unchecked<1>();
     for (py::ssize_t i = 0; i < n; ++i) {
-      tv(i) = r.samples[static_cast<std::size_t>(i)].t;
-      cv(i) = r.samples[static_cast<std::size_t>(i)].in_contact;
+      const auto& sample = r.samples[static_cast<std::size_t>(i)];
+      tv(i) = sample.t;
+      cv(i) = sample.in_contact;
+      hv(i) = sample.guard.holding;
+      fv(i) = sample.fault_injected;
     }
     using S = SimulationSample<2, 2>;
     py::dict run;
@@ -179,6 +195,8 @@ py::list simulate(const std::string& scenario, bool is_text, const std::vector<s
     run["tau"] = series([](const S& s) { return Eigen::VectorXd(s.tau); }, 2);
     run["reference"] = series([](const S& s) { return Eigen::VectorXd(s.reference); }, 2);
     run["in_contact"] = contact;
+    run["holding"] = holding;
+    run["fault_injected"] = injected;
     runs.append(run);
   }
   return runs;

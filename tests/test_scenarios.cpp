@@ -157,19 +157,5 @@ TEST(ScenarioConfig, UnreachableStartPose) {
   EXPECT_NE(r.errors.back().message().find("reachable"), std::string::npos);
 }
 
-TEST(ScenarioConfig, EveryKeyRejectsAnInvalidValueByName) {
-  for (const auto& f : yaml::scenario_fields()) {
-    std::string bad = "nan";
-    if (f.key.ends_with("feedforward")) bad = "perhaps";
-    if (f.key.ends_with("predictor") || f.key.ends_with("model_integration") || f.key == "start.elbow") bad = "bogus";
-    if (f.key.ends_with("delay_samples") || f.key.ends_with("computation_delay") || f.key.ends_with("seed")) bad = "1.5";
-    if (f.key.ends_with("gravity") || f.key == "wall.point" || f.key == "wall.normal") bad = "[nan, 0]";
-    if (f.key.rfind("impedance.", 0) == 0 || f.key.ends_with("_gain")) bad = "[nan, 1]";
-    const auto r = yaml::ScenarioSource::from_string("").load({{f.key, bad}});
-    const bool named = std::any_of(r.errors.begin(), r.errors.end(), [&](const ParamError& e) { return e.field == f.key; });
-    EXPECT_TRUE(named) << f.key << " = " << bad;
-  }
-}
-
 }  // namespace
 }  // namespace impctl

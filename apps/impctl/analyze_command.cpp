@@ -126,6 +126,7 @@ int run_analyze(const AnalyzeOptions& o) {
   const yaml::LoadResult loaded = source.load(overrides);
   errors.insert(errors.end(), loaded.errors.begin(), loaded.errors.end());
   if (!errors.empty()) return report_errors(errors);
+  report_warnings(loaded.warnings);
 
   if (o.print_config) {
     std::cout << yaml::to_yaml(loaded.config);

@@ -9,4 +9,8 @@ int report_errors(const ParamErrors& errors) {
   return kExitBadInput;
 }
 
+void report_warnings(const ParamErrors& warnings) {
+  for (const auto& w : warnings) std::cerr << "impctl: warning: " << w.message() << "\n";
+}
+
 }  // namespace impctl::app

@@ -16,4 +16,7 @@ inline constexpr int kExitBadInput = 2;
 /// Prints "impctl: error: <message>" for each error to stderr; returns kExitBadInput.
 int report_errors(const ParamErrors& errors);
 
+/// Prints "impctl: warning: <message>" for each warning to stderr (the run goes on).
+void report_warnings(const ParamErrors& warnings);
+
 }  // namespace impctl::app

@@ -66,6 +66,7 @@ int run_simulate(const SimulateOptions& o) {
   const yaml::ScenarioLoadResult loaded = yaml::ScenarioSource::from_file(o.scenario_path).load(overrides);
   errors.insert(errors.end(), loaded.errors.begin(), loaded.errors.end());
   if (!errors.empty()) return report_errors(errors);
+  report_warnings(loaded.warnings);
   const PlanarScenario& s = loaded.scenario;
 
   if (o.print_config) {

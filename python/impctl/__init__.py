@@ -137,6 +137,8 @@ class SimulationResult:
     tau: np.ndarray              #: (n, 2) applied torque [N m]
     reference: np.ndarray        #: (n, 2) the controller's task reference (NaN for DB-IC) [m]
     in_contact: np.ndarray       #: (n,) bool
+    holding: np.ndarray          #: (n,) bool: the guard's hold was applied (guard.enabled)
+    fault_injected: np.ndarray   #: (n,) bool: an injected measurement fault acted (fault.kind)
 
     @property
     def impedance_error(self) -> np.ndarray:
@@ -175,7 +177,7 @@ def simulate(scenario: Scenario = None, controller: str = "all", set: Overrides 
     results = []
     for r in runs:
         fields = {k: r[k] for k in ("t", "q", "qdot", "x", "xdot", "x_model", "x0", "force", "force_model", "force_measured",
-                                    "tau", "reference", "in_contact")}
+                                    "tau", "reference", "in_contact", "holding", "fault_injected")}
         results.append(SimulationResult(method=r["method"], key=r["key"], metrics=json.loads(r["metrics_json"]),
                                         **fields))
     return results if controller == "all" else results[0]

@@ -135,3 +135,26 @@ def test_same_message_as_the_cli():
         impctl.analyze(set={"plant.mass": -1, "im.integration_step": 0})
     assert str(e.value) == out.stderr.strip()
     assert len(e.value.errors) == 2
+
+
+def test_the_guard_and_an_injected_fault_from_python():
+    # a NaN force reading at t = 1 s: the guard latches in that cycle and holds to the end
+    r = impctl.simulate(config("guarded-nominal.yaml"), controller="pb",
+                        set={"fault.kind": "nan_force", "fault.time": 1.0, "simulation.duration": 1.5})
+    assert r.metrics["guard"]["fault"] == "non_finite_force"
+    assert r.metrics["guard"]["fault_at"] == pytest.approx(1.0)
+    onset = int(np.argmax(r.fault_injected))
+    assert r.t[onset] == pytest.approx(1.0) and r.fault_injected.sum() == 1
+    assert not r.holding[:onset].any() and r.holding[onset:].all()
+    assert np.isnan(r.force_measured[onset]).all() and np.isfinite(r.tau).all()
+    # unguarded, the same reading reaches the torque
+    bare = impctl.simulate(config("guarded-nominal.yaml"), controller="pb",
+                           set={"guard.enabled": False, "fault.kind": "nan_force", "simulation.duration": 1.5})
+    assert bare.metrics["diverged"] and not bare.holding.any()
+
+
+def test_a_discrete_time_warning_is_a_python_warning():
+    with pytest.warns(RuntimeWarning, match=r"im.integration_step = 0.05: likely unstable in discrete time"):
+        impctl.analyze(set={"im.integration_step": 0.05})
+    with pytest.warns(RuntimeWarning, match="wall.stiffness"):
+        impctl.simulate(controller="db", set={"simulation.control_period": 0.02, "simulation.duration": 0.1})

@@ -2,6 +2,10 @@
 
 #include <cmath>
 
+#include "impctl/sampling.hpp"
+
+#include <cmath>
+
 namespace impctl::analysis1d {
 
 ParamErrors validate(const AnalysisConfig& c) {
@@ -28,6 +32,14 @@ ParamErrors validate(const AnalysisConfig& c) {
     }
   }
   return errors;
+}
+
+ParamErrors discrete_time_warnings(const AnalysisConfig& c) {
+  ParamErrors w;
+  const MassSpringDamper& m = c.params.impedance;
+  warn_omega_step(w, "im.integration_step", c.params.im_step, std::sqrt(m.stiffness / m.mass), c.params.im_step,
+                  "the desired impedance", "im.integration_step");
+  return w;
 }
 
 AnalysisReport analyze(const AnalysisConfig& c) {

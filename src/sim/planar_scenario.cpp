@@ -2,6 +2,8 @@
 
 #include <memory>
 
+#include "impctl/sampling.hpp"
+
 #include "impctl/control/db_ic.hpp"
 #include "impctl/control/im_ic.hpp"
 #include "impctl/control/pb_ic.hpp"
@@ -39,6 +41,8 @@ ParamErrors PlanarScenario::validate() const {
   add(simulation.validate("simulation."));
   add(pb_loop.validate("pb."));
   add(im_loop.validate("im."));
+  add(guard.validate("guard."));  // its control_period is the simulation's, checked there
+  add(fault.validate("fault."));
   ParamChecker check(errors);
   check.nonnegative("im.integration_step", im_step, "s");
   check.nonnegative("controllers.jacobian_damping", jacobian_damping, "m");
@@ -52,6 +56,44 @@ ParamErrors PlanarScenario::validate() const {
   return errors;
 }
 
+ParamErrors discrete_time_warnings(const PlanarScenario& s) {
+  ParamErrors w;
+  const double dt = s.simulation.control_period;
+  const Eigen::Matrix2d& m = s.impedance.mass;
+  const Eigen::Matrix2d wall_k = s.wall.stiffness * s.wall.normal.normalized() * s.wall.normal.normalized().transpose();
+  const double omega_m = max_natural_frequency<2>(m, s.impedance.stiffness);
+  warn_omega_step(w, "impedance.stiffness", s.impedance.stiffness.maxCoeff(), omega_m, dt, "the desired impedance",
+                  "simulation.control_period");
+  warn_omega_step(w, "wall.stiffness", s.wall.stiffness, max_natural_frequency<2>(m, s.impedance.stiffness + wall_k), dt,
+                  "the desired impedance against the wall", "simulation.control_period");
+  const auto loop = [&](const std::string& name, const InnerLoopParams<2>& l) {
+    // per unit inertia: qddot = P (q_d - q) + D (qdot_d - qdot)
+    const Eigen::Matrix2d p_sym = 0.5 * (l.p_gain + l.p_gain.transpose());
+    warn_omega_step(w, name + ".p_gain", l.p_gain.maxCoeff(), max_natural_frequency<2>(Eigen::Matrix2d::Identity(), p_sym),
+                    dt, "the inner position loop", "simulation.control_period");
+  };
+  loop("pb", s.pb_loop);
+  loop("im", s.im_loop);
+  if (s.im_step > 0.0 && s.im_step != dt) {
+    warn_omega_step(w, "im.integration_step", s.im_step, omega_m, s.im_step, "the desired impedance",
+                    "im.integration_step");
+  }
+  // the true arm against the wall, integrated at the plant step: its effective mass along the
+  // wall normal at the start pose, m_n = 1 / (n^T J H^-1 J^T n)
+  const PlanarTwoLink arm(s.robot);
+  const IkResult<2> start = planar_start(s);
+  if (start.status == IkStatus::kOk) {
+    const Eigen::Matrix2d j = arm.jacobian(start.q);
+    const Eigen::Vector2d n = s.wall.normal.normalized();
+    const double mobility = n.dot(j * arm.inertia(start.q).ldlt().solve(j.transpose() * n));
+    if (mobility > 0.0) {
+      warn_omega_step(w, "simulation.plant_step", s.simulation.plant_step, std::sqrt(s.wall.stiffness * mobility),
+                      s.simulation.plant_step, "the arm against the wall", "simulation.plant_step");
+    }
+  }
+  return w;
+}
+
 IkResult<2> planar_start(const PlanarScenario& s) {
   const PlanarTwoLink arm(s.robot);
   Eigen::Vector2d x0, xd0;
@@ -59,32 +101,55 @@ IkResult<2> planar_start(const PlanarScenario& s) {
   return arm.inverse_kinematics(x0, s.start_elbow);
 }
 
-SimulationResult<2, 2> run_planar(const PlanarScenario& s, Method method) {
-  const PlanarTwoLink plant(s.robot);
-  const PlanarTwoLink belief(s.controller_model);
-  const ContactTaskTrajectory trajectory(s.task);
-  const Wall<2> wall(s.wall);
-  const double dt = s.simulation.control_period;
-  const ImpedanceModel<2> pb_model(s.impedance, dt, s.pb_scheme);
-  const ImpedanceModel<2> im_model(s.impedance, s.im_step > 0.0 ? s.im_step : dt, s.im_scheme);
+struct PlanarController::Parts {
+  explicit Parts(const PlanarScenario& s)
+      : belief(s.controller_model), trajectory(s.task),
+        pb_model(s.impedance, s.simulation.control_period, s.pb_scheme),
+        im_model(s.impedance, s.im_step > 0.0 ? s.im_step : s.simulation.control_period, s.im_scheme),
+        pb_loop(s.pb_loop), im_loop(s.im_loop) {}
+  PlanarTwoLink belief;
+  ContactTaskTrajectory trajectory;
+  ImpedanceModel<2> pb_model, im_model;
+  PdInverseDynamicsLoop<2, 2> pb_loop, im_loop;
+};
 
-  const PdInverseDynamicsLoop<2, 2> pb_loop(s.pb_loop);
-  const PdInverseDynamicsLoop<2, 2> im_loop(s.im_loop);
-  std::unique_ptr<ImpedanceController<2, 2>> controller;
+PlanarController::PlanarController(const PlanarScenario& s, Method method) : parts_(std::make_unique<Parts>(s)) {
+  Parts& p = *parts_;
   switch (method) {
     case Method::kDynamicsBased:
-      controller = std::make_unique<DynamicsBasedController<2, 2>>(belief, pb_model, trajectory, s.jacobian_damping);
+      method_ = std::make_unique<DynamicsBasedController<2, 2>>(p.belief, p.pb_model, p.trajectory, s.jacobian_damping);
       break;
     case Method::kPositionBased:
-      controller = std::make_unique<PositionBasedController<2, 2>>(belief, pb_model, trajectory, pb_loop, s.jacobian_damping);
+      method_ = std::make_unique<PositionBasedController<2, 2>>(p.belief, p.pb_model, p.trajectory, p.pb_loop,
+                                                                s.jacobian_damping);
       break;
     case Method::kInstantaneousModel:
-      controller =
-          std::make_unique<InstantaneousModelController<2, 2>>(belief, im_model, trajectory, im_loop, s.jacobian_damping);
+      method_ = std::make_unique<InstantaneousModelController<2, 2>>(p.belief, p.im_model, p.trajectory, p.im_loop,
+                                                                     s.jacobian_damping);
       break;
   }
-  const Simulation<2, 2> sim(plant, wall, s.impedance, trajectory, s.sensor, s.simulation);
-  return sim.run(*controller, planar_start(s).q);
+  if (s.guard_enabled) guard_ = std::make_unique<GuardedController<2, 2>>(*method_, planar_guard_params(s));
+}
+
+PlanarController::~PlanarController() = default;
+
+GuardParams<2> planar_guard_params(const PlanarScenario& s) {
+  GuardParams<2> g = s.guard;
+  g.control_period = s.simulation.control_period;
+  return g;
+}
+
+SimulationResult<2, 2> run_planar(const PlanarScenario& s, ImpedanceController<2, 2>& controller) {
+  const PlanarTwoLink plant(s.robot);
+  const ContactTaskTrajectory trajectory(s.task);
+  const Wall<2> wall(s.wall);
+  const Simulation<2, 2> sim(plant, wall, s.impedance, trajectory, s.sensor, s.simulation, s.fault);
+  return sim.run(controller, planar_start(s).q);
+}
+
+SimulationResult<2, 2> run_planar(const PlanarScenario& s, Method method) {
+  PlanarController c(s, method);
+  return run_planar(s, c.controller());
 }
 
 }  // namespace impctl

@@ -141,7 +141,15 @@ nlohmann::json to_json(const RunMetrics& m) {
           {"model_contact_losses", m.model_contact_losses},
           {"diverged", m.diverged},
           {"diverged_at", m.diverged ? nlohmann::json(m.diverged_at) : nlohmann::json()},
-          {"status", m.status}};
+          {"status", m.status},
+          {"guard",
+           {{"fault", m.fault},
+            {"fault_at", m.fault != "none" ? nlohmann::json(m.fault_at) : nlohmann::json()},
+            {"held_cycles", m.held_cycles},
+            {"torque_limited_cycles", m.torque_limited_cycles},
+            {"rate_limited_cycles", m.rate_limited_cycles},
+            {"peak_torque", m.peak_torque},
+            {"peak_torque_rate", m.peak_torque_rate}}}};
 }
 
 std::string write_file_atomically(const std::string& path, const std::string& content) {

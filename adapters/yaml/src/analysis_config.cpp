@@ -22,36 +22,36 @@ using analysis1d::SecondOrderForm;
 
 const std::vector<FieldInfo>& analysis_fields() {
   static const std::vector<FieldInfo> fields = {
-      {"plant.mass", "kg", "true plant mass M_p (Eq. 6)", true},
-      {"plant.damping", "N s/m", "true plant damping B_p", true},
-      {"plant.stiffness", "N/m", "true plant stiffness K_p", true},
-      {"plant.zeta", "", "or: plant damping ratio zeta_p (Eq. 7), instead of mass/damping/stiffness", false},
-      {"plant.omega", "rad/s", "or: plant natural frequency omega_p", false},
-      {"plant.gain", "1/kg", "or: plant static gain G_p = 1/M_p", false},
-      {"impedance.mass", "kg", "desired inertia M_m (Eq. 4)", true},
-      {"impedance.damping", "N s/m", "desired damping B_m", true},
-      {"impedance.stiffness", "N/m", "desired stiffness K_m", true},
-      {"impedance.zeta", "", "or: desired damping ratio zeta_m, instead of mass/damping/stiffness", false},
-      {"impedance.omega", "rad/s", "or: desired natural frequency omega_m", false},
-      {"impedance.gain", "1/kg", "or: desired static gain G_m = 1/M_m", false},
-      {"pb.p_gain", "1/s^2", "PB-IC inner-loop proportional gain P_PB (Eq. 5)", true},
-      {"pb.d_gain", "1/s", "PB-IC inner-loop derivative gain D_PB", true},
-      {"im.p_gain", "1/s^2", "IM-IC inner-loop proportional gain P_IM (Eq. 20)", true},
-      {"im.d_gain", "1/s", "IM-IC inner-loop derivative gain D_IM", true},
-      {"im.integration_step", "s", "IM-IC integration step Delta t (Eq. 17)", true},
-      {"im.predictor", "", "IM-IC one-step integration: euler (the Appendix), semi_implicit_euler, rk4, exact", false},
-      {"errors.eps_M", "", "relative error of the estimated mass, (M_hat - M_p)/M_p (Eq. 28), > -1", false},
-      {"errors.eps_B", "", "relative error of the estimated damping", false},
-      {"errors.eps_K", "", "relative error of the estimated stiffness", false},
-      {"robustness.range", "", "[lower, upper] searched for each error's stable interval", false},
-      {"robustness.direction", "", "optional [d_M, d_B, d_K]: also the stable interval of t along eps + t d", false},
-      {"robustness.tolerance", "", "bisection tolerance of the numerical interval check", false},
-      {"robustness.scan_points", "", "grid points over the range before bisection", false},
-      {"accuracy.force_step", "N", "force step applied to the loop", false},
-      {"accuracy.x0_step", "m", "virtual-position step applied to the loop", false},
-      {"accuracy.offset", "m", "initial displacement of the plant from the model", false},
-      {"accuracy.duration", "s", "horizon of the time responses", false},
-      {"accuracy.samples", "", "samples of each time response", false},
+      {"plant.mass", "kg", "true plant mass M_p (Eq. 6)", true, "number", "> 0"},
+      {"plant.damping", "N s/m", "true plant damping B_p", true, "number", ">= 0"},
+      {"plant.stiffness", "N/m", "true plant stiffness K_p", true, "number", ">= 0"},
+      {"plant.zeta", "", "or: plant damping ratio zeta_p (Eq. 7), instead of mass/damping/stiffness", false, "number", ">= 0"},
+      {"plant.omega", "rad/s", "or: plant natural frequency omega_p", false, "number", ">= 0"},
+      {"plant.gain", "1/kg", "or: plant static gain G_p = 1/M_p", false, "number", "> 0"},
+      {"impedance.mass", "kg", "desired inertia M_m (Eq. 4)", true, "number", "> 0"},
+      {"impedance.damping", "N s/m", "desired damping B_m", true, "number", ">= 0"},
+      {"impedance.stiffness", "N/m", "desired stiffness K_m", true, "number", ">= 0"},
+      {"impedance.zeta", "", "or: desired damping ratio zeta_m, instead of mass/damping/stiffness", false, "number", ">= 0"},
+      {"impedance.omega", "rad/s", "or: desired natural frequency omega_m", false, "number", ">= 0"},
+      {"impedance.gain", "1/kg", "or: desired static gain G_m = 1/M_m", false, "number", "> 0"},
+      {"pb.p_gain", "1/s^2", "PB-IC inner-loop proportional gain P_PB (Eq. 5)", true, "number", ">= 0"},
+      {"pb.d_gain", "1/s", "PB-IC inner-loop derivative gain D_PB", true, "number", ">= 0"},
+      {"im.p_gain", "1/s^2", "IM-IC inner-loop proportional gain P_IM (Eq. 20)", true, "number", ">= 0"},
+      {"im.d_gain", "1/s", "IM-IC inner-loop derivative gain D_IM", true, "number", ">= 0"},
+      {"im.integration_step", "s", "IM-IC integration step Delta t (Eq. 17)", true, "number", "> 0"},
+      {"im.predictor", "", "IM-IC one-step integration: euler (the Appendix), semi_implicit_euler, rk4, exact", false, "one of euler, semi_implicit_euler, rk4, exact", ""},
+      {"errors.eps_M", "", "relative error of the estimated mass, (M_hat - M_p)/M_p (Eq. 28), > -1", false, "number", "> -1"},
+      {"errors.eps_B", "", "relative error of the estimated damping", false, "number", ""},
+      {"errors.eps_K", "", "relative error of the estimated stiffness", false, "number", ""},
+      {"robustness.range", "", "[lower, upper] searched for each error's stable interval", false, "[lower, upper]", "lower < upper"},
+      {"robustness.direction", "", "optional [d_M, d_B, d_K]: also the stable interval of t along eps + t d", false, "[d_M, d_B, d_K]", "not all zero"},
+      {"robustness.tolerance", "", "bisection tolerance of the numerical interval check", false, "number", "> 0"},
+      {"robustness.scan_points", "", "grid points over the range before bisection", false, "integer", ">= 3"},
+      {"accuracy.force_step", "N", "force step applied to the loop", false, "number", ""},
+      {"accuracy.x0_step", "m", "virtual-position step applied to the loop", false, "number", ""},
+      {"accuracy.offset", "m", "initial displacement of the plant from the model", false, "number", ""},
+      {"accuracy.duration", "s", "horizon of the time responses", false, "number", "> 0"},
+      {"accuracy.samples", "", "samples of each time response", false, "integer", "[2, 1000000]"},
   };
   return fields;
 }
@@ -292,6 +292,7 @@ LoadResult AnalysisConfigSource::load(const std::vector<Override>& overrides) co
   // values that did not parse kept their (valid) defaults, so this adds no duplicate
   const ParamErrors invalid = analysis1d::validate(result.config);
   result.errors.insert(result.errors.end(), invalid.begin(), invalid.end());
+  if (result.errors.empty()) result.warnings = analysis1d::discrete_time_warnings(result.config);
   return result;
 }
 

@@ -86,6 +86,19 @@ struct Ctx {
     fail(n, "must be a number, a diagonal [a, b] or a matrix [[a, b], [c, d]]");
     return false;
   }
+  // a number for both joints, or [a, b]
+  bool per_joint(const YAML::Node& n, Eigen::Vector2d& out) {
+    double a = 0.0;
+    if (n.IsScalar() && scalar_to_double(n.Scalar(), a)) {
+      out.setConstant(a);
+      return true;
+    }
+    ParamErrors scratch;
+    Ctx quiet{s, scratch, key};
+    if (quiet.vec2(n, out)) return true;
+    fail(n, "must be a number (both joints) or a pair [joint 1, joint 2]");
+    return false;
+  }
   bool scheme(const YAML::Node& n, IntegrationScheme& out) {
     const auto v = n.IsScalar() ? scheme_from_key(n.Scalar()) : std::nullopt;
     if (!v) {
@@ -97,6 +110,9 @@ struct Ctx {
   }
 };
 
+constexpr const char* kMatrixType = "2x2 matrix: a number (times I), [a, b] (diagonal) or [[a, b], [c, d]]";
+constexpr const char* kPerJointType = "a number (each joint) or [joint 1, joint 2]";
+
 using Apply = std::function<void(Ctx&, const YAML::Node&)>;
 struct Field {
   FieldInfo info;
@@ -106,21 +122,22 @@ struct Field {
 // a robot section (robot. or controller_model.)
 void add_robot_fields(std::vector<Field>& f, const std::string& prefix, PlanarTwoLinkParams& (*arm)(PlanarScenario&),
                       const std::string& whose) {
-  const auto num = [&](const char* name, const char* unit, std::string what, double PlanarTwoLinkParams::*member) {
-    f.push_back({{prefix + name, unit, whose + what, false},
+  const auto num = [&](const char* name, const char* unit, std::string what, const char* bounds,
+                       double PlanarTwoLinkParams::*member) {
+    f.push_back({{prefix + name, unit, whose + what, false, "number", bounds},
                  [arm, member](Ctx& c, const YAML::Node& n) { c.number(n, arm(c.s).*member); }});
   };
-  num("link1_length", "m", "link 1 length l1 (Eq. 25)", &PlanarTwoLinkParams::link1_length);
-  num("link2_length", "m", "link 2 length l2", &PlanarTwoLinkParams::link2_length);
-  num("link1_mass", "kg", "link 1 mass m1", &PlanarTwoLinkParams::link1_mass);
-  num("link2_mass", "kg", "link 2 mass m2", &PlanarTwoLinkParams::link2_mass);
-  num("end_mass", "kg", "end load m_end, a point mass at the tip", &PlanarTwoLinkParams::end_mass);
-  num("link1_com_ratio", "", "link 1 centre of mass / l1 (0.5: uniform)", &PlanarTwoLinkParams::link1_com_ratio);
-  num("link2_com_ratio", "", "link 2 centre of mass / l2", &PlanarTwoLinkParams::link2_com_ratio);
+  num("link1_length", "m", "link 1 length l1 (Eq. 25)", "> 0", &PlanarTwoLinkParams::link1_length);
+  num("link2_length", "m", "link 2 length l2", "> 0", &PlanarTwoLinkParams::link2_length);
+  num("link1_mass", "kg", "link 1 mass m1", "> 0", &PlanarTwoLinkParams::link1_mass);
+  num("link2_mass", "kg", "link 2 mass m2", "> 0", &PlanarTwoLinkParams::link2_mass);
+  num("end_mass", "kg", "end load m_end, a point mass at the tip", ">= 0", &PlanarTwoLinkParams::end_mass);
+  num("link1_com_ratio", "", "link 1 centre of mass / l1 (0.5: uniform)", "[0, 1]", &PlanarTwoLinkParams::link1_com_ratio);
+  num("link2_com_ratio", "", "link 2 centre of mass / l2", "[0, 1]", &PlanarTwoLinkParams::link2_com_ratio);
   num("link1_gyration_ratio", "", "link 1 radius of gyration about its centre of mass / l1 (0.2887: slender rod)",
-      &PlanarTwoLinkParams::link1_gyration_ratio);
-  num("link2_gyration_ratio", "", "link 2 radius of gyration / l2", &PlanarTwoLinkParams::link2_gyration_ratio);
-  f.push_back({{prefix + "gravity", "m/s^2", whose + "gravity in the base frame [gx, gy] (0: a horizontal plane)", false},
+      ">= 0", &PlanarTwoLinkParams::link1_gyration_ratio);
+  num("link2_gyration_ratio", "", "link 2 radius of gyration / l2", ">= 0", &PlanarTwoLinkParams::link2_gyration_ratio);
+  f.push_back({{prefix + "gravity", "m/s^2", whose + "gravity in the base frame [gx, gy] (0: a horizontal plane)", false, "[a, b]", ""},
                [arm](Ctx& c, const YAML::Node& n) { c.vec2(n, arm(c.s).gravity); }});
 }
 
@@ -133,65 +150,71 @@ const std::vector<Field>& fields() {
     add_robot_fields(f, "robot.", &robot_of, "true arm: ");
     add_robot_fields(f, "controller_model.", &belief_of, "controllers' model (default: as robot): ");
     const auto mat = [&](const std::string& key, const char* unit, const char* what, Eigen::Matrix2d ImpedanceParams<2>::*m) {
-      f.push_back({{key, unit, what, false}, [m](Ctx& c, const YAML::Node& n) { c.mat2(n, c.s.impedance.*m); }});
+      f.push_back({{key, unit, what, false, kMatrixType, "symmetric, positive definite"}, [m](Ctx& c, const YAML::Node& n) { c.mat2(n, c.s.impedance.*m); }});
     };
     mat("impedance.mass", "kg", "desired inertia M (Eq. 26)", &ImpedanceParams<2>::mass);
     mat("impedance.damping", "N s/m", "desired damping B", &ImpedanceParams<2>::damping);
     mat("impedance.stiffness", "N/m", "desired stiffness K", &ImpedanceParams<2>::stiffness);
-    const auto task = [&](const char* name, const char* unit, const char* what, double ContactTaskParams::*m) {
-      f.push_back({{std::string("task.") + name, unit, what, false}, [m](Ctx& c, const YAML::Node& n) { c.number(n, c.s.task.*m); }});
+    const auto task = [&](const char* name, const char* unit, const char* what, const char* bounds,
+                          double ContactTaskParams::*m) {
+      f.push_back({{std::string("task.") + name, unit, what, false, "number", bounds}, [m](Ctx& c, const YAML::Node& n) { c.number(n, c.s.task.*m); }});
     };
-    task("x_outside", "m", "x_0 outside the wall (Fig. 4)", &ContactTaskParams::x_outside);
-    task("x_inside", "m", "x_0 inside the wall", &ContactTaskParams::x_inside);
-    task("y_low", "m", "lowest y_0", &ContactTaskParams::y_low);
-    task("y_high", "m", "highest y_0", &ContactTaskParams::y_high);
-    task("period", "s", "one cycle: inside and up, then outside and down", &ContactTaskParams::period);
-    task("start_time", "s", "rest at (x_outside, y_low) before the first cycle", &ContactTaskParams::start_time);
-    f.push_back({{"wall.point", "m", "a point of the wall surface [x, y]", false},
+    task("x_outside", "m", "x_0 outside the wall (Fig. 4)", "", &ContactTaskParams::x_outside);
+    task("x_inside", "m", "x_0 inside the wall", "", &ContactTaskParams::x_inside);
+    task("y_low", "m", "lowest y_0", "", &ContactTaskParams::y_low);
+    task("y_high", "m", "highest y_0", "", &ContactTaskParams::y_high);
+    task("period", "s", "one cycle: inside and up, then outside and down", "> 0", &ContactTaskParams::period);
+    task("start_time", "s", "rest at (x_outside, y_low) before the first cycle", ">= 0", &ContactTaskParams::start_time);
+    f.push_back({{"wall.point", "m", "a point of the wall surface [x, y]", false, "[a, b]", ""},
                  [](Ctx& c, const YAML::Node& n) { c.vec2(n, c.s.wall.point); }});
-    f.push_back({{"wall.normal", "", "unit normal into the wall [nx, ny]", false},
+    f.push_back({{"wall.normal", "", "unit normal into the wall [nx, ny]", false, "[a, b]", "a unit vector"},
                  [](Ctx& c, const YAML::Node& n) { c.vec2(n, c.s.wall.normal); }});
-    f.push_back({{"wall.stiffness", "N/m", "wall stiffness K_e (Sec. 5.1)", false},
+    f.push_back({{"wall.stiffness", "N/m", "wall stiffness K_e (Sec. 5.1)", false, "number", "> 0"},
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.wall.stiffness); }});
-    f.push_back({{"wall.damping", "N s/m", "wall damping", false},
+    f.push_back({{"wall.damping", "N s/m", "wall damping", false, "number", ">= 0"},
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.wall.damping); }});
-    f.push_back({{"sensor.noise_std", "N", "force noise, per axis (seeded)", false},
+    f.push_back({{"sensor.noise_std", "N", "force noise, per axis (seeded)", false, "number", ">= 0"},
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.sensor.noise_std); }});
-    f.push_back({{"sensor.cutoff_hz", "Hz", "first-order low-pass of the force (0: none)", false},
+    f.push_back({{"sensor.cutoff_hz", "Hz", "first-order low-pass of the force (0: none)", false, "number", ">= 0"},
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.sensor.cutoff_hz); }});
-    f.push_back({{"sensor.delay_samples", "", "force measurement delay in control periods", false},
+    f.push_back({{"sensor.delay_samples", "", "force measurement delay in control periods", false, "integer", "[0, 10000]"},
                  [](Ctx& c, const YAML::Node& n) { c.integer(n, c.s.sensor.delay_samples); }});
-    f.push_back({{"sensor.seed", "", "seed of the noise", false}, [](Ctx& c, const YAML::Node& n) {
+    f.push_back({{"sensor.seed", "", "seed of the noise", false, "integer", "[0, 1000000000]"}, [](Ctx& c, const YAML::Node& n) {
                    int seed = 0;
-                   if (c.integer(n, seed)) c.s.sensor.seed = static_cast<std::uint64_t>(seed);
+                   if (!c.integer(n, seed)) return;
+                   if (seed < 0) {
+                     c.fail(n, "must be an integer in [0, 1000000000]");
+                     return;
+                   }
+                   c.s.sensor.seed = static_cast<std::uint64_t>(seed);
                  }});
-    f.push_back({{"simulation.duration", "s", "simulated time", false},
+    f.push_back({{"simulation.duration", "s", "simulated time", false, "number", "> 0"},
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.simulation.duration); }});
-    f.push_back({{"simulation.plant_step", "s", "RK4 step of the arm and of the ideal reference", false},
+    f.push_back({{"simulation.plant_step", "s", "RK4 step of the arm and of the ideal reference", false, "number", "> 0"},
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.simulation.plant_step); }});
-    f.push_back({{"simulation.control_period", "s", "controller sample time dt, a multiple of plant_step", false},
+    f.push_back({{"simulation.control_period", "s", "controller sample time dt, a multiple of plant_step", false, "number", "> 0, a whole multiple of simulation.plant_step"},
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.simulation.control_period); }});
-    f.push_back({{"simulation.computation_delay", "", "whole control periods between measuring and applying", false},
+    f.push_back({{"simulation.computation_delay", "", "whole control periods between measuring and applying", false, "integer", "[0, 1000]"},
                  [](Ctx& c, const YAML::Node& n) { c.integer(n, c.s.simulation.computation_delay); }});
-    f.push_back({{"simulation.divergence_speed", "m/s", "end-effector speed that stops a run as diverged", false},
+    f.push_back({{"simulation.divergence_speed", "m/s", "end-effector speed that stops a run as diverged", false, "number", "> 0"},
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.simulation.divergence_speed); }});
     const auto loop = [&](const std::string& m, InnerLoopParams<2> PlanarScenario::*l, const char* eq) {
-      f.push_back({{m + ".p_gain", "1/s^2", std::string("inner-loop P, joint space (") + eq + ")", false},
+      f.push_back({{m + ".p_gain", "1/s^2", std::string("inner-loop P, joint space (") + eq + ")", false, kMatrixType, ""},
                    [l](Ctx& c, const YAML::Node& n) { c.mat2(n, (c.s.*l).p_gain); }});
-      f.push_back({{m + ".d_gain", "1/s", "inner-loop D, joint space", false},
+      f.push_back({{m + ".d_gain", "1/s", "inner-loop D, joint space", false, kMatrixType, ""},
                    [l](Ctx& c, const YAML::Node& n) { c.mat2(n, (c.s.*l).d_gain); }});
-      f.push_back({{m + ".acceleration_feedforward", "", "qddot_d in the inner loop (false: as an industrial servo)", false},
+      f.push_back({{m + ".acceleration_feedforward", "", "qddot_d in the inner loop (false: as an industrial servo)", false, "boolean", ""},
                    [l](Ctx& c, const YAML::Node& n) { c.boolean(n, (c.s.*l).acceleration_feedforward); }});
     };
     loop("pb", &PlanarScenario::pb_loop, "Eq. 27");
-    f.push_back({{"pb.model_integration", "", "PB-IC's model over one control period: exact, rk4, semi_implicit_euler, euler", false},
+    f.push_back({{"pb.model_integration", "", "PB-IC's model over one control period: exact, rk4, semi_implicit_euler, euler", false, "one of euler, semi_implicit_euler, rk4, exact", ""},
                  [](Ctx& c, const YAML::Node& n) { c.scheme(n, c.s.pb_scheme); }});
     loop("im", &PlanarScenario::im_loop, "Eq. 27");
-    f.push_back({{"im.integration_step", "s", "IM-IC Delta t (0: the control period)", false},
+    f.push_back({{"im.integration_step", "s", "IM-IC Delta t (0: the control period)", false, "number", ">= 0"},
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.im_step); }});
-    f.push_back({{"im.predictor", "", "IM-IC's one-step integration: exact, rk4, semi_implicit_euler, euler", false},
+    f.push_back({{"im.predictor", "", "IM-IC's one-step integration: exact, rk4, semi_implicit_euler, euler", false, "one of euler, semi_implicit_euler, rk4, exact", ""},
                  [](Ctx& c, const YAML::Node& n) { c.scheme(n, c.s.im_scheme); }});
-    f.push_back({{"start.elbow", "", "elbow branch of the start configuration: up or down", false},
+    f.push_back({{"start.elbow", "", "elbow branch of the start configuration: up or down", false, "one of up, down", ""},
                  [](Ctx& c, const YAML::Node& n) {
                    if (n.IsScalar() && (n.Scalar() == "up" || n.Scalar() == "down")) {
                      c.s.start_elbow = n.Scalar() == "up" ? ElbowBranch::kUp : ElbowBranch::kDown;
@@ -199,8 +222,44 @@ const std::vector<Field>& fields() {
                      c.fail(n, "must be up or down");
                    }
                  }});
-    f.push_back({{"controllers.jacobian_damping", "m", "lambda of the damped inverse J^T (J J^T + lambda^2 I)^-1", false},
+    f.push_back({{"controllers.jacobian_damping", "m", "lambda of the damped inverse J^T (J J^T + lambda^2 I)^-1", false, "number", ">= 0"},
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.jacobian_damping); }});
+    f.push_back({{"guard.enabled", "", "wrap the controller in GuardedController (off in the paper's scenarios)", false, "boolean", ""},
+                 [](Ctx& c, const YAML::Node& n) { c.boolean(n, c.s.guard_enabled); }});
+    f.push_back({{"guard.period_tolerance", "", "allowed deviation of a time step from whole control periods, in periods", false, "number", "(0, 0.5)"},
+                 [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.guard.period_tolerance); }});
+    f.push_back({{"guard.max_missed_cycles", "", "whole control periods that may be skipped between two cycles", false, "integer", ">= 0"},
+                 [](Ctx& c, const YAML::Node& n) { c.integer(n, c.s.guard.max_missed_cycles); }});
+    f.push_back({{"guard.max_measurement_age", "s", "watchdog: older measurements fault (stale)", false, "number", "> 0"},
+                 [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.guard.max_measurement_age); }});
+    f.push_back({{"guard.force_range", "N", "the force sensor's range: a larger |F_int| faults", false, "number", "> 0"},
+                 [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.guard.force_range); }});
+    f.push_back({{"guard.stuck_force_samples", "", "identical non-zero force readings that mean a stuck sensor (0: off)", false, "integer", ">= 0"},
+                 [](Ctx& c, const YAML::Node& n) { c.integer(n, c.s.guard.stuck_force_samples); }});
+    const auto joints = [&](const char* name, const char* unit, const char* what, const char* bounds,
+                            Eigen::Vector2d GuardParams<2>::*m) {
+      f.push_back({{std::string("guard.") + name, unit, what, false, kPerJointType, bounds},
+                   [m](Ctx& c, const YAML::Node& n) { c.per_joint(n, c.s.guard.*m); }});
+    };
+    joints("max_torque", "N m", "per-joint torque limit", "> 0", &GuardParams<2>::max_torque);
+    joints("max_torque_rate", "N m/s", "per-joint torque-rate limit (also from zero after a reset)", "> 0", &GuardParams<2>::max_torque_rate);
+    joints("max_reference_rate", "rad/s", "per-joint rate limit of the joint reference q_d", "> 0", &GuardParams<2>::max_reference_rate);
+    joints("hold_damping", "N m s/rad", "D_hold of the fault hold tau = -D_hold qdot", ">= 0", &GuardParams<2>::hold_damping);
+    f.push_back({{"fault.kind", "", "measurement fault to inject (docs/reliability.md)", false, std::string("one of ") + kSensorFaultKeys, ""},
+                 [](Ctx& c, const YAML::Node& n) {
+                   const auto k = n.IsScalar() ? sensor_fault_from_key(n.Scalar()) : std::nullopt;
+                   if (k) {
+                     c.s.fault.kind = *k;
+                   } else {
+                     c.fail(n, std::string("must be one of ") + kSensorFaultKeys);
+                   }
+                 }});
+    f.push_back({{"fault.time", "s", "onset of the injected fault", false, "number", ">= 0"},
+                 [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.fault.time); }});
+    f.push_back({{"fault.duration", "s", "how long it acts (0: one sample, or to the end for stuck, stale, dropped, jump)", false, "number", ">= 0"},
+                 [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.fault.duration); }});
+    f.push_back({{"fault.spike", "N", "force_spike: added to F_int [Fx, Fy]; time_jump: its first entry [s]", false, "[a, b]", ""},
+                 [](Ctx& c, const YAML::Node& n) { c.vec2(n, c.s.fault.spike); }});
     return f;
   }();
   return table;
@@ -286,6 +345,7 @@ ScenarioLoadResult ScenarioSource::load(const std::vector<Override>& overrides) 
   // values that did not parse kept their valid defaults: no duplicate reports
   const ParamErrors invalid = result.scenario.validate();
   result.errors.insert(result.errors.end(), invalid.begin(), invalid.end());
+  if (result.errors.empty()) result.warnings = discrete_time_warnings(result.scenario);
   return result;
 }
 
@@ -332,6 +392,14 @@ std::string to_yaml(const PlanarScenario& s) {
   os << "  integration_step: " << n(s.im_step) << "\n  predictor: " << scheme_key(s.im_scheme) << "\n";
   os << "start:\n  elbow: " << (s.start_elbow == ElbowBranch::kUp ? "up" : "down") << "\n";
   os << "controllers:\n  jacobian_damping: " << n(s.jacobian_damping) << "\n";
+  const GuardParams<2>& g = s.guard;
+  os << "guard:\n  enabled: " << (s.guard_enabled ? "true" : "false") << "\n  period_tolerance: " << n(g.period_tolerance)
+     << "\n  max_missed_cycles: " << g.max_missed_cycles << "\n  max_measurement_age: " << n(g.max_measurement_age)
+     << "\n  force_range: " << n(g.force_range) << "\n  stuck_force_samples: " << g.stuck_force_samples
+     << "\n  max_torque: " << v2(g.max_torque) << "\n  max_torque_rate: " << v2(g.max_torque_rate)
+     << "\n  max_reference_rate: " << v2(g.max_reference_rate) << "\n  hold_damping: " << v2(g.hold_damping) << "\n";
+  os << "fault:\n  kind: " << sensor_fault_key(s.fault.kind) << "\n  time: " << n(s.fault.time)
+     << "\n  duration: " << n(s.fault.duration) << "\n  spike: " << v2(s.fault.spike) << "\n";
   return os.str();
 }
 

@@ -19,6 +19,10 @@ struct AnalysisConfig {
 /// Every problem of the configuration, including errors outside the robustness range.
 ParamErrors validate(const AnalysisConfig& c);
 
+/// Legal but likely unstable in discrete time (impctl/sampling.hpp): the impedance's omega_m
+/// against IM-IC's step Delta t. Precondition: validate(c) is empty.
+ParamErrors discrete_time_warnings(const AnalysisConfig& c);
+
 struct MethodReport {
   Method method = Method::kDynamicsBased;
   ClosedLoop loop;

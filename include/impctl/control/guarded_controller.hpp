@@ -10,8 +10,10 @@
 //   2. if all passed and no fault is latched: the wrapped controller, whose torque and reference
 //      must be finite.
 //   3. a failed check latches a Fault (its reason) in the same cycle. While latched the output is
-//      the hold: tau = -D_hold qdot (zero where qdot is not finite) and, for the position
-//      interface, the last safe joint reference at rest. Only reset() leaves it.
+//      the hold: tau = -D_hold qdot and, for the position interface, the last safe joint reference
+//      at rest. Damping needs a velocity it can trust: where qdot is not finite, or the
+//      measurement is older than max_measurement_age, that joint's hold torque is zero (the
+//      robot's own brakes or safety layer take over). Only reset() leaves the hold.
 //   4. always: |tau_i| <= max_torque_i; |tau_i - tau_i(previous)| <= max_torque_rate_i * period
 //      (from zero torque on the first cycle after reset()); |q_d,i - q_d,i(previous)| <=
 //      max_reference_rate_i * period (on the first cycle, from the configuration at reset()).
@@ -162,7 +164,11 @@ class GuardedController final : public ImpedanceController<Nq, Nx> {
 
   // the documented safe output: damping only, and the last safe reference at rest
   void hold(const Input& in, Output& out) const noexcept {
-    for (int i = 0; i < Nq; ++i) out.tau(i) = std::isfinite(in.qdot(i)) ? -p_.hold_damping(i) * in.qdot(i) : 0.0;
+    // damping on a stale velocity would push the arm with a constant torque: zero instead
+    const bool fresh = in.measurement_age <= p_.max_measurement_age;  // false for NaN
+    for (int i = 0; i < Nq; ++i) {
+      out.tau(i) = fresh && std::isfinite(in.qdot(i)) ? -p_.hold_damping(i) * in.qdot(i) : 0.0;
+    }
     if (reference_interface_ && seeded_) {
       out.has_reference = true;
       out.q_d = last_q_d_;

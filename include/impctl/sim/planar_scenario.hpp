@@ -3,10 +3,14 @@
 // controllers believe in, the desired impedance (Eq. 26), the task of Fig. 4, the wall, the
 // sensor, the gains (Eq. 27) and the simulation settings. configs/paper-2d-*.yaml are these.
 
+#include <memory>
+
 #include "impctl/control/controller.hpp"
+#include "impctl/control/guarded_controller.hpp"
 #include "impctl/control/impedance_model.hpp"
 #include "impctl/control/virtual_trajectory.hpp"
 #include "impctl/robot/planar_two_link.hpp"
+#include "impctl/sim/sensor_fault.hpp"
 #include "impctl/sim/simulation.hpp"
 
 namespace impctl {
@@ -26,6 +30,11 @@ struct PlanarScenario {
   IntegrationScheme im_scheme = IntegrationScheme::kExact;
   ElbowBranch start_elbow = ElbowBranch::kUp;  ///< the arm starts at rest at x_0(0), on this branch
   double jacobian_damping = 1e-6;        ///< lambda of J^T (J J^T + lambda^2 I)^-1 [m]
+  /// GuardedController around the method; its control_period is simulation.control_period.
+  /// Off in the paper's scenarios: the paper's controllers are unguarded.
+  bool guard_enabled = false;
+  GuardParams<2> guard;
+  SensorFaultParams<2> fault;            ///< a measurement fault to inject (none by default)
 
   /// The paper's nominal scenario (Sec. 5.1-5.2), with impctl's choices for what it leaves open
   /// (docs/reproduction.md).
@@ -34,8 +43,41 @@ struct PlanarScenario {
   ParamErrors validate() const;
 };
 
+/// Legal but likely unstable in discrete time (impctl/sampling.hpp): the desired impedance, free
+/// and against the wall, the inner loops and IM-IC's step against the control period; the arm
+/// against the wall against the plant step. Precondition: validate() is empty.
+ParamErrors discrete_time_warnings(const PlanarScenario& scenario);
+
+/// One method on the scenario's controller model, and its guard when scenario.guard_enabled: the
+/// objects the controller refers to, owned together. Precondition: scenario.validate() is empty.
+class PlanarController {
+ public:
+  PlanarController(const PlanarScenario& scenario, Method method);
+  ~PlanarController();
+  PlanarController(const PlanarController&) = delete;
+  PlanarController& operator=(const PlanarController&) = delete;
+
+  /// The method itself, unguarded.
+  ImpedanceController<2, 2>& method() { return *method_; }
+  /// What the robot gets: the guard around the method, or the method when the guard is off.
+  ImpedanceController<2, 2>& controller() { return guard_ ? *guard_ : *method_; }
+
+ private:
+  struct Parts;
+  std::unique_ptr<Parts> parts_;
+  std::unique_ptr<ImpedanceController<2, 2>> method_;
+  std::unique_ptr<GuardedController<2, 2>> guard_;
+};
+
+/// The guard's parameters as run: scenario.guard with the simulation's control period.
+GuardParams<2> planar_guard_params(const PlanarScenario& scenario);
+
 /// Runs one method on the scenario. Precondition: validate() is empty.
 SimulationResult<2, 2> run_planar(const PlanarScenario& scenario, Method method);
+
+/// Runs any controller on the scenario's arm, wall, task, sensor and fault (a test wraps the
+/// method in its own probes this way). Precondition: validate() is empty.
+SimulationResult<2, 2> run_planar(const PlanarScenario& scenario, ImpedanceController<2, 2>& controller);
 
 /// The start configuration: the arm at rest at x_0(0) on scenario.start_elbow.
 IkResult<2> planar_start(const PlanarScenario& scenario);

@@ -8,6 +8,7 @@
 
 #include <Eigen/Cholesky>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "impctl/control/virtual_trajectory.hpp"
 #include "impctl/robot/robot_model.hpp"
 #include "impctl/sim/force_sensor.hpp"
+#include "impctl/sim/sensor_fault.hpp"
 #include "impctl/sim/wall.hpp"
 
 namespace impctl {
@@ -58,11 +60,14 @@ struct SimulationSample {
   Eigen::Matrix<double, Nx, 1> x0;               ///< the virtual trajectory
   Eigen::Matrix<double, Nx, 1> force;            ///< true F_int [N]
   Eigen::Matrix<double, Nx, 1> force_model;      ///< the ideal reference's F_int [N]
-  Eigen::Matrix<double, Nx, 1> force_measured;   ///< as the controller saw it [N]
+  Eigen::Matrix<double, Nx, 1> force_measured;   ///< as the controller saw it (after any injected fault) [N]
   Eigen::Matrix<double, Nq, 1> tau;              ///< applied torque [N m]
   Eigen::Matrix<double, Nx, 1> reference;        ///< the controller's task reference (NaN for DB-IC)
   bool in_contact = false;
   bool x0_inside = false;
+  bool fault_injected = false;  ///< an injected measurement fault acted on this sample
+  bool controller_called = true;  ///< false while cycles are dropped (the last torque is held)
+  GuardDiagnostics guard;         ///< what a GuardedController did (default for a bare one)
 };
 
 struct RunMetrics {
@@ -78,6 +83,14 @@ struct RunMetrics {
   bool diverged = false;
   double diverged_at = 0.0;           ///< [s], if diverged
   std::string status = "ok";          ///< "ok" or why the run stopped early
+  // the guards (all zero for an unguarded controller)
+  std::string fault = "none";         ///< the first fault a guard latched (fault_name)
+  double fault_at = 0.0;              ///< [s], the sample at which it latched, if any
+  int held_cycles = 0;                ///< samples whose torque was the guard's hold
+  int torque_limited_cycles = 0;      ///< samples where a torque limit acted on some joint
+  int rate_limited_cycles = 0;        ///< samples where the torque-rate limit acted
+  double peak_torque = 0.0;           ///< max |tau_i| applied [N m]
+  double peak_torque_rate = 0.0;      ///< max |tau_i(k) - tau_i(k-1)| / dt applied [N m/s]
 };
 
 template <int Nq, int Nx>
@@ -94,9 +107,10 @@ class Simulation {
 
   /// `plant` is the true robot; the controller holds its own (estimated) model.
   Simulation(const RobotModel<Nq, Nx>& plant, const Wall<Nx>& wall, const ImpedanceParams<Nx>& impedance,
-             const VirtualTrajectory<Nx>& trajectory, const ForceSensorParams& sensor, const SimulationSettings& s)
+             const VirtualTrajectory<Nx>& trajectory, const ForceSensorParams& sensor, const SimulationSettings& s,
+             const SensorFaultParams<Nx>& fault = {})
       : plant_(plant), wall_(wall), impedance_(impedance, s.plant_step, IntegrationScheme::kExact),
-        trajectory_(trajectory), sensor_(sensor), s_(s) {}
+        trajectory_(trajectory), sensor_(sensor), s_(s), fault_(fault) {}
 
   SimulationResult<Nq, Nx> run(ImpedanceController<Nq, Nx>& controller, const JointVector& q_start) const {
     SimulationResult<Nq, Nx> result;
@@ -112,6 +126,8 @@ class Simulation {
 
     ControllerInput<Nq, Nx> in;
     ControllerOutput<Nq, Nx> out;
+    ControllerInput<Nq, Nx> frozen;  // the measurement at the fault's onset
+    bool fault_started = false;
     in.q = q;
     in.qdot = qdot;
     in.f_int = sensor.measure(contact_force(q, qdot));
@@ -132,7 +148,13 @@ class Simulation {
       in.qdot = qdot;
       in.f_int = sample.force_measured;
       in.t = t;
-      controller.update(in, out);
+      in.measurement_age = 0.0;
+      sample.fault_injected = fault_.active(t, s_.control_period);
+      if (sample.fault_injected) inject(in, frozen, fault_started);
+      sample.force_measured = in.f_int;
+      sample.controller_called = !(sample.fault_injected && fault_.kind == SensorFaultKind::kDroppedCycles);
+      if (sample.controller_called) controller.update(in, out);  // else out keeps the last command
+      sample.guard = out.guard;
       // computation delay: the torque computed now is applied `delay` samples later
       for (std::size_t i = 0; i + 1 < pending.size(); ++i) pending[i] = pending[i + 1];
       pending.back() = out.tau;
@@ -174,6 +196,30 @@ class Simulation {
   }
 
  private:
+  // what the driver hands the controller while the fault acts (the true state is untouched)
+  void inject(ControllerInput<Nq, Nx>& in, ControllerInput<Nq, Nx>& frozen, bool& started) const {
+    if (!started) {
+      frozen = in;
+      started = true;
+    }
+    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+    switch (fault_.kind) {
+      case SensorFaultKind::kNone: break;
+      case SensorFaultKind::kNanForce: in.f_int.setConstant(kNaN); break;
+      case SensorFaultKind::kForceSpike: in.f_int += fault_.spike; break;
+      case SensorFaultKind::kStuckForce: in.f_int = frozen.f_int; break;
+      case SensorFaultKind::kStale:
+        in.q = frozen.q;
+        in.qdot = frozen.qdot;
+        in.f_int = frozen.f_int;
+        in.measurement_age = in.t - frozen.t;
+        break;
+      case SensorFaultKind::kNanVelocity: in.qdot.setConstant(kNaN); break;
+      case SensorFaultKind::kDroppedCycles: break;
+      case SensorFaultKind::kTimeJump: in.t += fault_.spike(0); break;
+    }
+  }
+
   // qddot = H^-1 [tau - h - J^T F_int(x, xdot)]          (Eq. 1, F_int on the environment)
   JointVector forward_dynamics(const JointVector& q, const JointVector& qdot, const JointVector& tau) const {
     const TaskVector f = contact_force(q, qdot);
@@ -239,6 +285,18 @@ class Simulation {
       }
       prev_robot = s.in_contact;
       prev_model = model_contact;
+      if (s.guard.fault != Fault::kNone && m.fault == "none") {
+        m.fault = fault_name(s.guard.fault);
+        m.fault_at = s.t;
+      }
+      m.held_cycles += s.guard.holding ? 1 : 0;
+      m.torque_limited_cycles += s.guard.torque_limited != 0 ? 1 : 0;
+      m.rate_limited_cycles += s.guard.rate_limited != 0 ? 1 : 0;
+      m.peak_torque = std::max(m.peak_torque, s.tau.cwiseAbs().maxCoeff());
+      if (i > 0) {
+        const double rate = (s.tau - samples[i - 1].tau).cwiseAbs().maxCoeff() / s_.control_period;
+        m.peak_torque_rate = std::max(m.peak_torque_rate, rate);
+      }
     }
     m.rms_impedance_error = std::sqrt(sum_sq / static_cast<double>(samples.size()));
     // steady force: the last quarter of each completed inside phase
@@ -266,6 +324,7 @@ class Simulation {
   const VirtualTrajectory<Nx>& trajectory_;
   ForceSensorParams sensor_;
   SimulationSettings s_;
+  SensorFaultParams<Nx> fault_;
 };
 
 }  // namespace impctl

@@ -9,17 +9,11 @@
 #include <vector>
 
 #include "impctl/analysis1d/analysis.hpp"
+#include "impctl/yaml/field_info.hpp"
 #include "impctl/yaml/overrides.hpp"
 
 namespace impctl::yaml {
 
-/// One configurable value: its key, unit and meaning (the source of the --help text and docs).
-struct FieldInfo {
-  std::string key;
-  std::string unit;
-  std::string description;
-  bool required = false;
-};
 
 /// Every key of the 1-D analysis configuration.
 const std::vector<FieldInfo>& analysis_fields();
@@ -27,6 +21,8 @@ const std::vector<FieldInfo>& analysis_fields();
 struct LoadResult {
   analysis1d::AnalysisConfig config;
   ParamErrors errors;  ///< empty when config is valid
+  /// legal but likely unstable in discrete time (impctl/sampling.hpp); only when errors is empty
+  ParamErrors warnings;
   bool ok() const { return errors.empty(); }
 };
 

@@ -22,6 +22,8 @@ const std::vector<FieldInfo>& scenario_fields();
 struct ScenarioLoadResult {
   PlanarScenario scenario = PlanarScenario::paper_nominal();
   ParamErrors errors;
+  /// legal but likely unstable in discrete time (impctl/sampling.hpp); only when errors is empty
+  ParamErrors warnings;
   bool ok() const { return errors.empty(); }
 };
 

@@ -1,0 +1,176 @@
+// Every guard proven wired in: each measurement fault, injected into the closed-loop planar task
+// (configs/guarded-nominal.yaml), latches its fault in the cycle the guard can see it, the robot
+// gets the hold from then on, and the method behind the guard never sees the bad value.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "impctl/yaml/scenario_config.hpp"
+
+namespace impctl {
+namespace {
+
+constexpr double kDt = 1e-3;
+
+PlanarScenario guarded(const std::vector<yaml::Override>& overrides = {}) {
+  const auto r = yaml::ScenarioSource::from_file(std::string(IMPCTL_SOURCE_DIR) + "/configs/guarded-nominal.yaml")
+                     .load(overrides);
+  EXPECT_TRUE(r.ok()) << (r.errors.empty() ? "" : r.errors.front().message());
+  return r.scenario;
+}
+
+// Sits between the guard and the method and records what the method was given.
+class Probe final : public ImpedanceController<2, 2> {
+ public:
+  Probe(ImpedanceController<2, 2>& inner, const GuardParams<2>& limits) : inner_(inner), limits_(limits) {}
+  Method method() const noexcept override { return inner_.method(); }
+  void reset(const Input& in) noexcept override { inner_.reset(in); }
+  void update(const Input& in, Output& out) noexcept override {
+    ++calls;
+    last_t = in.t;
+    const bool good = in.q.allFinite() && in.qdot.allFinite() && in.f_int.allFinite() && std::isfinite(in.t) &&
+                      in.f_int.norm() <= limits_.force_range && in.measurement_age <= limits_.max_measurement_age;
+    if (!good) ++bad_inputs;
+    inner_.update(in, out);
+  }
+  int calls = 0;
+  int bad_inputs = 0;
+  double last_t = -1.0;
+
+ private:
+  ImpedanceController<2, 2>& inner_;
+  GuardParams<2> limits_;
+};
+
+struct Case {
+  const char* kind;
+  std::vector<yaml::Override> extra;
+  Fault expected;
+  double latched_at;  // [s]
+};
+
+double first_sample_older_than(double onset, double age) {
+  int k = 0;
+  while (!(k * kDt - onset > age)) ++k;
+  return k * kDt;
+}
+
+std::string name_of(Method m, const Case& c) { return std::string(method_key(m)) + " " + c.kind; }
+
+class GuardInTheLoop : public ::testing::TestWithParam<Method> {};
+
+TEST_P(GuardInTheLoop, EveryInjectedFaultLatchesHoldsAndNeverReachesTheMethod) {
+  const Method method = GetParam();
+  const std::vector<Case> cases = {
+      {"nan_force", {}, Fault::kNonFiniteForce, 1.0},
+      {"force_spike", {}, Fault::kForceOutOfRange, 1.0},
+      // the 100th identical non-zero reading after the first
+      {"stuck_force", {}, Fault::kStuckForceSensor, 1.0 + 100 * kDt},
+      // the first sample whose age t - 1 s exceeds max_measurement_age (5 ms; at t = 1.005 the
+      // age is 5 ms plus a rounding of t = 1005 * dt, so that sample, by a hair)
+      {"stale", {}, Fault::kStaleMeasurement, first_sample_older_than(1.0, 5e-3)},
+      {"nan_velocity", {}, Fault::kNonFiniteJointVelocity, 1.0},
+      // 5 ms without the controller: the next cycle sees 5 missed periods (> 2)
+      {"dropped_cycles", {{"fault.duration", "0.005"}}, Fault::kMissedCycles, 1.0 + 5 * kDt},
+      {"time_jump", {{"fault.spike", "[0.5, 0]"}}, Fault::kMissedCycles, 1.0},
+  };
+  // unguarded and fault-free, for the cycles before the fault
+  PlanarScenario plain = guarded();
+  plain.guard_enabled = false;
+  const auto reference = run_planar(plain, method);
+
+  for (const Case& c : cases) {
+    std::vector<yaml::Override> o = {{"fault.kind", c.kind}, {"fault.time", "1"}};
+    o.insert(o.end(), c.extra.begin(), c.extra.end());
+    PlanarScenario s = guarded(o);
+    const std::string what = name_of(method, c);
+    const GuardParams<2> limits = planar_guard_params(s);
+    s.guard_enabled = false;  // the method bare; the guard is built here around the probe
+    PlanarController bare(s, method);
+    Probe probe(bare.method(), limits);
+    GuardedController<2, 2> guard(probe, limits);
+    const auto run = run_planar(s, guard);
+
+    ASSERT_FALSE(run.metrics.diverged) << what << ": " << run.metrics.status;
+    EXPECT_EQ(run.metrics.fault, fault_name(c.expected)) << what;
+    EXPECT_NEAR(run.metrics.fault_at, c.latched_at, 1e-9) << what;
+    EXPECT_EQ(probe.bad_inputs, 0) << what << ": the method saw a bad measurement";
+    EXPECT_LT(probe.last_t, c.latched_at - 0.5 * kDt) << what << ": the method ran after the fault";
+
+    bool seen_fault = false;
+    for (std::size_t k = 0; k < run.samples.size(); ++k) {
+      const auto& x = run.samples[k];
+      const bool after = x.t >= c.latched_at - 1e-9;
+      // what reaches the robot is finite and within the limits, always
+      ASSERT_TRUE(x.tau.allFinite()) << what << " t = " << x.t;
+      ASSERT_LE(x.tau.cwiseAbs().maxCoeff(), limits.max_torque.maxCoeff()) << what;
+      if (k > 0) {
+        ASSERT_LE((x.tau - run.samples[k - 1].tau).cwiseAbs().maxCoeff(),
+                  limits.max_torque_rate.maxCoeff() * kDt * (1.0 + 1e-12))
+            << what << " t = " << x.t;
+      }
+      if (!after) {
+        // before the fault can be seen (a stuck or stale reading looks valid at first), no hold;
+        // before the onset, the guard passes the method through bit-unchanged
+        ASSERT_FALSE(x.guard.holding) << what << " t = " << x.t;
+        if (x.t < 1.0 - 1e-9) {
+          ASSERT_EQ(x.tau, reference.samples[k].tau) << what << " t = " << x.t;
+        }
+        continue;
+      }
+      if (!x.controller_called) continue;  // the driver dropped this cycle: nothing ran
+      seen_fault = true;
+      ASSERT_TRUE(x.guard.holding) << what << " t = " << x.t;
+      ASSERT_EQ(x.guard.fault, c.expected) << what << " t = " << x.t;
+      // 20 ms after the onset the rate limit has long let the hold through: damping only, on the
+      // measured velocity (zero while the measurement is stale or NaN)
+      if (x.t > c.latched_at + 0.02) {
+        const bool trusted = std::string(c.kind) != "stale";
+        const Eigen::Vector2d hold = trusted ? Eigen::Vector2d(-limits.hold_damping.cwiseProduct(x.qdot)) : Eigen::Vector2d::Zero();
+        ASSERT_LT((x.tau - hold).norm(), 1e-9) << what << " t = " << x.t;
+      }
+    }
+    EXPECT_TRUE(seen_fault) << what;
+  }
+}
+
+TEST_P(GuardInTheLoop, WithoutFaultsTheGuardedRunIsTheUnguardedRunBitForBit) {
+  PlanarScenario s = guarded();
+  const auto with = run_planar(s, GetParam());
+  s.guard_enabled = false;
+  const auto without = run_planar(s, GetParam());
+  ASSERT_EQ(with.samples.size(), without.samples.size());
+  for (std::size_t k = 0; k < with.samples.size(); ++k) {
+    ASSERT_EQ(with.samples[k].tau, without.samples[k].tau) << k;
+    ASSERT_EQ(with.samples[k].q, without.samples[k].q) << k;
+  }
+  EXPECT_EQ(with.metrics.fault, "none");
+  EXPECT_EQ(with.metrics.torque_limited_cycles + with.metrics.rate_limited_cycles, 0);
+}
+
+TEST_P(GuardInTheLoop, UnguardedANanForceReadingReachesTheRobot) {
+  // the counterfactual: the same NaN without the guard is a non-finite torque
+  PlanarScenario s = guarded({{"fault.kind", "nan_force"}, {"fault.time", "1"}});
+  s.guard_enabled = false;
+  const auto run = run_planar(s, GetParam());
+  EXPECT_TRUE(run.metrics.diverged);
+  EXPECT_NEAR(run.metrics.diverged_at, 1.0, 1e-9);
+  EXPECT_EQ(run.metrics.status, "diverged: non-finite state or torque");
+}
+
+TEST_P(GuardInTheLoop, LibfrankaLimitsBoundThePapersTaskAndSayWhere) {
+  // the paper's task under libfranka's 1000 N m/s: the torque-rate limit acts, is reported, and
+  // is never exceeded
+  PlanarScenario s = guarded({{"guard.max_torque_rate", "1000"}, {"guard.max_torque", "87"}});
+  const auto run = run_planar(s, GetParam());
+  EXPECT_EQ(run.metrics.fault, "none");
+  EXPECT_GT(run.metrics.rate_limited_cycles, 100);
+  EXPECT_LE(run.metrics.peak_torque_rate, 1000.0 * (1.0 + 1e-12));
+  EXPECT_LE(run.metrics.peak_torque, 87.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, GuardInTheLoop, ::testing::ValuesIn(kAllMethods),
+                         [](const ::testing::TestParamInfo<Method>& info) { return std::string(method_key(info.param)); });
+
+}  // namespace
+}  // namespace impctl
