@@ -12,6 +12,7 @@
 #
 #   tools/doc-outputs.sh --update IMPCTL [FILE.md ...]   rewrite the blocks
 #   tools/doc-outputs.sh --check  IMPCTL [FILE.md ...]   exit 1 if any block differs
+# docs/parameters.md is generated whole: `impctl parameters`.
 set -euo pipefail
 mode=$1
 impctl=$(realpath "$2")
@@ -66,4 +67,19 @@ for f in "${files[@]}"; do
   fi
   rm -f "$tmp"
 done
+
+# wholly generated docs
+tmp=$(mktemp)
+"$impctl" parameters > "$tmp"
+if ! cmp -s docs/parameters.md "$tmp"; then
+  if [[ $mode == --update ]]; then
+    cp "$tmp" docs/parameters.md
+    echo "updated docs/parameters.md"
+  else
+    echo "docs/parameters.md differs from 'impctl parameters'; run: tools/doc-outputs.sh --update <impctl>" >&2
+    diff docs/parameters.md "$tmp" >&2 || true
+    status=1
+  fi
+fi
+rm -f "$tmp"
 exit $status

@@ -5,6 +5,7 @@ add_library(impctl_yaml
   src/overrides.cpp
   src/yaml_util.cpp
   src/scenario_config.cpp
+  src/parameters_doc.cpp
 )
 add_library(impctl::yaml ALIAS impctl_yaml)
 target_include_directories(impctl_yaml PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "impctl/version.hpp"
+#include "impctl/yaml/parameters_doc.hpp"
 #include "output.hpp"
 
 int main(int argc, char** argv) {
@@ -51,10 +52,12 @@ int main(int argc, char** argv) {
   CLI::App* p = app.add_subcommand("paper", "The paper's printed 1-D numbers (Eqs. 11-15, 24, Table 1) beside impctl's");
   p->add_flag("--json", paper.json, "Print as JSON (schema impctl.paper/1)");
 
+  CLI::App* params = app.add_subcommand("parameters", "Every configurable value as Markdown: docs/parameters.md");
+
   // an unknown command gets a message that names it (CLI11 would only say one is required)
   if (argc > 1 && argv[1][0] != '-' && std::string(argv[1]) != "analyze" && std::string(argv[1]) != "paper" &&
-      std::string(argv[1]) != "simulate") {
-    std::cerr << "impctl: error: unknown command '" << argv[1] << "': expected analyze, simulate or paper\n";
+      std::string(argv[1]) != "simulate" && std::string(argv[1]) != "parameters") {
+    std::cerr << "impctl: error: unknown command '" << argv[1] << "': expected analyze, simulate, paper or parameters\n";
     return kExitBadInput;
   }
   try {
@@ -75,6 +78,10 @@ int main(int argc, char** argv) {
     if (a->parsed()) return run_analyze(analyze);
     if (p->parsed()) return run_paper(paper);
     if (sim->parsed()) return run_simulate(simulate);
+    if (params->parsed()) {
+      std::cout << impctl::yaml::parameters_markdown();
+      return kExitOk;
+    }
   } catch (const std::exception& e) {
     std::cerr << "impctl: internal error: " << e.what() << "\n";
     return 1;
