@@ -45,7 +45,7 @@ ParamErrors PlanarScenario::validate() const {
   add(fault.validate("fault."));
   ParamChecker check(errors);
   check.nonnegative("im.integration_step", im_step, "s");
-  check.nonnegative("controllers.jacobian_damping", jacobian_damping, "m");
+  add(jacobian_damping.validate("controllers."));
   if (errors.empty()) {
     const IkResult<2> start = planar_start(*this);
     if (start.status != IkStatus::kOk) {

@@ -142,6 +142,7 @@ nlohmann::json to_json(const RunMetrics& m) {
           {"diverged", m.diverged},
           {"diverged_at", m.diverged ? nlohmann::json(m.diverged_at) : nlohmann::json()},
           {"status", m.status},
+          {"jacobian", {{"near_singular_cycles", m.near_singular_cycles}, {"min_sigma", m.min_jacobian_sigma}}},
           {"guard",
            {{"fault", m.fault},
             {"fault_at", m.fault != "none" ? nlohmann::json(m.fault_at) : nlohmann::json()},

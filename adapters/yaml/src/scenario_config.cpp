@@ -222,8 +222,11 @@ const std::vector<Field>& fields() {
                      c.fail(n, "must be up or down");
                    }
                  }});
-    f.push_back({{"controllers.jacobian_damping", "m", "lambda of the damped inverse J^T (J J^T + lambda^2 I)^-1", false, "number", ">= 0"},
-                 [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.jacobian_damping); }});
+    f.push_back({{"controllers.singular_region", "m",
+                  "epsilon: below this smallest singular value of J, J^-1 is damped (damped_inverse.hpp)", false, "number", "> 0"},
+                 [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.jacobian_damping.singular_region); }});
+    f.push_back({{"controllers.max_damping", "m", "lambda_max: the damping of J^-1 at a singular pose", false, "number", ">= 0"},
+                 [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.jacobian_damping.max_damping); }});
     f.push_back({{"guard.enabled", "", "wrap the controller in GuardedController (off in the paper's scenarios)", false, "boolean", ""},
                  [](Ctx& c, const YAML::Node& n) { c.boolean(n, c.s.guard_enabled); }});
     f.push_back({{"guard.period_tolerance", "", "allowed deviation of a time step from whole control periods, in periods", false, "number", "(0, 0.5)"},
@@ -391,7 +394,8 @@ std::string to_yaml(const PlanarScenario& s) {
   loop("im", s.im_loop);
   os << "  integration_step: " << n(s.im_step) << "\n  predictor: " << scheme_key(s.im_scheme) << "\n";
   os << "start:\n  elbow: " << (s.start_elbow == ElbowBranch::kUp ? "up" : "down") << "\n";
-  os << "controllers:\n  jacobian_damping: " << n(s.jacobian_damping) << "\n";
+  os << "controllers:\n  singular_region: " << n(s.jacobian_damping.singular_region)
+     << "\n  max_damping: " << n(s.jacobian_damping.max_damping) << "\n";
   const GuardParams<2>& g = s.guard;
   os << "guard:\n  enabled: " << (s.guard_enabled ? "true" : "false") << "\n  period_tolerance: " << n(g.period_tolerance)
      << "\n  max_missed_cycles: " << g.max_missed_cycles << "\n  max_measurement_age: " << n(g.max_measurement_age)

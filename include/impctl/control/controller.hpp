@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "impctl/control/damped_inverse.hpp"
 #include "impctl/method.hpp"
 #include "impctl/param_error.hpp"
 #include "impctl/robot/robot_model.hpp"
@@ -85,6 +86,7 @@ struct ControllerOutput {
   Eigen::Matrix<double, Nx, 1> x_d = Eigen::Matrix<double, Nx, 1>::Constant(kNaN);
   Eigen::Matrix<double, Nx, 1> xdot_d = Eigen::Matrix<double, Nx, 1>::Constant(kNaN);
   IkStatus ik_status = IkStatus::kOk;
+  JacobianConditioning jacobian;  ///< of the Jacobian the task-to-joint map inverted this cycle
   GuardDiagnostics guard;  ///< filled by GuardedController; default for a bare controller
 };
 
@@ -101,15 +103,6 @@ class ImpedanceController {
   /// One control cycle. Real-time safe: yes.
   virtual void update(const Input& in, Output& out) noexcept = 0;
 };
-
-/// J^-1 v as J^T (J J^T + lambda^2 I)^-1 v: the inverse for a square, regular J (to a relative
-/// bias of (lambda / sigma_min)^2), a damped pseudo-inverse near singularities or for Nq != Nx.
-template <int Nq, int Nx>
-Eigen::Matrix<double, Nq, 1> task_to_joint(const Eigen::Matrix<double, Nx, Nq>& j, const Eigen::Matrix<double, Nx, 1>& v,
-                                           double damping) noexcept {
-  const Eigen::Matrix<double, Nx, Nx> jjt = j * j.transpose() + damping * damping * Eigen::Matrix<double, Nx, Nx>::Identity();
-  return j.transpose() * jjt.ldlt().solve(v);
-}
 
 /// The inner position loop of Eqs. 5 and 20, PD with dynamic compensation:
 ///   tau = J^T F_int + h(q, qdot) + H(q) [a qddot_d + D (qdot_d - qdot) + P (q_d - q)]
@@ -172,14 +165,15 @@ namespace impctl {
 template <int Nq, int Nx>
 void joint_reference(const RobotModel<Nq, Nx>& model, const Eigen::Matrix<double, Nx, 1>& x_d,
                      const Eigen::Matrix<double, Nx, 1>& xdot_d, const Eigen::Matrix<double, Nx, 1>& xddot_d,
-                     const Eigen::Matrix<double, Nq, 1>& seed, double jacobian_damping,
+                     const Eigen::Matrix<double, Nq, 1>& seed, const JacobianDamping& jacobian_damping,
                      ControllerOutput<Nq, Nx>& out) noexcept {
   const IkResult<Nq> ik = model.inverse_kinematics(x_d, seed);
   out.ik_status = ik.status;
   out.q_d = ik.q;
-  const Eigen::Matrix<double, Nx, Nq> j = model.jacobian(out.q_d);
-  out.qdot_d = task_to_joint<Nq, Nx>(j, xdot_d, jacobian_damping);
-  out.qddot_d = task_to_joint<Nq, Nx>(j, xddot_d - model.jacobian_dot_qdot(out.q_d, out.qdot_d), jacobian_damping);
+  const DampedInverse<Nq, Nx> j_inv(model.jacobian(out.q_d), jacobian_damping);
+  out.jacobian = j_inv.conditioning();
+  out.qdot_d = j_inv.solve(xdot_d);
+  out.qddot_d = j_inv.solve(xddot_d - model.jacobian_dot_qdot(out.q_d, out.qdot_d));
   out.x_d = x_d;
   out.xdot_d = xdot_d;
   out.has_reference = true;

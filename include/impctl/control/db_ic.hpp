@@ -21,7 +21,7 @@ class DynamicsBasedController final : public ImpedanceController<Nq, Nx> {
   /// `model` is the controller's belief about the robot (not the plant); all references must
   /// outlive the controller.
   DynamicsBasedController(const RobotModel<Nq, Nx>& model, const ImpedanceModel<Nx>& impedance,
-                          const VirtualTrajectory<Nx>& trajectory, double jacobian_damping = 1e-6)
+                          const VirtualTrajectory<Nx>& trajectory, const JacobianDamping& jacobian_damping = {})
       : model_(model), impedance_(impedance), trajectory_(trajectory), jacobian_damping_(jacobian_damping) {}
 
   Method method() const noexcept override { return Method::kDynamicsBased; }
@@ -35,9 +35,10 @@ class DynamicsBasedController final : public ImpedanceController<Nq, Nx> {
     const Eigen::Matrix<double, Nx, 1> xdot = j * in.qdot;
     // xddot* = M^-1 {K [x_0 - L(q)] + B (xdot_0 - J qdot) - F_int}
     const Eigen::Matrix<double, Nx, 1> xddot = impedance_.acceleration(x, xdot, x0, xdot0, in.f_int);
-    // qddot = J^-1 (xddot* - Jdot qdot)
-    const Eigen::Matrix<double, Nq, 1> qddot =
-        task_to_joint<Nq, Nx>(j, xddot - model_.jacobian_dot_qdot(in.q, in.qdot), jacobian_damping_);
+    // qddot = J^-1 (xddot* - Jdot qdot), damped near singular poses (damped_inverse.hpp)
+    const DampedInverse<Nq, Nx> j_inv(j, jacobian_damping_);
+    const Eigen::Matrix<double, Nq, 1> qddot = j_inv.solve(xddot - model_.jacobian_dot_qdot(in.q, in.qdot));
+    out.jacobian = j_inv.conditioning();
     // tau = J^T F_int + h + H qddot
     out.tau = j.transpose() * in.f_int + model_.bias(in.q, in.qdot) + model_.inertia(in.q) * qddot;
     out.has_reference = false;
@@ -48,7 +49,7 @@ class DynamicsBasedController final : public ImpedanceController<Nq, Nx> {
   const RobotModel<Nq, Nx>& model_;
   const ImpedanceModel<Nx>& impedance_;
   const VirtualTrajectory<Nx>& trajectory_;
-  double jacobian_damping_;
+  JacobianDamping jacobian_damping_;
 };
 
 }  // namespace impctl

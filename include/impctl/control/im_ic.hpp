@@ -25,7 +25,7 @@ class InstantaneousModelController final : public ReferenceTrackingController<Nq
   /// `instantaneous_model.step()` is Delta t.
   InstantaneousModelController(const RobotModel<Nq, Nx>& model, const ImpedanceModel<Nx>& instantaneous_model,
                                const VirtualTrajectory<Nx>& trajectory, const InnerLoop<Nq, Nx>& loop,
-                               double jacobian_damping = 1e-6)
+                               const JacobianDamping& jacobian_damping = {})
       : Base(model, instantaneous_model, trajectory, loop, jacobian_damping) {}
 
   Method method() const noexcept override { return Method::kInstantaneousModel; }

@@ -26,7 +26,7 @@ class PositionBasedController final : public ReferenceTrackingController<Nq, Nx>
   /// `impedance.step()` is the control period: the model advances by it each update.
   PositionBasedController(const RobotModel<Nq, Nx>& model, const ImpedanceModel<Nx>& impedance,
                           const VirtualTrajectory<Nx>& trajectory, const InnerLoop<Nq, Nx>& loop,
-                          double jacobian_damping = 1e-6)
+                          const JacobianDamping& jacobian_damping = {})
       : Base(model, impedance, trajectory, loop, jacobian_damping) {}
 
   Method method() const noexcept override { return Method::kPositionBased; }

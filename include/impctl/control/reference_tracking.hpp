@@ -21,7 +21,7 @@ class ReferenceTrackingController : public ImpedanceController<Nq, Nx> {
   /// All references must outlive the controller. `model` is the controller's belief about the robot.
   ReferenceTrackingController(const RobotModel<Nq, Nx>& model, const ImpedanceModel<Nx>& impedance,
                               const VirtualTrajectory<Nx>& trajectory, const InnerLoop<Nq, Nx>& loop,
-                              double jacobian_damping)
+                              const JacobianDamping& jacobian_damping)
       : model_(model), impedance_(impedance), trajectory_(trajectory), loop_(loop), jacobian_damping_(jacobian_damping) {}
 
   /// Eq. 19 (IK seeded with `seed`), then the inner loop's torque. Real-time safe: yes.
@@ -35,7 +35,7 @@ class ReferenceTrackingController : public ImpedanceController<Nq, Nx> {
   const ImpedanceModel<Nx>& impedance_;
   const VirtualTrajectory<Nx>& trajectory_;
   const InnerLoop<Nq, Nx>& loop_;
-  double jacobian_damping_;
+  JacobianDamping jacobian_damping_;
 };
 
 }  // namespace impctl

@@ -29,7 +29,7 @@ struct PlanarScenario {
   double im_step = 0.0;                  ///< IM-IC Delta t [s]; 0: the control period
   IntegrationScheme im_scheme = IntegrationScheme::kExact;
   ElbowBranch start_elbow = ElbowBranch::kUp;  ///< the arm starts at rest at x_0(0), on this branch
-  double jacobian_damping = 1e-6;        ///< lambda of J^T (J J^T + lambda^2 I)^-1 [m]
+  JacobianDamping jacobian_damping;      ///< every controller's J^-1 near singular poses (damped_inverse.hpp)
   /// GuardedController around the method; its control_period is simulation.control_period.
   /// Off in the paper's scenarios: the paper's controllers are unguarded.
   bool guard_enabled = false;

@@ -68,6 +68,7 @@ struct SimulationSample {
   bool fault_injected = false;  ///< an injected measurement fault acted on this sample
   bool controller_called = true;  ///< false while cycles are dropped (the last torque is held)
   GuardDiagnostics guard;         ///< what a GuardedController did (default for a bare one)
+  JacobianConditioning jacobian;  ///< of the Jacobian the controller inverted
 };
 
 struct RunMetrics {
@@ -91,6 +92,8 @@ struct RunMetrics {
   int rate_limited_cycles = 0;        ///< samples where the torque-rate limit acted
   double peak_torque = 0.0;           ///< max |tau_i| applied [N m]
   double peak_torque_rate = 0.0;      ///< max |tau_i(k) - tau_i(k-1)| / dt applied [N m/s]
+  int near_singular_cycles = 0;       ///< samples whose J^-1 was damped (damped_inverse.hpp)
+  double min_jacobian_sigma = 0.0;    ///< smallest sigma_min of the inverted Jacobian [m]
 };
 
 template <int Nq, int Nx>
@@ -155,6 +158,7 @@ class Simulation {
       sample.controller_called = !(sample.fault_injected && fault_.kind == SensorFaultKind::kDroppedCycles);
       if (sample.controller_called) controller.update(in, out);  // else out keeps the last command
       sample.guard = out.guard;
+      sample.jacobian = out.jacobian;
       // computation delay: the torque computed now is applied `delay` samples later
       for (std::size_t i = 0; i + 1 < pending.size(); ++i) pending[i] = pending[i + 1];
       pending.back() = out.tau;
@@ -290,6 +294,10 @@ class Simulation {
         m.fault_at = s.t;
       }
       m.held_cycles += s.guard.holding ? 1 : 0;
+      m.near_singular_cycles += s.jacobian.status == JacobianStatus::kNearSingular ? 1 : 0;
+      if (std::isfinite(s.jacobian.sigma_min) && (i == 0 || s.jacobian.sigma_min < m.min_jacobian_sigma)) {
+        m.min_jacobian_sigma = s.jacobian.sigma_min;
+      }
       m.torque_limited_cycles += s.guard.torque_limited != 0 ? 1 : 0;
       m.rate_limited_cycles += s.guard.rate_limited != 0 ? 1 : 0;
       m.peak_torque = std::max(m.peak_torque, s.tau.cwiseAbs().maxCoeff());

@@ -1,0 +1,109 @@
+// The damped task-to-joint map (damped_inverse.hpp): exact away from singular poses, bounded
+// at them, continuous at the edge of the singular region; checked against Eigen's SVD.
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
+
+#include "impctl/control/db_ic.hpp"
+#include "impctl/control/pb_ic.hpp"
+#include "impctl/sim/planar_scenario.hpp"
+
+namespace impctl {
+namespace {
+
+const PlanarTwoLink kArm{PlanarScenario::paper_nominal().robot};
+
+Eigen::Matrix2d jacobian_at_elbow(double q2) { return kArm.jacobian(Eigen::Vector2d(0.3, q2)); }
+
+double sigma_min_by_svd(const Eigen::Matrix2d& j) { return Eigen::JacobiSVD<Eigen::Matrix2d>(j).singularValues()(1); }
+
+TEST(DampedInverse, AwayFromSingularPosesItIsTheInverse) {
+  const JacobianDamping rule;
+  const Eigen::Vector2d v(0.3, -0.7);
+  for (double q2 : {0.5, 1.0, 2.0, -1.2}) {
+    const Eigen::Matrix2d j = jacobian_at_elbow(q2);
+    const DampedInverse<2, 2> inv(j, rule);
+    EXPECT_EQ(inv.conditioning().status, JacobianStatus::kRegular) << q2;
+    EXPECT_EQ(inv.conditioning().damping, 0.0);
+    EXPECT_NEAR(inv.conditioning().sigma_min, sigma_min_by_svd(j), 1e-12) << q2;
+    EXPECT_LT((inv.solve(v) - j.inverse() * v).norm(), 1e-12 * (j.inverse() * v).norm()) << q2;
+  }
+}
+
+TEST(DampedInverse, InTheSingularRegionItIsBoundedByTheDamping) {
+  const JacobianDamping rule;  // epsilon = lambda_max = 0.02 m
+  const Eigen::Vector2d v(0.0, 1.0);  // along the arm at q1 = 0.3: the direction a straight arm cannot move
+  for (double q2 : {0.05, 1e-3, 1e-6, 0.0}) {
+    const Eigen::Matrix2d j = jacobian_at_elbow(q2);
+    const DampedInverse<2, 2> inv(j, rule);
+    const JacobianConditioning& c = inv.conditioning();
+    EXPECT_EQ(c.status, JacobianStatus::kNearSingular) << q2;
+    EXPECT_NEAR(c.sigma_min, sigma_min_by_svd(j), 1e-9) << q2;
+    // the rule: lambda^2 = (1 - (sigma / epsilon)^2) lambda_max^2
+    const double ratio = c.sigma_min / rule.singular_region;
+    EXPECT_NEAR(c.damping * c.damping, (1.0 - ratio * ratio) * rule.max_damping * rule.max_damping, 1e-15) << q2;
+    // max over sigma of sigma / (sigma^2 + lambda^2) is 1 / (2 lambda)
+    const Eigen::Vector2d qdot = inv.solve(v);
+    ASSERT_TRUE(qdot.allFinite()) << q2;
+    EXPECT_LE(qdot.norm(), v.norm() / (2.0 * c.damping) * (1.0 + 1e-12)) << q2;
+  }
+  // the undamped inverse at q2 = 1e-3 would be hundreds of times larger
+  const Eigen::Matrix2d j = jacobian_at_elbow(1e-3);
+  const DampedInverse<2, 2> damped(j, rule);
+  EXPECT_GT((j.inverse() * v).norm(), 100.0 * damped.solve(v).norm());
+}
+
+TEST(DampedInverse, TheDampingIsContinuousAtTheEdgeOfTheRegion) {
+  const JacobianDamping rule;
+  // find the elbow angle where sigma_min = epsilon by bisection, then step across it
+  double lo = 1e-6, hi = 1.0;
+  for (int i = 0; i < 100; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (sigma_min_by_svd(jacobian_at_elbow(mid)) < rule.singular_region ? lo : hi) = mid;
+  }
+  const DampedInverse<2, 2> inside(jacobian_at_elbow(lo - 1e-9), rule), outside(jacobian_at_elbow(hi + 1e-9), rule);
+  EXPECT_EQ(inside.conditioning().status, JacobianStatus::kNearSingular);
+  EXPECT_EQ(outside.conditioning().status, JacobianStatus::kRegular);
+  // lambda = lambda_max sqrt(1 - r^2) ~ lambda_max sqrt(2 (1 - r)) just inside: continuous (with
+  // an infinite slope at the edge, so its value is set by how far inside, not by a fixed margin)
+  const double r = inside.conditioning().sigma_min / rule.singular_region;
+  ASSERT_LT(1.0 - r, 1e-6);
+  EXPECT_LE(inside.conditioning().damping, rule.max_damping * std::sqrt(2.0 * (1.0 - r)) * (1.0 + 1e-6));
+  const Eigen::Vector2d v(0.1, 0.2);
+  EXPECT_LT((inside.solve(v) - outside.solve(v)).norm(), 1e-5 * outside.solve(v).norm());
+}
+
+TEST(DampedInverse, ControllersAtAStraightArmGiveFiniteCommandsAndSaySo) {
+  PlanarScenario s = PlanarScenario::paper_nominal();
+  const PlanarTwoLink belief(s.controller_model);
+  const ContactTaskTrajectory trajectory(s.task);
+  const ImpedanceModel<2> model(s.impedance, 1e-3, IntegrationScheme::kExact);
+  const PdInverseDynamicsLoop<2, 2> loop(s.pb_loop);
+  DynamicsBasedController<2, 2> db(belief, model, trajectory);
+  PositionBasedController<2, 2> pb(belief, model, trajectory, loop);
+  ControllerInput<2, 2> in;
+  in.q = Eigen::Vector2d(0.0, 0.0);  // straight: singular
+  in.qdot = Eigen::Vector2d(0.1, -0.2);
+  in.f_int = Eigen::Vector2d(50.0, 0.0);
+  for (ImpedanceController<2, 2>* c : {static_cast<ImpedanceController<2, 2>*>(&db), static_cast<ImpedanceController<2, 2>*>(&pb)}) {
+    c->reset(in);
+    ControllerOutput<2, 2> out;
+    c->update(in, out);
+    EXPECT_TRUE(out.tau.allFinite()) << method_name(c->method());
+    EXPECT_EQ(out.jacobian.status, JacobianStatus::kNearSingular) << method_name(c->method());
+  }
+}
+
+TEST(DampedInverse, RuleParametersAreValidated) {
+  JacobianDamping bad;
+  bad.singular_region = 0.0;
+  bad.max_damping = -1.0;
+  const ParamErrors e = bad.validate("controllers.");
+  ASSERT_EQ(e.size(), 2u);
+  EXPECT_EQ(e[0].field, "controllers.singular_region");
+  EXPECT_EQ(e[1].field, "controllers.max_damping");
+}
+
+}  // namespace
+}  // namespace impctl
