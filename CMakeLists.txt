@@ -10,7 +10,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(IMPCTL_BUILD_TESTS "Build the tests" ON)
+option(IMPCTL_BUILD_BENCH "Build the benchmarks (bench/, Google Benchmark)" ON)
 option(IMPCTL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(IMPCTL_FUZZ "Build the libFuzzer targets of tests/fuzz (Clang; make fuzz)" OFF)
+if(IMPCTL_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "IMPCTL_FUZZ needs Clang (CXX=clang++): libFuzzer is part of Clang")
+endif()
 # The Python package is a shared module loaded by the system Python; under the sanitizers it
 # would need the ASan runtime preloaded into python3, so the sanitizer build leaves it out.
 if(IMPCTL_SANITIZE)
@@ -31,6 +36,10 @@ if(IMPCTL_SANITIZE)
   # float-cast-overflow is not in GCC's "undefined" group: added, since the guards meet huge values
   add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+endif()
+
+if(IMPCTL_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage for libFuzzer in every library
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -57,4 +66,8 @@ add_subdirectory(examples)   # short programs that use the library
 if(IMPCTL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(IMPCTL_BUILD_BENCH AND NOT IMPCTL_SANITIZE AND NOT IMPCTL_FUZZ)
+  add_subdirectory(bench)    # Google Benchmark: make bench
 endif()

@@ -1,13 +1,18 @@
 # impctl: the two commands a user needs.
 #   make reproduce   installs missing Debian packages, builds (Release) and runs the paper's analysis into out/
 #   make test        installs missing Debian packages, builds (Release and ASan+UBSan) and runs every test
+#   make bench       (optional) the cost of a control cycle, guarded against bare (Google Benchmark)
+#   make fuzz        (optional) builds the libFuzzer targets with Clang and runs each FUZZ_SECONDS (default 60)
 JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 RELEASE := build/release
 SANITIZE := build/sanitize
 OUT     := out
 IMPCTL  := $(RELEASE)/apps/impctl/impctl
+FUZZ    := build/fuzz
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS := impctl_fuzz_config impctl_fuzz_db impctl_fuzz_pb impctl_fuzz_im
 
-.PHONY: all deps build build-app build-sanitize test test-release test-sanitize reproduce clean
+.PHONY: all deps build build-app build-sanitize test test-release test-sanitize reproduce fuzz fuzz-build fuzz-merge bench clean
 
 all: build
 
@@ -35,6 +40,27 @@ test-sanitize: build-sanitize
 	  ctest --test-dir $(SANITIZE) --output-on-failure -j $(JOBS)
 
 test: test-release test-sanitize
+
+# libFuzzer is Clang's: Debian's clang and libclang-rt-14-dev (tools/ensure-deps.sh --fuzz)
+fuzz-build:
+	@tools/ensure-deps.sh --fuzz
+	@CC=clang CXX=clang++ cmake -S . -B $(FUZZ) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DIMPCTL_SANITIZE=ON \
+	  -DIMPCTL_FUZZ=ON -DIMPCTL_BUILD_PYTHON=OFF >/dev/null
+	@cmake --build $(FUZZ) -j $(JOBS) --target $(FUZZ_TARGETS)
+
+fuzz: fuzz-build
+	@tools/fuzz.sh $(FUZZ) $(FUZZ_SECONDS)
+
+# minimise what make fuzz found into the committed corpus (tests/fuzz/corpus), which make test replays
+fuzz-merge: fuzz-build
+	@for t in config db pb im; do \
+	  mkdir -p $(FUZZ)/corpus/$$t && \
+	  $(FUZZ)/tests/fuzz/impctl_fuzz_$$t -merge=1 tests/fuzz/corpus/$$t $(FUZZ)/corpus/$$t 2>&1 | tail -1; \
+	done
+
+# the cost of a control cycle, as ratios against baselines of the same run (tools/bench.sh)
+bench: build
+	@tools/bench.sh $(RELEASE)/bench/impctl_bench
 
 reproduce: build-app
 	@tools/reproduce.sh $(IMPCTL) $(OUT)

@@ -49,3 +49,4 @@ endif()
 add_test(NAME examples.cpp_and_python_twins
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_examples.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:analyze_my_plant>
                  "${IMPCTL_PYTHON_EXECUTABLE}" "${IMPCTL_PYTHON_PATH}")
+add_subdirectory(fuzz)

@@ -277,7 +277,8 @@ TEST_F(Cli, SimulateJsonAndCsv) {
   std::ifstream in(csv);
   std::string header, line;
   std::getline(in, header);
-  EXPECT_EQ(header, "method,t,q1,q2,qdot1,qdot2,x,y,xdot,ydot,x_model,y_model,x0,y0,Fx,Fy,tau1,tau2,ref_x,ref_y,in_contact");
+  EXPECT_EQ(header, "method,t,q1,q2,qdot1,qdot2,x,y,xdot,ydot,x_model,y_model,x0,y0,Fx,Fy,tau1,tau2,ref_x,ref_y,in_contact,"
+                    "Fx_measured,Fy_measured,holding,fault");
   int rows = 0;
   while (std::getline(in, line)) ++rows;
   EXPECT_EQ(rows, 3 * 4001);
@@ -302,6 +303,9 @@ TEST_F(Cli, SimulateBadInputExitsTwoAndWritesNothing) {
       {"simulate configs/paper-2d-nominal.yaml --controller xx", "--controller = 'xx'"},
       {"simulate /nonexistent.yaml", "scenario = '/nonexistent.yaml'"},
       {"simulate", "scenario"},
+      {"simulate configs/guarded-nominal.yaml --set fault.kind=nan", "fault.kind = nan"},
+      {"simulate configs/guarded-nominal.yaml --set guard.max_torque=[1,-1]", "guard.max_torque[1] = -1"},
+      {"simulate configs/guarded-nominal.yaml --set guard.period_tolerance=0.5", "guard.period_tolerance = 0.5"},
   };
   for (const auto& c : cases) {
     for (const fs::path& out : {existing, fresh}) {
@@ -312,6 +316,30 @@ TEST_F(Cli, SimulateBadInputExitsTwoAndWritesNothing) {
   }
   EXPECT_EQ(slurp(existing), "precious\n");
   EXPECT_FALSE(fs::exists(fresh));
+}
+
+TEST_F(Cli, SimulateReportsTheGuardAndTheInjectedFault) {
+  const CliRun r = run("simulate configs/guarded-nominal.yaml --controller pb --set fault.kind=nan_force "
+                       "--set fault.time=1 --set simulation.duration=1.5 --csv '" + (dir_ / "run.csv").string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("guard on, injected fault: nan_force at 1 s"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("fault non_finite_force at 1.000 s"), std::string::npos) << r.out;
+  // the CSV: the measured force is NaN in that one sample, the hold starts there and stays
+  std::ifstream in(dir_ / "run.csv");
+  std::string line;
+  std::getline(in, line);
+  int holding = 0, nan_rows = 0;
+  while (std::getline(in, line)) {
+    if (line.find(",nan,nan,1,non_finite_force") != std::string::npos) ++nan_rows;
+    if (line.ends_with(",1,non_finite_force")) ++holding;
+  }
+  EXPECT_EQ(nan_rows, 1);
+  EXPECT_EQ(holding, 501);  // t = 1.000 ... 1.500
+  // a discrete-time warning goes to stderr and the run goes on
+  const CliRun w = run("simulate configs/paper-2d-nominal.yaml --controller db --set simulation.control_period=0.02 "
+                       "--set simulation.duration=0.1");
+  EXPECT_EQ(w.status, 0);
+  EXPECT_NE(w.err.find("impctl: warning: wall.stiffness = 1e+05: likely unstable in discrete time"), std::string::npos) << w.err;
 }
 
 }  // namespace

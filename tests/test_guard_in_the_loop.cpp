@@ -106,7 +106,7 @@ TEST_P(GuardInTheLoop, EveryInjectedFaultLatchesHoldsAndNeverReachesTheMethod) {
       ASSERT_LE(x.tau.cwiseAbs().maxCoeff(), limits.max_torque.maxCoeff()) << what;
       if (k > 0) {
         ASSERT_LE((x.tau - run.samples[k - 1].tau).cwiseAbs().maxCoeff(),
-                  limits.max_torque_rate.maxCoeff() * kDt * (1.0 + 1e-12))
+                  limits.max_torque_rate.maxCoeff() * kDt)
             << what << " t = " << x.t;
       }
       if (!after) {
@@ -167,6 +167,44 @@ TEST_P(GuardInTheLoop, LibfrankaLimitsBoundThePapersTaskAndSayWhere) {
   EXPECT_GT(run.metrics.rate_limited_cycles, 100);
   EXPECT_LE(run.metrics.peak_torque_rate, 1000.0 * (1.0 + 1e-12));
   EXPECT_LE(run.metrics.peak_torque, 87.0);
+}
+
+TEST_P(GuardInTheLoop, TheReferenceHoldIsASpringToTheLastSafeConfiguration) {
+  const auto run_with = [&](const char* hold) {
+    return run_planar(guarded({{"fault.kind", "nan_force"}, {"guard.hold", hold}, {"guard.hold_stiffness", "2000"}}),
+                      GetParam());
+  };
+  const auto spring = run_with("reference");
+  const auto damping = run_with("damping");
+  const PlanarScenario s = guarded({{"guard.hold_stiffness", "2000"}});
+  const std::size_t onset = 1000;  // t = 1 s
+  ASSERT_NEAR(spring.samples[onset].t, 1.0, 1e-12);
+  ASSERT_EQ(spring.metrics.fault, "non_finite_force");
+  // q_hold: the last safe joint reference (PB-IC, IM-IC) or the last valid measured q (DB-IC)
+  const auto& before = spring.samples[onset - 1];
+  const Eigen::Vector2d q_hold = before.q_d.allFinite() ? before.q_d : before.q;
+  for (std::size_t k = onset + 20; k < spring.samples.size(); ++k) {
+    const auto& x = spring.samples[k];
+    const Eigen::Vector2d expected =
+        s.guard.hold_stiffness.cwiseProduct(q_hold - x.q) - s.guard.hold_damping.cwiseProduct(x.qdot);
+    ASSERT_LT((x.tau - expected).norm(), 1e-9) << "t = " << x.t;
+  }
+  // and it keeps the arm where it was, while the damping hold lets the wall push it away
+  const auto drift = [&](const SimulationResult<2, 2>& r) { return (r.samples.back().x - r.samples[onset].x).norm(); };
+  EXPECT_LT(drift(spring), 0.2 * drift(damping)) << drift(spring) << " vs " << drift(damping);
+}
+
+TEST_P(GuardInTheLoop, AFaultedRunIsDeterministic) {
+  for (const char* kind : {"stuck_force", "stale"}) {
+    const PlanarScenario s = guarded({{"fault.kind", kind}, {"simulation.duration", "1.5"}});
+    const auto a = run_planar(s, GetParam());
+    const auto b = run_planar(s, GetParam());
+    ASSERT_EQ(a.samples.size(), b.samples.size());
+    for (std::size_t k = 0; k < a.samples.size(); ++k) {
+      ASSERT_EQ(a.samples[k].tau, b.samples[k].tau) << kind << " " << k;
+      ASSERT_EQ(a.samples[k].q, b.samples[k].q) << kind << " " << k;
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, GuardInTheLoop, ::testing::ValuesIn(kAllMethods),

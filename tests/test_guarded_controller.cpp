@@ -231,6 +231,18 @@ TEST(Guard, TorqueRateAndReferenceLimits) {
   EXPECT_TRUE(out.tau.allFinite());
 }
 
+// Found by fuzzing: std::clamp(x, c - step, c + step) overshoots by an ulp of c when c is large,
+// so a joint reference at 1.5e5 rad moved by step + 3e-11. The limit now holds as computed.
+TEST(Guard, RateLimitsHoldExactlyInFloatingPoint) {
+  const double c = 148704.36816797411, step = 2.5 * 1e-3;
+  EXPECT_GT((c + step) - c, step);  // the naive bound overshoots
+  const double r = clamp_to_step(c + 1.0, c, step);
+  EXPECT_LE(r - c, step);
+  EXPECT_GT(r - c, 0.99 * step);
+  EXPECT_LE(c - clamp_to_step(c - 1.0, c, step), step);
+  EXPECT_EQ(clamp_to_step(c + 1e-3, c, step), c + 1e-3);  // within the limit: unchanged
+}
+
 // A million updates per method, seeded: valid inputs mixed with every kind of bad one. Every
 // output is finite and within the limits, faults are reported, and recovery needs reset().
 TEST(Guard, PropertyAMillionUpdatesPerMethod) {
@@ -277,9 +289,9 @@ TEST(Guard, PropertyAMillionUpdatesPerMethod) {
       if (out.guard.fault != Fault::kNone) ++faults;
       const bool finite = out.tau.allFinite() && (!out.has_reference || out.q_d.allFinite());
       const bool in_limits = (out.tau.cwiseAbs().array() <= g.max_torque.array()).all() &&
-                             ((out.tau - last_tau).cwiseAbs().array() <= g.max_torque_rate.array() * kDt * (1 + 1e-12)).all();
+                             ((out.tau - last_tau).cwiseAbs().array() <= g.max_torque_rate.array() * kDt).all();
       const bool ref_ok = !out.has_reference ||
-                          ((out.q_d - last_q_d).cwiseAbs().array() <= g.max_reference_rate.array() * kDt * (1 + 1e-12) + 1e-15).all();
+                          ((out.q_d - last_q_d).cwiseAbs().array() <= g.max_reference_rate.array() * kDt).all();
       if (!finite || !in_limits || !ref_ok) ++violations;
       last_tau = out.tau;
       if (out.has_reference) last_q_d = out.q_d;

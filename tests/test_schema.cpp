@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
-#include <regex>
+#include <cstdio>
 
 #include "impctl/yaml/analysis_config.hpp"
 #include "impctl/yaml/scenario_config.hpp"
@@ -69,20 +69,23 @@ std::string wrong_type(const FieldInfo& f) {
   return "nan";
 }
 
-// values just outside an interval bound ("> a", ">= a", "[a, b]", "(a, b)"); none for a sentence
+// values just outside an interval bound ("> a", ">= a", "[a, b]", "(a, b)", "> a, ..."); none
+// for a sentence
 std::vector<double> outside(const std::string& bounds) {
-  static const std::regex half(R"(^(>=|>) (-?[0-9.e+]+)(,.*)?$)");
-  static const std::regex interval(R"(^([\[(])(-?[0-9.e+]+), (-?[0-9.e+]+)([\])])$)");
-  std::smatch m;
-  if (std::regex_match(bounds, m, half)) {
-    const double a = std::stod(m[2]);
-    return m[1] == ">" ? std::vector<double>{a, a - 1.0} : std::vector<double>{a - 1.0};
+  double a = 0.0, b = 0.0;
+  char open = 0, close = 0;
+  int used = 0;
+  if (std::sscanf(bounds.c_str(), ">= %lf%n", &a, &used) == 1 && (bounds[used] == '\0' || bounds[used] == ',')) {
+    return {a - 1.0};
   }
-  if (std::regex_match(bounds, m, interval)) {
-    const double a = std::stod(m[2]), b = std::stod(m[3]);
+  if (std::sscanf(bounds.c_str(), "> %lf%n", &a, &used) == 1 && (bounds[used] == '\0' || bounds[used] == ',')) {
+    return {a, a - 1.0};
+  }
+  if (std::sscanf(bounds.c_str(), "%c%lf, %lf%c%n", &open, &a, &b, &close, &used) == 4 && bounds[used] == '\0' &&
+      (open == '[' || open == '(') && (close == ']' || close == ')')) {
     std::vector<double> v = {a - 1.0, b + 1.0};
-    if (m[1] == "(") v.push_back(a);
-    if (m[4] == ")") v.push_back(b);
+    if (open == '(') v.push_back(a);
+    if (close == ')') v.push_back(b);
     return v;
   }
   return {};

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages impctl needs to build and test, if any are missing.
 # As root it runs apt-get; as any other user it prints the one command to run and stops.
+# --fuzz: also what make fuzz needs (clang, libclang-rt-14-dev).
 set -euo pipefail
 
 packages=(
@@ -9,9 +10,15 @@ packages=(
   libyaml-cpp-dev        # adapters/yaml
   libcli11-dev nlohmann-json3-dev  # apps/impctl
   libgtest-dev           # tests
+  libbenchmark-dev       # bench
   pybind11-dev python3-dev python3-numpy   # python/
   python3-matplotlib python3-pytest        # the report, the Python tests
 )
+
+# make fuzz also needs Clang's libFuzzer
+if [[ ${1:-} == --fuzz ]]; then
+  packages+=(clang libclang-rt-14-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

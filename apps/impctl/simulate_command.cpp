@@ -13,7 +13,8 @@ namespace impctl::app {
 namespace {
 
 std::string csv_header() {
-  return "method,t,q1,q2,qdot1,qdot2,x,y,xdot,ydot,x_model,y_model,x0,y0,Fx,Fy,tau1,tau2,ref_x,ref_y,in_contact\n";
+  return "method,t,q1,q2,qdot1,qdot2,x,y,xdot,ydot,x_model,y_model,x0,y0,Fx,Fy,tau1,tau2,ref_x,ref_y,in_contact,"
+         "Fx_measured,Fy_measured,holding,fault\n";
 }
 
 void csv_rows(std::ostringstream& os, Method m, const SimulationResult<2, 2>& r) {
@@ -23,7 +24,8 @@ void csv_rows(std::ostringstream& os, Method m, const SimulationResult<2, 2>& r)
        << n(s.qdot(1)) << "," << n(s.x(0)) << "," << n(s.x(1)) << "," << n(s.xdot(0)) << "," << n(s.xdot(1)) << ","
        << n(s.x_model(0)) << "," << n(s.x_model(1)) << "," << n(s.x0(0)) << "," << n(s.x0(1)) << "," << n(s.force(0))
        << "," << n(s.force(1)) << "," << n(s.tau(0)) << "," << n(s.tau(1)) << "," << n(s.reference(0)) << ","
-       << n(s.reference(1)) << "," << (s.in_contact ? 1 : 0) << "\n";
+       << n(s.reference(1)) << "," << (s.in_contact ? 1 : 0) << "," << n(s.force_measured(0)) << ","
+       << n(s.force_measured(1)) << "," << (s.guard.holding ? 1 : 0) << "," << fault_name(s.guard.fault) << "\n";
   }
 }
 
@@ -121,6 +123,19 @@ int run_simulate(const SimulateOptions& o) {
   }
   for (const auto& [m, r] : runs) os << row(std::string(method_name(m)), r.metrics);
   os << "  err: |x - x_model| of the end effector;  losses: contact -> free while x_0 is inside the wall\n";
+  if (s.guard_enabled || s.fault.kind != SensorFaultKind::kNone) {
+    os << "guard " << (s.guard_enabled ? "on" : "off") << ", injected fault: " << sensor_fault_key(s.fault.kind);
+    if (s.fault.kind != SensorFaultKind::kNone) os << " at " << format_number(s.fault.time) << " s";
+    os << "\n";
+    for (const auto& [m, r] : runs) {
+      const RunMetrics& g = r.metrics;
+      char line[256];
+      std::snprintf(line, sizeof(line), "  %-6s fault %-26s held %5d cycles  torque-limited %5d  rate-limited %5d  peak |tau| %s N m\n",
+                    method_name(m).data(), g.fault == "none" ? "none" : (g.fault + " at " + fixed(g.fault_at, 3) + " s").c_str(),
+                    g.held_cycles, g.torque_limited_cycles, g.rate_limited_cycles, fixed(g.peak_torque, 1).c_str());
+      os << line;
+    }
+  }
   if (!o.csv_path.empty()) os << "time series: " << o.csv_path << "\n";
   std::cout << os.str();
   return kExitOk;

@@ -13,6 +13,10 @@ cpp_sim=$("$bin/simulate_contact" "$tmp/run.csv")
 echo "$cpp_sim"
 [[ $(wc -l < "$tmp/run.csv") -eq 4002 ]] || { echo "FAIL: the CSV has $(wc -l < "$tmp/run.csv") lines"; exit 1; }
 
+cpp_guard=$("$bin/guarded_loop")
+echo "$cpp_guard"
+grep -q "^t = 1.000 s: fault non_finite_force; holding" <<<"$cpp_guard" || { echo "FAIL: guarded_loop did not fault at 1 s"; exit 1; }
+
 if [[ -n $python && -n $pythonpath ]]; then
   py_analysis=$(PYTHONPATH=$pythonpath "$python" examples/analyze_my_plant.py)
   [[ "$py_analysis" == "$cpp_analysis" ]] || { echo "FAIL: analyze_my_plant.py differs:"; echo "$py_analysis"; exit 1; }

@@ -247,7 +247,18 @@ const std::vector<Field>& fields() {
     joints("max_torque", "N m", "per-joint torque limit", "> 0", &GuardParams<2>::max_torque);
     joints("max_torque_rate", "N m/s", "per-joint torque-rate limit (also from zero after a reset)", "> 0", &GuardParams<2>::max_torque_rate);
     joints("max_reference_rate", "rad/s", "per-joint rate limit of the joint reference q_d", "> 0", &GuardParams<2>::max_reference_rate);
-    joints("hold_damping", "N m s/rad", "D_hold of the fault hold tau = -D_hold qdot", ">= 0", &GuardParams<2>::hold_damping);
+    joints("hold_damping", "N m s/rad", "D_hold of the fault hold tau = [K_hold (q_hold - q)] - D_hold qdot", ">= 0",
+           &GuardParams<2>::hold_damping);
+    f.push_back({{"guard.hold", "", "the fault hold: damping (tau = -D_hold qdot) or reference (a spring to the last safe q)",
+                  false, "one of damping, reference", ""},
+                 [](Ctx& c, const YAML::Node& n) {
+                   if (n.IsScalar() && (n.Scalar() == "damping" || n.Scalar() == "reference")) {
+                     c.s.guard.hold_mode = n.Scalar() == "damping" ? HoldMode::kDamping : HoldMode::kReference;
+                   } else {
+                     c.fail(n, "must be one of damping, reference");
+                   }
+                 }});
+    joints("hold_stiffness", "N m/rad", "K_hold of the reference hold", ">= 0", &GuardParams<2>::hold_stiffness);
     f.push_back({{"fault.kind", "", "measurement fault to inject (docs/reliability.md)", false, std::string("one of ") + kSensorFaultKeys, ""},
                  [](Ctx& c, const YAML::Node& n) {
                    const auto k = n.IsScalar() ? sensor_fault_from_key(n.Scalar()) : std::nullopt;
@@ -401,7 +412,9 @@ std::string to_yaml(const PlanarScenario& s) {
      << "\n  max_missed_cycles: " << g.max_missed_cycles << "\n  max_measurement_age: " << n(g.max_measurement_age)
      << "\n  force_range: " << n(g.force_range) << "\n  stuck_force_samples: " << g.stuck_force_samples
      << "\n  max_torque: " << v2(g.max_torque) << "\n  max_torque_rate: " << v2(g.max_torque_rate)
-     << "\n  max_reference_rate: " << v2(g.max_reference_rate) << "\n  hold_damping: " << v2(g.hold_damping) << "\n";
+     << "\n  max_reference_rate: " << v2(g.max_reference_rate) << "\n  hold_damping: " << v2(g.hold_damping)
+     << "\n  hold: " << (g.hold_mode == HoldMode::kDamping ? "damping" : "reference")
+     << "\n  hold_stiffness: " << v2(g.hold_stiffness) << "\n";
   os << "fault:\n  kind: " << sensor_fault_key(s.fault.kind) << "\n  time: " << n(s.fault.time)
      << "\n  duration: " << n(s.fault.duration) << "\n  spike: " << v2(s.fault.spike) << "\n";
   return os.str();

@@ -10,10 +10,14 @@
 //   2. if all passed and no fault is latched: the wrapped controller, whose torque and reference
 //      must be finite.
 //   3. a failed check latches a Fault (its reason) in the same cycle. While latched the output is
-//      the hold: tau = -D_hold qdot and, for the position interface, the last safe joint reference
-//      at rest. Damping needs a velocity it can trust: where qdot is not finite, or the
-//      measurement is older than max_measurement_age, that joint's hold torque is zero (the
-//      robot's own brakes or safety layer take over). Only reset() leaves the hold.
+//      the hold, one of (hold_mode)
+//        damping:   tau = -D_hold qdot
+//        reference: tau = K_hold (q_hold - q) - D_hold qdot
+//      where q_hold is the last safe joint reference (PB-IC, IM-IC), or the last valid measured
+//      configuration (DB-IC, which has none); and, for the position interface, q_hold at rest.
+//      The hold needs a measurement it can trust: where qdot (or, for the spring, q) is not
+//      finite, or the measurement is older than max_measurement_age, that joint's hold torque is
+//      zero (the robot's own brakes or safety layer take over). Only reset() leaves the hold.
 //   4. always: |tau_i| <= max_torque_i; |tau_i - tau_i(previous)| <= max_torque_rate_i * period
 //      (from zero torque on the first cycle after reset()); |q_d,i - q_d,i(previous)| <=
 //      max_reference_rate_i * period (on the first cycle, from the configuration at reset()).
@@ -33,6 +37,9 @@
 
 namespace impctl {
 
+/// What the guard outputs while a fault is latched (see above).
+enum class HoldMode : std::uint8_t { kDamping, kReference };
+
 template <int Nq>
 struct GuardParams {
   using JointVector = Eigen::Matrix<double, Nq, 1>;
@@ -46,6 +53,8 @@ struct GuardParams {
   JointVector max_torque_rate = JointVector::Constant(1000.0);  ///< [N m/s] (libfranka)
   JointVector max_reference_rate = JointVector::Constant(2.5);  ///< [rad/s], on q_d
   JointVector hold_damping = JointVector::Constant(10.0);       ///< D_hold [N m s/rad]
+  HoldMode hold_mode = HoldMode::kDamping;
+  JointVector hold_stiffness = JointVector::Constant(100.0);    ///< K_hold [N m/rad], hold_mode reference
 
   ParamErrors validate(const std::string& prefix = "guard.") const {
     ParamErrors errors;
@@ -76,10 +85,24 @@ struct GuardParams {
         check.fail(prefix + "hold_damping[" + std::to_string(i) + "]", format_number(hold_damping(i)),
                    "must be a finite number >= 0 [N m s/rad]");
       }
+      if (!(std::isfinite(hold_stiffness(i)) && hold_stiffness(i) >= 0.0)) {
+        check.fail(prefix + "hold_stiffness[" + std::to_string(i) + "]", format_number(hold_stiffness(i)),
+                   "must be a finite number >= 0 [N m/rad]");
+      }
     }
     return errors;
   }
 };
+
+/// x limited to [center - step, center + step] such that |result - center| <= step holds as
+/// computed in floating point: std::clamp against center + step alone can overshoot by an ulp
+/// of center (a joint reference near 1e5 rad moves by step + 3e-11). Found by fuzzing.
+inline double clamp_to_step(double x, double center, double step) noexcept {
+  double r = std::clamp(x, center - step, center + step);
+  while (r - center > step) r = std::nextafter(r, center);
+  while (center - r > step) r = std::nextafter(r, center);
+  return r;
+}
 
 template <int Nq, int Nx>
 class GuardedController final : public ImpedanceController<Nq, Nx> {
@@ -106,6 +129,8 @@ class GuardedController final : public ImpedanceController<Nq, Nx> {
     reference_interface_ = false;
     stuck_count_ = 0;
     last_force_.setConstant(std::numeric_limits<double>::quiet_NaN());
+    have_valid_q_ = in.q.allFinite();
+    if (have_valid_q_) last_valid_q_ = in.q;
     if (in.q.allFinite() && in.qdot.allFinite() && in.f_int.allFinite()) inner_.reset(in);
   }
 
@@ -113,6 +138,8 @@ class GuardedController final : public ImpedanceController<Nq, Nx> {
     GuardDiagnostics d;
     Fault found = check_input(in, d);
     if (fault_ == Fault::kNone && found == Fault::kNone) {
+      last_valid_q_ = in.q;
+      have_valid_q_ = true;
       inner_.update(in, out);
       const bool finite = out.tau.allFinite() && (!out.has_reference || (out.q_d.allFinite() && out.qdot_d.allFinite() &&
                                                                           out.qddot_d.allFinite()));
@@ -162,12 +189,21 @@ class GuardedController final : public ImpedanceController<Nq, Nx> {
     return f;
   }
 
-  // the documented safe output: damping only, and the last safe reference at rest
+  // the documented safe output: damping, or a spring to the last safe configuration
   void hold(const Input& in, Output& out) const noexcept {
-    // damping on a stale velocity would push the arm with a constant torque: zero instead
+    // a velocity (or position) that is stale or not finite gets no torque: zero instead
     const bool fresh = in.measurement_age <= p_.max_measurement_age;  // false for NaN
+    const bool to_reference = p_.hold_mode == HoldMode::kReference;
+    const bool have_target = reference_interface_ ? seeded_ : have_valid_q_;
+    const JointVector& target = reference_interface_ ? last_q_d_ : last_valid_q_;
     for (int i = 0; i < Nq; ++i) {
-      out.tau(i) = fresh && std::isfinite(in.qdot(i)) ? -p_.hold_damping(i) * in.qdot(i) : 0.0;
+      const bool velocity_ok = fresh && std::isfinite(in.qdot(i));
+      double tau = velocity_ok ? -p_.hold_damping(i) * in.qdot(i) : 0.0;
+      if (to_reference) {
+        const bool position_ok = velocity_ok && have_target && std::isfinite(in.q(i));
+        tau = position_ok ? tau + p_.hold_stiffness(i) * (target(i) - in.q(i)) : 0.0;
+      }
+      out.tau(i) = tau;
     }
     if (reference_interface_ && seeded_) {
       out.has_reference = true;
@@ -187,7 +223,7 @@ class GuardedController final : public ImpedanceController<Nq, Nx> {
       const double clamped = std::clamp(tau, -p_.max_torque(i), p_.max_torque(i));
       if (clamped != tau) d.torque_limited |= bit;
       const double step = p_.max_torque_rate(i) * p_.control_period;
-      const double rated = std::clamp(clamped, last_tau_(i) - step, last_tau_(i) + step);
+      const double rated = clamp_to_step(clamped, last_tau_(i), step);
       if (rated != clamped) d.rate_limited |= bit;
       out.tau(i) = rated;
       last_tau_(i) = rated;
@@ -197,7 +233,7 @@ class GuardedController final : public ImpedanceController<Nq, Nx> {
       if (seeded_) {
         for (int i = 0; i < Nq; ++i) {
           const double step = p_.max_reference_rate(i) * p_.control_period;
-          const double q = std::clamp(out.q_d(i), last_q_d_(i) - step, last_q_d_(i) + step);
+          const double q = clamp_to_step(out.q_d(i), last_q_d_(i), step);
           if (q != out.q_d(i)) d.reference_limited |= 1u << i;
           out.q_d(i) = q;
         }
@@ -216,6 +252,8 @@ class GuardedController final : public ImpedanceController<Nq, Nx> {
   bool seeded_ = false;               // last_q_d_ holds a safe reference (or the configuration at reset)
   bool reference_interface_ = false;  // the wrapped controller gives a joint reference
   int stuck_count_ = 0;
+  JointVector last_valid_q_ = JointVector::Zero();  // the last measured q that passed every check
+  bool have_valid_q_ = false;
   Eigen::Matrix<double, Nx, 1> last_force_ = Eigen::Matrix<double, Nx, 1>::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 

@@ -63,6 +63,7 @@ struct SimulationSample {
   Eigen::Matrix<double, Nx, 1> force_measured;   ///< as the controller saw it (after any injected fault) [N]
   Eigen::Matrix<double, Nq, 1> tau;              ///< applied torque [N m]
   Eigen::Matrix<double, Nx, 1> reference;        ///< the controller's task reference (NaN for DB-IC)
+  Eigen::Matrix<double, Nq, 1> q_d;              ///< its joint reference, as output (NaN for DB-IC)
   bool in_contact = false;
   bool x0_inside = false;
   bool fault_injected = false;  ///< an injected measurement fault acted on this sample
@@ -168,6 +169,7 @@ class Simulation {
       sample.x0 = x0;
       sample.tau = tau;
       sample.reference = out.x_d;
+      sample.q_d = out.has_reference ? out.q_d : Eigen::Matrix<double, Nq, 1>::Constant(ControllerOutput<Nq, Nx>::kNaN);
       sample.x_model = xm;
       sample.xdot_model = xdm;
       sample.force_model = wall_.force(xm, xdm);

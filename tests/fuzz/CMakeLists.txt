@@ -1,0 +1,39 @@
+# Fuzz targets (libFuzzer) and their corpus replay.
+#   Always: impctl_fuzz_replay_<target>, the target's code with a plain main() that runs every
+#   file of tests/fuzz/corpus/<target>/ (in the sanitizer build too): ctest fuzz.replay.<target>.
+#   With IMPCTL_FUZZ=ON (Clang only; `make fuzz`): impctl_fuzz_<target>, the libFuzzer binaries.
+set(_fuzz_targets config db pb im)
+
+function(impctl_fuzz_sources target out)
+  if(target STREQUAL "config")
+    set(${out} fuzz_config.cpp PARENT_SCOPE)
+  else()
+    set(${out} fuzz_controller.cpp PARENT_SCOPE)
+  endif()
+endfunction()
+
+function(impctl_fuzz_setup exe target)
+  target_include_directories(${exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${exe} PRIVATE impctl::core impctl::yaml impctl_warnings)
+  if(target STREQUAL "db")
+    target_compile_definitions(${exe} PRIVATE IMPCTL_FUZZ_METHOD=0)
+  elseif(target STREQUAL "pb")
+    target_compile_definitions(${exe} PRIVATE IMPCTL_FUZZ_METHOD=1)
+  elseif(target STREQUAL "im")
+    target_compile_definitions(${exe} PRIVATE IMPCTL_FUZZ_METHOD=2)
+  endif()
+endfunction()
+
+foreach(t IN LISTS _fuzz_targets)
+  impctl_fuzz_sources(${t} _src)
+  add_executable(impctl_fuzz_replay_${t} ${_src} replay_main.cpp)
+  impctl_fuzz_setup(impctl_fuzz_replay_${t} ${t})
+  add_test(NAME fuzz.replay.${t}
+           COMMAND impctl_fuzz_replay_${t} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t})
+  if(IMPCTL_FUZZ)
+    add_executable(impctl_fuzz_${t} ${_src})
+    impctl_fuzz_setup(impctl_fuzz_${t} ${t})
+    target_compile_options(impctl_fuzz_${t} PRIVATE -fsanitize=fuzzer)
+    target_link_options(impctl_fuzz_${t} PRIVATE -fsanitize=fuzzer)
+  endif()
+endforeach()

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Runs bench/ (Google Benchmark) and prints each measurement as a ratio against its baseline
+# from the same run: a method behind the guard against the bare method, and the damped inverse
+# against a plain LDLT solve.   tools/bench.sh BENCH_BINARY [extra benchmark flags]
+set -euo pipefail
+bin=$1
+shift
+json=$(mktemp)
+"$bin" --benchmark_format=json --benchmark_repetitions=5 --benchmark_report_aggregates_only=true "$@" > "$json"
+/usr/bin/python3 - "$json" <<'PY'
+import json, sys
+runs = {}
+for b in json.load(open(sys.argv[1]))["benchmarks"]:
+    if b.get("aggregate_name") == "median":
+        runs[b["run_name"]] = b["cpu_time"]
+print("median CPU time per call over 5 repetitions; ratio against the baseline of the same run")
+for m, key in ((0, "db"), (1, "pb"), (2, "im")):
+    bare, guarded = runs[f"BM_Cycle/{m}/0"], runs[f"BM_Cycle/{m}/1"]
+    print(f"  {key}: bare {bare:8.1f} ns   guarded {guarded:8.1f} ns   guarded / bare = {guarded / bare:.3f}")
+plain, damped = runs["BM_Inverse/0"], runs["BM_Inverse/1"]
+print(f"  J^-1 v: plain LDLT {plain:6.1f} ns   damped (rule) {damped:6.1f} ns   damped / plain = {damped / plain:.3f}")
+PY
+rm -f "$json"
