@@ -2,7 +2,8 @@
 #   make reproduce   installs missing Debian packages, builds (Release) and runs the paper's analysis into out/
 #   make test        installs missing Debian packages, builds (Release and ASan+UBSan) and runs every test
 #   make bench       (optional) the cost of a control cycle, guarded against bare (Google Benchmark)
-#   make fuzz        (optional) builds the libFuzzer targets with Clang and runs each FUZZ_SECONDS (default 60)
+#   make fuzz        (optional) builds the libFuzzer targets with Clang and runs each FUZZ_SECONDS (default 60);
+#                    FUZZ_ONLY="config im" runs only those
 JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 RELEASE := build/release
 SANITIZE := build/sanitize
@@ -49,7 +50,7 @@ fuzz-build:
 	@cmake --build $(FUZZ) -j $(JOBS) --target $(FUZZ_TARGETS)
 
 fuzz: fuzz-build
-	@tools/fuzz.sh $(FUZZ) $(FUZZ_SECONDS)
+	@tools/fuzz.sh $(FUZZ) $(FUZZ_SECONDS) $(FUZZ_ONLY)
 
 # minimise what make fuzz found into the committed corpus (tests/fuzz/corpus), which make test replays
 fuzz-merge: fuzz-build

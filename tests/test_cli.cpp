@@ -304,6 +304,8 @@ TEST_F(Cli, SimulateBadInputExitsTwoAndWritesNothing) {
       {"simulate /nonexistent.yaml", "scenario = '/nonexistent.yaml'"},
       {"simulate", "scenario"},
       {"simulate configs/guarded-nominal.yaml --set fault.kind=nan", "fault.kind = nan"},
+      // found by fuzzing: a YAML complex key ("? [a, b]") made yaml-cpp throw (exit 1)
+      {"simulate tests/fuzz/corpus/config/regression-complex-key.yaml", "robot = [a, b]: a key must be a plain key name"},
       {"simulate configs/guarded-nominal.yaml --set guard.max_torque=[1,-1]", "guard.max_torque[1] = -1"},
       {"simulate configs/guarded-nominal.yaml --set guard.period_tolerance=0.5", "guard.period_tolerance = 0.5"},
   };

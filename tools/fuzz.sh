@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs every libFuzzer target of tests/fuzz for a set time, starting from the committed corpus.
-#   tools/fuzz.sh BUILD_DIR SECONDS
+#   tools/fuzz.sh BUILD_DIR SECONDS [TARGET ...]     (targets: config db pb im; default all)
 # New inputs go to BUILD_DIR/corpus/<target> (tests/fuzz/corpus is not touched: `make fuzz-merge`
 # minimises them into it). A crash or a violated invariant leaves BUILD_DIR/crash-<target>-*
 # and fails the run. The summary (cases run per target) is printed and kept in
@@ -8,11 +8,14 @@
 set -euo pipefail
 build=$1
 seconds=$2
+shift 2
+targets=("$@")
+[[ ${#targets[@]} -gt 0 ]] || targets=(config db pb im)
 cd "$(dirname "$0")/.."
 status=0
 summary="$build/summary.txt"
 printf '%-8s %12s %10s %8s %s\n' target cases "exec/s" corpus result > "$summary"
-for t in config db pb im; do
+for t in "${targets[@]}"; do
   work="$build/corpus/$t"
   mkdir -p "$work"
   log="$build/fuzz-$t.log"

@@ -124,7 +124,12 @@ class Reader {
   void check_keys(const YAML::Node& section, const std::string& prefix) {
     if (!section.IsMap()) return;
     for (const auto& item : section) {
-      const std::string key = prefix + "." + item.first.as<std::string>();
+      const std::string name = detail::key_name(item.first);
+      if (name.empty()) {
+        fail(prefix, describe(item.first), std::string("a key ") + detail::kNotAPlainKey);
+        continue;
+      }
+      const std::string key = prefix + "." + name;
       if (!find_field(key)) fail(key, describe(item.second), unknown_key_message(key));
     }
   }
@@ -186,7 +191,11 @@ void read_config(const YAML::Node& root, AnalysisConfig& c, ParamErrors& errors)
     return;
   }
   for (const auto& item : root) {
-    const std::string name = item.first.as<std::string>();
+    const std::string name = detail::key_name(item.first);
+    if (name.empty()) {
+      r.fail("(document)", describe(item.first), std::string("a section name ") + detail::kNotAPlainKey);
+      continue;
+    }
     if (!kSections.count(name)) r.fail(name, describe(item.second), unknown_key_message(name));
   }
   analysis1d::Params& p = c.params;
@@ -288,7 +297,12 @@ LoadResult AnalysisConfigSource::load(const std::vector<Override>& overrides) co
   const YAML::Node root = detail::parse_with_overrides(text_, origin_, overrides, field_keys(), result.errors, parsed);
   if (!parsed) return result;
 
-  read_config(root, result.config, result.errors);
+  try {
+    read_config(root, result.config, result.errors);
+  } catch (const YAML::Exception& e) {  // a last line: every known path reports instead of throwing
+    result.errors.push_back({"(document)", "'" + origin_ + "'", "could not be read: " + std::string(e.what())});
+    return result;
+  }
   // values that did not parse kept their (valid) defaults, so this adds no duplicate
   const ParamErrors invalid = analysis1d::validate(result.config);
   result.errors.insert(result.errors.end(), invalid.begin(), invalid.end());

@@ -325,7 +325,11 @@ ScenarioLoadResult ScenarioSource::load(const std::vector<Override>& overrides) 
 
   // unknown sections and keys
   for (const auto& section : root) {
-    const std::string name = section.first.as<std::string>();
+    const std::string name = detail::key_name(section.first);
+    if (name.empty()) {
+      result.errors.push_back({"(document)", describe(section.first), std::string("a section name ") + detail::kNotAPlainKey});
+      continue;
+    }
     if (!section.second.IsMap()) {
       const bool known = std::any_of(all_keys.begin(), all_keys.end(), [&](const std::string& k) { return k.rfind(name + ".", 0) == 0; });
       result.errors.push_back({name, describe(section.second),
@@ -333,7 +337,12 @@ ScenarioLoadResult ScenarioSource::load(const std::vector<Override>& overrides) 
       continue;
     }
     for (const auto& item : section.second) {
-      const std::string key = name + "." + item.first.as<std::string>();
+      const std::string item_name = detail::key_name(item.first);
+      if (item_name.empty()) {
+        result.errors.push_back({name, describe(item.first), std::string("a key ") + detail::kNotAPlainKey});
+        continue;
+      }
+      const std::string key = name + "." + item_name;
       if (std::find(all_keys.begin(), all_keys.end(), key) == all_keys.end()) {
         result.errors.push_back({key, describe(item.second), detail::unknown_key_message(key, all_keys)});
       }
@@ -354,7 +363,11 @@ ScenarioLoadResult ScenarioSource::load(const std::vector<Override>& overrides) 
     const YAML::Node value = section[key.substr(dot + 1)];
     if (!value.IsDefined() || value.IsNull()) continue;
     Ctx ctx{result.scenario, result.errors, key};
-    f.apply(ctx, value);
+    try {
+      f.apply(ctx, value);
+    } catch (const YAML::Exception& e) {  // a last line: every known path reports instead of throwing
+      result.errors.push_back({key, describe(value), "could not be read: " + std::string(e.what())});
+    }
   }
   // values that did not parse kept their valid defaults: no duplicate reports
   const ParamErrors invalid = result.scenario.validate();

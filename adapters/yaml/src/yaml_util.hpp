@@ -18,6 +18,11 @@ inline constexpr const char* kMissing = "(missing)";
 /// A node in one line: a scalar as written, a mapping by its keys, a sequence by its items.
 std::string describe(const YAML::Node& node);
 
+/// A mapping key as text; empty when the key is not a scalar (YAML allows "? [a, b]: c").
+inline std::string key_name(const YAML::Node& key) { return key.IsScalar() ? key.Scalar() : std::string(); }
+
+inline constexpr const char* kNotAPlainKey = "must be a plain key name, not a sequence or a mapping";
+
 /// A YAML or C++ number: "1e5", "-0.5", ".nan", ".inf", "nan", "inf".
 bool scalar_to_double(const std::string& text, double& value);
 
