@@ -15,3 +15,7 @@ guard:
   max_measurement_age: 0.005  # s, five control periods
   stuck_force_samples: 100    # identical non-zero readings: 0.1 s
   hold_damping: 10            # N m s/rad
+  # CHOICE: the paper's arm has no joint stops; a measured angle beyond +-3.2 rad (a little past
+  # +-pi) is taken as a sensor or unwrapping fault, not a pose.
+  joint_min: -3.2             # rad, both joints
+  joint_max: 3.2

@@ -231,6 +231,38 @@ TEST(Guard, TorqueRateAndReferenceLimits) {
   EXPECT_TRUE(out.tau.allFinite());
 }
 
+TEST(Guard, AMeasuredJointBeyondItsRangeIsAFault) {
+  // fuzzing fed the controllers q = 1.5e5 rad, finite and absurd; a configured range rejects it
+  GuardParams<2> g;
+  g.joint_min = Vec2(-3.0, -3.0);
+  g.joint_max = Vec2(3.0, 3.0);
+  ASSERT_TRUE(g.validate().empty());
+  Stack st;
+  auto inner = st.make(Method::kPositionBased);
+  GuardedController<2, 2> guard(*inner, g);
+  guard.reset(valid_input(0));
+  Out out;
+  In in = valid_input(1);
+  in.t = kDt;
+  guard.update(in, out);
+  EXPECT_EQ(out.guard.fault, Fault::kNone);
+  in = valid_input(2);
+  in.t = 2 * kDt;
+  in.q(1) = 3.5;
+  guard.update(in, out);
+  EXPECT_EQ(out.guard.fault, Fault::kJointPositionOutOfRange);
+  EXPECT_TRUE(out.guard.holding);
+  // the range is validated: min below max, max a number
+  GuardParams<2> bad;
+  bad.joint_min(0) = 1.0;
+  bad.joint_max(0) = 1.0;
+  bad.joint_max(1) = kNaN;
+  const ParamErrors e = bad.validate();
+  ASSERT_EQ(e.size(), 2u);
+  EXPECT_EQ(e[0].field, "guard.joint_min[0]");
+  EXPECT_EQ(e[1].field, "guard.joint_max[1]");
+}
+
 // Found by fuzzing: std::clamp(x, c - step, c + step) overshoots by an ulp of c when c is large,
 // so a joint reference at 1.5e5 rad moved by step + 3e-11. The limit now holds as computed.
 TEST(Guard, RateLimitsHoldExactlyInFloatingPoint) {

@@ -259,6 +259,9 @@ const std::vector<Field>& fields() {
                    }
                  }});
     joints("hold_stiffness", "N m/rad", "K_hold of the reference hold", ">= 0", &GuardParams<2>::hold_stiffness);
+    joints("joint_min", "rad", "lowest plausible measured q (-inf: none); below it faults", "below guard.joint_max",
+           &GuardParams<2>::joint_min);
+    joints("joint_max", "rad", "highest plausible measured q (inf: none)", "above guard.joint_min", &GuardParams<2>::joint_max);
     f.push_back({{"fault.kind", "", "measurement fault to inject (docs/reliability.md)", false, std::string("one of ") + kSensorFaultKeys, ""},
                  [](Ctx& c, const YAML::Node& n) {
                    const auto k = n.IsScalar() ? sensor_fault_from_key(n.Scalar()) : std::nullopt;
@@ -427,7 +430,8 @@ std::string to_yaml(const PlanarScenario& s) {
      << "\n  max_torque: " << v2(g.max_torque) << "\n  max_torque_rate: " << v2(g.max_torque_rate)
      << "\n  max_reference_rate: " << v2(g.max_reference_rate) << "\n  hold_damping: " << v2(g.hold_damping)
      << "\n  hold: " << (g.hold_mode == HoldMode::kDamping ? "damping" : "reference")
-     << "\n  hold_stiffness: " << v2(g.hold_stiffness) << "\n";
+     << "\n  hold_stiffness: " << v2(g.hold_stiffness) << "\n  joint_min: " << v2(g.joint_min)
+     << "\n  joint_max: " << v2(g.joint_max) << "\n";
   os << "fault:\n  kind: " << sensor_fault_key(s.fault.kind) << "\n  time: " << n(s.fault.time)
      << "\n  duration: " << n(s.fault.duration) << "\n  spike: " << v2(s.fault.spike) << "\n";
   return os.str();

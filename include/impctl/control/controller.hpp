@@ -43,6 +43,7 @@ enum class Fault : std::uint8_t {
   kStaleMeasurement,   ///< measurement_age above the limit
   kStuckForceSensor,   ///< the same non-zero force, bit for bit, for too many cycles
   kNonFiniteCommand,   ///< the wrapped controller produced a non-finite torque or reference
+  kJointPositionOutOfRange,  ///< a measured q outside [joint_min, joint_max]: an implausible reading
 };
 
 constexpr const char* fault_name(Fault f) {
@@ -59,6 +60,7 @@ constexpr const char* fault_name(Fault f) {
     case Fault::kStaleMeasurement: return "stale_measurement";
     case Fault::kStuckForceSensor: return "stuck_force_sensor";
     case Fault::kNonFiniteCommand: return "non_finite_command";
+    case Fault::kJointPositionOutOfRange: return "joint_position_out_of_range";
   }
   return "?";
 }

@@ -3,7 +3,8 @@
 // whatever the measurement.
 //
 // Each cycle, in this order:
-//   1. the input: q, qdot, F_int and t finite; |F_int| within the sensor range; t not going back;
+//   1. the input: q, qdot, F_int and t finite; q within [joint_min, joint_max] (a measurement
+//      beyond the joint's travel is implausible); |F_int| within the sensor range; t not going back;
 //      the step since the last cycle a whole number n >= 1 of control periods (within
 //      period_tolerance), with n - 1 <= max_missed_cycles; measurement_age <= max_measurement_age;
 //      the same non-zero F_int, bit for bit, for no more than stuck_force_samples cycles.
@@ -55,6 +56,9 @@ struct GuardParams {
   JointVector hold_damping = JointVector::Constant(10.0);       ///< D_hold [N m s/rad]
   HoldMode hold_mode = HoldMode::kDamping;
   JointVector hold_stiffness = JointVector::Constant(100.0);    ///< K_hold [N m/rad], hold_mode reference
+  /// the plausible range of a measured q [rad] (default: any finite value)
+  JointVector joint_min = JointVector::Constant(-std::numeric_limits<double>::infinity());
+  JointVector joint_max = JointVector::Constant(std::numeric_limits<double>::infinity());
 
   ParamErrors validate(const std::string& prefix = "guard.") const {
     ParamErrors errors;
@@ -84,6 +88,13 @@ struct GuardParams {
       if (!(std::isfinite(hold_damping(i)) && hold_damping(i) >= 0.0)) {
         check.fail(prefix + "hold_damping[" + std::to_string(i) + "]", format_number(hold_damping(i)),
                    "must be a finite number >= 0 [N m s/rad]");
+      }
+      const std::string joint = "[" + std::to_string(i) + "]";
+      if (std::isnan(joint_max(i))) {
+        check.fail(prefix + "joint_max" + joint, format_number(joint_max(i)), "must be a number [rad] (inf: no limit)");
+      } else if (!(joint_min(i) < joint_max(i))) {
+        check.fail(prefix + "joint_min" + joint, format_number(joint_min(i)),
+                   "must be < guard.joint_max" + joint + " = " + format_number(joint_max(i)) + " [rad]");
       }
       if (!(std::isfinite(hold_stiffness(i)) && hold_stiffness(i) >= 0.0)) {
         check.fail(prefix + "hold_stiffness[" + std::to_string(i) + "]", format_number(hold_stiffness(i)),
@@ -156,6 +167,9 @@ class GuardedController final : public ImpedanceController<Nq, Nx> {
  private:
   Fault check_input(const Input& in, GuardDiagnostics& d) noexcept {
     if (!in.q.allFinite()) return Fault::kNonFiniteJointPosition;
+    if ((in.q.array() < p_.joint_min.array()).any() || (in.q.array() > p_.joint_max.array()).any()) {
+      return Fault::kJointPositionOutOfRange;
+    }
     if (!in.qdot.allFinite()) return Fault::kNonFiniteJointVelocity;
     if (!in.f_int.allFinite()) return Fault::kNonFiniteForce;
     if (!std::isfinite(in.t) || !std::isfinite(in.measurement_age)) return Fault::kNonFiniteTime;
