@@ -372,12 +372,65 @@ class Report:
                     "The same dilemma by simulation: the impedance error of each method as the true load departs "
                     "from the believed 4 kg; labels count contact losses.")
 
+    # bad input ----------------------------------------------------------------------------
+    FAULTS = [("nan_force", {}), ("force_spike", {}), ("stuck_force", {}), ("stale", {}), ("nan_velocity", {}),
+              ("dropped_cycles", {"fault.duration": 0.005}), ("time_jump", {"fault.spike": [0.5, 0.0]})]
+
+    def guard(self) -> None:
+        self.heading("4. Beyond the paper: the controllers under bad input")
+        self.progress("the guard")
+        scenario = self.config("guarded-nominal.yaml")
+        duration = {"simulation.duration": 1.5 if self.quick else 2.0}
+        rows, table = [], {}
+        for kind, extra in self.FAULTS:
+            runs = impctl.simulate(scenario, set={**duration, "fault.kind": kind, "fault.time": 1.0, **extra})
+            table[kind] = {r.method: r.metrics["guard"] for r in runs}
+            rows.append([kind] + [f"{r.metrics['guard']['fault']} at {r.metrics['guard']['fault_at']:.3f} s"
+                                  for r in runs] + [max(r.metrics["guard"]["peak_torque"] for r in runs)])
+        self.data["guard_faults"] = table
+        self.para("Each measurement fault injected at t = 1 s into the nominal task, every controller behind "
+                  "GuardedController (configs/guarded-nominal.yaml). The guard latches the fault in the cycle "
+                  "that can see it and holds; the method behind it never sees the bad value "
+                  "(tests/test_guard_in_the_loop.cpp, docs/reliability.md).")
+        self.table(["injected fault"] + METHODS + ["peak |τ| [N m]"],
+                   [r[:-1] + [f"{r[-1]:.1f}"] for r in rows])
+
+        guarded = impctl.simulate(scenario, controller="pb", set={**duration, "fault.kind": "nan_force", "fault.time": 1.0})
+        bare = impctl.simulate(scenario, controller="pb",
+                               set={**duration, "fault.kind": "nan_force", "fault.time": 1.0, "guard.enabled": False})
+        self.data["guard_nan_force_unguarded"] = bare.metrics
+        fig, (af, at) = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
+        window = (guarded.t > 0.9) & (guarded.t < 1.3)
+        af.plot(guarded.t[window], guarded.force_measured[window, 0], color=COLORS["PB-IC"], label="F_x as measured")
+        af.plot(guarded.t[window], guarded.force[window, 0], "k:", lw=1, label="F_x true")
+        nan_at = guarded.t[np.isnan(guarded.force_measured[:, 0])]
+        for t in nan_at:
+            af.axvline(t, color=COLORS["DB-IC"], lw=1, ls="--", label="the NaN reading (a gap of one sample)")
+        af.set_ylabel("F_x [N]")
+        af.legend(fontsize=8)
+        af.grid(alpha=0.3)
+        at.plot(guarded.t[window], guarded.tau[window, 0], color=COLORS["PB-IC"], label="τ₁ guarded")
+        bw = (bare.t > 0.9) & (bare.t < 1.3)
+        at.plot(bare.t[bw], bare.tau[bw, 0], "--", color=COLORS["DB-IC"], label="τ₁ unguarded (the run stops: NaN torque)")
+        held = guarded.holding & window
+        at.fill_between(guarded.t, at.get_ylim()[0], at.get_ylim()[1], where=held, color="#ddd", label="holding")
+        at.set_xlabel("t [s]")
+        at.set_ylabel("τ₁ [N m]")
+        at.legend(fontsize=8)
+        at.grid(alpha=0.3)
+        fig.suptitle("PB-IC, one NaN force reading at t = 1 s", fontsize=10)
+        self.figure(fig, "guard-nan-force",
+                    "A NaN force reading at t = 1 s. Guarded, PB-IC latches non_finite_force in that cycle and the "
+                    "torque goes, within the torque-rate limit, to the damping hold; unguarded, the NaN reaches "
+                    f"the torque and the run stops ({bare.metrics['status']} at {bare.metrics['diverged_at']:.3f} s).")
+
     # ---------------------------------------------------------------------------------------
     def write(self) -> str:
         os.makedirs(self.out, exist_ok=True)
         self.one_d()
         self.two_d()
         self.trade_off()
+        self.guard()
         seconds = time.monotonic() - self.started
         self.data["impctl"] = {"version": impctl.__version__, "commit": impctl.git_commit}
         self.data["seconds"] = seconds
@@ -401,7 +454,7 @@ pre {{ font-size: 0.75em; background: #f8f8f8; padding: 0.5em; }}
 (commit {html.escape(impctl.git_commit)}), written {stamp} in {seconds:.1f} s{' (quick configuration)' if self.quick else ''}.
 Every number on this page comes from this run.</p>
 {''.join(self.sections)}
-<h2>4. Parameters of each scenario</h2>
+<h2>5. Parameters of each scenario</h2>
 {params}
 <p>The 1-D example is configs/paper-1d.yaml (the built-in default). The notation and signs are in docs/notation.md.</p>
 </body></html>

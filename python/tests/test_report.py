@@ -80,6 +80,22 @@ def test_claims_and_provenance(report):
     assert "paper-2d-double-load-fast-approach.yaml" in page
 
 
+def test_the_guard_section(report):
+    out, data, page = report
+    faults = data["guard_faults"]
+    assert set(faults) == {"nan_force", "force_spike", "stuck_force", "stale", "nan_velocity", "dropped_cycles",
+                           "time_jump"}
+    assert {m["fault"] for m in faults["nan_force"].values()} == {"non_finite_force"}
+    assert all(m["fault"] != "none" for runs in faults.values() for m in runs.values())
+    assert data["guard_nan_force_unguarded"]["diverged"]
+    assert "guard-nan-force.png" in data["figures"]
+    # the same numbers as the CLI
+    theirs = cli("simulate", os.path.join("configs", "guarded-nominal.yaml"), "--json", "--set", "fault.kind=stale",
+                 "--set", "fault.time=1", "--set", "simulation.duration=1.5")
+    for run in theirs["runs"]:
+        assert faults["stale"][run["method"]] == run["metrics"]["guard"]
+
+
 def test_headless_browser_screenshot(report, tmp_path):
     chromium = shutil.which("chromium")
     if chromium is None:
