@@ -95,6 +95,18 @@ TEST(DampedInverse, ControllersAtAStraightArmGiveFiniteCommandsAndSaySo) {
   }
 }
 
+TEST(DampedInverse, TheRunMetricIsTheSmallestSingularValueAlongTheRun) {
+  // DB-IC inverts J at the measured q: the metric must equal an SVD of J over the samples
+  PlanarScenario s = PlanarScenario::paper_nominal();
+  s.simulation.duration = 1.0;
+  const auto run = run_planar(s, Method::kDynamicsBased);
+  const PlanarTwoLink belief(s.controller_model);
+  double smallest = std::numeric_limits<double>::infinity();
+  for (const auto& x : run.samples) smallest = std::min(smallest, sigma_min_by_svd(belief.jacobian(x.q)));
+  EXPECT_NEAR(run.metrics.min_jacobian_sigma, smallest, 1e-12);
+  EXPECT_EQ(run.metrics.near_singular_cycles, 0);
+}
+
 TEST(DampedInverse, RuleParametersAreValidated) {
   JacobianDamping bad;
   bad.singular_region = 0.0;

@@ -271,6 +271,7 @@ class Simulation {
     bool robot_touched = false, model_touched = false;
     bool prev_robot = false, prev_model = false;
     std::vector<std::size_t> phase_ends;
+    bool sigma_seen = false;
     for (std::size_t i = 0; i < samples.size(); ++i) {
       const auto& s = samples[i];
       const double e = (s.x - s.x_model).norm();
@@ -297,8 +298,9 @@ class Simulation {
       }
       m.held_cycles += s.guard.holding ? 1 : 0;
       m.near_singular_cycles += s.jacobian.status == JacobianStatus::kNearSingular ? 1 : 0;
-      if (std::isfinite(s.jacobian.sigma_min) && (i == 0 || s.jacobian.sigma_min < m.min_jacobian_sigma)) {
+      if (std::isfinite(s.jacobian.sigma_min) && (!sigma_seen || s.jacobian.sigma_min < m.min_jacobian_sigma)) {
         m.min_jacobian_sigma = s.jacobian.sigma_min;
+        sigma_seen = true;
       }
       m.torque_limited_cycles += s.guard.torque_limited != 0 ? 1 : 0;
       m.rate_limited_cycles += s.guard.rate_limited != 0 ? 1 : 0;
