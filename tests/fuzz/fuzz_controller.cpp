@@ -95,7 +95,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     guard.update(in, out);
     g_in = &in;
     g_out = &out;
-    if (std::getenv("IMPCTL_FUZZ_TRACE")) {
+    static const bool trace = std::getenv("IMPCTL_FUZZ_TRACE") != nullptr;  // a cycle-by-cycle log
+    if (trace) {
       std::fprintf(stderr, "cycle %d op %d: t %.17g q (%.17g, %.17g) -> q_d (%.17g, %.17g) ref %d fault %s; last q_d (%.17g, %.17g) %d\n",
                    cycle, op, in.t, in.q(0), in.q(1), out.q_d(0), out.q_d(1), out.has_reference ? 1 : 0,
                    fault_name(out.guard.fault), last_q_d(0), last_q_d(1), have_q_d ? 1 : 0);

@@ -262,13 +262,13 @@ const std::vector<Field>& fields() {
     joints("joint_min", "rad", "lowest plausible measured q (-inf: none); below it faults", "below guard.joint_max",
            &GuardParams<2>::joint_min);
     joints("joint_max", "rad", "highest plausible measured q (inf: none)", "above guard.joint_min", &GuardParams<2>::joint_max);
-    f.push_back({{"fault.kind", "", "measurement fault to inject (docs/reliability.md)", false, std::string("one of ") + kSensorFaultKeys, ""},
+    f.push_back({{"fault.kind", "", "measurement fault to inject (docs/reliability.md)", false, "one of " + sensor_fault_keys(), ""},
                  [](Ctx& c, const YAML::Node& n) {
                    const auto k = n.IsScalar() ? sensor_fault_from_key(n.Scalar()) : std::nullopt;
                    if (k) {
                      c.s.fault.kind = *k;
                    } else {
-                     c.fail(n, std::string("must be one of ") + kSensorFaultKeys);
+                     c.fail(n, "must be one of " + sensor_fault_keys());
                    }
                  }});
     f.push_back({{"fault.time", "s", "onset of the injected fault", false, "number", ">= 0"},

@@ -40,17 +40,23 @@ constexpr std::string_view sensor_fault_key(SensorFaultKind k) {
   return "?";
 }
 
+inline constexpr SensorFaultKind kAllSensorFaults[] = {
+    SensorFaultKind::kNone,  SensorFaultKind::kNanForce,    SensorFaultKind::kForceSpike,    SensorFaultKind::kStuckForce,
+    SensorFaultKind::kStale, SensorFaultKind::kNanVelocity, SensorFaultKind::kDroppedCycles, SensorFaultKind::kTimeJump};
+
 inline std::optional<SensorFaultKind> sensor_fault_from_key(std::string_view key) {
-  for (SensorFaultKind k : {SensorFaultKind::kNone, SensorFaultKind::kNanForce, SensorFaultKind::kForceSpike,
-                            SensorFaultKind::kStuckForce, SensorFaultKind::kStale, SensorFaultKind::kNanVelocity,
-                            SensorFaultKind::kDroppedCycles, SensorFaultKind::kTimeJump}) {
+  for (SensorFaultKind k : kAllSensorFaults) {
     if (sensor_fault_key(k) == key) return k;
   }
   return std::nullopt;
 }
 
-inline constexpr const char* kSensorFaultKeys =
-    "none, nan_force, force_spike, stuck_force, stale, nan_velocity, dropped_cycles, time_jump";
+/// "none, nan_force, ...": every key, for messages and docs
+inline std::string sensor_fault_keys() {
+  std::string text;
+  for (SensorFaultKind k : kAllSensorFaults) text += (text.empty() ? "" : ", ") + std::string(sensor_fault_key(k));
+  return text;
+}
 
 template <int Nx>
 struct SensorFaultParams {
