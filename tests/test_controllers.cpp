@@ -9,6 +9,7 @@
 #include "impctl/control/im_ic.hpp"
 #include "impctl/control/pb_ic.hpp"
 #include "impctl/sim/planar_scenario.hpp"
+#include "tolerances.hpp"
 
 namespace impctl {
 namespace {
@@ -46,7 +47,7 @@ TEST(Controllers, DynamicsBasedTorqueByHand) {
   const Vec2 xddot = m.inverse() * (k * (x0 - f.arm.forward_kinematics(f.in.q)) + b * (xd0 - j * f.in.qdot) - f.in.f_int);
   const Vec2 tau = j.transpose() * f.in.f_int + f.arm.bias(f.in.q, f.in.qdot) +
                    f.arm.inertia(f.in.q) * j.inverse() * (xddot - f.arm.jacobian_dot_qdot(f.in.q, f.in.qdot));
-  EXPECT_LT((out.tau - tau).norm(), 1e-9 * tau.norm()) << out.tau.transpose() << " vs " << tau.transpose();
+  EXPECT_LT((out.tau - tau).norm(), test::kHandLawRelTol * tau.norm()) << out.tau.transpose() << " vs " << tau.transpose();
   EXPECT_FALSE(out.has_reference);
 }
 
@@ -227,8 +228,8 @@ TEST(ClosedLoop, SteadyForceIsTheSpringsInSeries) {
   const double expected = km * ke / (km + ke) * (s.task.x_inside - s.wall.point.x());
   for (Method m : kAllMethods) {
     const RunMetrics r = run_planar(s, m).metrics;
-    EXPECT_NEAR(r.model_steady_force, expected, 1e-3 * expected) << method_name(m);
-    EXPECT_NEAR(r.steady_force, expected, 0.01 * expected) << method_name(m);
+    EXPECT_NEAR(r.model_steady_force, expected, test::kSteadyForceRelTol * expected) << method_name(m);
+    EXPECT_NEAR(r.steady_force, expected, test::kRobotSteadyForceRelTol * expected) << method_name(m);
   }
 }
 

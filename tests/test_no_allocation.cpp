@@ -1,63 +1,249 @@
-// The real-time path allocates nothing: every controller's update() (and reset()) runs with a
-// global operator new that counts. A separate executable, so that the counting new stays out
-// of the other tests.
-#include <gtest/gtest.h>
-
+// The real-time path allocates nothing: every controller's update() and reset(), the guards'
+// fault path and the robot models' computations run inside a scope that counts every heap
+// allocation. A separate executable, so that its allocator replacements stay out of the other
+// tests.
+//
+// Two nets:
+//   1. Every allocation function. Without sanitizers this executable defines malloc, calloc,
+//      realloc, posix_memalign, aligned_alloc, memalign and free (forwarding to glibc's
+//      __libc_* entry points) and every replaceable operator new and delete, each new routed
+//      through the counting malloc or aligned_alloc. Under AddressSanitizer, whose allocator
+//      must stay in charge, its malloc hook (__sanitizer_install_malloc_and_free_hooks) sees
+//      every allocation of either kind instead.
+//   2. Eigen's own check: EIGEN_RUNTIME_NO_MALLOC with malloc disallowed in the scope, and
+//      eigen_assert defined to count a refusal instead of aborting (it is compiled out in
+//      Release otherwise). This covers the Eigen code instantiated in this file.
+// Each net is shown to catch a deliberate allocation (the first tests below).
 #include <atomic>
+#include <cerrno>
+#include <cstddef>
 #include <cstdlib>
 #include <new>
+
+namespace impctl_test {
+inline std::atomic<long> g_allocations{0};
+inline std::atomic<bool> g_counting{false};
+inline std::atomic<long> g_eigen_refusals{0};
+inline void note_allocation() noexcept {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
+}
+}  // namespace impctl_test
+
+#define EIGEN_RUNTIME_NO_MALLOC
+#define eigen_assert(x)                                                   \
+  do {                                                                    \
+    if (!static_cast<bool>(x)) ::impctl_test::g_eigen_refusals.fetch_add(1); \
+  } while (false)
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <vector>
 
 #include "impctl/control/db_ic.hpp"
 #include "impctl/control/guarded_controller.hpp"
 #include "impctl/control/im_ic.hpp"
 #include "impctl/control/pb_ic.hpp"
+#include "impctl/robot/linear_axis.hpp"
 #include "impctl/sim/planar_scenario.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-std::atomic<bool> g_counting{false};
-}  // namespace
-
-// The replacements below pair malloc with free by design; GCC sees the inlined operator new's
-// malloc meet a delete expression and warns of a mismatch that is not there.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#if defined(__SANITIZE_ADDRESS__)
+#define IMPCTL_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define IMPCTL_TEST_ASAN 1
+#endif
 #endif
 
-void* operator new(std::size_t size) {
-  if (g_counting.load()) g_allocations.fetch_add(1);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+#if defined(IMPCTL_TEST_ASAN)
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, std::size_t),
+                                                         void (*free_hook)(const volatile void*));
+namespace {
+void count_hook(const volatile void*, std::size_t) { impctl_test::note_allocation(); }
+void free_hook(const volatile void*) {}
+const int g_hooks_installed = __sanitizer_install_malloc_and_free_hooks(count_hook, free_hook);
+}  // namespace
+#else
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* __libc_memalign(std::size_t, std::size_t);
+void __libc_free(void*);
+
+void* malloc(std::size_t size) {
+  impctl_test::note_allocation();
+  return __libc_malloc(size);
+}
+void* calloc(std::size_t count, std::size_t size) {
+  impctl_test::note_allocation();
+  return __libc_calloc(count, size);
+}
+void* realloc(void* p, std::size_t size) {
+  impctl_test::note_allocation();
+  return __libc_realloc(p, size);
+}
+void* memalign(std::size_t alignment, std::size_t size) {
+  impctl_test::note_allocation();
+  return __libc_memalign(alignment, size);
+}
+void* aligned_alloc(std::size_t alignment, std::size_t size) {
+  impctl_test::note_allocation();
+  return __libc_memalign(alignment, size);
+}
+int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
+  impctl_test::note_allocation();
+  void* p = __libc_memalign(alignment, size);
+  if (p == nullptr) return ENOMEM;
+  *out = p;
+  return 0;
+}
+void free(void* p) { __libc_free(p); }
+}  // extern "C"
+
+// every replaceable allocation function, through the counting malloc / aligned_alloc
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"  // malloc paired with free by design
+#endif
+namespace {
+void* plain_new(std::size_t size) {
+  if (void* p = malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void* aligned_new(std::size_t size, std::align_val_t al) {
+  const auto a = static_cast<std::size_t>(al);
+  if (void* p = aligned_alloc(a, (size + a - 1) / a * a)) return p;
+  throw std::bad_alloc();
+}
+}  // namespace
+void* operator new(std::size_t size) { return plain_new(size); }
+void* operator new[](std::size_t size) { return plain_new(size); }
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return malloc(size == 0 ? 1 : size); }
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept { return malloc(size == 0 ? 1 : size); }
+void* operator new(std::size_t size, std::align_val_t al) { return aligned_new(size, al); }
+void* operator new[](std::size_t size, std::align_val_t al) { return aligned_new(size, al); }
+void* operator new(std::size_t size, std::align_val_t al, const std::nothrow_t&) noexcept {
+  const auto a = static_cast<std::size_t>(al);
+  return aligned_alloc(a, (size + a - 1) / a * a);
+}
+void* operator new[](std::size_t size, std::align_val_t al, const std::nothrow_t& nt) noexcept {
+  return operator new(size, al, nt);
+}
+void operator delete(void* p) noexcept { free(p); }
+void operator delete[](void* p) noexcept { free(p); }
+void operator delete(void* p, std::size_t) noexcept { free(p); }
+void operator delete[](void* p, std::size_t) noexcept { free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { free(p); }
+void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { free(p); }
+void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { free(p); }
+#endif
 
 namespace impctl {
 namespace {
 
+/// Counts allocations (net 1) and Eigen's refusals (net 2) while alive.
 class CountAllocations {
  public:
   CountAllocations() {
-    g_allocations = 0;
-    g_counting = true;
+    impctl_test::g_allocations = 0;
+    impctl_test::g_eigen_refusals = 0;
+    Eigen::internal::set_is_malloc_allowed(false);
+    impctl_test::g_counting = true;
   }
-  ~CountAllocations() { g_counting = false; }
-  long count() const { return g_allocations.load(); }
+  ~CountAllocations() {
+    impctl_test::g_counting = false;
+    Eigen::internal::set_is_malloc_allowed(true);
+  }
+  long count() const { return impctl_test::g_allocations.load(); }
+  long eigen_refusals() const { return impctl_test::g_eigen_refusals.load(); }
 };
 
-TEST(NoAllocation, TheCounterSeesAnAllocation) {
-  // the guard itself works: a vector allocates
+// keeps a pointer alive as far as the optimiser knows, so that no allocation is elided
+void keep(void* p) { asm volatile("" : : "g"(p) : "memory"); }
+
+template <typename Allocate, typename Release>
+long allocations_of(Allocate allocate, Release release) {
   long seen = 0;
+  void* p = nullptr;
   {
-    CountAllocations guard;
-    std::vector<double> v(100);
-    v[0] = 1.0;
-    seen = guard.count();
+    CountAllocations scope;
+    p = allocate();
+    keep(p);
+    seen = scope.count();
   }
-  EXPECT_GE(seen, 1);
+  release(p);
+  return seen;
+}
+
+TEST(NoAllocation, TheCounterSeesEveryAllocationFunction) {
+  EXPECT_GE(allocations_of([] { return std::malloc(24); }, [](void* p) { std::free(p); }), 1) << "malloc";
+  EXPECT_GE(allocations_of([] { return std::calloc(3, 8); }, [](void* p) { std::free(p); }), 1) << "calloc";
+  EXPECT_GE(allocations_of([] { return std::realloc(nullptr, 40); }, [](void* p) { std::free(p); }), 1) << "realloc";
+  EXPECT_GE(allocations_of([] { return std::aligned_alloc(64, 128); }, [](void* p) { std::free(p); }), 1)
+      << "aligned_alloc";
+  EXPECT_GE(allocations_of(
+                [] {
+                  void* p = nullptr;
+                  return posix_memalign(&p, 64, 100) == 0 ? p : nullptr;
+                },
+                [](void* p) { std::free(p); }),
+            1)
+      << "posix_memalign";
+  EXPECT_GE(allocations_of([] { return static_cast<void*>(new double(1.0)); },
+                           [](void* p) { delete static_cast<double*>(p); }),
+            1)
+      << "operator new";
+  EXPECT_GE(allocations_of([] { return static_cast<void*>(new double[7]); },
+                           [](void* p) { delete[] static_cast<double*>(p); }),
+            1)
+      << "operator new[]";
+  EXPECT_GE(allocations_of([] { return static_cast<void*>(new (std::nothrow) double(2.0)); },
+                           [](void* p) { delete static_cast<double*>(p); }),
+            1)
+      << "nothrow operator new";
+  EXPECT_GE(allocations_of([] { return ::operator new(100, std::align_val_t(64)); },
+                           [](void* p) { ::operator delete(p, std::align_val_t(64)); }),
+            1)
+      << "aligned operator new";
+  EXPECT_GE(allocations_of([] { return ::operator new[](100, std::align_val_t(128), std::nothrow); },
+                           [](void* p) { ::operator delete[](p, std::align_val_t(128)); }),
+            1)
+      << "aligned nothrow operator new[]";
+  EXPECT_GE(allocations_of([] { return static_cast<void*>(new std::vector<double>(100)); },
+                           [](void* p) { delete static_cast<std::vector<double>*>(p); }),
+            2)
+      << "a vector";
+}
+
+TEST(NoAllocation, ADynamicSizeEigenTemporaryIsReportedByBothNets) {
+  double sum = 0.0;
+  long count = 0, refusals = 0;
+  Eigen::MatrixXd a = Eigen::MatrixXd::Constant(6, 6, 0.5);  // made outside the scope
+  {
+    CountAllocations scope;
+    const Eigen::MatrixXd product = a * a;  // a dynamic-size temporary in the real-time scope
+    keep(const_cast<double*>(product.data()));
+    sum = product.sum();
+    count = scope.count();
+    refusals = scope.eigen_refusals();
+  }
+  EXPECT_DOUBLE_EQ(sum, 36.0 * 6 * 0.25);
+  EXPECT_GE(count, 1);
+  EXPECT_GE(refusals, 1);
+  // and fixed-size Eigen arithmetic is seen by neither
+  {
+    CountAllocations scope;
+    Eigen::Matrix<double, 6, 6> f = Eigen::Matrix<double, 6, 6>::Constant(0.5);
+    const Eigen::Matrix<double, 6, 6> g = f * f;
+    sum = g.sum();
+    EXPECT_EQ(scope.count(), 0);
+    EXPECT_EQ(scope.eigen_refusals(), 0);
+  }
 }
 
 TEST(NoAllocation, ControllerUpdates) {
@@ -79,17 +265,60 @@ TEST(NoAllocation, ControllerUpdates) {
   in.f_int = Eigen::Vector2d(40.0, 0.0);
   ControllerOutput<2, 2> out;
   for (auto* c : controllers) {
-    CountAllocations guard;
+    CountAllocations scope;
     c->reset(in);
     for (int k = 0; k < 1000; ++k) {
       in.t = 1e-3 * k;
       in.q(0) = k == 500 ? std::nan("") : 0.3;  // one bad reading: the guards' fault path too
+      in.q(1) = k == 700 ? 0.0 : 1.4;           // a singular pose: the damped inverse's path
       c->update(in, out);
     }
     in.q(0) = 0.3;
-    EXPECT_EQ(guard.count(), 0) << method_name(c->method());
+    EXPECT_EQ(scope.count(), 0) << method_name(c->method());
+    EXPECT_EQ(scope.eigen_refusals(), 0) << method_name(c->method());
     EXPECT_TRUE(out.tau.allFinite());
   }
+}
+
+TEST(NoAllocation, OneJointControllersAndRobotModels) {
+  const LinearAxis axis({7.5, 1400.0, 3500.0});
+  ImpedanceParams<1> imp;
+  imp.mass(0, 0) = 30.0;
+  imp.damping(0, 0) = 350.0;
+  imp.stiffness(0, 0) = 3500.0;
+  const ImpedanceModel<1> model(imp, 1e-2, IntegrationScheme::kEuler);
+  const ConstantTrajectory<1> trajectory(Eigen::Matrix<double, 1, 1>(0.01));
+  InnerLoopParams<1> gains;
+  gains.p_gain(0, 0) = 13.0;
+  gains.d_gain(0, 0) = 87.0;
+  const PdInverseDynamicsLoop<1, 1> loop(gains);
+  DynamicsBasedController<1, 1> db(axis, model, trajectory);
+  PositionBasedController<1, 1> pb(axis, model, trajectory, loop);
+  InstantaneousModelController<1, 1> im(axis, model, trajectory, loop);
+  ImpedanceController<1, 1>* controllers[] = {&db, &pb, &im};
+  ControllerInput<1, 1> in;
+  in.f_int(0) = 2.0;
+  ControllerOutput<1, 1> out;
+  const PlanarTwoLink arm(PlanarScenario::paper_nominal().robot);
+  Eigen::Vector2d sink = Eigen::Vector2d::Zero();
+  CountAllocations scope;
+  for (auto* c : controllers) {
+    c->reset(in);
+    for (int k = 0; k < 100; ++k) {
+      in.t = 1e-3 * k;
+      in.q(0) = 1e-4 * k;
+      c->update(in, out);
+    }
+  }
+  for (int k = 0; k < 100; ++k) {  // a robot model's compute, and its inverse kinematics
+    const Eigen::Vector2d q(0.1 * k, 1.0 + 0.01 * k), qdot(0.3, -0.2);
+    sink += arm.forward_kinematics(q) + arm.jacobian(q) * qdot + arm.jacobian_dot_qdot(q, qdot) +
+            arm.inertia(q) * qdot + arm.bias(q, qdot) + arm.inverse_kinematics(Eigen::Vector2d(0.5, 0.1), q).q +
+            arm.inverse_kinematics_dls(Eigen::Vector2d(0.5, 0.1), q, DlsSettings{}).q;
+  }
+  EXPECT_EQ(scope.count(), 0);
+  EXPECT_EQ(scope.eigen_refusals(), 0);
+  EXPECT_TRUE(out.tau.allFinite() && sink.allFinite());
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "impctl/yaml/scenario_config.hpp"
+#include "tolerances.hpp"
 
 namespace impctl {
 namespace {
@@ -35,7 +36,8 @@ TEST(Scenarios, Fig5TheModelKeepsContactAndSettlesOnTheForce) {
     const RunMetrics m = metrics(s, Method::kDynamicsBased);
     EXPECT_EQ(m.model_contact_losses, 0) << name;
     const double km = s.impedance.stiffness(0, 0), ke = s.wall.stiffness;
-    EXPECT_NEAR(m.model_steady_force, km * ke / (km + ke) * (s.task.x_inside - s.wall.point.x()), 0.5) << name;
+    const double expected = km * ke / (km + ke) * (s.task.x_inside - s.wall.point.x());
+    EXPECT_NEAR(m.model_steady_force, expected, test::kSteadyForceRelTol * expected) << name;
   }
 }
 

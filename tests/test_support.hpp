@@ -1,17 +1,12 @@
 #pragma once
-// Shared test helpers: named tolerances and seeded random parameters.
+// Shared test helpers: seeded random parameters (and, through tolerances.hpp, the named tolerances).
 
 #include <random>
 
 #include "impctl/analysis1d/params.hpp"
+#include "tolerances.hpp"
 
 namespace impctl::test {
-
-// named tolerances (relative unless stated)
-inline constexpr double kMatrixRelTol = 1e-12;     // two compositions of the same closed loop
-inline constexpr double kEigenRelTol = 1e-9;       // closed-form roots against a general eigensolver
-inline constexpr double kBisectionTol = 1e-9;      // absolute, on an error eps
-inline constexpr double kRk4AgreementTol = 1e-9;   // absolute [m], RK4 (h = 1e-4 s) against the exponential
 
 inline constexpr std::uint64_t kSeed = 20031590685ULL;  // the paper's DOI digits
 

@@ -4,7 +4,8 @@
 // computation delay of whole samples), a wall, and a force sensor. Beside it runs the ideal
 // reference: the desired impedance itself in contact with the same wall, driven by the same
 // x_0(t) (the "model trajectory" of Fig. 5). The impedance error of a run is the robot's
-// end-effector trajectory minus the reference's.
+// end-effector trajectory minus the reference's. An optional state-independent force F_int(t)
+// (force_profile.hpp) acts on both, beside the wall's.
 
 #include <Eigen/Cholesky>
 #include <cmath>
@@ -16,8 +17,11 @@
 #include "impctl/control/impedance_model.hpp"
 #include "impctl/control/virtual_trajectory.hpp"
 #include "impctl/robot/robot_model.hpp"
+#include "impctl/sim/force_profile.hpp"
 #include "impctl/sim/force_sensor.hpp"
+#include "impctl/sim/run_metrics.hpp"
 #include "impctl/sim/sensor_fault.hpp"
+#include "impctl/sim/simulation_sample.hpp"
 #include "impctl/sim/wall.hpp"
 
 namespace impctl {
@@ -50,52 +54,7 @@ struct SimulationSettings {
   }
 };
 
-/// One control instant.
-template <int Nq, int Nx>
-struct SimulationSample {
-  double t = 0.0;
-  Eigen::Matrix<double, Nq, 1> q, qdot;
-  Eigen::Matrix<double, Nx, 1> x, xdot;          ///< the robot's end effector
-  Eigen::Matrix<double, Nx, 1> x_model, xdot_model;  ///< the ideal reference
-  Eigen::Matrix<double, Nx, 1> x0;               ///< the virtual trajectory
-  Eigen::Matrix<double, Nx, 1> force;            ///< true F_int [N]
-  Eigen::Matrix<double, Nx, 1> force_model;      ///< the ideal reference's F_int [N]
-  Eigen::Matrix<double, Nx, 1> force_measured;   ///< as the controller saw it (after any injected fault) [N]
-  Eigen::Matrix<double, Nq, 1> tau;              ///< applied torque [N m]
-  Eigen::Matrix<double, Nx, 1> reference;        ///< the controller's task reference (NaN for DB-IC)
-  Eigen::Matrix<double, Nq, 1> q_d;              ///< its joint reference, as output (NaN for DB-IC)
-  bool in_contact = false;
-  bool x0_inside = false;
-  bool fault_injected = false;  ///< an injected measurement fault acted on this sample
-  bool controller_called = true;  ///< false while cycles are dropped (the last torque is held)
-  GuardDiagnostics guard;         ///< what a GuardedController did (default for a bare one)
-  JacobianConditioning jacobian;  ///< of the Jacobian the controller inverted
-};
 
-struct RunMetrics {
-  double rms_impedance_error = 0.0;   ///< RMS over samples of |x - x_model| [m]
-  double peak_impedance_error = 0.0;  ///< [m]
-  int contact_losses = 0;             ///< contact -> free transitions while x_0 is inside the wall
-  double time_out_of_contact = 0.0;   ///< while x_0 is inside, after the phase's first contact [s]
-  double peak_force = 0.0;            ///< max |F_int| [N]
-  double steady_force = 0.0;          ///< mean |F_int| over the last quarter of the inside phases [N]
-  double model_peak_force = 0.0;      ///< the same for the ideal reference [N]
-  double model_steady_force = 0.0;    ///< [N]
-  int model_contact_losses = 0;
-  bool diverged = false;
-  double diverged_at = 0.0;           ///< [s], if diverged
-  std::string status = "ok";          ///< "ok" or why the run stopped early
-  // the guards (all zero for an unguarded controller)
-  std::string fault = "none";         ///< the first fault a guard latched (fault_name)
-  double fault_at = 0.0;              ///< [s], the sample at which it latched, if any
-  int held_cycles = 0;                ///< samples whose torque was the guard's hold
-  int torque_limited_cycles = 0;      ///< samples where a torque limit acted on some joint
-  int rate_limited_cycles = 0;        ///< samples where the torque-rate limit acted
-  double peak_torque = 0.0;           ///< max |tau_i| applied [N m]
-  double peak_torque_rate = 0.0;      ///< max |tau_i(k) - tau_i(k-1)| / dt applied [N m/s]
-  int near_singular_cycles = 0;       ///< samples whose J^-1 was damped (damped_inverse.hpp)
-  double min_jacobian_sigma = 0.0;    ///< smallest sigma_min of the inverted Jacobian [m]
-};
 
 template <int Nq, int Nx>
 struct SimulationResult {
@@ -116,6 +75,10 @@ class Simulation {
       : plant_(plant), wall_(wall), impedance_(impedance, s.plant_step, IntegrationScheme::kExact),
         trajectory_(trajectory), sensor_(sensor), s_(s), fault_(fault) {}
 
+  /// Adds a state-independent F_int(t) to the wall's force, for the robot and the reference
+  /// alike (held over each plant step). `profile` must outlive the simulation; nullptr: none.
+  void set_force_profile(const ForceProfile<Nx>* profile) noexcept { profile_ = profile; }
+
   SimulationResult<Nq, Nx> run(ImpedanceController<Nq, Nx>& controller, const JointVector& q_start) const {
     SimulationResult<Nq, Nx> result;
     const int substeps = static_cast<int>(std::lround(s_.control_period / s_.plant_step));
@@ -134,7 +97,7 @@ class Simulation {
     bool fault_started = false;
     in.q = q;
     in.qdot = qdot;
-    in.f_int = sensor.measure(contact_force(q, qdot));
+    in.f_int = sensor.measure(contact_force(q, qdot, 0.0));
     controller.reset(in);
 
     for (int k = 0; k < samples; ++k) {
@@ -146,7 +109,7 @@ class Simulation {
       sample.qdot = qdot;
       sample.x = plant_.forward_kinematics(q);
       sample.xdot = plant_.jacobian(q) * qdot;
-      sample.force = contact_force(q, qdot);
+      sample.force = contact_force(q, qdot, t);
       sample.force_measured = sensor.measure(sample.force);
       in.q = q;
       in.qdot = qdot;
@@ -172,8 +135,9 @@ class Simulation {
       sample.q_d = out.has_reference ? out.q_d : Eigen::Matrix<double, Nq, 1>::Constant(ControllerOutput<Nq, Nx>::kNaN);
       sample.x_model = xm;
       sample.xdot_model = xdm;
-      sample.force_model = wall_.force(xm, xdm);
+      sample.force_model = wall_.force(xm, xdm) + external(t);
       sample.in_contact = wall_.in_contact(sample.x);
+      sample.model_in_contact = wall_.in_contact(xm);
       sample.x0_inside = wall_.in_contact(x0);
       const bool finite = q.allFinite() && qdot.allFinite() && tau.allFinite();
       if (!finite || !(sample.xdot.norm() < s_.divergence_speed)) {
@@ -188,17 +152,17 @@ class Simulation {
       // advance the plant and the reference to the next sample, torque held (zero-order hold)
       for (int i = 0; i < substeps; ++i) {
         const double ti = t + i * s_.plant_step;
-        rk4_plant(q, qdot, tau);
+        rk4_plant(q, qdot, tau, ti);
         reference_step(xm, xdm, ti);
       }
     }
-    result.metrics = metrics(result.samples, result.metrics);
+    result.metrics = run_metrics(result.samples, s_.control_period, result.metrics);
     return result;
   }
 
-  /// F_int at the robot's state [N]
-  TaskVector contact_force(const JointVector& q, const JointVector& qdot) const {
-    return wall_.force(plant_.forward_kinematics(q), plant_.jacobian(q) * qdot);
+  /// F_int at the robot's state and time t [N]: the wall's, plus the force profile's
+  TaskVector contact_force(const JointVector& q, const JointVector& qdot, double t) const {
+    return wall_.force(plant_.forward_kinematics(q), plant_.jacobian(q) * qdot) + external(t);
   }
 
  private:
@@ -226,21 +190,24 @@ class Simulation {
     }
   }
 
-  // qddot = H^-1 [tau - h - J^T F_int(x, xdot)]          (Eq. 1, F_int on the environment)
-  JointVector forward_dynamics(const JointVector& q, const JointVector& qdot, const JointVector& tau) const {
-    const TaskVector f = contact_force(q, qdot);
+  TaskVector external(double t) const { return profile_ ? profile_->at(t) : TaskVector::Zero(); }
+
+  // qddot = H^-1 [tau - h - J^T F_int(x, xdot, t)]          (Eq. 1, F_int on the environment)
+  JointVector forward_dynamics(const JointVector& q, const JointVector& qdot, const JointVector& tau, double t) const {
+    const TaskVector f = contact_force(q, qdot, t);
     return plant_.inertia(q).ldlt().solve(tau - plant_.bias(q, qdot) - plant_.jacobian(q).transpose() * f);
   }
 
-  void rk4_plant(JointVector& q, JointVector& qdot, const JointVector& tau) const {
+  // one RK4 step of the true robot, torque and external force held
+  void rk4_plant(JointVector& q, JointVector& qdot, const JointVector& tau, double t) const {
     const double h = s_.plant_step;
-    const JointVector a1 = forward_dynamics(q, qdot, tau);
+    const JointVector a1 = forward_dynamics(q, qdot, tau, t);
     const JointVector q2 = q + 0.5 * h * qdot, v2 = qdot + 0.5 * h * a1;
-    const JointVector a2 = forward_dynamics(q2, v2, tau);
+    const JointVector a2 = forward_dynamics(q2, v2, tau, t);
     const JointVector q3 = q + 0.5 * h * v2, v3 = qdot + 0.5 * h * a2;
-    const JointVector a3 = forward_dynamics(q3, v3, tau);
+    const JointVector a3 = forward_dynamics(q3, v3, tau, t);
     const JointVector q4 = q + h * v3, v4 = qdot + h * a3;
-    const JointVector a4 = forward_dynamics(q4, v4, tau);
+    const JointVector a4 = forward_dynamics(q4, v4, tau, t);
     q += h / 6.0 * (qdot + 2.0 * v2 + 2.0 * v3 + v4);
     qdot += h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
   }
@@ -250,8 +217,9 @@ class Simulation {
     const double h = s_.plant_step;
     TaskVector x0, xd0;
     trajectory_.sample(t, x0, xd0);  // x_0 held over the plant step
+    const TaskVector f_ext = external(t);
     auto acc = [&](const TaskVector& p, const TaskVector& v) {
-      return impedance_.acceleration(p, v, x0, xd0, wall_.force(p, v));
+      return impedance_.acceleration(p, v, x0, xd0, wall_.force(p, v) + f_ext);
     };
     const TaskVector a1 = acc(x, xd);
     const TaskVector p2 = x + 0.5 * h * xd, v2 = xd + 0.5 * h * a1;
@@ -264,72 +232,6 @@ class Simulation {
     xd += h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
   }
 
-  RunMetrics metrics(const std::vector<SimulationSample<Nq, Nx>>& samples, RunMetrics m) const {
-    if (samples.empty()) return m;
-    double sum_sq = 0.0;
-    // contact bookkeeping per inside phase (x_0 inside the wall)
-    bool robot_touched = false, model_touched = false;
-    bool prev_robot = false, prev_model = false;
-    std::vector<std::size_t> phase_ends;
-    bool sigma_seen = false;
-    for (std::size_t i = 0; i < samples.size(); ++i) {
-      const auto& s = samples[i];
-      const double e = (s.x - s.x_model).norm();
-      sum_sq += e * e;
-      m.peak_impedance_error = std::max(m.peak_impedance_error, e);
-      m.peak_force = std::max(m.peak_force, s.force.norm());
-      const bool model_contact = wall_.in_contact(s.x_model);
-      m.model_peak_force = std::max(m.model_peak_force, s.force_model.norm());
-      if (!s.x0_inside) {
-        robot_touched = model_touched = false;
-        if (i > 0 && samples[i - 1].x0_inside) phase_ends.push_back(i);
-      } else {
-        if (prev_robot && !s.in_contact && robot_touched) ++m.contact_losses;
-        if (prev_model && !model_contact && model_touched) ++m.model_contact_losses;
-        robot_touched |= s.in_contact;
-        model_touched |= model_contact;
-        if (robot_touched && !s.in_contact) m.time_out_of_contact += s_.control_period;
-      }
-      prev_robot = s.in_contact;
-      prev_model = model_contact;
-      if (s.guard.fault != Fault::kNone && m.fault == "none") {
-        m.fault = fault_name(s.guard.fault);
-        m.fault_at = s.t;
-      }
-      m.held_cycles += s.guard.holding ? 1 : 0;
-      m.near_singular_cycles += s.jacobian.status == JacobianStatus::kNearSingular ? 1 : 0;
-      if (std::isfinite(s.jacobian.sigma_min) && (!sigma_seen || s.jacobian.sigma_min < m.min_jacobian_sigma)) {
-        m.min_jacobian_sigma = s.jacobian.sigma_min;
-        sigma_seen = true;
-      }
-      m.torque_limited_cycles += s.guard.torque_limited != 0 ? 1 : 0;
-      m.rate_limited_cycles += s.guard.rate_limited != 0 ? 1 : 0;
-      m.peak_torque = std::max(m.peak_torque, s.tau.cwiseAbs().maxCoeff());
-      if (i > 0) {
-        const double rate = (s.tau - samples[i - 1].tau).cwiseAbs().maxCoeff() / s_.control_period;
-        m.peak_torque_rate = std::max(m.peak_torque_rate, rate);
-      }
-    }
-    m.rms_impedance_error = std::sqrt(sum_sq / static_cast<double>(samples.size()));
-    // steady force: the last quarter of each completed inside phase
-    double force_sum = 0.0, model_sum = 0.0;
-    int count = 0;
-    for (std::size_t end : phase_ends) {
-      std::size_t start = end;
-      while (start > 0 && samples[start - 1].x0_inside) --start;
-      for (std::size_t i = end - (end - start) / 4; i < end; ++i) {
-        force_sum += samples[i].force.norm();
-        model_sum += samples[i].force_model.norm();
-        ++count;
-      }
-    }
-    if (count > 0) {
-      m.steady_force = force_sum / count;
-      m.model_steady_force = model_sum / count;
-    }
-    return m;
-  }
-
   const RobotModel<Nq, Nx>& plant_;
   const Wall<Nx>& wall_;
   ImpedanceModel<Nx> impedance_;
@@ -337,6 +239,7 @@ class Simulation {
   ForceSensorParams sensor_;
   SimulationSettings s_;
   SensorFaultParams<Nx> fault_;
+  const ForceProfile<Nx>* profile_ = nullptr;
 };
 
 }  // namespace impctl

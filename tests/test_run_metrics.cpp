@@ -1,0 +1,188 @@
+// The metric definitions that decide every Fig. 5-9 verdict (run_metrics.hpp), on hand-built
+// sample sequences whose answers are worked out by hand in the comments.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "impctl/sim/run_metrics.hpp"
+
+namespace impctl {
+namespace {
+
+using Sample = SimulationSample<1, 1>;
+using Vec1 = Eigen::Matrix<double, 1, 1>;
+constexpr double kDt = 0.01;
+
+// A run written as strings, one character a sample:
+//   x0:      'i' x_0 inside the wall, '.' outside
+//   contact: 'c' the robot in contact, '.' not
+std::vector<Sample> run(const std::string& x0, const std::string& contact) {
+  EXPECT_EQ(x0.size(), contact.size());
+  std::vector<Sample> v;
+  for (std::size_t k = 0; k < x0.size(); ++k) {
+    Sample s;
+    s.t = kDt * static_cast<double>(k);
+    s.q = s.qdot = s.tau = s.q_d = Vec1::Zero();
+    s.x = s.xdot = s.x_model = s.xdot_model = s.x0 = s.reference = Vec1::Zero();
+    s.force = s.force_model = s.force_measured = Vec1::Zero();
+    s.x0_inside = x0[k] == 'i';
+    s.in_contact = contact[k] == 'c';
+    s.model_in_contact = false;
+    v.push_back(s);
+  }
+  return v;
+}
+
+RunMetrics metrics(const std::vector<Sample>& v) { return run_metrics(v, kDt); }
+
+TEST(RunMetrics, ALossInsideAPhaseCountsWithItsTimeOut) {
+  //                          0123456789012
+  const auto m = metrics(run("..iiiiiiii...", "...cccccc...."));
+  // contact from sample 3; sample 9 (x_0 still inside) is out: one loss, one period out
+  EXPECT_EQ(m.contact_losses, 1);
+  EXPECT_DOUBLE_EQ(m.time_out_of_contact, kDt);
+}
+
+TEST(RunMetrics, ALossExactlyAtThePhaseBoundaryIsNoLoss) {
+  // contact ends in the very sample where x_0 leaves the wall (sample 10): x_0 pulls it out
+  const auto m = metrics(run("..iiiiiiii...", "...ccccccc..."));
+  EXPECT_EQ(m.contact_losses, 0);
+  EXPECT_DOUBLE_EQ(m.time_out_of_contact, 0.0);
+}
+
+TEST(RunMetrics, ALossOfOneSampleIsOneLossOfOnePeriod) {
+  const auto m = metrics(run("..iiiiiiii...", "...ccc.ccc..."));
+  EXPECT_EQ(m.contact_losses, 1);
+  EXPECT_DOUBLE_EQ(m.time_out_of_contact, kDt);
+  // two short losses in one phase
+  const auto two = metrics(run("..iiiiiiii...", "...c.c.ccc..."));
+  EXPECT_EQ(two.contact_losses, 2);
+  EXPECT_DOUBLE_EQ(two.time_out_of_contact, 2 * kDt);
+}
+
+TEST(RunMetrics, ContactNeverMadeIsNoLossAndNoTimeOut) {
+  const auto m = metrics(run("..iiiiiiii...", "............."));
+  EXPECT_EQ(m.contact_losses, 0);
+  EXPECT_DOUBLE_EQ(m.time_out_of_contact, 0.0);
+}
+
+TEST(RunMetrics, TimeBeforeTheFirstContactOfAPhaseIsNotOutOfContact) {
+  // the approach (samples 2-5 inside, not yet touching) is not time out of contact
+  const auto m = metrics(run("..iiiiiiii...", "......cccc..."));
+  EXPECT_EQ(m.contact_losses, 0);
+  EXPECT_DOUBLE_EQ(m.time_out_of_contact, 0.0);
+}
+
+TEST(RunMetrics, ABounceWhileX0IsOutsideIsNoLoss) {
+  // the robot touches and leaves twice while x_0 is outside (samples 10-15)
+  const auto m = metrics(run("..iiiiiiii......", "...ccccccccc.c.."));
+  EXPECT_EQ(m.contact_losses, 0);
+  EXPECT_DOUBLE_EQ(m.time_out_of_contact, 0.0);
+}
+
+TEST(RunMetrics, EachPhaseStartsAfresh) {
+  // phase 1 ends in contact; phase 2 (samples 13-20) is entered out of contact: no loss at its
+  // start, then one loss at sample 18
+  //                          012345678901234567890123
+  const auto m = metrics(run("..iiiiiiii...iiiiiiii...", "...ccccccc.....ccc.cc..."));
+  EXPECT_EQ(m.contact_losses, 1);
+  EXPECT_DOUBLE_EQ(m.time_out_of_contact, kDt);
+}
+
+TEST(RunMetrics, TheModelsLossesUseTheModelsContact) {
+  auto v = run("..iiiiiiii...", ".............");
+  for (std::size_t k = 3; k <= 9; ++k) v[k].model_in_contact = k != 6;
+  const auto m = metrics(v);
+  EXPECT_EQ(m.model_contact_losses, 1);
+  EXPECT_EQ(m.contact_losses, 0);
+}
+
+TEST(RunMetrics, SteadyForceIsTheMeanOverTheLastQuarterOfEachCompletedPhase) {
+  // phase 1: samples 2-11 (n = 10, window floor(10/4) = 2: samples 10, 11);
+  // phase 2: samples 14-21 (n = 8, window 2: samples 20, 21)
+  //                   0123456789012345678901234
+  auto v = run("..iiiiiiiiii..iiiiiiii...", ".........................");
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    v[k].force(0) = static_cast<double>(k);             // |F| = k
+    v[k].force_model(0) = -2.0 * static_cast<double>(k);  // |F| = 2k
+  }
+  const auto m = metrics(v);
+  EXPECT_DOUBLE_EQ(m.steady_force, (10.0 + 11.0 + 20.0 + 21.0) / 4.0);
+  EXPECT_DOUBLE_EQ(m.model_steady_force, 2.0 * (10.0 + 11.0 + 20.0 + 21.0) / 4.0);
+  EXPECT_DOUBLE_EQ(m.peak_force, 24.0);
+  EXPECT_DOUBLE_EQ(m.model_peak_force, 48.0);
+}
+
+TEST(RunMetrics, APhaseShorterThanFourSamplesHasNoWindow) {
+  auto v = run("..iii...", "........");
+  for (auto& s : v) s.force(0) = 5.0;
+  EXPECT_DOUBLE_EQ(metrics(v).steady_force, 0.0);  // floor(3/4) = 0 samples
+}
+
+TEST(RunMetrics, ARunThatDivergesMidwayCountsOnlyItsCompletedPhases) {
+  // the run stops at sample 17, in the middle of its second inside phase
+  //                   012345678901234567
+  auto v = run("..iiiiiiii...iiiii", "...ccccccc....c.cc");
+  for (std::size_t k = 0; k < v.size(); ++k) v[k].force(0) = k < 13 ? 100.0 : 1e6;
+  RunMetrics known;
+  known.diverged = true;
+  known.diverged_at = 0.17;
+  known.status = "diverged: end-effector speed above simulation.divergence_speed";
+  const auto m = run_metrics(v, kDt, known);
+  EXPECT_DOUBLE_EQ(m.steady_force, 100.0);  // phase 1 only (samples 8, 9)
+  EXPECT_EQ(m.contact_losses, 1);           // the loss at 15 happened before the end
+  EXPECT_DOUBLE_EQ(m.time_out_of_contact, kDt);
+  EXPECT_DOUBLE_EQ(m.peak_force, 1e6);
+  EXPECT_TRUE(m.diverged);
+  EXPECT_DOUBLE_EQ(m.diverged_at, 0.17);
+  EXPECT_EQ(m.status, known.status);
+}
+
+TEST(RunMetrics, ImpedanceErrorRmsAndPeak) {
+  auto v = run("....", "....");
+  const double e[] = {3.0, -4.0, 0.0, 1.0};
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    v[k].x(0) = 0.5 + e[k];
+    v[k].x_model(0) = 0.5;
+  }
+  const auto m = metrics(v);
+  EXPECT_DOUBLE_EQ(m.rms_impedance_error, std::sqrt((9.0 + 16.0 + 0.0 + 1.0) / 4.0));
+  EXPECT_DOUBLE_EQ(m.peak_impedance_error, 4.0);
+}
+
+TEST(RunMetrics, TorqueAndGuardBookkeeping) {
+  auto v = run("....", "....");
+  const double tau[] = {0.0, 2.0, -1.0, -1.5};
+  for (std::size_t k = 0; k < v.size(); ++k) v[k].tau(0) = tau[k];
+  v[2].guard.fault = Fault::kNonFiniteForce;
+  v[2].guard.holding = v[3].guard.holding = true;
+  v[3].guard.fault = Fault::kNonFiniteForce;
+  v[1].guard.rate_limited = 1;
+  v[3].guard.torque_limited = 1;
+  v[1].jacobian.sigma_min = 0.3;
+  v[2].jacobian.sigma_min = 0.01;
+  v[2].jacobian.status = JacobianStatus::kNearSingular;
+  const auto m = metrics(v);
+  EXPECT_DOUBLE_EQ(m.peak_torque, 2.0);
+  EXPECT_DOUBLE_EQ(m.peak_torque_rate, 3.0 / kDt);  // 2 -> -1
+  EXPECT_EQ(m.fault, "non_finite_force");
+  EXPECT_DOUBLE_EQ(m.fault_at, 0.02);
+  EXPECT_EQ(m.held_cycles, 2);
+  EXPECT_EQ(m.rate_limited_cycles, 1);
+  EXPECT_EQ(m.torque_limited_cycles, 1);
+  EXPECT_EQ(m.near_singular_cycles, 1);
+  EXPECT_DOUBLE_EQ(m.min_jacobian_sigma, 0.01);
+}
+
+TEST(RunMetrics, NoSamplesGiveWhatTheRunKnew) {
+  RunMetrics known;
+  known.status = "diverged: non-finite state or torque";
+  const auto m = run_metrics(std::vector<Sample>{}, kDt, known);
+  EXPECT_EQ(m.status, known.status);
+  EXPECT_EQ(m.contact_losses, 0);
+}
+
+}  // namespace
+}  // namespace impctl

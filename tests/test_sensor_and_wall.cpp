@@ -1,0 +1,208 @@
+// The force sensor model (noise, low-pass, delay), the computation delay of the simulation, and
+// the wall along any normal, each against a closed form or a count worked out by hand.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <numbers>
+#include <random>
+
+#include "impctl/robot/linear_axis.hpp"
+#include "impctl/sim/force_profile.hpp"
+#include "impctl/sim/force_sensor.hpp"
+#include "impctl/sim/simulation.hpp"
+#include "impctl/sim/wall.hpp"
+#include "test_support.hpp"
+
+namespace impctl {
+namespace {
+
+using Vec1 = Eigen::Matrix<double, 1, 1>;
+using Vec2 = Eigen::Vector2d;
+
+TEST(ForceSensor, IdealByDefault) {
+  ForceSensor<2> s(ForceSensorParams{}, 1e-3);
+  for (int k = 0; k < 10; ++k) {
+    const Vec2 f(3.0 * k, -1.0 / (k + 1));
+    EXPECT_EQ(s.measure(f), f);
+  }
+}
+
+TEST(ForceSensor, NoiseHasTheConfiguredStandardDeviationAndNoBias) {
+  ForceSensorParams p;
+  p.noise_std = 2.0;
+  p.seed = 7;
+  ForceSensor<2> s(p, 1e-3);
+  constexpr int kN = 100000;
+  double sum[2] = {0, 0}, sum_sq[2] = {0, 0}, cross = 0.0;
+  const Vec2 f(10.0, -5.0);
+  for (int k = 0; k < kN; ++k) {
+    const Vec2 e = s.measure(f) - f;
+    for (int i = 0; i < 2; ++i) {
+      sum[i] += e(i);
+      sum_sq[i] += e(i) * e(i);
+    }
+    cross += e(0) * e(1);
+  }
+  for (int i = 0; i < 2; ++i) {
+    const double mean = sum[i] / kN;
+    const double sd = std::sqrt(sum_sq[i] / kN - mean * mean);
+    // standard errors: of the mean sigma / sqrt(N) = 0.0063 N, of the sd sigma / sqrt(2N) = 0.0045 N; 5 of each
+    EXPECT_LT(std::abs(mean), 5 * 2.0 / std::sqrt(kN)) << "axis " << i;
+    EXPECT_NEAR(sd, 2.0, 5 * 2.0 / std::sqrt(2.0 * kN)) << "axis " << i;
+  }
+  EXPECT_LT(std::abs(cross / kN), 5 * 4.0 / std::sqrt(kN));  // the axes are independent
+  // seeded: the same seed, the same sequence
+  ForceSensor<2> a(p, 1e-3), b(p, 1e-3);
+  for (int k = 0; k < 100; ++k) EXPECT_EQ(a.measure(f), b.measure(f));
+}
+
+TEST(ForceSensor, TheLowPassHasItsGainAtTheCutoff) {
+  // a sine at the cutoff frequency: the first-order filter y += alpha (u - y), alpha = 1 -
+  // exp(-2 pi f_c dt), has the gain |alpha / (1 - (1 - alpha) e^{-j w dt})|, which tends to
+  // 1/sqrt(2) as dt -> 0
+  ForceSensorParams p;
+  p.cutoff_hz = 10.0;
+  const double dt = 1e-4;
+  ForceSensor<1> s(p, dt);
+  const double w = 2.0 * std::numbers::pi * p.cutoff_hz;
+  const double alpha = 1.0 - std::exp(-w * dt);
+  const double gain = std::abs(alpha / (1.0 - (1.0 - alpha) * std::exp(std::complex<double>(0.0, -w * dt))));
+  double amplitude = 0.0;
+  const int settle = static_cast<int>(1.0 / dt);  // 10 time constants
+  const int period = static_cast<int>(std::lround(1.0 / (p.cutoff_hz * dt)));
+  for (int k = 0; k < settle + 2 * period; ++k) {
+    const double y = s.measure(Vec1(std::sin(w * k * dt)))(0);
+    if (k >= settle) amplitude = std::max(amplitude, std::abs(y));
+  }
+  EXPECT_NEAR(amplitude, gain, 2e-4);           // sampled peak of a 1000-sample period
+  EXPECT_NEAR(gain, 1.0 / std::sqrt(2.0), 1e-3);  // the continuous filter's -3 dB
+  // and a constant passes unchanged (unit DC gain)
+  ForceSensor<1> dc(p, dt);
+  double y = 0.0;
+  for (int k = 0; k < 20000; ++k) y = dc.measure(Vec1(5.0))(0);
+  EXPECT_DOUBLE_EQ(y, 5.0);
+}
+
+TEST(ForceSensor, DelayIsExactToTheSample) {
+  for (int d : {0, 1, 3, 17}) {
+    ForceSensorParams p;
+    p.delay_samples = d;
+    ForceSensor<1> s(p, 1e-3);
+    for (int k = 0; k < 60; ++k) {
+      const double m = s.measure(Vec1(k == 20 ? 1.0 : 0.0))(0);
+      EXPECT_EQ(m, k == 20 + d ? 1.0 : 0.0) << "delay " << d << " sample " << k;
+    }
+  }
+}
+
+// a controller whose torque is its own sample count: what the plant is given shows the delay
+class CountingController final : public ImpedanceController<1, 1> {
+ public:
+  Method method() const noexcept override { return Method::kDynamicsBased; }
+  void reset(const Input&) noexcept override { k_ = 0; }
+  void update(const Input&, Output& out) noexcept override { out.tau(0) = static_cast<double>(++k_); }
+
+ private:
+  int k_ = 0;
+};
+
+SimulationResult<1, 1> run_axis(int computation_delay, int sensor_delay, ImpedanceController<1, 1>& c) {
+  const LinearAxis plant({1.0, 0.0, 0.0});
+  WallParams<1> far;
+  far.point = Vec1(1e3);
+  const Wall<1> wall(far);
+  ImpedanceParams<1> imp;
+  const ConstantTrajectory<1> traj(Vec1::Zero());
+  SimulationSettings s;
+  s.duration = 0.05;
+  s.control_period = 1e-3;
+  s.plant_step = 1e-3;
+  s.computation_delay = computation_delay;
+  ForceSensorParams sensor;
+  sensor.delay_samples = sensor_delay;
+  Simulation<1, 1> sim(plant, wall, imp, traj, sensor, s);
+  // a force that changes every sample, F = 1000 t: the delayed reading shows which sample it is
+  struct Ramp final : ForceProfile<1> {
+    Vector at(double t) const noexcept override { return Vector(1000.0 * t); }
+  };
+  static const Ramp ramp;
+  sim.set_force_profile(&ramp);
+  return sim.run(c, Vec1::Zero());
+}
+
+TEST(SimulationDelays, ComputationDelayIsExactToTheSample) {
+  for (int d : {0, 1, 4}) {
+    CountingController c;
+    const auto r = run_axis(d, 0, c);
+    for (std::size_t k = 0; k < r.samples.size(); ++k) {
+      // the torque computed at sample k (value k + 1) is applied from sample k + d; before
+      // that the queue holds the start's bias torque, 0 for this plant at rest
+      const double expected = k >= static_cast<std::size_t>(d) ? static_cast<double>(k - d + 1) : 0.0;
+      EXPECT_EQ(r.samples[k].tau(0), expected) << "delay " << d << " sample " << k;
+    }
+  }
+}
+
+TEST(SimulationDelays, SensorDelayIsExactToTheSample) {
+  for (int d : {0, 2, 5}) {
+    CountingController c;
+    const auto r = run_axis(0, d, c);
+    for (std::size_t k = 0; k < r.samples.size(); ++k) {
+      // the ramp's value at sample k is k (1000 t at t = k ms); the reading is that of
+      // sample k - d, and before the first d samples the first reading
+      const double expected = static_cast<double>(k >= static_cast<std::size_t>(d) ? k - d : 0);
+      EXPECT_NEAR(r.samples[k].force(0), static_cast<double>(k), 1e-9);
+      EXPECT_NEAR(r.samples[k].force_measured(0), expected, 1e-9) << "delay " << d << " sample " << k;
+    }
+  }
+}
+
+TEST(Wall, AnyNormalPushesAlongItWithTheSpringsForce) {
+  std::mt19937_64 rng(test::kSeed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < 1000; ++i) {
+    WallParams<2> p;
+    const double angle = std::numbers::pi * u(rng);
+    p.normal = Vec2(std::cos(angle), std::sin(angle));
+    p.point = Vec2(u(rng), u(rng));
+    p.stiffness = 1e5 * (1.5 + u(rng));
+    const Wall<2> wall(p);
+    const Vec2 tangent(-p.normal.y(), p.normal.x());
+    const double depth = 0.01 * u(rng);  // inside for depth > 0
+    const Vec2 x = p.point + depth * p.normal + 0.3 * u(rng) * tangent;
+    const Vec2 f = wall.force(x, 0.2 * u(rng) * tangent);  // sliding along the surface
+    EXPECT_NEAR(wall.penetration(x), depth, 1e-12);
+    EXPECT_EQ(wall.in_contact(x), depth > 0.0);
+    const Vec2 expected = depth > 0.0 ? Vec2(p.stiffness * depth * p.normal) : Vec2::Zero();
+    EXPECT_LT((f - expected).norm(), 1e-9 * (1.0 + expected.norm())) << "normal " << p.normal.transpose();
+    EXPECT_NEAR(f.dot(tangent), 0.0, 1e-9);  // frictionless
+  }
+}
+
+TEST(Wall, DampingAddsOnApproachAndNeverPulls) {
+  std::mt19937_64 rng(test::kSeed + 1);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < 1000; ++i) {
+    WallParams<2> p;
+    const double angle = std::numbers::pi * u(rng);
+    p.normal = Vec2(std::cos(angle), std::sin(angle));
+    p.stiffness = 1e5;
+    p.damping = 500.0;
+    const Wall<2> wall(p);
+    const double depth = 0.001 * (1.0 + u(rng));  // inside
+    const double approach = 2.0 * u(rng);         // > 0: moving into the wall
+    const Vec2 x = depth * p.normal;
+    const Vec2 f = wall.force(x, approach * p.normal);
+    const double magnitude = p.stiffness * depth + p.damping * approach;
+    // along the normal, never pulling: max(0, K d + B ddot)
+    EXPECT_GE(f.dot(p.normal), 0.0);
+    EXPECT_NEAR(f.dot(p.normal), std::max(0.0, magnitude), 1e-9 * std::abs(magnitude) + 1e-12);
+    if (approach > 0.0) {
+      EXPECT_GT(f.norm(), p.stiffness * depth);  // damping adds when approaching
+    }
+  }
+}
+
+}  // namespace
+}  // namespace impctl

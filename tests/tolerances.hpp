@@ -1,0 +1,44 @@
+#pragma once
+// Every tolerance the tests compare with, named, each with why it is that size. A test that
+// needs a new one adds it here; none is widened to make a test pass.
+
+namespace impctl::test {
+
+// --- the same quantity computed two ways in floating point
+/// two compositions of the same closed loop (a handful of flops each entry)
+inline constexpr double kMatrixRelTol = 1e-12;
+/// closed-form roots against a general eigensolver (conditioning of a double root)
+inline constexpr double kEigenRelTol = 1e-9;
+/// a control law written out by hand with exact inverses against the library's damped solves,
+/// which are exact outside the singular region but factorise differently
+inline constexpr double kHandLawRelTol = 1e-9;
+
+// --- numerical methods against exact answers
+/// absolute, on an error eps: the bisection's own stopping tolerance
+inline constexpr double kBisectionTol = 1e-9;
+/// absolute [m]: RK4 at h = 1e-4 s against the matrix exponential (local error O(h^5))
+inline constexpr double kRk4AgreementTol = 1e-9;
+
+// --- the sampled closed loop against the continuous analysis
+/// on the observed convergence order log2(e(dt) / e(dt / 2)) of the real controllers on the 1-D
+/// plant against the composed loop's exact response, expected 1 (zero-order hold); measured
+/// over the test's 54 responses within 0.03 of 1 at dt = 0.25 -> 0.125 ms
+inline constexpr double kConvergenceOrderTol = 0.1;
+/// Richardson: 2 x(dt / 2) - x(dt) leaves O(dt^2) of the composed loop's response; its distance
+/// to the exact response as a fraction of e(dt / 2), measured at most 0.10 (a stiff random case),
+/// typically 0.005. A law that converges to another loop leaves a fraction near 1
+inline constexpr double kRichardsonResidualRatio = 0.25;
+/// relative to the response's peak: the simulation's ideal reference (RK4, x_0 held over each
+/// plant step) against the composed loop's x_m; measured 5.6e-5 for the ramp at a 50 us step
+/// (first order in the step, x_0 being held), 1.3e-13 for the steps
+inline constexpr double kReferenceRelTol = 1e-4;
+
+// --- steady states against closed forms
+/// the ideal impedance's mean force over the last quarter of an inside phase against the springs
+/// in series K_m K_e / (K_m + K_e) (x_inside - x_wall): the transient left after 0.75 s of a phase
+/// (zeta omega = 17.5 1/s against the wall) is below 1e-5; measured 4e-6
+inline constexpr double kSteadyForceRelTol = 1e-5;
+/// the same for a controlled robot: the inner loop's and the model's offsets add up to 0.3%
+inline constexpr double kRobotSteadyForceRelTol = 1e-2;
+
+}  // namespace impctl::test
