@@ -258,9 +258,10 @@ TEST(Guard, AMeasuredJointBeyondItsRangeIsAFault) {
   bad.joint_max(0) = 1.0;
   bad.joint_max(1) = kNaN;
   const ParamErrors e = bad.validate();
-  ASSERT_EQ(e.size(), 2u);
+  ASSERT_EQ(e.size(), 3u);  // min not below max names both
   EXPECT_EQ(e[0].field, "guard.joint_min[0]");
-  EXPECT_EQ(e[1].field, "guard.joint_max[1]");
+  EXPECT_EQ(e[1].field, "guard.joint_max[0]");
+  EXPECT_EQ(e[2].field, "guard.joint_max[1]");
 }
 
 // Found by fuzzing: std::clamp(x, c - step, c + step) overshoots by an ulp of c when c is large,

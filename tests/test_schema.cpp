@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <cctype>
 #include <cstdio>
+#include <limits>
 
 #include "impctl/yaml/analysis_config.hpp"
 #include "impctl/yaml/scenario_config.hpp"
@@ -69,32 +71,180 @@ std::string wrong_type(const FieldInfo& f) {
   return "nan";
 }
 
-// values just outside an interval bound ("> a", ">= a", "[a, b]", "(a, b)", "> a, ..."); none
-// for a sentence
-std::vector<double> outside(const std::string& bounds) {
+std::string yaml_number(double v) {
+  char text[64];
+  std::snprintf(text, sizeof(text), "%.17g", v);
+  return text;
+}
+
+double below(double a) { return std::nextafter(a, -std::numeric_limits<double>::infinity()); }
+double above(double a) { return std::nextafter(a, std::numeric_limits<double>::infinity()); }
+
+// One value that must be rejected: the overrides that make it (the field itself, and for a
+// cross-field bound the other field too), and whether it breaks a bound (else the type).
+struct BadCase {
+  std::vector<Override> overrides;
+  std::string what;
+};
+
+// values just outside an interval ("> a", ">= a", "[a, b]", "(a, b)"): the next representable
+// double beyond each end (for an integer field, the next integer), and in `rest` what follows
+// the interval after ", " (a cross-field condition); nullopt when `bounds` is no interval
+std::optional<std::vector<double>> outside_interval(const std::string& bounds, bool integer, std::string& rest) {
   double a = 0.0, b = 0.0;
   char open = 0, close = 0;
   int used = 0;
-  if (std::sscanf(bounds.c_str(), ">= %lf%n", &a, &used) == 1 && (bounds[used] == '\0' || bounds[used] == ',')) {
-    return {a - 1.0};
-  }
-  if (std::sscanf(bounds.c_str(), "> %lf%n", &a, &used) == 1 && (bounds[used] == '\0' || bounds[used] == ',')) {
-    return {a, a - 1.0};
-  }
-  if (std::sscanf(bounds.c_str(), "%c%lf, %lf%c%n", &open, &a, &b, &close, &used) == 4 && bounds[used] == '\0' &&
+  const auto ends_here = [&](int at) {
+    const std::string tail = bounds.substr(static_cast<std::size_t>(at));
+    if (tail.empty()) return true;
+    if (tail.rfind(", ", 0) != 0) return false;
+    rest = tail.substr(2);
+    return true;
+  };
+  const auto lower = [&](double x) { return integer ? x - 1.0 : below(x); };
+  const auto upper = [&](double x) { return integer ? x + 1.0 : above(x); };
+  rest.clear();
+  if (std::sscanf(bounds.c_str(), ">= %lf%n", &a, &used) == 1 && ends_here(used)) return std::vector<double>{lower(a)};
+  if (std::sscanf(bounds.c_str(), "> %lf%n", &a, &used) == 1 && ends_here(used)) return std::vector<double>{a, lower(a)};
+  if (std::sscanf(bounds.c_str(), "%c%lf, %lf%c%n", &open, &a, &b, &close, &used) == 4 && ends_here(used) &&
       (open == '[' || open == '(') && (close == ']' || close == ')')) {
-    std::vector<double> v = {a - 1.0, b + 1.0};
+    std::vector<double> v = {lower(a), upper(b)};
     if (open == '(') v.push_back(a);
     if (close == ')') v.push_back(b);
+    return v;
+  }
+  return std::nullopt;
+}
+
+bool is_matrix(const FieldInfo& f) { return f.type.rfind("2x2 matrix", 0) == 0; }
+bool is_per_joint(const FieldInfo& f) { return f.type.rfind("a number (each joint)", 0) == 0; }
+bool is_pair(const FieldInfo& f) { return f.type == "[a, b]"; }
+
+// Every value of `f` that must be rejected beyond the wrong type: just outside each bound, and
+// the wrong size for vectors and matrices. Empty: the bounds text is one this test does not
+// know, which fails EveryFieldHasAFailingCase.
+std::vector<BadCase> bad_cases(const FieldInfo& f) {
+  std::vector<BadCase> v;
+  const auto one = [&](const std::string& value, const std::string& what) { v.push_back({{{f.key, value}}, what}); };
+  const std::string& b = f.bounds;
+  const bool integer = f.type == "integer";
+  if (f.type == "boolean") {
+    if (b.empty()) one("1", "a number for a boolean");  // the type is the whole constraint
+    return v;
+  }
+  if (f.type.rfind("one of ", 0) == 0) {
+    if (!b.empty()) return {};
+    // the first option, misspelt by one letter: near, and still not a member
+    const std::string first = f.type.substr(7, f.type.find(',') == std::string::npos ? std::string::npos : f.type.find(',') - 7);
+    one(first + "x", "not a member");
+    std::string upper = first;
+    for (char& ch : upper) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    one(upper, "a member in capitals: the options are case-sensitive");
+    one("[" + first + "]", "a list of one member");
+    return v;
+  }
+  if (b.empty()) return {};  // a number, vector or matrix must say its bounds
+  if (f.type == "number" || integer) {
+    if (b == "finite") {
+      one(".inf", "infinite");
+      one("-.inf", "infinite");
+      return v;
+    }
+    std::string rest;
+    const auto out = outside_interval(b, integer, rest);
+    if (!out) return {};
+    for (double x : *out) one(yaml_number(x), "just outside " + b);
+    if (rest == "a whole multiple of simulation.plant_step (to 1e-9 relative)") {
+      v.push_back({{{f.key, "0.00015"}, {"simulation.plant_step", "0.0001"}}, "1.5 plant steps"});
+      v.push_back({{{f.key, yaml_number(1e-3 * (1.0 + 2e-9))}, {"simulation.plant_step", "0.0001"}},
+                   "10 plant steps but for 2e-9"});
+      v.push_back({{{f.key, "0.001"}, {"simulation.plant_step", "0.0011"}}, "less than one plant step"});
+    } else if (!rest.empty()) {
+      return {};
+    }
+    return v;
+  }
+  if (is_pair(f)) {
+    one("[1, 2, 3]", "three entries");
+    one("[1]", "one entry");
+    if (b == "finite") {
+      one("[.inf, 0]", "infinite");
+      one("[0, -.inf]", "infinite");
+    } else if (b == "a unit vector (to 1e-9)") {
+      one("[1, 0.1]", "not unit");
+      one("[0, 0]", "zero");
+      one("[" + yaml_number(1.0 + 2e-9) + ", 0]", "longer than one by 2e-9");
+      one("[0, " + yaml_number(-(1.0 - 2e-9)) + "]", "shorter than one by 2e-9");
+    } else {
+      return {};
+    }
+    return v;
+  }
+  if (is_matrix(f)) {
+    one("[[1, 0, 0], [0, 1, 0], [0, 0, 1]]", "3 x 3");
+    one("[1, 2, 3]", "three diagonal entries");
+    one("[[1, 0], [0, .inf]]", "infinite");
+    one("[[1, 2], [3, 4]]", "not symmetric");
+    one("[[1, " + yaml_number(above(2.0)) + "], [2, 1]]", "symmetric but for an ulp");
+    one("[[1, 2], [2, 1]]", "symmetric, indefinite");
+    if (b == "symmetric, positive definite") {
+      one("0", "zero: semi-definite only");
+      one("[1, 0]", "singular");
+      one("[1, " + yaml_number(below(0.0)) + "]", "negative by an ulp");
+    } else if (b == "symmetric, positive semi-definite") {
+      one("[1, -1e-6]", "slightly negative");
+      one("-1", "negative definite");
+    } else {
+      return {};
+    }
+    return v;
+  }
+  if (is_per_joint(f)) {
+    one("[1, 2, 3]", "three joints");
+    if (b == "below guard.joint_max") {
+      v.push_back({{{f.key, "1"}, {"guard.joint_max", "1"}}, "equal to joint_max"});
+      v.push_back({{{f.key, "[0, 1]"}, {"guard.joint_max", "[1, " + yaml_number(below(1.0)) + "]"}}, "above joint_max by an ulp"});
+      one(".inf", "infinite, with joint_max infinite");
+      return v;
+    }
+    if (b == "above guard.joint_min") {
+      v.push_back({{{f.key, "-1"}, {"guard.joint_min", "-1"}}, "equal to joint_min"});
+      one("-.inf", "minus infinity, with joint_min minus infinity");
+      return v;
+    }
+    std::string rest;
+    const auto out = outside_interval(b, false, rest);
+    if (!out || !rest.empty()) return {};
+    for (double x : *out) {
+      one(yaml_number(x), "just outside " + b + ", both joints");
+      one("[1, " + yaml_number(x) + "]", "just outside " + b + ", joint 2");
+    }
+    one("[1, .inf]", "infinite");
+    return v;
+  }
+  if (f.type == "[lower, upper]" && b == "lower < upper") {
+    one("[1, 1]", "empty");
+    one("[1, " + yaml_number(below(1.0)) + "]", "reversed by an ulp");
+    one("[-5]", "one entry");
+    return v;
+  }
+  if (f.type == "[d_M, d_B, d_K]" && b == "not all zero") {
+    one("[0, 0, 0]", "all zero");
+    one("[1, 0]", "two entries");
     return v;
   }
   return {};
 }
 
-std::string yaml_number(double v) {
-  char text[64];
-  std::snprintf(text, sizeof(text), "%.17g", v);
-  return text;
+ParamErrors load_case(const SchemaField& f, const BadCase& c) {
+  if (f.scenario) return ScenarioSource::from_string("").load(c.overrides).errors;
+  return AnalysisConfigSource::from_string(analysis_base(f.info.key)).load(c.overrides).errors;
+}
+
+std::string show(const BadCase& c) {
+  std::string s;
+  for (const auto& o : c.overrides) s += (s.empty() ? "" : ", ") + o.key + " = " + o.value;
+  return s + " (" + c.what + ")";
 }
 
 class Schema : public ::testing::TestWithParam<SchemaField> {};
@@ -113,29 +263,25 @@ TEST_P(Schema, AValueOfTheWrongTypeIsRejectedByName) {
   EXPECT_TRUE(names(errors, f.info.key)) << f.info.key << " = " << bad << ":\n" << all(errors);
 }
 
-TEST_P(Schema, AValueOutsideTheDocumentedBoundsIsRejectedByName) {
-  const SchemaField& f = GetParam();
-  if (f.info.type.rfind("2x2 matrix", 0) == 0 && f.info.bounds == "symmetric, positive definite") {
-    for (const char* bad : {"[[1, 2], [3, 4]]", "[-1, 1]"}) {
-      const ParamErrors errors = load_with(f, bad);
-      EXPECT_TRUE(names(errors, f.info.key)) << f.info.key << " = " << bad << ":\n" << all(errors);
-    }
-    return;
-  }
-  for (double v : outside(f.info.bounds)) {
-    const ParamErrors errors = load_with(f, yaml_number(v));
-    EXPECT_TRUE(names(errors, f.info.key)) << f.info.key << " = " << v << " (bounds " << f.info.bounds << "):\n"
-                                           << all(errors);
-  }
+TEST_P(Schema, EveryFieldHasAFailingCase) {
+  // a field whose bounds this test cannot turn into values to reject would escape it
+  EXPECT_FALSE(bad_cases(GetParam().info).empty())
+      << GetParam().info.key << ": type '" << GetParam().info.type << "', bounds '" << GetParam().info.bounds
+      << "': no value that must be rejected (say its bounds in a form tests/test_schema.cpp knows)";
 }
 
-TEST(SchemaBounds, EveryIntervalBoundParses) {
-  // a bound written as an interval must be one the test above understands
-  for (const auto& f : all_fields()) {
-    const std::string& b = f.info.bounds;
-    const bool looks_numeric = !b.empty() && (b[0] == '>' || b[0] == '[' || b[0] == '(');
-    if (looks_numeric) {
-      EXPECT_FALSE(outside(b).empty()) << f.info.key << ": '" << b << "'";
+TEST_P(Schema, AValueJustOutsideTheDocumentedBoundsIsRejectedByName) {
+  const SchemaField& f = GetParam();
+  for (const BadCase& c : bad_cases(f.info)) {
+    const ParamErrors errors = load_case(f, c);
+    EXPECT_TRUE(names(errors, f.info.key)) << show(c) << ", bounds '" << f.info.bounds << "':\n" << all(errors);
+    if (c.what.rfind("just outside", 0) == 0) {
+      // read as a number and refused by the bound, not mistaken for the wrong type
+      for (const ParamError& e : errors) {
+        const bool type_error = e.constraint == "must be a number" || e.constraint.rfind("must be a number [", 0) == 0;
+        EXPECT_FALSE(type_error) << show(c) << ": " << e.message();
+        EXPECT_NE(e.constraint, "must be an integer") << show(c) << ": " << e.message();
+      }
     }
   }
 }

@@ -38,7 +38,7 @@ void table(std::ostringstream& os, const std::vector<FieldInfo>& fields, const Y
     const std::string d = default_of(defaults, f.key);
     os << "| `" << f.key << "` | " << cell(f.type) << " | " << cell(f.unit.empty() ? "-" : f.unit) << " | "
        << (d.empty() ? (f.required ? "required" : "-") : "`" + cell(d) + "`") << " | "
-       << cell(!f.bounds.empty() ? f.bounds : (f.type == "boolean" || f.type.rfind("one of", 0) == 0) ? "-" : "finite") << " | " << cell(f.description) << " |\n";
+       << cell(!f.bounds.empty() ? f.bounds : "-") << " | " << cell(f.description) << " |\n";
   }
 }
 
@@ -54,7 +54,8 @@ std::string parameters_markdown() {
      << "expected; an unknown key is an error that suggests the nearest valid one; the exit status is 2. Values\n"
      << "that are legal but likely unstable in discrete time (a mode with omega * step > 0.5,\n"
      << "include/impctl/sampling.hpp) are accepted with a warning: `impctl: warning: ...` on stderr, a\n"
-     << "`RuntimeWarning` in Python.\n\n"
+     << "`RuntimeWarning` in Python. A key with no value (`key:` in a file, `--set key=`) is as if absent: it\n"
+     << "keeps the default. Every bound below is tested just outside (the next double past each end).\n\n"
      << "## The 1-D analysis (`impctl analyze`, configs/paper-1d.yaml)\n\n"
      << "A plant or impedance section takes the physical form (mass, damping, stiffness) or the second-order\n"
      << "form of Eq. 7 (zeta, omega, gain), not both. Defaults: the paper's example of Sec. 3.5.\n\n";

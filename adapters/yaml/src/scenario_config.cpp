@@ -112,6 +112,8 @@ struct Ctx {
 
 constexpr const char* kMatrixType = "2x2 matrix: a number (times I), [a, b] (diagonal) or [[a, b], [c, d]]";
 constexpr const char* kPerJointType = "a number (each joint) or [joint 1, joint 2]";
+// a PD law per unit inertia needs P and D symmetric and positive semi-definite (InnerLoopParams)
+constexpr const char* kGainBounds = "symmetric, positive semi-definite";
 
 using Apply = std::function<void(Ctx&, const YAML::Node&)>;
 struct Field {
@@ -137,7 +139,7 @@ void add_robot_fields(std::vector<Field>& f, const std::string& prefix, PlanarTw
   num("link1_gyration_ratio", "", "link 1 radius of gyration about its centre of mass / l1 (0.2887: slender rod)",
       ">= 0", &PlanarTwoLinkParams::link1_gyration_ratio);
   num("link2_gyration_ratio", "", "link 2 radius of gyration / l2", ">= 0", &PlanarTwoLinkParams::link2_gyration_ratio);
-  f.push_back({{prefix + "gravity", "m/s^2", whose + "gravity in the base frame [gx, gy] (0: a horizontal plane)", false, "[a, b]", ""},
+  f.push_back({{prefix + "gravity", "m/s^2", whose + "gravity in the base frame [gx, gy] (0: a horizontal plane)", false, "[a, b]", "finite"},
                [arm](Ctx& c, const YAML::Node& n) { c.vec2(n, arm(c.s).gravity); }});
 }
 
@@ -159,15 +161,15 @@ const std::vector<Field>& fields() {
                           double ContactTaskParams::*m) {
       f.push_back({{std::string("task.") + name, unit, what, false, "number", bounds}, [m](Ctx& c, const YAML::Node& n) { c.number(n, c.s.task.*m); }});
     };
-    task("x_outside", "m", "x_0 outside the wall (Fig. 4)", "", &ContactTaskParams::x_outside);
-    task("x_inside", "m", "x_0 inside the wall", "", &ContactTaskParams::x_inside);
-    task("y_low", "m", "lowest y_0", "", &ContactTaskParams::y_low);
-    task("y_high", "m", "highest y_0", "", &ContactTaskParams::y_high);
+    task("x_outside", "m", "x_0 outside the wall (Fig. 4)", "finite", &ContactTaskParams::x_outside);
+    task("x_inside", "m", "x_0 inside the wall", "finite", &ContactTaskParams::x_inside);
+    task("y_low", "m", "lowest y_0", "finite", &ContactTaskParams::y_low);
+    task("y_high", "m", "highest y_0", "finite", &ContactTaskParams::y_high);
     task("period", "s", "one cycle: inside and up, then outside and down", "> 0", &ContactTaskParams::period);
     task("start_time", "s", "rest at (x_outside, y_low) before the first cycle", ">= 0", &ContactTaskParams::start_time);
-    f.push_back({{"wall.point", "m", "a point of the wall surface [x, y]", false, "[a, b]", ""},
+    f.push_back({{"wall.point", "m", "a point of the wall surface [x, y]", false, "[a, b]", "finite"},
                  [](Ctx& c, const YAML::Node& n) { c.vec2(n, c.s.wall.point); }});
-    f.push_back({{"wall.normal", "", "unit normal into the wall [nx, ny]", false, "[a, b]", "a unit vector"},
+    f.push_back({{"wall.normal", "", "unit normal into the wall [nx, ny]", false, "[a, b]", "a unit vector (to 1e-9)"},
                  [](Ctx& c, const YAML::Node& n) { c.vec2(n, c.s.wall.normal); }});
     f.push_back({{"wall.stiffness", "N/m", "wall stiffness K_e (Sec. 5.1)", false, "number", "> 0"},
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.wall.stiffness); }});
@@ -180,9 +182,9 @@ const std::vector<Field>& fields() {
     f.push_back({{"sensor.delay_samples", "", "force measurement delay in control periods", false, "integer", "[0, 10000]"},
                  [](Ctx& c, const YAML::Node& n) { c.integer(n, c.s.sensor.delay_samples); }});
     f.push_back({{"sensor.seed", "", "seed of the noise", false, "integer", "[0, 1000000000]"}, [](Ctx& c, const YAML::Node& n) {
-                   int seed = 0;
-                   if (!c.integer(n, seed)) return;
-                   if (seed < 0) {
+                   double seed = 0.0;
+                   if (!c.number(n, seed)) return;
+                   if (!(seed >= 0.0 && seed <= 1e9 && seed == std::floor(seed))) {
                      c.fail(n, "must be an integer in [0, 1000000000]");
                      return;
                    }
@@ -192,16 +194,16 @@ const std::vector<Field>& fields() {
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.simulation.duration); }});
     f.push_back({{"simulation.plant_step", "s", "RK4 step of the arm and of the ideal reference", false, "number", "> 0"},
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.simulation.plant_step); }});
-    f.push_back({{"simulation.control_period", "s", "controller sample time dt, a multiple of plant_step", false, "number", "> 0, a whole multiple of simulation.plant_step"},
+    f.push_back({{"simulation.control_period", "s", "controller sample time dt, a multiple of plant_step", false, "number", "> 0, a whole multiple of simulation.plant_step (to 1e-9 relative)"},
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.simulation.control_period); }});
     f.push_back({{"simulation.computation_delay", "", "whole control periods between measuring and applying", false, "integer", "[0, 1000]"},
                  [](Ctx& c, const YAML::Node& n) { c.integer(n, c.s.simulation.computation_delay); }});
     f.push_back({{"simulation.divergence_speed", "m/s", "end-effector speed that stops a run as diverged", false, "number", "> 0"},
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.simulation.divergence_speed); }});
     const auto loop = [&](const std::string& m, InnerLoopParams<2> PlanarScenario::*l, const char* eq) {
-      f.push_back({{m + ".p_gain", "1/s^2", std::string("inner-loop P, joint space (") + eq + ")", false, kMatrixType, ""},
+      f.push_back({{m + ".p_gain", "1/s^2", std::string("inner-loop P, joint space (") + eq + ")", false, kMatrixType, kGainBounds},
                    [l](Ctx& c, const YAML::Node& n) { c.mat2(n, (c.s.*l).p_gain); }});
-      f.push_back({{m + ".d_gain", "1/s", "inner-loop D, joint space", false, kMatrixType, ""},
+      f.push_back({{m + ".d_gain", "1/s", "inner-loop D, joint space", false, kMatrixType, kGainBounds},
                    [l](Ctx& c, const YAML::Node& n) { c.mat2(n, (c.s.*l).d_gain); }});
       f.push_back({{m + ".acceleration_feedforward", "", "qddot_d in the inner loop (false: as an industrial servo)", false, "boolean", ""},
                    [l](Ctx& c, const YAML::Node& n) { c.boolean(n, (c.s.*l).acceleration_feedforward); }});
@@ -275,7 +277,7 @@ const std::vector<Field>& fields() {
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.fault.time); }});
     f.push_back({{"fault.duration", "s", "how long it acts (0: one sample, or to the end for stuck, stale, dropped, jump)", false, "number", ">= 0"},
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.fault.duration); }});
-    f.push_back({{"fault.spike", "N", "force_spike: added to F_int [Fx, Fy]; time_jump: its first entry [s]", false, "[a, b]", ""},
+    f.push_back({{"fault.spike", "N", "force_spike: added to F_int [Fx, Fy]; time_jump: its first entry [s]", false, "[a, b]", "finite"},
                  [](Ctx& c, const YAML::Node& n) { c.vec2(n, c.s.fault.spike); }});
     return f;
   }();

@@ -15,6 +15,7 @@
 
 #include "impctl/control/damped_inverse.hpp"
 #include "impctl/method.hpp"
+#include "impctl/numeric/matrix_checks.hpp"
 #include "impctl/param_error.hpp"
 #include "impctl/robot/robot_model.hpp"
 
@@ -117,11 +118,13 @@ struct InnerLoopParams {
   Matrix d_gain = Matrix::Zero();  ///< D [1/s]
   bool acceleration_feedforward = true;
 
+  /// P and D symmetric and positive semi-definite: a negative direction would push the joint
+  /// away from its reference.
   ParamErrors validate(const std::string& prefix) const {
     ParamErrors errors;
     ParamChecker check(errors);
-    if (!p_gain.allFinite()) check.fail(prefix + "p_gain", "(matrix)", "must be finite");
-    if (!d_gain.allFinite()) check.fail(prefix + "d_gain", "(matrix)", "must be finite");
+    check_spsd<Nq>(check, prefix + "p_gain", p_gain);
+    check_spsd<Nq>(check, prefix + "d_gain", d_gain);
     return errors;
   }
 };

@@ -93,8 +93,11 @@ struct GuardParams {
       if (std::isnan(joint_max(i))) {
         check.fail(prefix + "joint_max" + joint, format_number(joint_max(i)), "must be a number [rad] (inf: no limit)");
       } else if (!(joint_min(i) < joint_max(i))) {
+        // either may be the one that is wrong: both are named
         check.fail(prefix + "joint_min" + joint, format_number(joint_min(i)),
                    "must be < guard.joint_max" + joint + " = " + format_number(joint_max(i)) + " [rad]");
+        check.fail(prefix + "joint_max" + joint, format_number(joint_max(i)),
+                   "must be > guard.joint_min" + joint + " = " + format_number(joint_min(i)) + " [rad]");
       }
       if (!(std::isfinite(hold_stiffness(i)) && hold_stiffness(i) >= 0.0)) {
         check.fail(prefix + "hold_stiffness[" + std::to_string(i) + "]", format_number(hold_stiffness(i)),

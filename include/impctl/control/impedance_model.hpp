@@ -13,32 +13,10 @@
 #include <string>
 
 #include "impctl/numeric/discretize.hpp"
+#include "impctl/numeric/matrix_checks.hpp"
 #include "impctl/param_error.hpp"
 
 namespace impctl {
-
-/// Appends an error unless `m` is finite, symmetric (to 1e-12 relative) and positive definite.
-template <int N>
-void check_spd(ParamChecker& check, const std::string& field, const Eigen::Matrix<double, N, N>& m) {
-  const auto show = [&] {
-    std::string s = "[";
-    for (int i = 0; i < N; ++i) {
-      for (int j = 0; j < N; ++j) s += (j ? ", " : (i ? "; " : "")) + format_number(m(i, j));
-    }
-    return s + "]";
-  };
-  if (!m.allFinite()) {
-    check.fail(field, show(), "must be a finite matrix");
-    return;
-  }
-  const double scale = std::max(1.0, m.cwiseAbs().maxCoeff());
-  if ((m - m.transpose()).cwiseAbs().maxCoeff() > 1e-12 * scale) {
-    check.fail(field, show(), "must be symmetric");
-    return;
-  }
-  Eigen::LLT<Eigen::Matrix<double, N, N>> llt(m);
-  if (llt.info() != Eigen::Success) check.fail(field, show(), "must be positive definite");
-}
 
 template <int N>
 struct ImpedanceParams {

@@ -13,9 +13,12 @@ struct FieldInfo {
   bool required = false;
   /// number, integer, boolean, [a, b], a 2x2 matrix, a per-joint number or pair, or "one of ..."
   std::string type = "number";
-  /// the accepted values beyond the type: "> 0", ">= 0", "> -1", "[0, 1]", "(0, 0.5)", "[2, 1e6]"
-  /// (intervals, checked by the schema tests), or a sentence ("symmetric, positive definite");
-  /// empty: any finite value
+  /// the accepted values beyond the type, each form one that tests/test_schema.cpp turns into
+  /// values that must be rejected: "finite"; an interval "> 0", ">= 0", "> -1", "[0, 1]",
+  /// "(0, 0.5)", "[2, 1e6]" (optionally followed by ", " and a cross-field sentence it knows);
+  /// "symmetric, positive definite" or "symmetric, positive semi-definite" (matrices); "a unit
+  /// vector"; "lower < upper"; "not all zero"; "below guard.joint_max", "above guard.joint_min".
+  /// Empty only for booleans and enumerations, whose type is the whole constraint.
   std::string bounds;
 };
 
