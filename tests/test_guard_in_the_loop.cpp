@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "impctl/yaml/scenario_config.hpp"
 
@@ -55,6 +56,12 @@ double first_sample_older_than(double onset, double age) {
   return k * kDt;
 }
 
+std::string yaml_text(double v) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.17g", v);
+  return text;
+}
+
 std::string name_of(Method m, const Case& c) { return std::string(method_key(m)) + " " + c.kind; }
 
 class GuardInTheLoop : public ::testing::TestWithParam<Method> {};
@@ -74,63 +81,110 @@ TEST_P(GuardInTheLoop, EveryInjectedFaultLatchesHoldsAndNeverReachesTheMethod) {
       {"dropped_cycles", {{"fault.duration", "0.005"}}, Fault::kMissedCycles, 1.0 + 5 * kDt},
       {"time_jump", {{"fault.spike", "[0.5, 0]"}}, Fault::kMissedCycles, 1.0},
   };
-  // unguarded and fault-free, for the cycles before the fault
-  PlanarScenario plain = guarded();
-  plain.guard_enabled = false;
-  const auto reference = run_planar(plain, method);
+  // Three sets of limits: the task's own (guarded-nominal: 250 N m, 1e5 N m/s, which the task
+  // never reaches), libfranka's (87 N m, 1000 N m/s: the rate limit acts hundreds of times), and
+  // a tight one (20 N m, 1000 N m/s: the torque limit acts too).
+  const std::vector<std::pair<const char*, std::vector<yaml::Override>>> limit_sets = {
+      {"guarded-nominal", {}},
+      {"libfranka", {{"guard.max_torque", "87"}, {"guard.max_torque_rate", "1000"}}},
+      {"tight", {{"guard.max_torque", "20"}, {"guard.max_torque_rate", "1000"}}},
+  };
+  for (const auto& [limits_name, limit_overrides] : limit_sets) {
+    // guarded with these limits and fault-free: what the cycles before the fault must be
+    const auto reference = run_planar(guarded(limit_overrides), method);
+    for (const Case& c : cases) {
+      std::vector<yaml::Override> o = limit_overrides;
+      o.push_back({"fault.kind", c.kind});
+      o.push_back({"fault.time", "1"});
+      o.insert(o.end(), c.extra.begin(), c.extra.end());
+      PlanarScenario s = guarded(o);
+      const std::string what = name_of(method, c) + " under " + limits_name + " limits";
+      const GuardParams<2> limits = planar_guard_params(s);
+      s.guard_enabled = false;  // the method bare; the guard is built here around the probe
+      PlanarController bare(s, method);
+      Probe probe(bare.method(), limits);
+      GuardedController<2, 2> guard(probe, limits);
+      const auto run = run_planar(s, guard);
 
-  for (const Case& c : cases) {
-    std::vector<yaml::Override> o = {{"fault.kind", c.kind}, {"fault.time", "1"}};
-    o.insert(o.end(), c.extra.begin(), c.extra.end());
-    PlanarScenario s = guarded(o);
-    const std::string what = name_of(method, c);
-    const GuardParams<2> limits = planar_guard_params(s);
-    s.guard_enabled = false;  // the method bare; the guard is built here around the probe
-    PlanarController bare(s, method);
-    Probe probe(bare.method(), limits);
-    GuardedController<2, 2> guard(probe, limits);
-    const auto run = run_planar(s, guard);
+      ASSERT_FALSE(run.metrics.diverged) << what << ": " << run.metrics.status;
+      EXPECT_EQ(run.metrics.fault, fault_name(c.expected)) << what;
+      EXPECT_NEAR(run.metrics.fault_at, c.latched_at, 1e-9) << what;
+      EXPECT_EQ(probe.bad_inputs, 0) << what << ": the method saw a bad measurement";
+      EXPECT_LT(probe.last_t, c.latched_at - 0.5 * kDt) << what << ": the method ran after the fault";
 
-    ASSERT_FALSE(run.metrics.diverged) << what << ": " << run.metrics.status;
-    EXPECT_EQ(run.metrics.fault, fault_name(c.expected)) << what;
-    EXPECT_NEAR(run.metrics.fault_at, c.latched_at, 1e-9) << what;
-    EXPECT_EQ(probe.bad_inputs, 0) << what << ": the method saw a bad measurement";
-    EXPECT_LT(probe.last_t, c.latched_at - 0.5 * kDt) << what << ": the method ran after the fault";
-
-    bool seen_fault = false;
-    for (std::size_t k = 0; k < run.samples.size(); ++k) {
-      const auto& x = run.samples[k];
-      const bool after = x.t >= c.latched_at - 1e-9;
-      // what reaches the robot is finite and within the limits, always
-      ASSERT_TRUE(x.tau.allFinite()) << what << " t = " << x.t;
-      ASSERT_LE(x.tau.cwiseAbs().maxCoeff(), limits.max_torque.maxCoeff()) << what;
-      if (k > 0) {
-        ASSERT_LE((x.tau - run.samples[k - 1].tau).cwiseAbs().maxCoeff(),
-                  limits.max_torque_rate.maxCoeff() * kDt)
-            << what << " t = " << x.t;
-      }
-      if (!after) {
-        // before the fault can be seen (a stuck or stale reading looks valid at first), no hold;
-        // before the onset, the guard passes the method through bit-unchanged
-        ASSERT_FALSE(x.guard.holding) << what << " t = " << x.t;
-        if (x.t < 1.0 - 1e-9) {
-          ASSERT_EQ(x.tau, reference.samples[k].tau) << what << " t = " << x.t;
+      bool seen_fault = false;
+      int unlimited_hold_cycles = 0;
+      for (std::size_t k = 0; k < run.samples.size(); ++k) {
+        const auto& x = run.samples[k];
+        const bool after = x.t >= c.latched_at - 1e-9;
+        // what reaches the robot is finite and within the limits, per joint, exactly (the
+        // step as the guard computes it: rate times period in double)
+        ASSERT_TRUE(x.tau.allFinite()) << what << " t = " << x.t;
+        for (int i = 0; i < 2; ++i) {
+          ASSERT_LE(std::abs(x.tau(i)), limits.max_torque(i)) << what << " t = " << x.t << " joint " << i;
+          if (k > 0) {
+            ASSERT_LE(std::abs(x.tau(i) - run.samples[k - 1].tau(i)), limits.max_torque_rate(i) * limits.control_period)
+                << what << " t = " << x.t << " joint " << i;
+          }
         }
-        continue;
+        if (!after) {
+          // before the fault can be seen (a stuck or stale reading looks valid at first), no hold;
+          // before the onset, the run is the fault-free guarded run bit for bit
+          ASSERT_FALSE(x.guard.holding) << what << " t = " << x.t;
+          if (x.t < 1.0 - 1e-9) {
+            ASSERT_EQ(x.tau, reference.samples[k].tau) << what << " t = " << x.t;
+          }
+          continue;
+        }
+        if (!x.controller_called) continue;  // the driver dropped this cycle: nothing ran
+        seen_fault = true;
+        ASSERT_TRUE(x.guard.holding) << what << " t = " << x.t;
+        ASSERT_EQ(x.guard.fault, c.expected) << what << " t = " << x.t;
+        // in every held cycle in which no limit acted, the torque is the hold exactly: damping
+        // on the measured velocity, zero while the measurement is stale
+        if (x.guard.rate_limited == 0 && x.guard.torque_limited == 0) {
+          // (the hold damps the velocity the guard was given: none while it is stale or NaN)
+          const bool trusted = std::string(c.kind) != "stale" && !(std::string(c.kind) == "nan_velocity" && x.fault_injected);
+          const Eigen::Vector2d hold = trusted ? Eigen::Vector2d(-limits.hold_damping.cwiseProduct(x.qdot)) : Eigen::Vector2d::Zero();
+          ASSERT_LT((x.tau - hold).norm(), 1e-9) << what << " t = " << x.t;
+          ++unlimited_hold_cycles;
+        }
       }
-      if (!x.controller_called) continue;  // the driver dropped this cycle: nothing ran
-      seen_fault = true;
-      ASSERT_TRUE(x.guard.holding) << what << " t = " << x.t;
-      ASSERT_EQ(x.guard.fault, c.expected) << what << " t = " << x.t;
-      // 20 ms after the onset the rate limit has long let the hold through: damping only, on the
-      // measured velocity (zero while the measurement is stale or NaN)
-      if (x.t > c.latched_at + 0.02) {
-        const bool trusted = std::string(c.kind) != "stale";
-        const Eigen::Vector2d hold = trusted ? Eigen::Vector2d(-limits.hold_damping.cwiseProduct(x.qdot)) : Eigen::Vector2d::Zero();
-        ASSERT_LT((x.tau - hold).norm(), 1e-9) << what << " t = " << x.t;
+      EXPECT_TRUE(seen_fault) << what;
+      EXPECT_GT(unlimited_hold_cycles, 1000) << what << ": the hold never got through the limits";
+    }
+  }
+}
+
+TEST_P(GuardInTheLoop, UnderLibfrankaLimitsTheLimitersActAndBindExactly) {
+  // the fault-free task under libfranka's limits, and under a tight torque limit: the limiters
+  // act on hundreds of cycles, and every applied torque is within them exactly, per joint
+  for (const auto& [max_torque, expect_torque_limited] : {std::pair{87.0, false}, std::pair{20.0, true}}) {
+    PlanarScenario s = guarded({{"guard.max_torque", yaml_text(max_torque)}, {"guard.max_torque_rate", "1000"}});
+    const GuardParams<2> limits = planar_guard_params(s);
+    const auto run = run_planar(s, GetParam());
+    ASSERT_FALSE(run.metrics.diverged);
+    EXPECT_EQ(run.metrics.fault, "none");
+    EXPECT_GT(run.metrics.rate_limited_cycles, 100) << max_torque;
+    EXPECT_EQ(run.metrics.torque_limited_cycles > 0, expect_torque_limited) << max_torque;
+    int rate_bound = 0, torque_bound = 0;
+    for (std::size_t k = 1; k < run.samples.size(); ++k) {
+      const auto& x = run.samples[k];
+      for (int i = 0; i < 2; ++i) {
+        const double step = std::abs(x.tau(i) - run.samples[k - 1].tau(i));
+        ASSERT_LE(std::abs(x.tau(i)), limits.max_torque(i)) << "t = " << x.t;
+        ASSERT_LE(step, limits.max_torque_rate(i) * limits.control_period) << "t = " << x.t;
+        // where the guard says it limited, the torque sits on the limit it names
+        if (x.guard.rate_limited & (1u << i)) rate_bound += step >= limits.max_torque_rate(i) * limits.control_period * (1 - 1e-12);
+        if (x.guard.torque_limited & (1u << i) && !(x.guard.rate_limited & (1u << i))) {
+          ASSERT_EQ(std::abs(x.tau(i)), limits.max_torque(i)) << "t = " << x.t;
+          ++torque_bound;
+        }
       }
     }
-    EXPECT_TRUE(seen_fault) << what;
+    EXPECT_GT(rate_bound, 100) << max_torque;
+    EXPECT_EQ(torque_bound > 0, expect_torque_limited) << max_torque;
+    EXPECT_LE(run.metrics.peak_torque_rate, 1000.0 * (1.0 + 1e-12));
   }
 }
 
@@ -156,17 +210,6 @@ TEST_P(GuardInTheLoop, UnguardedANanForceReadingReachesTheRobot) {
   EXPECT_TRUE(run.metrics.diverged);
   EXPECT_NEAR(run.metrics.diverged_at, 1.0, 1e-9);
   EXPECT_EQ(run.metrics.status, "diverged: non-finite state or torque");
-}
-
-TEST_P(GuardInTheLoop, LibfrankaLimitsBoundThePapersTaskAndSayWhere) {
-  // the paper's task under libfranka's 1000 N m/s: the torque-rate limit acts, is reported, and
-  // is never exceeded
-  PlanarScenario s = guarded({{"guard.max_torque_rate", "1000"}, {"guard.max_torque", "87"}});
-  const auto run = run_planar(s, GetParam());
-  EXPECT_EQ(run.metrics.fault, "none");
-  EXPECT_GT(run.metrics.rate_limited_cycles, 100);
-  EXPECT_LE(run.metrics.peak_torque_rate, 1000.0 * (1.0 + 1e-12));
-  EXPECT_LE(run.metrics.peak_torque, 87.0);
 }
 
 TEST_P(GuardInTheLoop, TheReferenceHoldIsASpringToTheLastSafeConfiguration) {

@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <limits>
+#include <optional>
 #include <random>
 
 #include "impctl/control/db_ic.hpp"
@@ -292,6 +293,22 @@ TEST(Guard, PropertyAMillionUpdatesPerMethod) {
                              std::numeric_limits<double>::denorm_min(),
                              std::numeric_limits<double>::max()};
   constexpr int kUpdates = 1000000;
+  // the fault a special value in one field must latch, where that is determined by the value
+  // alone: kNone for a value that must pass, nullopt where it depends on the state (a huge but
+  // finite q reaches the method, whose command may or may not be finite)
+  const auto expected_fault = [](int field, double v) -> std::optional<Fault> {
+    const bool finite = std::isfinite(v);
+    if (!finite) {
+      constexpr Fault by_field[] = {Fault::kNonFiniteJointPosition, Fault::kNonFiniteJointPosition,
+                                    Fault::kNonFiniteJointVelocity, Fault::kNonFiniteJointVelocity,
+                                    Fault::kNonFiniteForce,         Fault::kNonFiniteForce,
+                                    Fault::kNonFiniteTime};
+      return by_field[field];
+    }
+    if (std::abs(v) < 1.0) return field == 6 ? std::nullopt : std::optional<Fault>(Fault::kNone);  // subnormal
+    if (field == 4 || field == 5) return Fault::kForceOutOfRange;
+    return std::nullopt;
+  };
   for (Method m : kAllMethods) {
     auto inner = st.make(m);
     GuardedController<2, 2> guard(*inner, g);
@@ -300,26 +317,52 @@ TEST(Guard, PropertyAMillionUpdatesPerMethod) {
     Vec2 last_q_d = valid_input(0).q;
     double t = 0.0;
     long faults = 0, violations = 0, resets = 0;
+    long unlatched = 0, wrong_reason = 0, spurious = 0, missed = 0, checked_reasons = 0, injected = 0;
+    bool first_after_reset = true, time_off_grid = false;
     Out out;
     for (int k = 0; k < kUpdates; ++k) {
       t += kDt;
       In in = valid_input(k % 100000);
       in.t = t;
+      std::optional<Fault> expected = Fault::kNone;
       const double r = u(rng);
       if (r < 0.01) {  // a special value somewhere
         double* fields[] = {&in.q(0), &in.q(1), &in.qdot(0), &in.qdot(1), &in.f_int(0), &in.f_int(1), &in.t};
-        *fields[static_cast<std::size_t>(u(rng) * 7) % 7] = specials[static_cast<std::size_t>(u(rng) * 8) % 8];
+        const int field = static_cast<int>(static_cast<std::size_t>(u(rng) * 7) % 7);
+        const double value = specials[static_cast<std::size_t>(u(rng) * 8) % 8];
+        *fields[field] = value;
+        expected = expected_fault(field, value);
       } else if (r < 0.012) {
         in.q = Vec2(0.2, 0.0);  // stretched: J singular
       } else if (r < 0.014) {
         in.q = Vec2(0.1, 3.14159265358979);  // folded: J singular
       } else if (r < 0.016) {
-        in.t += kDt * (u(rng) - 0.5);  // a bad time step
+        // a bad time step: off the period grid by 0.3 to 0.45 periods (the tolerance is 0.25);
+        // the first cycle after a reset has no step to check
+        in.t += kDt * (0.3 + 0.15 * u(rng)) * (u(rng) < 0.5 ? -1.0 : 1.0);
+        expected = first_after_reset ? std::optional<Fault>(Fault::kNone) : std::optional<Fault>(Fault::kBadTimeStep);
       } else if (r < 0.017) {
         in.measurement_age = 1.0;
+        expected = Fault::kStaleMeasurement;
       }
+      // a time off the grid that passed (the first after a reset is not checked) is the next
+      // cycle's baseline: that cycle's step is then off too, or backwards
+      if (time_off_grid) expected = std::nullopt;
+      const Fault before = guard.fault();
       guard.update(in, out);
+      first_after_reset = false;
+      time_off_grid = in.t != t && out.guard.fault == Fault::kNone;
       if (out.guard.fault != Fault::kNone) ++faults;
+      if (before != Fault::kNone) {
+        // latched: the same reason, and the hold, until reset()
+        if (out.guard.fault != before || !out.guard.holding) ++unlatched;
+      } else if (expected) {
+        ++checked_reasons;
+        injected += *expected != Fault::kNone ? 1 : 0;
+        if (*expected == Fault::kNone && out.guard.fault != Fault::kNone) ++spurious;
+        if (*expected != Fault::kNone && out.guard.fault == Fault::kNone) ++missed;
+        if (*expected != Fault::kNone && out.guard.fault != Fault::kNone && out.guard.fault != *expected) ++wrong_reason;
+      }
       const bool finite = out.tau.allFinite() && (!out.has_reference || out.q_d.allFinite());
       const bool in_limits = (out.tau.cwiseAbs().array() <= g.max_torque.array()).all() &&
                              ((out.tau - last_tau).cwiseAbs().array() <= g.max_torque_rate.array() * kDt).all();
@@ -334,9 +377,17 @@ TEST(Guard, PropertyAMillionUpdatesPerMethod) {
         guard.reset(good);
         last_tau.setZero();
         last_q_d = good.q;
+        first_after_reset = true;
+        time_off_grid = false;
         ++resets;
       }
     }
+    EXPECT_EQ(unlatched, 0) << method_name(m) << ": a latched fault changed or let go before reset()";
+    EXPECT_EQ(wrong_reason, 0) << method_name(m) << ": a fault latched with another reason than the one injected";
+    EXPECT_EQ(missed, 0) << method_name(m) << ": an injected fault did not latch in its cycle";
+    EXPECT_EQ(spurious, 0) << method_name(m) << ": a fault latched on an input that must pass";
+    EXPECT_GT(checked_reasons, 700000) << method_name(m);
+    EXPECT_GT(injected, 5000) << method_name(m) << ": injections whose reason was checked";
     EXPECT_EQ(violations, 0) << method_name(m);
     EXPECT_GT(faults, 1000) << method_name(m);
     EXPECT_GT(resets, 100) << method_name(m);
