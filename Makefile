@@ -33,12 +33,13 @@ build-sanitize: deps
 	@cmake -S . -B $(SANITIZE) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DIMPCTL_SANITIZE=ON >/dev/null
 	@cmake --build $(SANITIZE) -j $(JOBS)
 
+# a skipped test fails unless tests/allowed-skips.txt allows it (tools/run-ctest.sh)
 test-release: build
-	@ctest --test-dir $(RELEASE) --output-on-failure -j $(JOBS)
+	@tools/run-ctest.sh $(RELEASE) release -j $(JOBS)
 
 test-sanitize: build-sanitize
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest --test-dir $(SANITIZE) --output-on-failure -j $(JOBS)
+	  tools/run-ctest.sh $(SANITIZE) sanitize -j $(JOBS)
 
 test: test-release test-sanitize
 

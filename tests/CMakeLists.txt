@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_program(IMPCTL_PYTHON3 NAMES python3 REQUIRED)  # the doc checks (not the module)
 include(GoogleTest)
 
 add_executable(impctl_tests
@@ -34,6 +35,7 @@ add_dependencies(impctl_cli_tests impctl)
 gtest_discover_tests(impctl_cli_tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME tools.ensure_deps_without_root COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_ensure_deps.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME docs.cited_files_exist COMMAND ${IMPCTL_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/check-doc-paths.py ${PROJECT_SOURCE_DIR})
 add_test(NAME docs.quoted_outputs_are_current
          COMMAND bash ${PROJECT_SOURCE_DIR}/tools/doc-outputs.sh --check $<TARGET_FILE:impctl>)
 
@@ -48,8 +50,21 @@ if(IMPCTL_BUILD_PYTHON)
     ENVIRONMENT "PYTHONPATH=${IMPCTL_PYTHON_PATH};IMPCTL_CLI=$<TARGET_FILE:impctl>;IMPCTL_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
 endif()
 
-# the examples run, and say what they should (C++ and Python twins give the same numbers)
-add_test(NAME examples.cpp_and_python_twins
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_examples.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:analyze_my_plant>
-                 "${IMPCTL_PYTHON_EXECUTABLE}" "${IMPCTL_PYTHON_PATH}")
+# the examples run and say what they should; their Python twins print the same lines. Without
+# the Python module (the sanitizer build) the twins' test says so and is skipped, as
+# tests/allowed-skips.txt allows for that build only.
+add_test(NAME examples.cpp
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_examples.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:analyze_my_plant>)
+if(IMPCTL_BUILD_PYTHON)
+  add_test(NAME examples.python_twins
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_examples.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:analyze_my_plant>
+                   "${IMPCTL_PYTHON_EXECUTABLE}" "${IMPCTL_PYTHON_PATH}")
+else()
+  add_test(NAME examples.python_twins
+           COMMAND bash -c "echo 'skipped: this build has no Python module (IMPCTL_BUILD_PYTHON=OFF)'; exit 77")
+endif()
+set_tests_properties(examples.python_twins PROPERTIES SKIP_RETURN_CODE 77)
+
+# the skip policy itself: an unlisted skip fails, a listed one passes
+add_test(NAME tools.check_skips COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_check_skips.sh ${PROJECT_SOURCE_DIR})
 add_subdirectory(fuzz)

@@ -13,6 +13,7 @@ packages=(
   libbenchmark-dev       # bench
   pybind11-dev python3-dev python3-numpy   # python/
   python3-matplotlib python3-pytest        # the report, the Python tests
+  chromium               # the report's headless-browser screenshot test (never skipped: tests/allowed-skips.txt)
 )
 
 # make fuzz also needs Clang's libFuzzer
