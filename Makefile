@@ -4,6 +4,8 @@
 #   make bench       (optional) the cost of a control cycle, guarded against bare (Google Benchmark)
 #   make fuzz        (optional) builds the libFuzzer targets with Clang and runs each FUZZ_SECONDS (default 60);
 #                    FUZZ_ONLY="config im" runs only those
+#   make mutants     (optional) each deliberate fault of tests/mutants/mutants.ini must make a test fail;
+#                    MUTANTS="db-jt-sign guard-stale" runs only those
 JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 RELEASE := build/release
 SANITIZE := build/sanitize
@@ -13,7 +15,7 @@ FUZZ    := build/fuzz
 FUZZ_SECONDS ?= 60
 FUZZ_TARGETS := impctl_fuzz_config impctl_fuzz_db impctl_fuzz_pb impctl_fuzz_im
 
-.PHONY: all deps build build-app build-sanitize test test-release test-sanitize reproduce fuzz fuzz-build fuzz-merge bench clean
+.PHONY: mutants all deps build build-app build-sanitize test test-release test-sanitize reproduce fuzz fuzz-build fuzz-merge bench clean
 
 all: build
 
@@ -63,6 +65,10 @@ fuzz-merge: fuzz-build
 # the cost of a control cycle, as ratios against baselines of the same run (tools/bench.sh)
 bench: build
 	@tools/bench.sh $(RELEASE)/bench/impctl_bench
+
+# the mutation check (tools/mutants.py): a scratch copy in build/mutants, one rebuild per mutant
+mutants: deps
+	@tools/mutants.py --jobs $(JOBS) $(if $(MUTANTS),--only $(shell echo $(MUTANTS) | tr ' ' ','))
 
 reproduce: build-app
 	@tools/reproduce.sh $(IMPCTL) $(OUT)

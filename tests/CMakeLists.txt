@@ -65,6 +65,9 @@ else()
 endif()
 set_tests_properties(examples.python_twins PROPERTIES SKIP_RETURN_CODE 77)
 
+# every mutant of make mutants still applies to the code (tools/mutants.py --check)
+add_test(NAME tools.mutants_apply COMMAND ${IMPCTL_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/mutants.py --check)
+
 # the skip policy itself: an unlisted skip fails, a listed one passes
 add_test(NAME tools.check_skips COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_check_skips.sh ${PROJECT_SOURCE_DIR})
 add_subdirectory(fuzz)

@@ -345,3 +345,40 @@ TEST_F(Cli, SimulateReportsTheGuardAndTheInjectedFault) {
 }
 
 }  // namespace
+
+namespace {
+
+// The JSON the command prints, against the golden metrics (tests/golden/scenario-metrics.json):
+// every metric of every method of every shipped scenario, key by key, so that the JSON adapter
+// (adapters/json) is held to the numbers too, not only the in-process RunMetrics. The golden
+// file holds the pre-guard metric keys; the keys added since (guard, jacobian) are checked
+// in the tests of their own.
+TEST_F(Cli, SimulateJsonEqualsTheGoldenMetrics) {
+  std::ifstream in(IMPCTL_SOURCE_DIR "/tests/golden/scenario-metrics.json");
+  ASSERT_TRUE(in);
+  const nlohmann::json golden = nlohmann::json::parse(in);
+  int compared = 0;
+  for (const auto& [file, runs] : golden.items()) {
+    const CliRun r = run("simulate configs/" + file + " --json");
+    ASSERT_EQ(r.status, 0) << file << ": " << r.err;
+    const auto printed = nlohmann::json::parse(r.out)["runs"];
+    ASSERT_EQ(printed.size(), runs.size()) << file;
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      ASSERT_EQ(printed[i]["key"], runs[i]["key"]) << file;
+      for (const auto& [key, want] : runs[i]["metrics"].items()) {
+        const auto& got = printed[i]["metrics"][key];
+        const std::string what = file + " " + runs[i]["key"].get<std::string>() + " " + key;
+        if (want.is_number_float()) {
+          ASSERT_TRUE(got.is_number()) << what;
+          EXPECT_NEAR(got.get<double>(), want.get<double>(), 1e-6 * std::abs(want.get<double>()) + 1e-9) << what;
+        } else {
+          EXPECT_EQ(got, want) << what;
+        }
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GE(compared, 15 * 12);
+}
+
+}  // namespace

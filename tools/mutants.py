@@ -1,0 +1,176 @@
+#!/usr/bin/env python3
+"""Mutation check: does the test suite catch each deliberate fault of tests/mutants/mutants.ini?
+
+  tools/mutants.py --check                 each mutant applies (its `find` occurs exactly once)
+  tools/mutants.py [--only a,b] [--jobs N] make mutants: copy the tree to build/mutants/src,
+                                           build once and run the tests (they must pass), then for
+                                           each mutant apply it, rebuild, run the tests until the
+                                           first failure, restore it. Exit 1 if any survives.
+
+The scratch build is Release at -O1, without the Python module and the benchmarks (what the mutants
+touch is C++ and its C++ tests, the CLI tests and the tools' tests). Results go to
+build/mutants/report.md and standard output; progress with the time left, estimated from the
+mutants so far, goes to standard error.
+"""
+import argparse
+import configparser
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+SRC = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
+LIST = os.path.join(SRC, "tests", "mutants", "mutants.ini")
+WORK = os.path.join(SRC, "build", "mutants")
+MAX_MUTANTS = 200  # a bound on the work: each mutant is a rebuild
+
+
+def fail(message):
+    print(f"impctl: error: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
+def load(root):
+    parser = configparser.ConfigParser(interpolation=None, comment_prefixes=("#",), empty_lines_in_values=False)
+    parser.optionxform = str
+    with open(LIST, encoding="utf-8") as f:
+        parser.read_file(f)
+    mutants = []
+    for name in parser.sections():
+        m = parser[name]
+        for key in ("file", "find", "replace", "why"):
+            if key not in m or not m[key].strip():
+                fail(f"{os.path.relpath(LIST, SRC)}: [{name}] has no '{key}'")
+        mutants.append({"name": name, "file": m["file"].strip(), "find": m["find"], "replace": m["replace"],
+                        "why": m["why"].strip()})
+    if len(mutants) > MAX_MUTANTS:
+        fail(f"{os.path.relpath(LIST, SRC)}: {len(mutants)} mutants, more than the bound of {MAX_MUTANTS}")
+    problems = []
+    for m in mutants:
+        path = os.path.join(root, m["file"])
+        if not os.path.isfile(path):
+            problems.append(f"[{m['name']}] file = {m['file']}: no such file")
+            continue
+        with open(path, encoding="utf-8") as f:
+            count = f.read().count(m["find"])
+        if count != 1:
+            problems.append(f"[{m['name']}] find = {m['find']!r}: occurs {count} times in {m['file']}, expected once")
+        if m["find"] == m["replace"]:
+            problems.append(f"[{m['name']}]: replace is the same as find")
+    return mutants, problems
+
+
+def tracked_files():
+    out = subprocess.run(["git", "ls-files", "-z", "--cached", "--others", "--exclude-standard"], cwd=SRC,
+                         check=True, capture_output=True).stdout
+    return [p for p in out.decode().split("\0") if p and os.path.isfile(os.path.join(SRC, p))]
+
+
+def copy_tree(dest):
+    if os.path.isdir(dest):
+        shutil.rmtree(dest)
+    for rel in tracked_files():
+        target = os.path.join(dest, rel)
+        os.makedirs(os.path.dirname(target), exist_ok=True)
+        shutil.copy2(os.path.join(SRC, rel), target)
+
+
+def run(cmd, cwd, log):
+    with open(log, "w", encoding="utf-8") as out:
+        return subprocess.run(cmd, cwd=cwd, stdout=out, stderr=subprocess.STDOUT).returncode
+
+
+def first_failure(log):
+    with open(log, encoding="utf-8", errors="replace") as f:
+        for line in f:
+            if "***Failed" in line or "***Exception" in line or "***Timeout" in line:
+                return line.split(":", 1)[-1].split("...")[0].strip()
+    return "?"
+
+
+def build_and_test(build, jobs, log_prefix):
+    if run(["cmake", "--build", build, "-j", str(jobs)], build, log_prefix + ".build.log") != 0:
+        return "build-failed"
+    # -j: parallel; --stop-on-failure: the first failing test kills the mutant
+    rc = run(["ctest", "--test-dir", build, "-j", str(jobs), "--stop-on-failure", "--timeout", "300"], build,
+             log_prefix + ".test.log")
+    return "passed" if rc == 0 else "failed"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--check", action="store_true", help="only check that every mutant applies")
+    ap.add_argument("--only", default="", help="comma-separated mutant names")
+    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
+    args = ap.parse_args()
+
+    mutants, problems = load(SRC)
+    if problems:
+        for p in problems:
+            print(f"impctl: error: {os.path.relpath(LIST, SRC)}: {p}", file=sys.stderr)
+        sys.exit(2)
+    if args.check:
+        print(f"{len(mutants)} mutants, each applies exactly once")
+        return 0
+    if args.only:
+        wanted = args.only.split(",")
+        unknown = [w for w in wanted if w not in {m["name"] for m in mutants}]
+        if unknown:
+            fail(f"--only: unknown mutant(s) {', '.join(unknown)}; see {os.path.relpath(LIST, SRC)}")
+        mutants = [m for m in mutants if m["name"] in wanted]
+
+    src, build, logs = os.path.join(WORK, "src"), os.path.join(WORK, "build"), os.path.join(WORK, "logs")
+    print(f"mutants: copying the tree to {os.path.relpath(src, SRC)}", file=sys.stderr)
+    copy_tree(src)
+    os.makedirs(build, exist_ok=True)
+    os.makedirs(logs, exist_ok=True)
+    # -O1: each mutant is a rebuild, and -O1 compiles Eigen-heavy code about twice as fast as -O2;
+    # the tests and their verdicts are the same
+    configure = ["cmake", "-S", src, "-B", build, "-DCMAKE_BUILD_TYPE=Release", "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG",
+                 "-DIMPCTL_BUILD_PYTHON=OFF", "-DIMPCTL_BUILD_BENCH=OFF"]
+    if run(configure, src, os.path.join(logs, "configure.log")) != 0:
+        fail(f"configure failed: {os.path.join(logs, 'configure.log')}")
+    print("mutants: building and testing the unmutated tree", file=sys.stderr)
+    baseline = build_and_test(build, args.jobs, os.path.join(logs, "baseline"))
+    if baseline != "passed":
+        fail(f"the unmutated tree does not pass its tests ({baseline}): see {logs}/baseline.*.log")
+
+    results = []
+    started = time.monotonic()
+    for i, m in enumerate(mutants):
+        path = os.path.join(src, m["file"])
+        with open(path, encoding="utf-8") as f:
+            original = f.read()
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(original.replace(m["find"], m["replace"], 1))
+        t0 = time.monotonic()
+        outcome = build_and_test(build, args.jobs, os.path.join(logs, m["name"]))
+        seconds = time.monotonic() - t0
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(original)
+        caught_by = first_failure(os.path.join(logs, m["name"] + ".test.log")) if outcome == "failed" else ""
+        results.append({**m, "outcome": outcome, "caught_by": caught_by, "seconds": seconds})
+        elapsed = time.monotonic() - started
+        left = elapsed / (i + 1) * (len(mutants) - i - 1)
+        verdict = {"failed": f"caught by {caught_by}", "passed": "SURVIVED", "build-failed": "DOES NOT BUILD"}[outcome]
+        print(f"mutants: {i + 1}/{len(mutants)} {m['name']}: {verdict} ({seconds:.0f} s; about {left / 60:.0f} min left)",
+              file=sys.stderr)
+
+    survived = [r for r in results if r["outcome"] == "passed"]
+    broken = [r for r in results if r["outcome"] == "build-failed"]
+    lines = ["| mutant | what it breaks | first failing test | s |", "|---|---|---|---|"]
+    for r in results:
+        first = {"failed": f"`{r['caught_by']}`", "passed": "**survived**", "build-failed": "**does not build**"}[r["outcome"]]
+        lines.append(f"| `{r['name']}` | {r['why']} | {first} | {r['seconds']:.0f} |")
+    summary = (f"{len(results) - len(survived) - len(broken)} of {len(results)} mutants caught, "
+               f"{len(survived)} survived, {len(broken)} do not build")
+    report = "\n".join(lines) + "\n\n" + summary + "\n"
+    with open(os.path.join(WORK, "report.md"), "w", encoding="utf-8") as f:
+        f.write(report)
+    print(report)
+    return 1 if survived or broken else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
