@@ -48,10 +48,10 @@ TEST(Accuracy, SteadyStateOfForceStepIsTheImpedanceCompliance) {
 
 TEST(Accuracy, DynamicsBasedWithPerfectModelIsExact) {
   const Accuracy a = accuracy(paper_example(), Method::kDynamicsBased, AccuracySettings{});
-  EXPECT_NEAR(a.eigen_distance, 0.0, 1e-12);
-  EXPECT_LT(a.force_step.peak, 1e-15);
-  EXPECT_LT(a.x0_step.peak, 1e-15);
-  EXPECT_LT(a.offset.peak, 1e-15);
+  EXPECT_NEAR(a.eigen_distance, 0.0, test::kRoundoffTol);
+  EXPECT_LT(a.force_step.peak, test::kRoundoffTol);
+  EXPECT_LT(a.x0_step.peak, test::kRoundoffTol);
+  EXPECT_LT(a.offset.peak, test::kRoundoffTol);
   EXPECT_GT(a.force_step.reference_peak, 1e-4);  // the response itself is not trivial
 }
 
@@ -59,8 +59,8 @@ TEST(Accuracy, PositionBasedShowsItsInnerLoopOnlyWhenDisplaced) {
   // with a state-independent force and no initial discrepancy, PB-IC tracks x_m exactly; once the
   // plant is displaced from the model it returns with the inner loop's dynamics (Sec. 2.2.3)
   const Accuracy a = accuracy(paper_example(), Method::kPositionBased, AccuracySettings{});
-  EXPECT_LT(a.force_step.peak, 1e-12);
-  EXPECT_LT(a.x0_step.peak, 1e-12);
+  EXPECT_LT(a.force_step.peak, test::kRoundoffTol);
+  EXPECT_LT(a.x0_step.peak, test::kRoundoffTol);
   EXPECT_GT(a.offset.peak, 0.5 * AccuracySettings{}.offset);
   EXPECT_GT(a.eigen_distance, 40.0);
 }

@@ -160,7 +160,7 @@ Response simulate(const Params& p, Method m, Input input, double dt) {
   for (int j = 0; j < grid_points(); ++j) {
     const auto k = static_cast<std::size_t>(std::lround(j * kGridStep / dt));
     if (k >= r.samples.size()) break;
-    EXPECT_NEAR(r.samples[k].t, j * kGridStep, 1e-9);
+    EXPECT_NEAR(r.samples[k].t, j * kGridStep, test::kTimeTol);
     out.x_p.push_back(r.samples[k].x(0));
     out.x_model.push_back(r.samples[k].x_model(0));
   }

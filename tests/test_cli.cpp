@@ -8,9 +8,12 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "tolerances.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
+namespace test = impctl::test;
 
 struct CliRun {
   int status = -1;
@@ -59,7 +62,7 @@ TEST_F(Cli, AnalyzeJsonMatchesThePaperExample) {
   EXPECT_EQ(db["method"], "DB-IC");
   EXPECT_NEAR(db["controller"]["eigenvalues"][0][0].get<double>(), -5.8333333, 1e-6);
   EXPECT_NEAR(db["controller"]["eigenvalues"][0][1].get<double>(), 9.0905934, 1e-6);
-  EXPECT_NEAR(db["robustness"]["eps_B"]["upper"].get<double>(), 0.0625, 1e-12);
+  EXPECT_NEAR(db["robustness"]["eps_B"]["upper"].get<double>(), 0.0625, test::kRoundoffTol);
   EXPECT_EQ(db["robustness"]["eps_B"]["upper_end"], "stability_lost");
   EXPECT_EQ(db["robustness"]["eps_M"]["lower_end"], "domain");
   const auto& pb = j["methods"][1];
@@ -92,7 +95,7 @@ TEST_F(Cli, DirectionInterval) {
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   const double bm = 350.0 / 30.0, bp = 1400.0 / 7.5;
-  EXPECT_NEAR(j["methods"][0]["robustness"]["direction"]["upper"].get<double>(), bm / (bp - bm), 1e-12);
+  EXPECT_NEAR(j["methods"][0]["robustness"]["direction"]["upper"].get<double>(), bm / (bp - bm), test::kRoundoffTol);
   EXPECT_EQ(j["methods"][0]["robustness"]["direction"]["upper_end"], "stability_lost");
   const CliRun zero = run("analyze --set 'robustness.direction=[0, 0, 0]'");
   EXPECT_EQ(zero.status, 2);

@@ -47,8 +47,8 @@ TEST(ClosedForms, Table1AsPrintedDiffersBySignOfPTerm) {
   const CharPoly2 printed = table1_im_as_printed(p);
   p.im.p_gain = 2.0 * p.impedance.stiffness / p.impedance.mass - p.im.p_gain;  // P -> 2 omega_m^2 - P
   const CharPoly2 derived_flipped = table1_poly(p, Method::kInstantaneousModel);
-  expect_rel(printed.a1, derived_flipped.a1, 1e-12, "2 zeta0 omega0");
-  expect_rel(printed.a0, derived_flipped.a0, 1e-12, "omega0^2");
+  expect_rel(printed.a1, derived_flipped.a1, test::kRoundoffTol, "2 zeta0 omega0");
+  expect_rel(printed.a0, derived_flipped.a0, test::kRoundoffTol, "omega0^2");
 }
 
 TEST(ClosedForms, Table2RowsAgainstComposedLoops) {

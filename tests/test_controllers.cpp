@@ -108,7 +108,7 @@ TEST(Controllers, InstantaneousModelTorqueByHand) {
   // Eq. 20
   const Vec2 tau = f.arm.jacobian(f.in.q).transpose() * f.in.f_int + f.arm.bias(f.in.q, f.in.qdot) +
                    f.arm.inertia(f.in.q) * (qddd + f.s.im_loop.d_gain * (qdd - f.in.qdot) + f.s.im_loop.p_gain * (qd - f.in.q));
-  EXPECT_LT((out.x_d - x_im).norm(), 1e-12);
+  EXPECT_LT((out.x_d - x_im).norm(), test::kRoundoffTol);
   EXPECT_LT((out.tau - tau).norm(), 1e-8 * tau.norm()) << out.tau.transpose() << " vs " << tau.transpose();
 }
 
@@ -156,7 +156,7 @@ TEST(ImpedanceModel, StepSchemesAgreeWithTheExponential) {
   Vec2 xr = xe, vr = ve;
   ImpedanceModel<2>(s.impedance, 1e-3, IntegrationScheme::kExact).step(xe, ve, x0, xd0, f);
   ImpedanceModel<2>(s.impedance, 1e-3, IntegrationScheme::kRk4).step(xr, vr, x0, xd0, f);
-  EXPECT_LT((xe - xr).norm(), 1e-12);
+  EXPECT_LT((xe - xr).norm(), test::kRoundoffTol);
   EXPECT_LT((ve - vr).norm(), 1e-9);
   // and the exact step is the exponential of the continuous model
   Eigen::Matrix<double, 5, 5> z = Eigen::Matrix<double, 5, 5>::Zero();

@@ -8,6 +8,7 @@
 #include "impctl/control/db_ic.hpp"
 #include "impctl/control/pb_ic.hpp"
 #include "impctl/sim/planar_scenario.hpp"
+#include "tolerances.hpp"
 
 namespace impctl {
 namespace {
@@ -26,8 +27,8 @@ TEST(DampedInverse, AwayFromSingularPosesItIsTheInverse) {
     const DampedInverse<2, 2> inv(j, rule);
     EXPECT_EQ(inv.conditioning().status, JacobianStatus::kRegular) << q2;
     EXPECT_EQ(inv.conditioning().damping, 0.0);
-    EXPECT_NEAR(inv.conditioning().sigma_min, sigma_min_by_svd(j), 1e-12) << q2;
-    EXPECT_LT((inv.solve(v) - j.inverse() * v).norm(), 1e-12 * (j.inverse() * v).norm()) << q2;
+    EXPECT_NEAR(inv.conditioning().sigma_min, sigma_min_by_svd(j), test::kRoundoffTol) << q2;
+    EXPECT_LT((inv.solve(v) - j.inverse() * v).norm(), test::kRoundoffTol * (j.inverse() * v).norm()) << q2;
   }
 }
 
@@ -42,11 +43,11 @@ TEST(DampedInverse, InTheSingularRegionItIsBoundedByTheDamping) {
     EXPECT_NEAR(c.sigma_min, sigma_min_by_svd(j), 1e-9) << q2;
     // the rule: lambda^2 = (1 - (sigma / epsilon)^2) lambda_max^2
     const double ratio = c.sigma_min / rule.singular_region;
-    EXPECT_NEAR(c.damping * c.damping, (1.0 - ratio * ratio) * rule.max_damping * rule.max_damping, 1e-15) << q2;
+    EXPECT_NEAR(c.damping * c.damping, (1.0 - ratio * ratio) * rule.max_damping * rule.max_damping, test::kRoundoffTol) << q2;
     // max over sigma of sigma / (sigma^2 + lambda^2) is 1 / (2 lambda)
     const Eigen::Vector2d qdot = inv.solve(v);
     ASSERT_TRUE(qdot.allFinite()) << q2;
-    EXPECT_LE(qdot.norm(), v.norm() / (2.0 * c.damping) * (1.0 + 1e-12)) << q2;
+    EXPECT_LE(qdot.norm(), v.norm() / (2.0 * c.damping) * (1.0 + test::kRoundoffTol)) << q2;
   }
   // the undamped inverse at q2 = 1e-3 would be hundreds of times larger
   const Eigen::Matrix2d j = jacobian_at_elbow(1e-3);
@@ -103,7 +104,7 @@ TEST(DampedInverse, TheRunMetricIsTheSmallestSingularValueAlongTheRun) {
   const PlanarTwoLink belief(s.controller_model);
   double smallest = std::numeric_limits<double>::infinity();
   for (const auto& x : run.samples) smallest = std::min(smallest, sigma_min_by_svd(belief.jacobian(x.q)));
-  EXPECT_NEAR(run.metrics.min_jacobian_sigma, smallest, 1e-12);
+  EXPECT_NEAR(run.metrics.min_jacobian_sigma, smallest, test::kRoundoffTol);
   EXPECT_EQ(run.metrics.near_singular_cycles, 0);
 }
 

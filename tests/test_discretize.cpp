@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "impctl/numeric/discretize.hpp"
+#include "tolerances.hpp"
 
 namespace impctl {
 namespace {
@@ -43,8 +44,8 @@ TEST(Discretize, ExactMatchesSeries) {
   for (double h : {1e-4, 1e-3, 1e-2}) {
     const auto exact = discretize_second_order<2, 3>(m.kx, m.kv, m.ku, h, IntegrationScheme::kExact);
     const auto ref = series_reference<2, 3>(m.kx, m.kv, m.ku, h);
-    EXPECT_LT((exact.phi - ref.phi).norm(), 1e-12 * ref.phi.norm()) << "h=" << h;
-    EXPECT_LT((exact.gamma - ref.gamma).norm(), 1e-12 * ref.gamma.norm()) << "h=" << h;
+    EXPECT_LT((exact.phi - ref.phi).norm(), test::kRoundoffTol * ref.phi.norm()) << "h=" << h;
+    EXPECT_LT((exact.gamma - ref.gamma).norm(), test::kRoundoffTol * ref.gamma.norm()) << "h=" << h;
   }
 }
 

@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "impctl/yaml/scenario_config.hpp"
+#include "tolerances.hpp"
 
 namespace impctl {
 namespace {
@@ -108,7 +109,7 @@ TEST_P(GuardInTheLoop, EveryInjectedFaultLatchesHoldsAndNeverReachesTheMethod) {
 
       ASSERT_FALSE(run.metrics.diverged) << what << ": " << run.metrics.status;
       EXPECT_EQ(run.metrics.fault, fault_name(c.expected)) << what;
-      EXPECT_NEAR(run.metrics.fault_at, c.latched_at, 1e-9) << what;
+      EXPECT_NEAR(run.metrics.fault_at, c.latched_at, test::kTimeTol) << what;
       EXPECT_EQ(probe.bad_inputs, 0) << what << ": the method saw a bad measurement";
       EXPECT_LT(probe.last_t, c.latched_at - 0.5 * kDt) << what << ": the method ran after the fault";
 
@@ -116,7 +117,7 @@ TEST_P(GuardInTheLoop, EveryInjectedFaultLatchesHoldsAndNeverReachesTheMethod) {
       int unlimited_hold_cycles = 0;
       for (std::size_t k = 0; k < run.samples.size(); ++k) {
         const auto& x = run.samples[k];
-        const bool after = x.t >= c.latched_at - 1e-9;
+        const bool after = x.t >= c.latched_at - test::kTimeTol;
         // what reaches the robot is finite and within the limits, per joint, exactly (the
         // step as the guard computes it: rate times period in double)
         ASSERT_TRUE(x.tau.allFinite()) << what << " t = " << x.t;
@@ -131,7 +132,7 @@ TEST_P(GuardInTheLoop, EveryInjectedFaultLatchesHoldsAndNeverReachesTheMethod) {
           // before the fault can be seen (a stuck or stale reading looks valid at first), no hold;
           // before the onset, the run is the fault-free guarded run bit for bit
           ASSERT_FALSE(x.guard.holding) << what << " t = " << x.t;
-          if (x.t < 1.0 - 1e-9) {
+          if (x.t < 1.0 - test::kTimeTol) {
             ASSERT_EQ(x.tau, reference.samples[k].tau) << what << " t = " << x.t;
           }
           continue;
@@ -146,7 +147,7 @@ TEST_P(GuardInTheLoop, EveryInjectedFaultLatchesHoldsAndNeverReachesTheMethod) {
           // (the hold damps the velocity the guard was given: none while it is stale or NaN)
           const bool trusted = std::string(c.kind) != "stale" && !(std::string(c.kind) == "nan_velocity" && x.fault_injected);
           const Eigen::Vector2d hold = trusted ? Eigen::Vector2d(-limits.hold_damping.cwiseProduct(x.qdot)) : Eigen::Vector2d::Zero();
-          ASSERT_LT((x.tau - hold).norm(), 1e-9) << what << " t = " << x.t;
+          ASSERT_LT((x.tau - hold).norm(), test::kHandLawAbsTol) << what << " t = " << x.t;
           ++unlimited_hold_cycles;
         }
       }
@@ -175,7 +176,7 @@ TEST_P(GuardInTheLoop, UnderLibfrankaLimitsTheLimitersActAndBindExactly) {
         ASSERT_LE(std::abs(x.tau(i)), limits.max_torque(i)) << "t = " << x.t;
         ASSERT_LE(step, limits.max_torque_rate(i) * limits.control_period) << "t = " << x.t;
         // where the guard says it limited, the torque sits on the limit it names
-        if (x.guard.rate_limited & (1u << i)) rate_bound += step >= limits.max_torque_rate(i) * limits.control_period * (1 - 1e-12);
+        if (x.guard.rate_limited & (1u << i)) rate_bound += step >= limits.max_torque_rate(i) * limits.control_period * (1 - test::kRoundoffTol);
         if (x.guard.torque_limited & (1u << i) && !(x.guard.rate_limited & (1u << i))) {
           ASSERT_EQ(std::abs(x.tau(i)), limits.max_torque(i)) << "t = " << x.t;
           ++torque_bound;
@@ -184,7 +185,7 @@ TEST_P(GuardInTheLoop, UnderLibfrankaLimitsTheLimitersActAndBindExactly) {
     }
     EXPECT_GT(rate_bound, 100) << max_torque;
     EXPECT_EQ(torque_bound > 0, expect_torque_limited) << max_torque;
-    EXPECT_LE(run.metrics.peak_torque_rate, 1000.0 * (1.0 + 1e-12));
+    EXPECT_LE(run.metrics.peak_torque_rate, 1000.0 * (1.0 + test::kRoundoffTol));
   }
 }
 
@@ -208,7 +209,7 @@ TEST_P(GuardInTheLoop, UnguardedANanForceReadingReachesTheRobot) {
   s.guard_enabled = false;
   const auto run = run_planar(s, GetParam());
   EXPECT_TRUE(run.metrics.diverged);
-  EXPECT_NEAR(run.metrics.diverged_at, 1.0, 1e-9);
+  EXPECT_NEAR(run.metrics.diverged_at, 1.0, test::kTimeTol);
   EXPECT_EQ(run.metrics.status, "diverged: non-finite state or torque");
 }
 
@@ -221,7 +222,7 @@ TEST_P(GuardInTheLoop, TheReferenceHoldIsASpringToTheLastSafeConfiguration) {
   const auto damping = run_with("damping");
   const PlanarScenario s = guarded({{"guard.hold_stiffness", "2000"}});
   const std::size_t onset = 1000;  // t = 1 s
-  ASSERT_NEAR(spring.samples[onset].t, 1.0, 1e-12);
+  ASSERT_NEAR(spring.samples[onset].t, 1.0, test::kTimeTol);
   ASSERT_EQ(spring.metrics.fault, "non_finite_force");
   // q_hold: the last safe joint reference (PB-IC, IM-IC) or the last valid measured q (DB-IC)
   const auto& before = spring.samples[onset - 1];
@@ -230,7 +231,7 @@ TEST_P(GuardInTheLoop, TheReferenceHoldIsASpringToTheLastSafeConfiguration) {
     const auto& x = spring.samples[k];
     const Eigen::Vector2d expected =
         s.guard.hold_stiffness.cwiseProduct(q_hold - x.q) - s.guard.hold_damping.cwiseProduct(x.qdot);
-    ASSERT_LT((x.tau - expected).norm(), 1e-9) << "t = " << x.t;
+    ASSERT_LT((x.tau - expected).norm(), test::kHandLawAbsTol) << "t = " << x.t;
   }
   // and it keeps the arm where it was, while the damping hold lets the wall push it away
   const auto drift = [&](const SimulationResult<2, 2>& r) { return (r.samples.back().x - r.samples[onset].x).norm(); };

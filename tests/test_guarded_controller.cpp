@@ -4,7 +4,6 @@
 
 #include <functional>
 #include <limits>
-#include <optional>
 #include <random>
 
 #include "impctl/control/db_ic.hpp"
@@ -12,6 +11,7 @@
 #include "impctl/control/im_ic.hpp"
 #include "impctl/control/pb_ic.hpp"
 #include "impctl/sim/planar_scenario.hpp"
+#include "tolerances.hpp"
 
 namespace impctl {
 namespace {
@@ -135,7 +135,7 @@ TEST(Guard, EveryInputFaultLatchesInItsCycleAndHolds) {
       EXPECT_EQ(out.guard.fault, c.expected) << what;
       // the hold is damping only (rate-limited towards it from the last torque)
       for (int k = 22; k < 400; ++k) guard.update(valid_input(k), out);
-      EXPECT_LT((out.tau + GuardParams<2>{}.hold_damping.cwiseProduct(valid_input(399).qdot)).norm(), 1e-12) << what;
+      EXPECT_LT((out.tau + GuardParams<2>{}.hold_damping.cwiseProduct(valid_input(399).qdot)).norm(), test::kRoundoffTol) << what;
       // only reset() leaves it
       guard.reset(valid_input(400));
       guard.update(valid_input(400), out);
@@ -219,8 +219,8 @@ TEST(Guard, TorqueRateAndReferenceLimits) {
   position.reset(valid_input(0));
   ref.q_d = valid_input(0).q + Vec2(1.0, -1.0);
   position.update(valid_input(0), out);
-  EXPECT_NEAR(out.q_d(0), valid_input(0).q(0) + 2.5e-3, 1e-15);
-  EXPECT_NEAR(out.q_d(1), valid_input(0).q(1) - 2.5e-3, 1e-15);
+  EXPECT_NEAR(out.q_d(0), valid_input(0).q(0) + 2.5e-3, test::kRoundoffTol);
+  EXPECT_NEAR(out.q_d(1), valid_input(0).q(1) - 2.5e-3, test::kRoundoffTol);
   EXPECT_EQ(out.guard.reference_limited, 3u);
   // a non-finite command is a fault, and the hold keeps the last safe reference
   const Vec2 safe = out.q_d;
@@ -296,18 +296,22 @@ TEST(Guard, PropertyAMillionUpdatesPerMethod) {
   // the fault a special value in one field must latch, where that is determined by the value
   // alone: kNone for a value that must pass, nullopt where it depends on the state (a huge but
   // finite q reaches the method, whose command may or may not be finite)
-  const auto expected_fault = [](int field, double v) -> std::optional<Fault> {
+  struct Expected {
+    bool known = true;  // false: the reason depends on the state, not on the value alone
+    Fault fault = Fault::kNone;
+  };
+  const auto expected_fault = [](int field, double v) -> Expected {
     const bool finite = std::isfinite(v);
     if (!finite) {
       constexpr Fault by_field[] = {Fault::kNonFiniteJointPosition, Fault::kNonFiniteJointPosition,
                                     Fault::kNonFiniteJointVelocity, Fault::kNonFiniteJointVelocity,
                                     Fault::kNonFiniteForce,         Fault::kNonFiniteForce,
                                     Fault::kNonFiniteTime};
-      return by_field[field];
+      return {true, by_field[field]};
     }
-    if (std::abs(v) < 1.0) return field == 6 ? std::nullopt : std::optional<Fault>(Fault::kNone);  // subnormal
-    if (field == 4 || field == 5) return Fault::kForceOutOfRange;
-    return std::nullopt;
+    if (std::abs(v) < 1.0) return {field != 6, Fault::kNone};  // subnormal
+    if (field == 4 || field == 5) return {true, Fault::kForceOutOfRange};
+    return {false, Fault::kNone};
   };
   for (Method m : kAllMethods) {
     auto inner = st.make(m);
@@ -324,7 +328,7 @@ TEST(Guard, PropertyAMillionUpdatesPerMethod) {
       t += kDt;
       In in = valid_input(k % 100000);
       in.t = t;
-      std::optional<Fault> expected = Fault::kNone;
+      Expected expected;
       const double r = u(rng);
       if (r < 0.01) {  // a special value somewhere
         double* fields[] = {&in.q(0), &in.q(1), &in.qdot(0), &in.qdot(1), &in.f_int(0), &in.f_int(1), &in.t};
@@ -340,14 +344,14 @@ TEST(Guard, PropertyAMillionUpdatesPerMethod) {
         // a bad time step: off the period grid by 0.3 to 0.45 periods (the tolerance is 0.25);
         // the first cycle after a reset has no step to check
         in.t += kDt * (0.3 + 0.15 * u(rng)) * (u(rng) < 0.5 ? -1.0 : 1.0);
-        expected = first_after_reset ? std::optional<Fault>(Fault::kNone) : std::optional<Fault>(Fault::kBadTimeStep);
+        expected = {true, first_after_reset ? Fault::kNone : Fault::kBadTimeStep};
       } else if (r < 0.017) {
         in.measurement_age = 1.0;
-        expected = Fault::kStaleMeasurement;
+        expected = {true, Fault::kStaleMeasurement};
       }
       // a time off the grid that passed (the first after a reset is not checked) is the next
       // cycle's baseline: that cycle's step is then off too, or backwards
-      if (time_off_grid) expected = std::nullopt;
+      if (time_off_grid) expected.known = false;
       const Fault before = guard.fault();
       guard.update(in, out);
       first_after_reset = false;
@@ -356,12 +360,13 @@ TEST(Guard, PropertyAMillionUpdatesPerMethod) {
       if (before != Fault::kNone) {
         // latched: the same reason, and the hold, until reset()
         if (out.guard.fault != before || !out.guard.holding) ++unlatched;
-      } else if (expected) {
+      } else if (expected.known) {
         ++checked_reasons;
-        injected += *expected != Fault::kNone ? 1 : 0;
-        if (*expected == Fault::kNone && out.guard.fault != Fault::kNone) ++spurious;
-        if (*expected != Fault::kNone && out.guard.fault == Fault::kNone) ++missed;
-        if (*expected != Fault::kNone && out.guard.fault != Fault::kNone && out.guard.fault != *expected) ++wrong_reason;
+        const Fault e = expected.fault;
+        injected += e != Fault::kNone ? 1 : 0;
+        if (e == Fault::kNone && out.guard.fault != Fault::kNone) ++spurious;
+        if (e != Fault::kNone && out.guard.fault == Fault::kNone) ++missed;
+        if (e != Fault::kNone && out.guard.fault != Fault::kNone && out.guard.fault != e) ++wrong_reason;
       }
       const bool finite = out.tau.allFinite() && (!out.has_reference || out.q_d.allFinite());
       const bool in_limits = (out.tau.cwiseAbs().array() <= g.max_torque.array()).all() &&

@@ -5,13 +5,14 @@
 
 #include "impctl/analysis1d/closed_forms.hpp"
 #include "impctl/yaml/analysis_config.hpp"
+#include "tolerances.hpp"
 
 namespace impctl::analysis1d {
 namespace {
 
 // |value - printed| within half a unit of the last printed digit
 void expect_printed(double value, double printed, int decimals, const char* what) {
-  EXPECT_LE(std::abs(value - printed), 0.5 * std::pow(10.0, -decimals) * (1 + 1e-12)) << what << ": " << value;
+  EXPECT_LE(std::abs(value - printed), 0.5 * std::pow(10.0, -decimals) * (1 + test::kRoundoffTol)) << what << ": " << value;
 }
 
 TEST(PaperExample, SecondOrderFormOfEqs11And12) {
@@ -32,9 +33,9 @@ TEST(PaperExample, SecondOrderFormOfEqs11And12) {
 TEST(PaperExample, SecondOrderRoundTrip) {
   const MassSpringDamper m{7.5, 1400.0, 3500.0};
   const MassSpringDamper back = from_second_order(to_second_order(m));
-  EXPECT_NEAR(back.mass, m.mass, 1e-12 * m.mass);
-  EXPECT_NEAR(back.damping, m.damping, 1e-12 * m.damping);
-  EXPECT_NEAR(back.stiffness, m.stiffness, 1e-12 * m.stiffness);
+  EXPECT_NEAR(back.mass, m.mass, test::kRoundoffTol * m.mass);
+  EXPECT_NEAR(back.damping, m.damping, test::kRoundoffTol * m.damping);
+  EXPECT_NEAR(back.stiffness, m.stiffness, test::kRoundoffTol * m.stiffness);
 }
 
 TEST(PaperExample, GainsOfEq13) {
@@ -49,7 +50,7 @@ TEST(PaperExample, Eq14DynamicsBasedPair) {
   expect_printed(pair.first.imag(), 9.1, 1, "Im lambda_DB");
   // and it coincides with the model's pair: two poles at each location
   const EigenPair model = analyze_eigenvalues(compose_closed_loop(paper_example(), Method::kDynamicsBased)).model;
-  EXPECT_NEAR(std::abs(pair.first - model.first), 0.0, 1e-12);
+  EXPECT_NEAR(std::abs(pair.first - model.first), 0.0, test::kRoundoffTol);
 }
 
 TEST(PaperExample, Eq15PositionBasedPair) {
@@ -67,8 +68,8 @@ TEST(PaperExample, Eq24InstantaneousModelPairAsDerived) {
   const double c = 1.0 + 0.01 * (87.0 - 350.0 / 30.0);
   const double w02 = 3500.0 / 30.0 * c;
   const double a1 = 350.0 / 30.0 * c - (13.0 - 3500.0 / 30.0) * 0.01;
-  EXPECT_NEAR(pair.first.real(), -a1 / 2.0, 1e-12);
-  EXPECT_NEAR(pair.first.imag(), std::sqrt(w02 - a1 * a1 / 4.0), 1e-12);
+  EXPECT_NEAR(pair.first.real(), -a1 / 2.0, test::kRoundoffTol);
+  EXPECT_NEAR(pair.first.imag(), std::sqrt(w02 - a1 * a1 / 4.0), test::kRoundoffTol);
   EXPECT_GT(std::abs(pair.first.real() - (-10.1)), 0.05);
   // it lies between DB-IC's and PB-IC's pair, as Sec. 4.3 says
   const Params p = paper_example();

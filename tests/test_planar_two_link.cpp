@@ -9,6 +9,7 @@
 
 #include "impctl/robot/inverse_kinematics.hpp"
 #include "impctl/robot/planar_two_link.hpp"
+#include "tolerances.hpp"
 
 namespace impctl {
 namespace {
@@ -104,13 +105,13 @@ TEST(PlanarTwoLink, InertiaByHandForPointMasses) {
   for (double q2 : {0.0, 0.7, 2.0}) {
     const Eigen::Matrix2d h = arm.inertia({0.3, q2});
     const double c2 = std::cos(q2);
-    EXPECT_NEAR(h(0, 0), 8.0 * l1 * l1 + big_m * (l1 * l1 + l2 * l2 + 2 * l1 * l2 * c2), 1e-12);
-    EXPECT_NEAR(h(0, 1), big_m * (l2 * l2 + l1 * l2 * c2), 1e-12);
-    EXPECT_NEAR(h(1, 1), big_m * l2 * l2, 1e-12);
+    EXPECT_NEAR(h(0, 0), 8.0 * l1 * l1 + big_m * (l1 * l1 + l2 * l2 + 2 * l1 * l2 * c2), test::kRoundoffTol);
+    EXPECT_NEAR(h(0, 1), big_m * (l2 * l2 + l1 * l2 * c2), test::kRoundoffTol);
+    EXPECT_NEAR(h(1, 1), big_m * l2 * l2, test::kRoundoffTol);
   }
   // uniform rods, straight arm: H22 = m2 l2^2 / 3 + m_e l2^2 about joint 2
   const PlanarTwoLink rods{PlanarTwoLinkParams{}};
-  EXPECT_NEAR(rods.inertia({0.0, 0.0})(1, 1), 5.0 * 0.09 / 3.0 + 4.0 * 0.09, 1e-12);
+  EXPECT_NEAR(rods.inertia({0.0, 0.0})(1, 1), 5.0 * 0.09 / 3.0 + 4.0 * 0.09, test::kRoundoffTol);
 }
 
 TEST(PlanarTwoLink, ForwardAfterInverseDynamicsReturnsTheAcceleration) {
@@ -159,7 +160,7 @@ TEST(PlanarTwoLink, AnalyticInverseKinematicsRoundTripOnBothBranches) {
     for (ElbowBranch b : {ElbowBranch::kUp, ElbowBranch::kDown}) {
       const IkResult<2> ik = arm.inverse_kinematics(x, b);
       ASSERT_EQ(ik.status, IkStatus::kOk);
-      EXPECT_LT((arm.forward_kinematics(ik.q) - x).norm(), 1e-12);
+      EXPECT_LT((arm.forward_kinematics(ik.q) - x).norm(), test::kRoundoffTol);
       EXPECT_EQ(ik.q(1) > 0.0, b == ElbowBranch::kDown);
     }
   }
@@ -173,7 +174,7 @@ TEST(PlanarTwoLink, InverseKinematicsOutOfReach) {
     EXPECT_TRUE(ik.q.allFinite());
     // the nearest point of the workspace, on the ray to x
     const Eigen::Vector2d reached = arm.forward_kinematics(ik.q);
-    EXPECT_NEAR(reached.normalized().dot(x.normalized()), 1.0, 1e-12);
+    EXPECT_NEAR(reached.normalized().dot(x.normalized()), 1.0, test::kRoundoffTol);
   }
   const IkResult<2> nan = arm.inverse_kinematics({std::nan(""), 0.1}, ElbowBranch::kUp);
   EXPECT_EQ(nan.status, IkStatus::kOutOfReach);

@@ -53,13 +53,13 @@ TEST(Robustness, PaperExampleIntervalsClosedForm) {
                    table1_poly(p, Method::kInstantaneousModel).a0 / w2_p}};
   for (const auto& e : expected) {
     const StableInterval b = stable_interval(p, e.m, ErrorAxis::kDamping, s);
-    EXPECT_NEAR(b.upper, e.eps_b, 1e-12) << method_name(e.m);
+    EXPECT_NEAR(b.upper, e.eps_b, test::kRoundoffTol) << method_name(e.m);
     EXPECT_EQ(b.upper_end, IntervalEnd::kStabilityLost);
     EXPECT_EQ(b.lower, -5.0);
     EXPECT_EQ(b.lower_end, IntervalEnd::kSearchRange);
     const StableInterval k = stable_interval(p, e.m, ErrorAxis::kStiffness, s);
     if (e.eps_k < 5.0) {
-      EXPECT_NEAR(k.upper, e.eps_k, 1e-12) << method_name(e.m);
+      EXPECT_NEAR(k.upper, e.eps_k, test::kRoundoffTol) << method_name(e.m);
       EXPECT_EQ(k.upper_end, IntervalEnd::kStabilityLost);
     } else {  // PB-IC: 9.25, beyond the default range
       EXPECT_EQ(k.upper, 5.0);
@@ -129,7 +129,7 @@ TEST(Robustness, IntervalIsAroundTheConfiguredErrors) {
   const double base = stable_interval(p, Method::kDynamicsBased, ErrorAxis::kDamping, RobustnessSettings{}).upper;
   p.errors.eps_m = 1.0;
   const double doubled = stable_interval(p, Method::kDynamicsBased, ErrorAxis::kDamping, RobustnessSettings{}).upper;
-  EXPECT_NEAR(doubled, 2.0 * base, 1e-12);
+  EXPECT_NEAR(doubled, 2.0 * base, test::kRoundoffTol);
 }
 
 TEST(Robustness, SettingsValidation) {

@@ -172,7 +172,7 @@ TEST(Wall, AnyNormalPushesAlongItWithTheSpringsForce) {
     const double depth = 0.01 * u(rng);  // inside for depth > 0
     const Vec2 x = p.point + depth * p.normal + 0.3 * u(rng) * tangent;
     const Vec2 f = wall.force(x, 0.2 * u(rng) * tangent);  // sliding along the surface
-    EXPECT_NEAR(wall.penetration(x), depth, 1e-12);
+    EXPECT_NEAR(wall.penetration(x), depth, test::kRoundoffTol);
     EXPECT_EQ(wall.in_contact(x), depth > 0.0);
     const Vec2 expected = depth > 0.0 ? Vec2(p.stiffness * depth * p.normal) : Vec2::Zero();
     EXPECT_LT((f - expected).norm(), 1e-9 * (1.0 + expected.norm())) << "normal " << p.normal.transpose();

@@ -5,6 +5,16 @@
 namespace impctl::test {
 
 // --- the same quantity computed two ways in floating point
+/// a closed form against the library's value of it, or two algebraically equal forms: a
+/// handful of flops on values within a few decades of 1, so agreement to ~1e-15 relative is
+/// expected and 1e-12 leaves room for cancellation (absolute where the value is O(1), relative
+/// where the test scales it)
+inline constexpr double kRoundoffTol = 1e-12;
+/// sample times [s]: k dt against j step for the same instant (k up to 1e4 products and sums)
+inline constexpr double kTimeTol = 1e-9;
+/// [N m]: a torque of the closed loop (the guard's hold) against the same law by hand, on
+/// torques up to 1e2 N m
+inline constexpr double kHandLawAbsTol = 1e-9;
 /// two compositions of the same closed loop (a handful of flops each entry)
 inline constexpr double kMatrixRelTol = 1e-12;
 /// closed-form roots against a general eigensolver (conditioning of a double root)
