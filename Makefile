@@ -67,7 +67,8 @@ bench: build
 	@tools/bench.sh $(RELEASE)/bench/impctl_bench
 
 # the mutation check (tools/mutants.py): a scratch copy in build/mutants, one rebuild per mutant
-mutants: deps
+mutants:
+	@tools/ensure-deps.sh --mutants
 	@tools/mutants.py --jobs $(JOBS) $(if $(MUTANTS),--only $(shell echo $(MUTANTS) | tr ' ' ','))
 
 reproduce: build-app

@@ -42,8 +42,8 @@ TEST(Accuracy, SteadyStateOfForceStepIsTheImpedanceCompliance) {
   const Params p = paper_example();
   const ClosedLoop loop = compose_closed_loop(p, Method::kDynamicsBased);
   const auto states = exact_response(loop, Eigen::Vector4d::Zero(), Eigen::Vector3d(0, 0, 35.0), 5.0, 2);
-  EXPECT_NEAR(states(kXm, 1), -35.0 / p.impedance.stiffness, 1e-9);
-  EXPECT_NEAR(states(kXp, 1), -35.0 / p.impedance.stiffness, 1e-9);
+  EXPECT_NEAR(states(kXm, 1), -35.0 / p.impedance.stiffness, test::kNumericAbsTol);
+  EXPECT_NEAR(states(kXp, 1), -35.0 / p.impedance.stiffness, test::kNumericAbsTol);
 }
 
 TEST(Accuracy, DynamicsBasedWithPerfectModelIsExact) {

@@ -60,17 +60,17 @@ TEST_F(Cli, AnalyzeJsonMatchesThePaperExample) {
   ASSERT_EQ(j["methods"].size(), 3u);
   const auto& db = j["methods"][0];
   EXPECT_EQ(db["method"], "DB-IC");
-  EXPECT_NEAR(db["controller"]["eigenvalues"][0][0].get<double>(), -5.8333333, 1e-6);
-  EXPECT_NEAR(db["controller"]["eigenvalues"][0][1].get<double>(), 9.0905934, 1e-6);
+  EXPECT_NEAR(db["controller"]["eigenvalues"][0][0].get<double>(), -5.8333333, test::kSevenDigitsTol);
+  EXPECT_NEAR(db["controller"]["eigenvalues"][0][1].get<double>(), 9.0905934, test::kSevenDigitsTol);
   EXPECT_NEAR(db["robustness"]["eps_B"]["upper"].get<double>(), 0.0625, test::kRoundoffTol);
   EXPECT_EQ(db["robustness"]["eps_B"]["upper_end"], "stability_lost");
   EXPECT_EQ(db["robustness"]["eps_M"]["lower_end"], "domain");
   const auto& pb = j["methods"][1];
-  EXPECT_NEAR(pb["controller"]["eigenvalues"][0][0].get<double>(), -46.0, 1e-9);
+  EXPECT_NEAR(pb["controller"]["eigenvalues"][0][0].get<double>(), -46.0, test::kNumericAbsTol);
   EXPECT_EQ(pb["robustness"]["eps_K"]["upper_end"], "search_range");
   const auto& im = j["methods"][2];
   EXPECT_EQ(im["method"], "IM-IC");
-  EXPECT_NEAR(im["controller"]["eigenvalues"][0][0].get<double>(), -10.746111, 1e-6);
+  EXPECT_NEAR(im["controller"]["eigenvalues"][0][0].get<double>(), -10.746111, test::kSevenDigitsTol);
   EXPECT_EQ(im["eigenvalues"].size(), 4u);
   EXPECT_EQ(im["A"].size(), 4u);
   EXPECT_EQ(im["B"][3].size(), 3u);
@@ -113,7 +113,7 @@ TEST_F(Cli, ConfigFileAndOverrides) {
   EXPECT_EQ(j["config"]["impedance"]["damping"], 400.0);
   EXPECT_EQ(j["config"]["errors"]["eps_M"], 0.5);
   // DB-IC's pair with eps_M: s^2 + 1.5 (B_m/M_m) s + 1.5 (K_m/M_m)
-  EXPECT_NEAR(j["methods"][0]["controller"]["eigenvalues"][0][0].get<double>(), -1.5 * 400.0 / 30.0 / 2.0, 1e-9);
+  EXPECT_NEAR(j["methods"][0]["controller"]["eigenvalues"][0][0].get<double>(), -1.5 * 400.0 / 30.0 / 2.0, test::kNumericAbsTol);
 }
 
 TEST_F(Cli, TableNamesEveryMethod) {
@@ -373,7 +373,7 @@ TEST_F(Cli, SimulateJsonEqualsTheGoldenMetrics) {
         const std::string what = file + " " + runs[i]["key"].get<std::string>() + " " + key;
         if (want.is_number_float()) {
           ASSERT_TRUE(got.is_number()) << what;
-          EXPECT_NEAR(got.get<double>(), want.get<double>(), 1e-6 * std::abs(want.get<double>()) + 1e-9) << what;
+          EXPECT_NEAR(got.get<double>(), want.get<double>(), test::kGoldenRelTol * std::abs(want.get<double>()) + test::kNumericAbsTol) << what;
         } else {
           EXPECT_EQ(got, want) << what;
         }

@@ -77,9 +77,9 @@ TEST(Controllers, PositionBasedTorqueByHand) {
   // Eq. 5
   const Vec2 tau = f.arm.jacobian(f.in.q).transpose() * f.in.f_int + f.arm.bias(f.in.q, f.in.qdot) +
                    f.arm.inertia(f.in.q) * (qddd + f.s.pb_loop.d_gain * (qdd - f.in.qdot) + f.s.pb_loop.p_gain * (qd - f.in.q));
-  EXPECT_LT((out.q_d - qd).norm(), 1e-9);
-  EXPECT_LT((out.qdot_d - qdd).norm(), 1e-8);
-  EXPECT_LT((out.tau - tau).norm(), 1e-8 * tau.norm()) << out.tau.transpose() << " vs " << tau.transpose();
+  EXPECT_LT((out.q_d - qd).norm(), test::kNumericAbsTol);
+  EXPECT_LT((out.qdot_d - qdd).norm(), test::kHandLawViaIkRelTol);
+  EXPECT_LT((out.tau - tau).norm(), test::kHandLawViaIkRelTol * tau.norm()) << out.tau.transpose() << " vs " << tau.transpose();
   EXPECT_TRUE(out.has_reference);
 }
 
@@ -109,7 +109,7 @@ TEST(Controllers, InstantaneousModelTorqueByHand) {
   const Vec2 tau = f.arm.jacobian(f.in.q).transpose() * f.in.f_int + f.arm.bias(f.in.q, f.in.qdot) +
                    f.arm.inertia(f.in.q) * (qddd + f.s.im_loop.d_gain * (qdd - f.in.qdot) + f.s.im_loop.p_gain * (qd - f.in.q));
   EXPECT_LT((out.x_d - x_im).norm(), test::kRoundoffTol);
-  EXPECT_LT((out.tau - tau).norm(), 1e-8 * tau.norm()) << out.tau.transpose() << " vs " << tau.transpose();
+  EXPECT_LT((out.tau - tau).norm(), test::kHandLawViaIkRelTol * tau.norm()) << out.tau.transpose() << " vs " << tau.transpose();
 }
 
 TEST(Controllers, WithoutFeedforwardTheInnerLoopDropsQddotD) {
@@ -124,7 +124,7 @@ TEST(Controllers, WithoutFeedforwardTheInnerLoopDropsQddotD) {
   ControllerOutput<2, 2> a, b;
   with.update(f.in, a);
   without.update(f.in, b);
-  EXPECT_LT((a.tau - b.tau - f.arm.inertia(f.in.q) * a.qddot_d).norm(), 1e-9 * a.tau.norm());
+  EXPECT_LT((a.tau - b.tau - f.arm.inertia(f.in.q) * a.qddot_d).norm(), test::kHandLawRelTol * a.tau.norm());
 }
 
 // a user's own inner loop plugs in: here one that commands a constant torque
@@ -157,7 +157,7 @@ TEST(ImpedanceModel, StepSchemesAgreeWithTheExponential) {
   ImpedanceModel<2>(s.impedance, 1e-3, IntegrationScheme::kExact).step(xe, ve, x0, xd0, f);
   ImpedanceModel<2>(s.impedance, 1e-3, IntegrationScheme::kRk4).step(xr, vr, x0, xd0, f);
   EXPECT_LT((xe - xr).norm(), test::kRoundoffTol);
-  EXPECT_LT((ve - vr).norm(), 1e-9);
+  EXPECT_LT((ve - vr).norm(), test::kNumericAbsTol);
   // and the exact step is the exponential of the continuous model
   Eigen::Matrix<double, 5, 5> z = Eigen::Matrix<double, 5, 5>::Zero();
   const Mat2 mi = s.impedance.mass.inverse();
@@ -193,7 +193,7 @@ TEST(Wall, PushesOnlyWhenPenetratedAlongItsNormal) {
   const Wall<2> wall(p);
   EXPECT_EQ(wall.force(Vec2(0.49, 0.3), Vec2(1.0, 0.0)), Vec2::Zero());
   const Vec2 f = wall.force(Vec2(0.501, 0.3), Vec2(0.0, 2.0));  // sliding: no normal speed
-  EXPECT_NEAR(f.x(), 100.0, 1e-9);  // F_int on the wall, along +n
+  EXPECT_NEAR(f.x(), 100.0, test::kNumericAbsTol);  // F_int on the wall, along +n
   EXPECT_DOUBLE_EQ(f.y(), 0.0);
   EXPECT_EQ(wall.force(Vec2(0.501, 0.0), Vec2(-5.0, 0.0)), Vec2::Zero());  // leaving fast: never pulls
 }

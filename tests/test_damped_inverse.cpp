@@ -40,7 +40,7 @@ TEST(DampedInverse, InTheSingularRegionItIsBoundedByTheDamping) {
     const DampedInverse<2, 2> inv(j, rule);
     const JacobianConditioning& c = inv.conditioning();
     EXPECT_EQ(c.status, JacobianStatus::kNearSingular) << q2;
-    EXPECT_NEAR(c.sigma_min, sigma_min_by_svd(j), 1e-9) << q2;
+    EXPECT_NEAR(c.sigma_min, sigma_min_by_svd(j), test::kNumericAbsTol) << q2;
     // the rule: lambda^2 = (1 - (sigma / epsilon)^2) lambda_max^2
     const double ratio = c.sigma_min / rule.singular_region;
     EXPECT_NEAR(c.damping * c.damping, (1.0 - ratio * ratio) * rule.max_damping * rule.max_damping, test::kRoundoffTol) << q2;

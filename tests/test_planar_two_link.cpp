@@ -122,7 +122,7 @@ TEST(PlanarTwoLink, ForwardAfterInverseDynamicsReturnsTheAcceleration) {
     const Eigen::Vector2d q = random_q(rng), qdot(w(rng), w(rng)), qddot(w(rng), w(rng));
     const Eigen::Vector2d tau = arm.inverse_dynamics(q, qdot, qddot);
     const Eigen::Vector2d back = arm.inertia(q).ldlt().solve(tau - arm.bias(q, qdot));
-    EXPECT_LT((back - qddot).norm(), 1e-10);
+    EXPECT_LT((back - qddot).norm(), 0.1 * test::kNumericAbsTol);
   }
 }
 
@@ -204,7 +204,7 @@ TEST(InverseKinematicsDls, AgreesWithTheAnalyticInverse) {
     const Eigen::Vector2d seed = q_true + Eigen::Vector2d(u(rng), u(rng));
     const IkResult<2> ik = inverse_kinematics_dls(arm, x, seed);
     ASSERT_EQ(ik.status, IkStatus::kOk) << trial;
-    EXPECT_LT((arm.forward_kinematics(ik.q) - x).norm(), 1e-10);
+    EXPECT_LT((arm.forward_kinematics(ik.q) - x).norm(), 0.1 * test::kNumericAbsTol);
     EXPECT_LT((ik.q - q_true).norm(), 1e-6);  // the same branch as the seed
   }
   const IkResult<2> far = inverse_kinematics_dls(arm, Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(0.1, 0.5));

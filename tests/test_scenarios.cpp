@@ -116,7 +116,7 @@ TEST(Scenarios, RegressionAgainstGoldenMetrics) {
       const std::string what = file + " " + std::string(method_name(m));
       const auto near = [&](double got, const char* key) {
         const double want = g[key].get<double>();
-        EXPECT_NEAR(got, want, 1e-6 * std::abs(want) + 1e-9) << what << " " << key;
+        EXPECT_NEAR(got, want, test::kGoldenRelTol * std::abs(want) + test::kNumericAbsTol) << what << " " << key;
       };
       near(r.rms_impedance_error, "rms_impedance_error");
       near(r.peak_impedance_error, "peak_impedance_error");

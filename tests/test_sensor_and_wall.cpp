@@ -75,7 +75,7 @@ TEST(ForceSensor, TheLowPassHasItsGainAtTheCutoff) {
     const double y = s.measure(Vec1(std::sin(w * k * dt)))(0);
     if (k >= settle) amplitude = std::max(amplitude, std::abs(y));
   }
-  EXPECT_NEAR(amplitude, gain, 2e-4);           // sampled peak of a 1000-sample period
+  EXPECT_NEAR(amplitude, gain, 2e-4);  // the sampled peak of a 1000-sample period: within cos(pi / 1000) = 1 - 5e-6, plus the decayed transient
   EXPECT_NEAR(gain, 1.0 / std::sqrt(2.0), 1e-3);  // the continuous filter's -3 dB
   // and a constant passes unchanged (unit DC gain)
   ForceSensor<1> dc(p, dt);
@@ -152,8 +152,8 @@ TEST(SimulationDelays, SensorDelayIsExactToTheSample) {
       // the ramp's value at sample k is k (1000 t at t = k ms); the reading is that of
       // sample k - d, and before the first d samples the first reading
       const double expected = static_cast<double>(k >= static_cast<std::size_t>(d) ? k - d : 0);
-      EXPECT_NEAR(r.samples[k].force(0), static_cast<double>(k), 1e-9);
-      EXPECT_NEAR(r.samples[k].force_measured(0), expected, 1e-9) << "delay " << d << " sample " << k;
+      EXPECT_NEAR(r.samples[k].force(0), static_cast<double>(k), test::kNumericAbsTol);
+      EXPECT_NEAR(r.samples[k].force_measured(0), expected, test::kNumericAbsTol) << "delay " << d << " sample " << k;
     }
   }
 }
@@ -175,8 +175,8 @@ TEST(Wall, AnyNormalPushesAlongItWithTheSpringsForce) {
     EXPECT_NEAR(wall.penetration(x), depth, test::kRoundoffTol);
     EXPECT_EQ(wall.in_contact(x), depth > 0.0);
     const Vec2 expected = depth > 0.0 ? Vec2(p.stiffness * depth * p.normal) : Vec2::Zero();
-    EXPECT_LT((f - expected).norm(), 1e-9 * (1.0 + expected.norm())) << "normal " << p.normal.transpose();
-    EXPECT_NEAR(f.dot(tangent), 0.0, 1e-9);  // frictionless
+    EXPECT_LT((f - expected).norm(), test::kNumericAbsTol * (1.0 + expected.norm())) << "normal " << p.normal.transpose();
+    EXPECT_NEAR(f.dot(tangent), 0.0, test::kNumericAbsTol);  // frictionless
   }
 }
 
@@ -197,7 +197,7 @@ TEST(Wall, DampingAddsOnApproachAndNeverPulls) {
     const double magnitude = p.stiffness * depth + p.damping * approach;
     // along the normal, never pulling: max(0, K d + B ddot)
     EXPECT_GE(f.dot(p.normal), 0.0);
-    EXPECT_NEAR(f.dot(p.normal), std::max(0.0, magnitude), 1e-9 * std::abs(magnitude) + 1e-12);
+    EXPECT_NEAR(f.dot(p.normal), std::max(0.0, magnitude), test::kNumericAbsTol * std::abs(magnitude) + test::kRoundoffTol);
     if (approach > 0.0) {
       EXPECT_GT(f.norm(), p.stiffness * depth);  // damping adds when approaching
     }

@@ -10,6 +10,14 @@ namespace impctl::test {
 /// expected and 1e-12 leaves room for cancellation (absolute where the value is O(1), relative
 /// where the test scales it)
 inline constexpr double kRoundoffTol = 1e-12;
+/// absolute, on values of O(1) to O(1e3) [SI]: a few dozen flops, or a factorisation or an
+/// analytic inverse (IK, J^-1, an SVD) against another route to the same number
+inline constexpr double kNumericAbsTol = 1e-9;
+/// relative: a PB-IC or IM-IC torque by hand against the library, through the analytic IK and a
+/// second Jacobian at q_d, whose errors add to a few 1e-10
+inline constexpr double kHandLawViaIkRelTol = 1e-8;
+/// a number written in the test with seven significant digits (the printed eigenvalues)
+inline constexpr double kSevenDigitsTol = 1e-6;
 /// sample times [s]: k dt against j step for the same instant (k up to 1e4 products and sums)
 inline constexpr double kTimeTol = 1e-9;
 /// [N m]: a torque of the closed loop (the guard's hold) against the same law by hand, on
@@ -42,6 +50,11 @@ inline constexpr double kRichardsonResidualRatio = 0.25;
 /// plant step) against the composed loop's x_m; measured 5.6e-5 for the ramp at a 50 us step
 /// (first order in the step, x_0 being held), 1.3e-13 for the steps
 inline constexpr double kReferenceRelTol = 1e-4;
+
+// --- regression
+/// relative, on the golden metrics (tests/golden/scenario-metrics.json; counts are exact): the
+/// runs are deterministic, the margin only absorbs another compiler's rounding
+inline constexpr double kGoldenRelTol = 1e-6;
 
 // --- steady states against closed forms
 /// the ideal impedance's mean force over the last quarter of an inside phase against the springs

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages impctl needs to build and test, if any are missing.
 # As root it runs apt-get; as any other user it prints the one command to run and stops.
-# --fuzz: also what make fuzz needs (clang, libclang-rt-14-dev).
+# --fuzz: also what make fuzz needs (clang, libclang-rt-14-dev); --mutants: what make mutants needs (ccache).
 set -euo pipefail
 
 packages=(
@@ -16,9 +16,11 @@ packages=(
   chromium               # the report's headless-browser screenshot test (never skipped: tests/allowed-skips.txt)
 )
 
-# make fuzz also needs Clang's libFuzzer
+# make fuzz also needs Clang's libFuzzer; make mutants, ccache
 if [[ ${1:-} == --fuzz ]]; then
   packages+=(clang libclang-rt-14-dev)
+elif [[ ${1:-} == --mutants ]]; then
+  packages+=(ccache)
 fi
 
 missing=()

@@ -7,7 +7,7 @@
                                            each mutant apply it, rebuild, run the tests until the
                                            first failure, restore it. Exit 1 if any survives.
 
-The scratch build is Release at -O1, without the Python module and the benchmarks (what the mutants
+The scratch build is Release at -O1 through ccache, without the Python module and the benchmarks (what the mutants
 touch is C++ and its C++ tests, the CLI tests and the tools' tests). Results go to
 build/mutants/report.md and standard output; progress with the time left, estimated from the
 mutants so far, goes to standard error.
@@ -73,7 +73,9 @@ def copy_tree(dest):
     for rel in tracked_files():
         target = os.path.join(dest, rel)
         os.makedirs(os.path.dirname(target), exist_ok=True)
-        shutil.copy2(os.path.join(SRC, rel), target)
+        # new times, not the originals: an object built from a mutant of an interrupted run must
+        # never look newer than its restored source (ccache makes the full rebuild cheap)
+        shutil.copy(os.path.join(SRC, rel), target)
 
 
 def run(cmd, cwd, log):
@@ -89,12 +91,21 @@ def first_failure(log):
     return "?"
 
 
+# What a mutant rebuilds: the test executables and the command they run. The fuzz-corpus
+# replays and the examples are left out (they would rebuild the guarded controllers three times
+# more for each mutant, and the unit tests test the same code), and so are their tests.
+TARGETS = ["impctl_tests", "impctl_cli_tests", "impctl_no_allocation_tests", "impctl"]
+EXCLUDED_TESTS = "^(tools[.]mutants_apply|fuzz[.]replay[.].*|examples[.].*)$"
+
+
 def build_and_test(build, jobs, log_prefix):
-    if run(["cmake", "--build", build, "-j", str(jobs)], build, log_prefix + ".build.log") != 0:
+    if run(["cmake", "--build", build, "-j", str(jobs), "--target"] + TARGETS, build, log_prefix + ".build.log") != 0:
         return "build-failed"
-    # -j: parallel; --stop-on-failure: the first failing test kills the mutant
-    rc = run(["ctest", "--test-dir", build, "-j", str(jobs), "--stop-on-failure", "--timeout", "300"], build,
-             log_prefix + ".test.log")
+    # -j: parallel; --stop-on-failure: the first failing test kills the mutant. tools.mutants_apply
+    # is left out: in the scratch copy it fails for every mutant (its `find` is gone), which
+    # would count every mutant as caught
+    rc = run(["ctest", "--test-dir", build, "-j", str(jobs), "--stop-on-failure", "--timeout", "300",
+              "-E", EXCLUDED_TESTS], build, log_prefix + ".test.log")
     return "passed" if rc == 0 else "failed"
 
 
@@ -113,6 +124,8 @@ def main():
     if args.check:
         print(f"{len(mutants)} mutants, each applies exactly once")
         return 0
+    if shutil.which("ccache") is None:
+        fail("ccache is not installed (tools/ensure-deps.sh --mutants installs it)")
     if args.only:
         wanted = args.only.split(",")
         unknown = [w for w in wanted if w not in {m["name"] for m in mutants}]
@@ -127,8 +140,10 @@ def main():
     os.makedirs(logs, exist_ok=True)
     # -O1: each mutant is a rebuild, and -O1 compiles Eigen-heavy code about twice as fast as -O2;
     # the tests and their verdicts are the same
+    # ccache: restoring a mutated file brings back the baseline's objects from the cache, so each
+    # mutant costs one rebuild of what depends on its file, not two
     configure = ["cmake", "-S", src, "-B", build, "-DCMAKE_BUILD_TYPE=Release", "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG",
-                 "-DIMPCTL_BUILD_PYTHON=OFF", "-DIMPCTL_BUILD_BENCH=OFF"]
+                 "-DIMPCTL_BUILD_PYTHON=OFF", "-DIMPCTL_BUILD_BENCH=OFF", "-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"]
     if run(configure, src, os.path.join(logs, "configure.log")) != 0:
         fail(f"configure failed: {os.path.join(logs, 'configure.log')}")
     print("mutants: building and testing the unmutated tree", file=sys.stderr)

@@ -54,8 +54,6 @@ struct SimulationSettings {
   }
 };
 
-
-
 template <int Nq, int Nx>
 struct SimulationResult {
   std::vector<SimulationSample<Nq, Nx>> samples;
