@@ -131,7 +131,8 @@ def main():
         unknown = [w for w in wanted if w not in {m["name"] for m in mutants}]
         if unknown:
             fail(f"--only: unknown mutant(s) {', '.join(unknown)}; see {os.path.relpath(LIST, SRC)}")
-        mutants = [m for m in mutants if m["name"] in wanted]
+        by_name = {m["name"]: m for m in mutants}
+        mutants = [by_name[w] for w in wanted]  # in the order given
 
     src, build, logs = os.path.join(WORK, "src"), os.path.join(WORK, "build"), os.path.join(WORK, "logs")
     print(f"mutants: copying the tree to {os.path.relpath(src, SRC)}", file=sys.stderr)
