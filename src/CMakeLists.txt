@@ -12,6 +12,8 @@ add_library(impctl_core
   analysis1d/analysis.cpp
   param_error.cpp
   robot/planar_two_link.cpp
+  robot/planar_two_link_model.cpp
+  robot/task_axes.cpp
   sim/planar_scenario.cpp
 )
 add_library(impctl::core ALIAS impctl_core)

@@ -39,8 +39,15 @@ add_test(NAME docs.cited_files_exist COMMAND ${IMPCTL_PYTHON3} ${PROJECT_SOURCE_
 add_test(NAME docs.quoted_outputs_are_current
          COMMAND bash ${PROJECT_SOURCE_DIR}/tools/doc-outputs.sh --check $<TARGET_FILE:impctl>)
 
+# the robot models: closed forms, KDL and MuJoCo against each other and against calculus
+add_executable(impctl_robot_model_tests test_robot_models.cpp)
+target_link_libraries(impctl_robot_model_tests PRIVATE impctl::core impctl::kdl impctl::mujoco GTest::gtest_main impctl_warnings)
+target_compile_definitions(impctl_robot_model_tests PRIVATE IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(impctl_robot_model_tests DISCOVERY_TIMEOUT 60)
+
 add_executable(impctl_no_allocation_tests test_no_allocation.cpp)
-target_link_libraries(impctl_no_allocation_tests PRIVATE impctl::core GTest::gtest_main impctl_warnings)
+target_link_libraries(impctl_no_allocation_tests PRIVATE impctl::core impctl::kdl impctl::mujoco GTest::gtest_main impctl_warnings)
+target_compile_definitions(impctl_no_allocation_tests PRIVATE IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(impctl_no_allocation_tests DISCOVERY_TIMEOUT 60)
 
 if(IMPCTL_BUILD_PYTHON)

@@ -385,3 +385,95 @@ TEST_F(Cli, SimulateJsonEqualsTheGoldenMetrics) {
 }
 
 }  // namespace
+
+namespace {
+
+double largest(const nlohmann::json& a) {
+  if (a.is_number()) return std::abs(a.get<double>());
+  double m = 0.0;
+  for (const auto& x : a) m = std::max(m, largest(x));
+  return m;
+}
+
+double max_difference(const nlohmann::json& a, const nlohmann::json& b) {
+  if (a.is_number()) return std::abs(a.get<double>() - b.get<double>());
+  double m = 0.0;
+  EXPECT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) m = std::max(m, max_difference(a[i], b[i]));
+  return m;
+}
+
+}  // namespace
+
+TEST_F(Cli, RobotJsonOfTheUrdfAndTheMjcfAgree) {
+  const CliRun kdl = run("robot models/panda.urdf --tip panda_link8 --json");
+  const CliRun mj = run("robot models/panda.xml --site panda_link8 --json");
+  ASSERT_EQ(kdl.status, 0) << kdl.err;
+  ASSERT_EQ(mj.status, 0) << mj.err;
+  const auto a = nlohmann::json::parse(kdl.out), b = nlohmann::json::parse(mj.out);
+  EXPECT_EQ(a["schema"], "impctl.robot/1");
+  EXPECT_EQ(a["model"]["backend"], "kdl");
+  EXPECT_EQ(b["model"]["backend"], "mujoco");
+  ASSERT_EQ(a["joints"].size(), 7u);
+  for (std::size_t i = 0; i < 7; ++i) {
+    EXPECT_EQ(a["joints"][i]["name"], b["joints"][i]["name"]);
+    EXPECT_EQ(a["joints"][i]["position_min"], b["joints"][i]["position_min"]);
+    EXPECT_EQ(a["joints"][i]["effort_max"], b["joints"][i]["effort_max"]);
+  }
+  EXPECT_EQ(a["joints"][3]["position_max"], -0.0698);
+  EXPECT_TRUE(b["joints"][0]["velocity_max"].is_null());  // an MJCF has no velocity limits
+  EXPECT_DOUBLE_EQ(a["total_mass"].get<double>(), b["total_mass"].get<double>());
+  // the default configuration is mid-range, the same for both
+  EXPECT_EQ(a["q"], b["q"]);
+  EXPECT_LE(max_difference(a["p_WE"], b["p_WE"]), test::kModelAgreementTol);
+  EXPECT_LE(max_difference(a["J_WE"], b["J_WE"]), test::kModelAgreementTol);
+  // H and Lambda: MuJoCo's rebuilt inertias (tests/tolerances.hpp)
+  EXPECT_LE(max_difference(a["H"], b["H"]), test::kMujocoInertiaRelTol * largest(a["H"]));
+  EXPECT_EQ(a["task"]["axes"], "x,y,z");
+  ASSERT_FALSE(a["task"]["singular"].get<bool>());
+  EXPECT_LE(max_difference(a["task"]["lambda"], b["task"]["lambda"]),
+            test::kMujocoInertiaRelTol * largest(a["task"]["lambda"]));
+}
+
+TEST_F(Cli, RobotTwoLinkThreeWaysAgreeAndTheTextNamesTheTerms) {
+  const CliRun analytic = run("robot paper-two-link --at 0.3,1.2 --json");
+  const CliRun urdf = run("robot models/two_link.urdf --tip tip --at 0.3,1.2 --json");
+  ASSERT_EQ(analytic.status, 0) << analytic.err;
+  ASSERT_EQ(urdf.status, 0) << urdf.err;
+  const auto a = nlohmann::json::parse(analytic.out), b = nlohmann::json::parse(urdf.out);
+  EXPECT_EQ(a["task"]["axes"], "x,y");  // two joints: the planar task by default
+  EXPECT_LE(max_difference(a["task"]["lambda"], b["task"]["lambda"]),
+            test::kModelAgreementTol * largest(a["task"]["lambda"]));
+  const CliRun text = run("robot models/two_link.xml --site tip --at 0,0");
+  ASSERT_EQ(text.status, 0) << text.err;
+  for (const char* s : {"joint1", "joint2", "p_WE [m] = (0.7000, 0.0000, 0.0000)", "J_WE", "H [kg m^2]",
+                        "singular here"}) {
+    EXPECT_NE(text.out.find(s), std::string::npos) << s << "\n" << text.out;
+  }
+}
+
+TEST_F(Cli, RobotBadInputExitsTwoAndNamesTheField) {
+  const BadCase cases[] = {
+      {"robot models/panda.urdf", "--tip = (missing)"},
+      {"robot models/panda.urdf --tip nope", "--tip = nope: must name a link"},
+      {"robot models/panda.xml --site nope", "--site = nope: must name a site of models/panda.xml (its sites: panda_link8)"},
+      {"robot models/panda.xml --tip panda_link8", "--tip = panda_link8: is for a URDF"},
+      {"robot models/panda.urdf --tip panda_link8 --at 1,2", "--at = 1,2: must give 7 joint values"},
+      {"robot models/panda.urdf --tip panda_link8 --at 0,0,0,0.5,0,1,0", "--at[3] = 0.5: must lie within panda_joint4's"},
+      {"robot models/panda.urdf --tip panda_link8 --at 0,0,0,x,0,1,0", "--at[3] = x: must be a finite number"},
+      {"robot models/panda.urdf --tip panda_link8 --task x,q", "--task = x,q"},
+      {"robot models/panda.urdf --tip panda_link8 --gravity 1,2", "--gravity = 1,2"},
+      {"robot models/arm.stl", "model = models/arm.stl: must be a URDF (.urdf), an MJCF (.xml) or paper-two-link"},
+      {"robot /nonexistent/arm.urdf --tip t", "model = /nonexistent/arm.urdf: must be a readable file"},
+      {"robot /nonexistent/arm.xml --site s", "model = /nonexistent/arm.xml"},
+      {"robot models/panda.urdf --tip panda_link8 --armature 0.1,0.1", "--armature = 2 values: must give one value per moving joint (7)"},
+      {"robot models/panda.urdf --tip panda_link8 --armature 0.1,0.1,0.1,-1,0.1,0.1,0.1", "--armature[3] = -1"},
+      {"robot models/panda.xml --site panda_link8 --armature 0.1", "--armature = 1 values: is for a URDF"},
+  };
+  for (const auto& c : cases) {
+    const CliRun r = run(c.args);
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.field), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_TRUE(r.out.empty()) << c.args;
+  }
+}

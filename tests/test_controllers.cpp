@@ -130,7 +130,7 @@ TEST(Controllers, WithoutFeedforwardTheInnerLoopDropsQddotD) {
 // a user's own inner loop plugs in: here one that commands a constant torque
 class ConstantTorqueLoop final : public InnerLoop<2, 2> {
  public:
-  Eigen::Vector2d torque(const RobotModel<2, 2>&, const ControllerInput<2, 2>&,
+  Eigen::Vector2d torque(const FixedRobotModel<2, 2>&, const ControllerInput<2, 2>&,
                          const ControllerOutput<2, 2>&) const noexcept override {
     return {1.5, -2.5};
   }

@@ -44,7 +44,11 @@ inline void note_allocation() noexcept {
 #include "impctl/control/guarded_controller.hpp"
 #include "impctl/control/im_ic.hpp"
 #include "impctl/control/pb_ic.hpp"
+#include "impctl/kdl/kdl_robot_model.hpp"
+#include "impctl/mujoco/mujoco_robot_model.hpp"
 #include "impctl/robot/linear_axis.hpp"
+#include "impctl/robot/planar_two_link_model.hpp"
+#include "impctl/robot/task_space_inertia.hpp"
 #include "impctl/sim/planar_scenario.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -319,6 +323,41 @@ TEST(NoAllocation, OneJointControllersAndRobotModels) {
   EXPECT_EQ(scope.count(), 0);
   EXPECT_EQ(scope.eigen_refusals(), 0);
   EXPECT_TRUE(out.tau.allFinite() && sink.allFinite());
+}
+
+// The run-time-sized models: compute and compute_kinematics of the closed forms, KDL and MuJoCo
+// (the 7-joint Panda for both), and the task-space inertia, after make_data() and nothing else
+TEST(NoAllocation, RobotModelComputations) {
+  const std::string models = std::string(IMPCTL_SOURCE_DIR) + "/models/";
+  kdl::KdlLoadOptions k;
+  k.tip_link = "panda_link8";
+  auto kdl_panda = kdl::load_urdf(models + "panda.urdf", k);
+  mujoco::MujocoLoadOptions m;
+  m.site = "panda_link8";
+  auto mujoco_panda = mujoco::load_mjcf(models + "panda.xml", m);
+  ASSERT_TRUE(kdl_panda.ok() && mujoco_panda.ok());
+  const PlanarTwoLinkModel arm(PlanarScenario::paper_nominal().robot);
+  const RobotModel* robots[] = {&arm, kdl_panda.model.get(), mujoco_panda.model.get()};
+  std::vector<RobotData> datas;
+  for (const RobotModel* r : robots) datas.push_back(r->make_data());
+  double sink = 0.0;
+  CountAllocations scope;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const RobotModel& robot = *robots[i];
+    RobotData& d = datas[i];
+    const int n = robot.joint_count();
+    for (int k = 0; k < 50; ++k) {
+      // away from the stretched-out singularity of q = 0, where Lambda is unbounded
+      const JointVector q = JointVector::Constant(n, 0.4 + 0.01 * k), qdot = JointVector::Constant(n, 0.3);
+      robot.compute(q, qdot, d);
+      robot.compute_kinematics(q, d);
+      sink += d.H.sum() + d.h.sum() + d.J_WE.sum() + d.Jdot_qdot_WE.sum() + d.X_WE.translation().sum();
+      sink += task_space_inertia(d, n >= 3 ? TaskAxes::translation() : TaskAxes::planar_xy()).lambda.sum();
+    }
+  }
+  EXPECT_EQ(scope.count(), 0);
+  EXPECT_EQ(scope.eigen_refusals(), 0);
+  EXPECT_TRUE(std::isfinite(sink));
 }
 
 }  // namespace

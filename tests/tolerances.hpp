@@ -51,6 +51,21 @@ inline constexpr double kRichardsonResidualRatio = 0.25;
 /// (first order in the step, x_0 being held), 1.3e-13 for the steps
 inline constexpr double kReferenceRelTol = 1e-4;
 
+// --- robot models: two libraries, one arm
+/// absolute [m, rad, kg m^2, N m]: KDL, MuJoCo and the closed forms on the same arm, where each
+/// computes from the same numbers (the two-link arm; the Panda with diagonal inertias): a few
+/// hundred flops on values of O(1) to O(10), measured below 1e-14
+inline constexpr double kModelAgreementTol = 1e-12;
+/// relative to the largest entry: H and h of the Panda with its full (non-diagonal) link
+/// inertias. MuJoCo keeps an inertia as principal moments and axes, found by its iterative 3x3
+/// eigensolver, and rebuilds the tensor from them; the rebuilt tensor differs from the file's by
+/// ~1e-8 relative, so H and h do too (measured 4.0e-8 on H, 2.4e-9 on h, over 25 states). The diagonal-inertia Panda agrees to
+/// kModelAgreementTol, which shows the difference is that and nothing else
+inline constexpr double kMujocoInertiaRelTol = 1e-7;
+/// absolute: central differences at step 1e-6 against an analytic Jacobian or Jdot qdot
+/// (truncation ~1e-12 times the third derivative, roundoff ~1e-16 / 1e-6 = 1e-10 per entry)
+inline constexpr double kFiniteDifferenceTol = 1e-8;
+
 // --- regression
 /// relative, on the golden metrics (tests/golden/scenario-metrics.json; counts are exact): the
 /// runs are deterministic, the margin only absorbs another compiler's rounding

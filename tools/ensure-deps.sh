@@ -8,6 +8,8 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev          # core
   libyaml-cpp-dev        # adapters/yaml
+  liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev  # adapters/kdl (URDF robots)
+  libmujoco-dev          # adapters/mujoco (MJCF robots; Debian 12: MuJoCo 2.2.2)
   libcli11-dev nlohmann-json3-dev  # apps/impctl
   libgtest-dev           # tests
   libbenchmark-dev       # bench

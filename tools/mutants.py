@@ -94,7 +94,7 @@ def first_failure(log):
 # What a mutant rebuilds: the test executables and the command they run. The fuzz-corpus
 # replays and the examples are left out (they would rebuild the guarded controllers three times
 # more for each mutant, and the unit tests test the same code), and so are their tests.
-TARGETS = ["impctl_tests", "impctl_cli_tests", "impctl_no_allocation_tests", "impctl"]
+TARGETS = ["impctl_tests", "impctl_cli_tests", "impctl_no_allocation_tests", "impctl_robot_model_tests", "impctl"]
 EXCLUDED_TESTS = "^(tools[.]mutants_apply|fuzz[.]replay[.].*|examples[.].*)$"
 
 
@@ -137,6 +137,10 @@ def main():
     src, build, logs = os.path.join(WORK, "src"), os.path.join(WORK, "build"), os.path.join(WORK, "logs")
     print(f"mutants: copying the tree to {os.path.relpath(src, SRC)}", file=sys.stderr)
     copy_tree(src)
+    # a fresh build directory each run: an interrupted run can leave a half-linked executable
+    # behind that make then takes as up to date (ccache makes the rebuild cheap)
+    if os.path.isdir(build):
+        shutil.rmtree(build)
     os.makedirs(build, exist_ok=True)
     os.makedirs(logs, exist_ok=True)
     # -O1: each mutant is a rebuild, and -O1 compiles Eigen-heavy code about twice as fast as -O2;

@@ -5,6 +5,7 @@ add_executable(impctl
   analyze_command.cpp
   paper_command.cpp
   simulate_command.cpp
+  robot_command.cpp
   output.cpp
 )
-target_link_libraries(impctl PRIVATE impctl::core impctl::yaml impctl::json CLI11::CLI11 impctl_warnings)
+target_link_libraries(impctl PRIVATE impctl::core impctl::yaml impctl::json impctl::robot_files CLI11::CLI11 impctl_warnings)

@@ -40,3 +40,21 @@ struct SimulateOptions {
 int run_simulate(const SimulateOptions& options);
 
 }  // namespace impctl::app
+
+namespace impctl::app {
+
+struct RobotOptions {
+  std::string model;    ///< a .urdf, a .xml or paper-two-link
+  std::string tip;      ///< URDF tip link
+  std::string site;     ///< MJCF site
+  std::string base;     ///< URDF base link ("" : the root)
+  std::string at;       ///< "q1,...,qn" ("" : mid-range)
+  std::string task;     ///< "x,y,z" ("" : x,y,z, or x,y for fewer than 3 joints)
+  std::string gravity;  ///< "gx,gy,gz" ("" : the model's default)
+  std::string armature; ///< URDF: "a1,...,an" [kg m^2 or kg] ("" : none)
+  bool json = false;
+};
+
+int run_robot(const RobotOptions& options);
+
+}  // namespace impctl::app

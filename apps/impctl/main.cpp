@@ -52,12 +52,26 @@ int main(int argc, char** argv) {
   CLI::App* p = app.add_subcommand("paper", "The paper's printed 1-D numbers (Eqs. 11-15, 24, Table 1) beside impctl's");
   p->add_flag("--json", paper.json, "Print as JSON (schema impctl.paper/1)");
 
+  RobotOptions robot;
+  CLI::App* r = app.add_subcommand("robot", "A robot model (URDF, MJCF) as impctl reads it: joints, limits, masses, "
+                                            "and the pose, J, H and task-space inertia at a configuration");
+  r->add_option("model", robot.model, "A URDF (.urdf, through KDL), an MJCF (.xml, through MuJoCo) or paper-two-link")
+      ->required();
+  r->add_option("--tip", robot.tip, "URDF: the end-effector link (e.g. panda_link8)");
+  r->add_option("--site", robot.site, "MJCF: the end-effector site (e.g. panda_link8)");
+  r->add_option("--base", robot.base, "URDF: the base link (default: the root link)");
+  r->add_option("--at", robot.at, "The configuration q1,...,qn [rad or m] (default: the middle of each joint's range)");
+  r->add_option("--task", robot.task, "Task axes for Lambda, from x,y,z,rx,ry,rz (default: x,y,z; x,y for 2 joints)");
+  r->add_option("--gravity", robot.gravity, "gx,gy,gz [m/s^2] in the base frame (default: the MJCF's, or 0,0,-9.81)");
+  r->add_option("--armature", robot.armature, "URDF: rotor inertia per joint a1,...,an [kg m^2], added to H (a URDF has no field for it)");
+  r->add_flag("--json", robot.json, "Print as JSON (schema impctl.robot/1)");
+
   CLI::App* params = app.add_subcommand("parameters", "Every configurable value as Markdown: docs/parameters.md");
 
   // an unknown command gets a message that names it (CLI11 would only say one is required)
   if (argc > 1 && argv[1][0] != '-' && std::string(argv[1]) != "analyze" && std::string(argv[1]) != "paper" &&
-      std::string(argv[1]) != "simulate" && std::string(argv[1]) != "parameters") {
-    std::cerr << "impctl: error: unknown command '" << argv[1] << "': expected analyze, simulate, paper or parameters\n";
+      std::string(argv[1]) != "simulate" && std::string(argv[1]) != "parameters" && std::string(argv[1]) != "robot") {
+    std::cerr << "impctl: error: unknown command '" << argv[1] << "': expected analyze, simulate, paper, robot or parameters\n";
     return kExitBadInput;
   }
   try {
@@ -78,6 +92,7 @@ int main(int argc, char** argv) {
     if (a->parsed()) return run_analyze(analyze);
     if (p->parsed()) return run_paper(paper);
     if (sim->parsed()) return run_simulate(simulate);
+    if (r->parsed()) return run_robot(robot);
     if (params->parsed()) {
       std::cout << impctl::yaml::parameters_markdown();
       return kExitOk;

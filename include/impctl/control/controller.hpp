@@ -17,7 +17,7 @@
 #include "impctl/method.hpp"
 #include "impctl/numeric/matrix_checks.hpp"
 #include "impctl/param_error.hpp"
-#include "impctl/robot/robot_model.hpp"
+#include "impctl/robot/fixed_robot_model.hpp"
 
 namespace impctl {
 
@@ -136,7 +136,7 @@ template <int Nq, int Nx>
 class InnerLoop {
  public:
   virtual ~InnerLoop() = default;
-  virtual Eigen::Matrix<double, Nq, 1> torque(const RobotModel<Nq, Nx>& model, const ControllerInput<Nq, Nx>& in,
+  virtual Eigen::Matrix<double, Nq, 1> torque(const FixedRobotModel<Nq, Nx>& model, const ControllerInput<Nq, Nx>& in,
                                               const ControllerOutput<Nq, Nx>& ref) const noexcept = 0;
 };
 
@@ -147,7 +147,7 @@ class PdInverseDynamicsLoop final : public InnerLoop<Nq, Nx> {
   explicit PdInverseDynamicsLoop(const InnerLoopParams<Nq>& p) : p_(p) {}
   const InnerLoopParams<Nq>& params() const noexcept { return p_; }
 
-  Eigen::Matrix<double, Nq, 1> torque(const RobotModel<Nq, Nx>& model, const ControllerInput<Nq, Nx>& in,
+  Eigen::Matrix<double, Nq, 1> torque(const FixedRobotModel<Nq, Nx>& model, const ControllerInput<Nq, Nx>& in,
                                       const ControllerOutput<Nq, Nx>& ref) const noexcept override {
     const double a = p_.acceleration_feedforward ? 1.0 : 0.0;
     // tau = J^T F_int + h(q, qdot) + H(q) [a qddot_d + D (qdot_d - qdot) + P (q_d - q)]
@@ -168,7 +168,7 @@ namespace impctl {
 ///   q_d = L^-1(x_d) (near `seed`),  qdot_d = J(q_d)^-1 xdot_d,  qddot_d = J(q_d)^-1 [xddot_d - Jdot(q_d, qdot_d) qdot_d]
 /// Writes q_d, qdot_d, qddot_d, x_d, xdot_d and ik_status into `out`. Real-time safe: yes.
 template <int Nq, int Nx>
-void joint_reference(const RobotModel<Nq, Nx>& model, const Eigen::Matrix<double, Nx, 1>& x_d,
+void joint_reference(const FixedRobotModel<Nq, Nx>& model, const Eigen::Matrix<double, Nx, 1>& x_d,
                      const Eigen::Matrix<double, Nx, 1>& xdot_d, const Eigen::Matrix<double, Nx, 1>& xddot_d,
                      const Eigen::Matrix<double, Nq, 1>& seed, const JacobianDamping& jacobian_damping,
                      ControllerOutput<Nq, Nx>& out) noexcept {

@@ -20,7 +20,7 @@ class DynamicsBasedController final : public ImpedanceController<Nq, Nx> {
 
   /// `model` is the controller's belief about the robot (not the plant); all references must
   /// outlive the controller.
-  DynamicsBasedController(const RobotModel<Nq, Nx>& model, const ImpedanceModel<Nx>& impedance,
+  DynamicsBasedController(const FixedRobotModel<Nq, Nx>& model, const ImpedanceModel<Nx>& impedance,
                           const VirtualTrajectory<Nx>& trajectory, const JacobianDamping& jacobian_damping = {})
       : model_(model), impedance_(impedance), trajectory_(trajectory), jacobian_damping_(jacobian_damping) {}
 
@@ -46,7 +46,7 @@ class DynamicsBasedController final : public ImpedanceController<Nq, Nx> {
   }
 
  private:
-  const RobotModel<Nq, Nx>& model_;
+  const FixedRobotModel<Nq, Nx>& model_;
   const ImpedanceModel<Nx>& impedance_;
   const VirtualTrajectory<Nx>& trajectory_;
   JacobianDamping jacobian_damping_;

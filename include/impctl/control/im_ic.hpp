@@ -23,7 +23,7 @@ class InstantaneousModelController final : public ReferenceTrackingController<Nq
   using typename Base::Output;
 
   /// `instantaneous_model.step()` is Delta t.
-  InstantaneousModelController(const RobotModel<Nq, Nx>& model, const ImpedanceModel<Nx>& instantaneous_model,
+  InstantaneousModelController(const FixedRobotModel<Nq, Nx>& model, const ImpedanceModel<Nx>& instantaneous_model,
                                const VirtualTrajectory<Nx>& trajectory, const InnerLoop<Nq, Nx>& loop,
                                const JacobianDamping& jacobian_damping = {})
       : Base(model, instantaneous_model, trajectory, loop, jacobian_damping) {}

@@ -24,7 +24,7 @@ class PositionBasedController final : public ReferenceTrackingController<Nq, Nx>
   using typename Base::Output;
 
   /// `impedance.step()` is the control period: the model advances by it each update.
-  PositionBasedController(const RobotModel<Nq, Nx>& model, const ImpedanceModel<Nx>& impedance,
+  PositionBasedController(const FixedRobotModel<Nq, Nx>& model, const ImpedanceModel<Nx>& impedance,
                           const VirtualTrajectory<Nx>& trajectory, const InnerLoop<Nq, Nx>& loop,
                           const JacobianDamping& jacobian_damping = {})
       : Base(model, impedance, trajectory, loop, jacobian_damping) {}

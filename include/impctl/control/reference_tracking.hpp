@@ -19,7 +19,7 @@ class ReferenceTrackingController : public ImpedanceController<Nq, Nx> {
 
  protected:
   /// All references must outlive the controller. `model` is the controller's belief about the robot.
-  ReferenceTrackingController(const RobotModel<Nq, Nx>& model, const ImpedanceModel<Nx>& impedance,
+  ReferenceTrackingController(const FixedRobotModel<Nq, Nx>& model, const ImpedanceModel<Nx>& impedance,
                               const VirtualTrajectory<Nx>& trajectory, const InnerLoop<Nq, Nx>& loop,
                               const JacobianDamping& jacobian_damping)
       : model_(model), impedance_(impedance), trajectory_(trajectory), loop_(loop), jacobian_damping_(jacobian_damping) {}
@@ -31,7 +31,7 @@ class ReferenceTrackingController : public ImpedanceController<Nq, Nx> {
     out.tau = loop_.torque(model_, in, out);
   }
 
-  const RobotModel<Nq, Nx>& model_;
+  const FixedRobotModel<Nq, Nx>& model_;
   const ImpedanceModel<Nx>& impedance_;
   const VirtualTrajectory<Nx>& trajectory_;
   const InnerLoop<Nq, Nx>& loop_;

@@ -1,5 +1,10 @@
 #pragma once
-// What a controller needs of a robot: kinematics and dynamics, at fixed sizes.
+// What a controller needs of a robot: kinematics and dynamics, at sizes fixed at compile time.
+//
+// The interface the controllers, the simulation and the scenarios use today (the planar arm,
+// FixedRobotModel<2, 2>, and the 1-D plant). It is being replaced by the run-time-sized
+// RobotModel / RobotData of robot_model.hpp (docs/robots.md), which the URDF and MJCF models
+// implement; PlanarTwoLinkModel gives the planar arm in both.
 //
 //   x = L(q)                 forward kinematics, task-space position        (Nx x 1)
 //   xdot = J(q) qdot         J: task Jacobian                               (Nx x Nq)
@@ -48,7 +53,7 @@ struct DlsSettings {
 };
 
 template <int Nq, int Nx>
-class RobotModel {
+class FixedRobotModel {
  public:
   static constexpr int kJoints = Nq;
   static constexpr int kTaskDim = Nx;
@@ -57,7 +62,7 @@ class RobotModel {
   using Jacobian = Eigen::Matrix<double, Nx, Nq>;
   using JointMatrix = Eigen::Matrix<double, Nq, Nq>;
 
-  virtual ~RobotModel() = default;
+  virtual ~FixedRobotModel() = default;
 
   /// x = L(q) [m]
   virtual TaskVector forward_kinematics(const JointVector& q) const noexcept = 0;
@@ -79,7 +84,7 @@ class RobotModel {
   /// Damped least squares, q_{k+1} = q_k + J^T (J J^T + lambda^2 I)^-1 (x - L(q_k)), from `seed`
   /// until |x - L(q)| <= tolerance. Real-time safe: yes (bounded iterations, fixed sizes).
   IkResult<Nq> inverse_kinematics_dls(const TaskVector& x, const JointVector& seed, const DlsSettings& s) const noexcept {
-    const RobotModel& robot = *this;
+    const FixedRobotModel& robot = *this;
     IkResult<Nq> r;
     r.q = seed;
     Eigen::Matrix<double, Nx, 1> error = x - robot.forward_kinematics(r.q);

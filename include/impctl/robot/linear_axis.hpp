@@ -16,7 +16,7 @@
 #include <string>
 
 #include "impctl/param_error.hpp"
-#include "impctl/robot/robot_model.hpp"
+#include "impctl/robot/fixed_robot_model.hpp"
 
 namespace impctl {
 
@@ -36,7 +36,7 @@ struct LinearAxisParams {
   }
 };
 
-class LinearAxis final : public RobotModel<1, 1> {
+class LinearAxis final : public FixedRobotModel<1, 1> {
  public:
   /// Precondition: params.validate() is empty.
   explicit LinearAxis(const LinearAxisParams& params) : p_(params) {}

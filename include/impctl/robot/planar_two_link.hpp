@@ -18,7 +18,7 @@
 
 #include "impctl/param_error.hpp"
 #include "impctl/robot/inverse_kinematics.hpp"
-#include "impctl/robot/robot_model.hpp"
+#include "impctl/robot/fixed_robot_model.hpp"
 
 namespace impctl {
 
@@ -43,7 +43,7 @@ struct PlanarTwoLinkParams {
 
 enum class ElbowBranch { kUp, kDown };  ///< kUp: q2 <= 0 (elbow above the line base-tip for q1 > 0)
 
-class PlanarTwoLink final : public RobotModel<2, 2> {
+class PlanarTwoLink final : public FixedRobotModel<2, 2> {
  public:
   /// Precondition: params.validate() is empty.
   explicit PlanarTwoLink(const PlanarTwoLinkParams& params);
@@ -63,7 +63,7 @@ class PlanarTwoLink final : public RobotModel<2, 2> {
   /// The branch nearer to `reference` (the continuous choice for a moving target).
   IkResult<2> inverse_kinematics_near(const TaskVector& x, const JointVector& reference) const noexcept;
 
-  /// RobotModel's inverse: the analytic one, on the branch nearer to the seed.
+  /// FixedRobotModel's inverse: the analytic one, on the branch nearer to the seed.
   IkResult<2> inverse_kinematics(const TaskVector& x, const JointVector& seed) const noexcept override {
     return inverse_kinematics_near(x, seed);
   }

@@ -16,7 +16,7 @@
 #include "impctl/control/controller.hpp"
 #include "impctl/control/impedance_model.hpp"
 #include "impctl/control/virtual_trajectory.hpp"
-#include "impctl/robot/robot_model.hpp"
+#include "impctl/robot/fixed_robot_model.hpp"
 #include "impctl/sim/force_profile.hpp"
 #include "impctl/sim/force_sensor.hpp"
 #include "impctl/sim/run_metrics.hpp"
@@ -67,7 +67,7 @@ class Simulation {
   using TaskVector = Eigen::Matrix<double, Nx, 1>;
 
   /// `plant` is the true robot; the controller holds its own (estimated) model.
-  Simulation(const RobotModel<Nq, Nx>& plant, const Wall<Nx>& wall, const ImpedanceParams<Nx>& impedance,
+  Simulation(const FixedRobotModel<Nq, Nx>& plant, const Wall<Nx>& wall, const ImpedanceParams<Nx>& impedance,
              const VirtualTrajectory<Nx>& trajectory, const ForceSensorParams& sensor, const SimulationSettings& s,
              const SensorFaultParams<Nx>& fault = {})
       : plant_(plant), wall_(wall), impedance_(impedance, s.plant_step, IntegrationScheme::kExact),
@@ -230,7 +230,7 @@ class Simulation {
     xd += h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
   }
 
-  const RobotModel<Nq, Nx>& plant_;
+  const FixedRobotModel<Nq, Nx>& plant_;
   const Wall<Nx>& wall_;
   ImpedanceModel<Nx> impedance_;
   const VirtualTrajectory<Nx>& trajectory_;

@@ -1,0 +1,11 @@
+# impctl::mujoco: MJCF robot models through MuJoCo (Debian: libmujoco-dev, 2.2.2).
+# Debian's mujocoConfig.cmake names /usr/include/libqhull_r, which no -dev package of that
+# release installs; the header and the library are found directly instead.
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+find_library(MUJOCO_LIBRARY mujoco REQUIRED)
+
+add_library(impctl_mujoco src/mujoco_robot_model.cpp)
+add_library(impctl::mujoco ALIAS impctl_mujoco)
+target_include_directories(impctl_mujoco PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(impctl_mujoco SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
+target_link_libraries(impctl_mujoco PUBLIC impctl::core PRIVATE ${MUJOCO_LIBRARY} impctl_warnings)

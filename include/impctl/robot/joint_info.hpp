@@ -1,0 +1,35 @@
+#pragma once
+// What a robot model says about its joints and bodies: names, types, limits, masses. Read when a
+// model is loaded (from a URDF's <limit>, an MJCF's range and actuator limits, or the analytic
+// arm's parameters); plain data, not on the real-time path.
+
+#include <Eigen/Core>
+#include <limits>
+#include <string>
+
+namespace impctl {
+
+enum class JointType { kRevolute, kPrismatic };
+
+constexpr const char* joint_type_name(JointType t) {
+  return t == JointType::kRevolute ? "revolute" : "prismatic";
+}
+
+struct JointInfo {
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::string name;
+  JointType type = JointType::kRevolute;
+  double position_min = -kInf;  ///< [rad] or [m]; -inf: unlimited (a continuous joint)
+  double position_max = kInf;   ///< [rad] or [m]
+  double velocity_max = kInf;   ///< [rad/s] or [m/s]; inf: not given
+  double effort_max = kInf;     ///< [N m] or [N]; inf: not given
+};
+
+/// A body that moves with the joints (the fixed base is not one).
+struct BodyInfo {
+  std::string name;
+  double mass = 0.0;                                     ///< [kg]
+  Eigen::Vector3d com_B = Eigen::Vector3d::Zero();       ///< centre of mass in the body's frame [m]
+};
+
+}  // namespace impctl

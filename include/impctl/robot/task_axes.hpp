@@ -1,0 +1,87 @@
+#pragma once
+// Which components of the end effector's spatial motion a task controls.
+//
+// The six axes are those of V_WE = [v; w]: x, y, z (translation along W's axes) and rx, ry, rz
+// (rotation about them). A task is an ordered selection of them: the paper's planar task is
+// {x, y}, a 3-D contact task {x, y, z}, a full 6-D task all six. J_task = S J_WE and
+// Jdot_qdot_task = S Jdot_qdot_WE, with S the selection's rows of the 6 x 6 identity; the
+// task's position coordinates are the selected components of p_WE (translation only: the
+// orientation's coordinates, a rotation vector, come with 6-D impedance).
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "impctl/robot/joint_space.hpp"
+
+namespace impctl {
+
+enum class TaskAxis : std::uint8_t { kX = 0, kY, kZ, kRx, kRy, kRz };
+
+constexpr const char* task_axis_name(TaskAxis a) {
+  constexpr std::array<const char*, 6> names{"x", "y", "z", "rx", "ry", "rz"};
+  return names[static_cast<int>(a)];
+}
+
+/// Task-space vectors and Jacobians: at most 6 rows.
+using TaskVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, 6, 1>;
+using TaskMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, 6, 6>;
+using TaskJacobian = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, 6, kMaxJoints>;
+
+class TaskAxes {
+ public:
+  /// {x, y}: the paper's planar task
+  static TaskAxes planar_xy() { return TaskAxes({TaskAxis::kX, TaskAxis::kY}); }
+  /// {x, y, z}
+  static TaskAxes translation() { return TaskAxes({TaskAxis::kX, TaskAxis::kY, TaskAxis::kZ}); }
+  static TaskAxes all() {
+    return TaskAxes({TaskAxis::kX, TaskAxis::kY, TaskAxis::kZ, TaskAxis::kRx, TaskAxis::kRy, TaskAxis::kRz});
+  }
+  /// "x,y" or "x,y,z,rx,ry,rz": each axis at most once, in any order; nullopt if not that
+  static std::optional<TaskAxes> parse(std::string_view text);
+
+  int size() const noexcept { return size_; }
+  TaskAxis axis(int i) const noexcept { return axes_[static_cast<std::size_t>(i)]; }
+  /// the row of V_WE that task coordinate i is
+  int row(int i) const noexcept { return static_cast<int>(axes_[static_cast<std::size_t>(i)]); }
+  bool translational_only() const noexcept;
+  /// "x,y"
+  std::string to_string() const;
+
+  /// S V: the selected components of a spatial vector
+  TaskVector select(const SpatialVector& v) const noexcept {
+    TaskVector out(size_);
+    for (int i = 0; i < size_; ++i) out(i) = v(row(i));
+    return out;
+  }
+  /// S p: the selected components of a position (translational tasks only)
+  TaskVector select_position(const Eigen::Vector3d& p) const noexcept {
+    TaskVector out(size_);
+    for (int i = 0; i < size_; ++i) out(i) = row(i) < 3 ? p(row(i)) : 0.0;
+    return out;
+  }
+  /// S J: the selected rows of a spatial Jacobian
+  TaskJacobian select_rows(const SpatialJacobian& j) const noexcept {
+    TaskJacobian out(size_, j.cols());
+    for (int i = 0; i < size_; ++i) out.row(i) = j.row(row(i));
+    return out;
+  }
+
+  friend bool operator==(const TaskAxes& a, const TaskAxes& b) noexcept {
+    return a.size_ == b.size_ && a.axes_ == b.axes_;
+  }
+
+ private:
+  template <std::size_t N>
+  explicit TaskAxes(const TaskAxis (&axes)[N]) : size_(static_cast<int>(N)) {
+    for (std::size_t i = 0; i < N; ++i) axes_[i] = axes[i];
+  }
+  TaskAxes() = default;
+  std::array<TaskAxis, 6> axes_{};
+  int size_ = 0;
+};
+
+}  // namespace impctl

@@ -1,0 +1,577 @@
+// The robot models checked against each other and against calculus.
+//
+// Three implementations of the same equations: the planar arm's closed forms
+// (PlanarTwoLinkModel), Orocos KDL on a URDF (impctl::kdl) and MuJoCo on an MJCF
+// (impctl::mujoco). On the paper's two-link arm all three must agree; on the 7-joint Panda, KDL
+// and MuJoCo. Independently of any library: J against finite differences of the pose, Jdot qdot
+// against finite differences of J, H symmetric positive definite, and the Coriolis terms against
+// H through the power balance qdot^T h = 1/2 qdot^T Hdot qdot (no gravity). Then the pitfalls
+// docs/robots.md lists (armature, the root link, the segment number) and the loaders' errors.
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <memory>
+#include <random>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include "impctl/kdl/kdl_robot_model.hpp"
+#include "impctl/mujoco/mujoco_robot_model.hpp"
+#include "impctl/robot/planar_two_link_model.hpp"
+#include "impctl/robot/task_axes.hpp"
+#include "impctl/robot/task_space_inertia.hpp"
+#include "tolerances.hpp"
+
+namespace impctl {
+namespace {
+
+using test::kFiniteDifferenceTol;
+using test::kModelAgreementTol;
+using test::kMujocoInertiaRelTol;
+
+std::string model_path(const std::string& name) { return std::string(IMPCTL_SOURCE_DIR) + "/models/" + name; }
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const std::string path = testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::unique_ptr<RobotModel> kdl_model(const std::string& urdf_path, const std::string& tip,
+                                      std::optional<Eigen::Vector3d> gravity = std::nullopt,
+                                      std::vector<double> armature = {}) {
+  kdl::KdlLoadOptions o;
+  o.tip_link = tip;
+  o.gravity_W = gravity;
+  o.armature = std::move(armature);
+  auto r = kdl::load_urdf(urdf_path, o);
+  for (const auto& e : r.errors) ADD_FAILURE() << e.message();
+  return std::move(r.model);
+}
+
+std::unique_ptr<RobotModel> mujoco_model(const std::string& mjcf_path, const std::string& site,
+                                         std::optional<Eigen::Vector3d> gravity = std::nullopt) {
+  mujoco::MujocoLoadOptions o;
+  o.site = site;
+  o.gravity_W = gravity;
+  auto r = mujoco::load_mjcf(mjcf_path, o);
+  for (const auto& e : r.errors) ADD_FAILURE() << e.message();
+  return std::move(r.model);
+}
+
+struct State {
+  JointVector q, qdot;
+};
+
+/// seeded: q uniform within the joint limits (or [-pi, pi] where unlimited), qdot in [-2, 2]
+std::vector<State> random_states(const RobotModel& model, int count, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::vector<State> out;
+  for (int k = 0; k < count; ++k) {
+    State s{JointVector(model.joint_count()), JointVector(model.joint_count())};
+    for (int i = 0; i < model.joint_count(); ++i) {
+      const JointInfo& j = model.joints()[static_cast<std::size_t>(i)];
+      const double lo = std::isfinite(j.position_min) ? j.position_min : -M_PI;
+      const double hi = std::isfinite(j.position_max) ? j.position_max : M_PI;
+      s.q(i) = std::uniform_real_distribution<double>(lo, hi)(rng);
+      s.qdot(i) = std::uniform_real_distribution<double>(-2.0, 2.0)(rng);
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+double max_abs(const Eigen::MatrixXd& m) { return m.cwiseAbs().maxCoeff(); }
+
+/// every term of two datas, absolute tolerances for kinematics and for dynamics
+void expect_same_terms(const RobotData& a, const RobotData& b, double kinematics_tol, double dynamics_rel_tol,
+                       const std::string& what) {
+  EXPECT_LE(max_abs(a.X_WE.translation() - b.X_WE.translation()), kinematics_tol) << what << ": p_WE";
+  EXPECT_LE(max_abs(a.X_WE.linear() - b.X_WE.linear()), kinematics_tol) << what << ": R_WE";
+  EXPECT_LE(max_abs(a.J_WE - b.J_WE), kinematics_tol) << what << ": J_WE";
+  EXPECT_LE(max_abs(a.V_WE - b.V_WE), kinematics_tol) << what << ": V_WE";
+  EXPECT_LE(max_abs(a.Jdot_qdot_WE - b.Jdot_qdot_WE), kinematics_tol) << what << ": Jdot qdot";
+  EXPECT_LE(max_abs(a.H - b.H), dynamics_rel_tol * std::max(1.0, max_abs(a.H))) << what << ": H";
+  EXPECT_LE(max_abs(a.h - b.h), dynamics_rel_tol * std::max(1.0, max_abs(a.h))) << what << ": h";
+}
+
+void expect_models_agree(const RobotModel& a, const RobotModel& b, int states, double kinematics_tol,
+                         double dynamics_rel_tol) {
+  ASSERT_EQ(a.joint_count(), b.joint_count());
+  RobotData da = a.make_data(), db = b.make_data();
+  int k = 0;
+  // the largest differences seen, printed: the numbers docs/robots.md quotes
+  double kinematics = 0.0, inertia = 0.0, bias = 0.0;
+  for (const State& s : random_states(a, states, 20261213)) {
+    a.compute(s.q, s.qdot, da);
+    b.compute(s.q, s.qdot, db);
+    expect_same_terms(da, db, kinematics_tol, dynamics_rel_tol,
+                      a.source() + " vs " + b.source() + ", state " + std::to_string(k++));
+    kinematics = std::max({kinematics, max_abs(da.X_WE.matrix() - db.X_WE.matrix()), max_abs(da.J_WE - db.J_WE),
+                           max_abs(da.Jdot_qdot_WE - db.Jdot_qdot_WE)});
+    inertia = std::max(inertia, max_abs(da.H - db.H) / max_abs(da.H));
+    bias = std::max(bias, max_abs(da.h - db.h) / std::max(1.0, max_abs(da.h)));
+  }
+  std::printf("%s vs %s over %d states: pose, J, Jdot qdot within %.1e; H within %.1e, h within %.1e relative\n",
+              a.source().c_str(), b.source().c_str(), states, kinematics, inertia, bias);
+}
+
+PlanarTwoLinkParams paper_arm(double gravity_y = 0.0) {
+  PlanarTwoLinkParams p;  // the defaults are the paper's arm (0.4 m, 0.3 m, 8 kg, 5 kg, 4 kg)
+  p.gravity = Eigen::Vector2d(0.0, gravity_y);
+  return p;
+}
+
+// --- three implementations agree
+
+TEST(RobotModels, TwoLinkClosedFormsKdlAndMujocoAgree) {
+  const PlanarTwoLinkModel analytic(paper_arm());
+  const auto kdl = kdl_model(model_path("two_link.urdf"), "tip");
+  const auto mj = mujoco_model(model_path("two_link.xml"), "tip");
+  ASSERT_TRUE(kdl && mj);
+  expect_models_agree(analytic, *kdl, 25, kModelAgreementTol, kModelAgreementTol);
+  expect_models_agree(analytic, *mj, 25, kModelAgreementTol, kModelAgreementTol);
+}
+
+TEST(RobotModels, TwoLinkAgreesWithGravityInThePlane) {
+  // the arm standing in a vertical plane: gravity along -y, where it loads the joints
+  const PlanarTwoLinkModel analytic(paper_arm(-9.81));
+  const auto kdl = kdl_model(model_path("two_link.urdf"), "tip", Eigen::Vector3d(0.0, -9.81, 0.0));
+  const auto mj = mujoco_model(model_path("two_link.xml"), "tip", Eigen::Vector3d(0.0, -9.81, 0.0));
+  ASSERT_TRUE(kdl && mj);
+  expect_models_agree(analytic, *kdl, 25, kModelAgreementTol, kModelAgreementTol);
+  expect_models_agree(analytic, *mj, 25, kModelAgreementTol, kModelAgreementTol);
+  // and gravity does load them: h(q, 0) is not zero
+  RobotData d = analytic.make_data();
+  analytic.compute(JointVector::Zero(2), JointVector::Zero(2), d);
+  EXPECT_GT(d.h.norm(), 10.0);
+}
+
+TEST(RobotModels, PandaKdlAndMujocoAgree) {
+  const auto kdl = kdl_model(model_path("panda.urdf"), "panda_link8");
+  const auto mj = mujoco_model(model_path("panda.xml"), "panda_link8");
+  ASSERT_TRUE(kdl && mj);
+  EXPECT_EQ(kdl->joint_count(), 7);
+  expect_models_agree(*kdl, *mj, 25, kModelAgreementTol, kMujocoInertiaRelTol);
+}
+
+/// the Panda with its link inertias' off-diagonal terms set to zero, as URDF and MJCF
+std::pair<std::string, std::string> diagonal_inertia_panda() {
+  std::string urdf = std::regex_replace(read_text(model_path("panda.urdf")),
+                                        std::regex(R"#(ixy="[^"]*" ixz="[^"]*" iyz="[^"]*")#"), R"(ixy="0" ixz="0" iyz="0")");
+  std::string mjcf = std::regex_replace(read_text(model_path("panda.xml")),
+                                        std::regex(R"#(fullinertia="(\S+) (\S+) (\S+) \S+ \S+ \S+")#"),
+                                        R"(fullinertia="$1 $2 $3 0 0 0")");
+  return {write_temp("panda_diagonal.urdf", urdf), write_temp("panda_diagonal.xml", mjcf)};
+}
+
+TEST(RobotModels, PandaWithDiagonalInertiasAgreesToRoundoff) {
+  // where KDL and MuJoCo differ on the Panda (kMujocoInertiaRelTol), the reason is MuJoCo's
+  // rebuilt inertia tensors: with diagonal ones (nothing to diagonalise) they agree to roundoff
+  const auto [urdf, mjcf] = diagonal_inertia_panda();
+  const auto kdl = kdl_model(urdf, "panda_link8");
+  const auto mj = mujoco_model(mjcf, "panda_link8");
+  ASSERT_TRUE(kdl && mj);
+  expect_models_agree(*kdl, *mj, 25, kModelAgreementTol, kModelAgreementTol);
+}
+
+TEST(RobotModels, PandaFlangeAtZeroIsWhereTheDrawingsPutIt) {
+  // q = 0: the arm upright; the flange at x = a4 + a7... = 0.088 m, z = 0.333 + 0.316 + 0.384 - 0.107 m
+  // (Franka's kinematic table: d1, d3, d5, the flange offset pointing down after joint 7)
+  for (const auto& model : {kdl_model(model_path("panda.urdf"), "panda_link8"), mujoco_model(model_path("panda.xml"), "panda_link8")}) {
+    ASSERT_TRUE(model);
+    RobotData d = model->make_data();
+    model->compute_kinematics(JointVector::Zero(7), d);
+    EXPECT_NEAR(d.X_WE.translation().x(), 0.088, 1e-12);
+    EXPECT_NEAR(d.X_WE.translation().y(), 0.0, 1e-12);
+    EXPECT_NEAR(d.X_WE.translation().z(), 0.926, 1e-12);
+    // the flange's z axis points down
+    EXPECT_NEAR(d.X_WE.linear()(2, 2), -1.0, 1e-12);
+  }
+}
+
+/// a hinge about z, a slide along the turning x axis, a hinge about y: as URDF and MJCF. The
+/// prismatic branches of both adapters, which the Panda and the two-link arm do not reach; the
+/// slide's axis turns with the first hinge, so its Jdot qdot term is not zero
+std::pair<std::string, std::string> slide_and_hinges() {
+  const std::string urdf = R"(<robot name="slide_arm"><link name="base"/>
+    <joint name="shoulder" type="revolute"><parent link="base"/><child link="upper"/><origin xyz="0 0 0.1"/>
+      <axis xyz="0 0 1"/><limit lower="-3" upper="3" effort="50" velocity="2"/></joint>
+    <link name="upper"><inertial><origin xyz="0.05 0.02 0"/><mass value="2"/>
+      <inertia ixx="0.02" iyy="0.03" izz="0.04" ixy="0.001" ixz="0" iyz="0.002"/></inertial></link>
+    <joint name="slide" type="prismatic"><parent link="upper"/><child link="carriage"/><origin xyz="0.1 0 0.05"/>
+      <axis xyz="1 0 0"/><limit lower="-0.05" upper="0.4" effort="200" velocity="1"/></joint>
+    <link name="carriage"><inertial><origin xyz="0.15 0 0"/><mass value="3"/>
+      <inertia ixx="0.002" iyy="0.015" izz="0.015" ixy="0" ixz="0" iyz="0"/></inertial></link>
+    <joint name="elbow" type="revolute"><parent link="carriage"/><child link="fore"/><origin xyz="0.3 0 0"/>
+      <axis xyz="0 1 0"/><limit lower="-3" upper="3" effort="30" velocity="2"/></joint>
+    <link name="fore"><inertial><origin xyz="0.1 0 0.01"/><mass value="1"/>
+      <inertia ixx="0.001" iyy="0.004" izz="0.004" ixy="0" ixz="0" iyz="0"/></inertial></link>
+    <joint name="flange" type="fixed"><parent link="fore"/><child link="tool"/><origin xyz="0.2 0 0"/></joint>
+    <link name="tool"/></robot>)";
+  const std::string mjcf = R"(<mujoco><compiler inertiafromgeom="false"/><worldbody>
+    <body name="upper" pos="0 0 0.1"><joint name="shoulder" type="hinge" axis="0 0 1" range="-3 3" limited="true"/>
+      <inertial pos="0.05 0.02 0" mass="2" fullinertia="0.02 0.03 0.04 0.001 0 0.002"/>
+      <body name="carriage" pos="0.1 0 0.05"><joint name="slide" type="slide" axis="1 0 0" range="-0.05 0.4" limited="true"/>
+        <inertial pos="0.15 0 0" mass="3" diaginertia="0.002 0.015 0.015"/>
+        <body name="fore" pos="0.3 0 0"><joint name="elbow" type="hinge" axis="0 1 0" range="-3 3" limited="true"/>
+          <inertial pos="0.1 0 0.01" mass="1" diaginertia="0.001 0.004 0.004"/>
+          <site name="tool" pos="0.2 0 0"/></body></body></body></worldbody></mujoco>)";
+  return {write_temp("slide_arm.urdf", urdf), write_temp("slide_arm.xml", mjcf)};
+}
+
+TEST(RobotModels, ASlideJointUnderTwoHingesAgrees) {
+  const auto [urdf, mjcf] = slide_and_hinges();
+  const auto kdl = kdl_model(urdf, "tool");
+  const auto mj = mujoco_model(mjcf, "tool");
+  ASSERT_TRUE(kdl && mj);
+  EXPECT_EQ(kdl->joints()[1].type, JointType::kPrismatic);
+  EXPECT_EQ(mj->joints()[1].type, JointType::kPrismatic);
+  EXPECT_EQ(mj->joints()[2].type, JointType::kRevolute);
+  expect_models_agree(*kdl, *mj, 25, kModelAgreementTol, kMujocoInertiaRelTol);
+}
+
+// --- calculus, for every model
+
+struct NamedModel {
+  std::string name;
+  std::shared_ptr<RobotModel> model;
+};
+
+std::vector<NamedModel> all_models() {
+  return {{"analytic two-link", std::make_shared<PlanarTwoLinkModel>(paper_arm(-9.81))},
+          {"KDL two-link", kdl_model(model_path("two_link.urdf"), "tip")},
+          {"MuJoCo two-link", mujoco_model(model_path("two_link.xml"), "tip")},
+          {"KDL Panda", kdl_model(model_path("panda.urdf"), "panda_link8")},
+          {"MuJoCo Panda", mujoco_model(model_path("panda.xml"), "panda_link8")},
+          {"KDL slide arm", kdl_model(slide_and_hinges().first, "tool")},
+          {"MuJoCo slide arm", mujoco_model(slide_and_hinges().second, "tool")}};
+}
+
+/// the rotation vector of R (log map), for the finite differences of the orientation
+Eigen::Vector3d rotation_vector(const Eigen::Matrix3d& r) {
+  const Eigen::AngleAxisd aa(r);
+  return aa.angle() * aa.axis();
+}
+
+TEST(RobotModels, JacobianIsTheDerivativeOfThePose) {
+  const double step = 1e-6;
+  for (const NamedModel& m : all_models()) {
+    ASSERT_TRUE(m.model) << m.name;
+    RobotData d = m.model->make_data(), plus = m.model->make_data(), minus = m.model->make_data();
+    for (const State& s : random_states(*m.model, 5, 7)) {
+      m.model->compute_kinematics(s.q, d);
+      for (int i = 0; i < m.model->joint_count(); ++i) {
+        JointVector qp = s.q, qm = s.q;
+        qp(i) += step;
+        qm(i) -= step;
+        m.model->compute_kinematics(qp, plus);
+        m.model->compute_kinematics(qm, minus);
+        const Eigen::Vector3d v = (plus.X_WE.translation() - minus.X_WE.translation()) / (2.0 * step);
+        // R(q + h) R(q - h)^T = exp([w] 2h): the angular velocity column, in W
+        const Eigen::Vector3d w = rotation_vector(plus.X_WE.linear() * minus.X_WE.linear().transpose()) / (2.0 * step);
+        EXPECT_LE((v - d.J_WE.col(i).head<3>()).cwiseAbs().maxCoeff(), kFiniteDifferenceTol) << m.name << " joint " << i;
+        EXPECT_LE((w - d.J_WE.col(i).tail<3>()).cwiseAbs().maxCoeff(), kFiniteDifferenceTol) << m.name << " joint " << i;
+      }
+    }
+  }
+}
+
+TEST(RobotModels, JdotQdotIsTheJacobiansRateAlongQdot) {
+  // d/dt J(q(t)) qdot at t = 0 for q(t) = q + t qdot: central differences of J along qdot
+  const double step = 1e-6;
+  for (const NamedModel& m : all_models()) {
+    ASSERT_TRUE(m.model) << m.name;
+    RobotData d = m.model->make_data(), plus = m.model->make_data(), minus = m.model->make_data();
+    for (const State& s : random_states(*m.model, 5, 11)) {
+      m.model->compute(s.q, s.qdot, d);
+      m.model->compute_kinematics(s.q + step * s.qdot, plus);
+      m.model->compute_kinematics(s.q - step * s.qdot, minus);
+      const SpatialVector fd = (plus.J_WE - minus.J_WE) / (2.0 * step) * s.qdot;
+      EXPECT_LE((fd - d.Jdot_qdot_WE).cwiseAbs().maxCoeff(), kFiniteDifferenceTol) << m.name;
+      EXPECT_GT(d.Jdot_qdot_WE.norm(), 1e-3) << m.name << ": a moving arm has a velocity-dependent acceleration";
+    }
+  }
+}
+
+TEST(RobotModels, InertiaIsSymmetricPositiveDefinite) {
+  for (const NamedModel& m : all_models()) {
+    ASSERT_TRUE(m.model) << m.name;
+    RobotData d = m.model->make_data();
+    for (const State& s : random_states(*m.model, 10, 3)) {
+      m.model->compute(s.q, s.qdot, d);
+      EXPECT_LE(max_abs(d.H - d.H.transpose()), kModelAgreementTol) << m.name;
+      EXPECT_EQ(Eigen::LLT<JointMatrix>(d.H).info(), Eigen::Success) << m.name;
+    }
+  }
+}
+
+TEST(RobotModels, CoriolisTermsDoNoWork) {
+  // with no gravity, H qddot + C qdot = tau and Hdot - 2C skew-symmetric give the power balance
+  // qdot^T h(q, qdot) = 1/2 qdot^T Hdot qdot; Hdot by central differences along qdot. This ties h
+  // to H without either library's Coriolis code.
+  const double step = 1e-6;
+  const Eigen::Vector3d none = Eigen::Vector3d::Zero();
+  const std::vector<NamedModel> models = {
+      {"analytic two-link", std::make_shared<PlanarTwoLinkModel>(paper_arm())},
+      {"KDL Panda", kdl_model(model_path("panda.urdf"), "panda_link8", none)},
+      {"MuJoCo Panda", mujoco_model(model_path("panda.xml"), "panda_link8", none)}};
+  for (const NamedModel& m : models) {
+    ASSERT_TRUE(m.model) << m.name;
+    RobotData d = m.model->make_data(), plus = m.model->make_data(), minus = m.model->make_data();
+    for (const State& s : random_states(*m.model, 5, 5)) {
+      m.model->compute(s.q, s.qdot, d);
+      m.model->compute(s.q + step * s.qdot, s.qdot, plus);
+      m.model->compute(s.q - step * s.qdot, s.qdot, minus);
+      const JointMatrix h_dot = (plus.H - minus.H) / (2.0 * step);
+      const double power = s.qdot.dot(d.h), balance = 0.5 * s.qdot.dot(h_dot * s.qdot);
+      EXPECT_NEAR(power, balance, kFiniteDifferenceTol * std::max(1.0, std::abs(balance))) << m.name;
+      EXPECT_GT(std::abs(power) + std::abs(d.h.norm()), 1e-3) << m.name << ": the terms are not all zero";
+    }
+  }
+}
+
+// --- the pitfalls of docs/robots.md
+
+TEST(KdlPitfalls, ArmatureIsNotInAUrdf) {
+  // an MJCF's joint armature enters MuJoCo's H; a URDF has no field for it, so KDL's H lacks it
+  // until the loader is told (KdlLoadOptions::armature)
+  const std::string mjcf = std::regex_replace(read_text(model_path("panda.xml")), std::regex("<joint "), R"(<joint armature="0.1" )");
+  const auto mj = mujoco_model(write_temp("panda_armature.xml", mjcf), "panda_link8");
+  const auto bare = kdl_model(model_path("panda.urdf"), "panda_link8");
+  const auto with = kdl_model(model_path("panda.urdf"), "panda_link8", std::nullopt, std::vector<double>(7, 0.1));
+  ASSERT_TRUE(mj && bare && with);
+  RobotData dm = mj->make_data(), db = bare->make_data(), dw = with->make_data();
+  for (const State& s : random_states(*mj, 5, 17)) {
+    mj->compute(s.q, s.qdot, dm);
+    bare->compute(s.q, s.qdot, db);
+    with->compute(s.q, s.qdot, dw);
+    EXPECT_NEAR(max_abs(dm.H - db.H - 0.1 * JointMatrix::Identity(7, 7)), 0.0, kMujocoInertiaRelTol * max_abs(dm.H));
+    EXPECT_LE(max_abs(dm.H - dw.H), kMujocoInertiaRelTol * max_abs(dm.H));
+  }
+}
+
+TEST(KdlPitfalls, TheBaseLinksInertiaDoesNotEnter) {
+  // kdl_parser drops the root link's inertia; for a fixed base that is right (it never moves):
+  // a heavy base changes nothing
+  const std::string heavy = std::regex_replace(
+      read_text(model_path("panda.urdf")), std::regex(R"(<link name="panda_link0"/>)"),
+      R"(<link name="panda_link0"><inertial><origin xyz="0.1 0 0.05" rpy="0 0 0"/><mass value="50"/>)"
+      R"(<inertia ixx="2" iyy="2" izz="2" ixy="0" ixz="0" iyz="0"/></inertial></link>)");
+  const auto a = kdl_model(model_path("panda.urdf"), "panda_link8");
+  const auto b = kdl_model(write_temp("panda_heavy_base.urdf", heavy), "panda_link8");
+  ASSERT_TRUE(a && b);
+  expect_models_agree(*a, *b, 5, 0.0, 0.0);
+}
+
+TEST(KdlPitfalls, TheTipIsTheWholeChain) {
+  // the solvers run to the last segment (segment number -1), the fixed flange included: the
+  // flange's Jacobian is link 7's shifted by the 0.107 m offset, J_v8 = J_v7 - [p_8 - p_7]x J_w
+  const auto link7 = kdl_model(model_path("panda.urdf"), "panda_link7");
+  const auto link8 = kdl_model(model_path("panda.urdf"), "panda_link8");
+  ASSERT_TRUE(link7 && link8);
+  RobotData d7 = link7->make_data(), d8 = link8->make_data();
+  for (const State& s : random_states(*link7, 5, 23)) {
+    link7->compute_kinematics(s.q, d7);
+    link8->compute_kinematics(s.q, d8);
+    const Eigen::Vector3d r = d8.X_WE.translation() - d7.X_WE.translation();
+    EXPECT_NEAR(r.norm(), 0.107, kModelAgreementTol);
+    for (int i = 0; i < 7; ++i) {
+      const Eigen::Vector3d w = d7.J_WE.col(i).tail<3>();
+      const Eigen::Vector3d expected = d7.J_WE.col(i).head<3>() + w.cross(r);
+      EXPECT_LE((d8.J_WE.col(i).head<3>() - expected).cwiseAbs().maxCoeff(), kModelAgreementTol);
+    }
+  }
+}
+
+TEST(KdlPitfalls, AChainFromAMidLinkHasItsJoints) {
+  kdl::KdlLoadOptions o;
+  o.base_link = "panda_link3";
+  o.tip_link = "panda_link8";
+  const auto r = kdl::load_urdf(model_path("panda.urdf"), o);
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r.model->joint_count(), 4);
+  EXPECT_EQ(r.model->joints()[0].name, "panda_joint4");
+  EXPECT_DOUBLE_EQ(r.model->joints()[0].position_max, -0.0698);
+}
+
+TEST(RobotModels, JointLimitsAndNamesComeFromTheFiles) {
+  const auto kdl = kdl_model(model_path("panda.urdf"), "panda_link8");
+  const auto mj = mujoco_model(model_path("panda.xml"), "panda_link8");
+  ASSERT_TRUE(kdl && mj);
+  for (int i = 0; i < 7; ++i) {
+    const JointInfo &a = kdl->joints()[static_cast<std::size_t>(i)], &b = mj->joints()[static_cast<std::size_t>(i)];
+    EXPECT_EQ(a.name, "panda_joint" + std::to_string(i + 1));
+    EXPECT_EQ(a.name, b.name);
+    EXPECT_EQ(a.position_min, b.position_min);
+    EXPECT_EQ(a.position_max, b.position_max);
+    EXPECT_EQ(a.effort_max, b.effort_max);  // URDF <limit effort>, MJCF motor ctrlrange
+    EXPECT_EQ(a.effort_max, i < 4 ? 87.0 : 12.0);
+    EXPECT_EQ(a.velocity_max, i < 4 ? 2.175 : 2.61);
+  }
+  // the two-link arm's joints are continuous: unlimited
+  const auto two = kdl_model(model_path("two_link.urdf"), "tip");
+  ASSERT_TRUE(two);
+  EXPECT_TRUE(std::isinf(two->joints()[0].position_max));
+  double mass = 0.0;
+  for (const BodyInfo& b : two->bodies()) mass += b.mass;
+  EXPECT_DOUBLE_EQ(mass, 8.0 + 5.0 + 4.0);
+}
+
+// --- the loaders' errors name the field, the value and what was expected
+
+std::string joined(const ParamErrors& errors) {
+  std::string s;
+  for (const auto& e : errors) s += e.message() + "\n";
+  return s;
+}
+
+TEST(RobotLoaders, KdlErrorsNameTheField) {
+  kdl::KdlLoadOptions o;
+  o.tip_link = "panda_link8";
+  auto r = kdl::load_urdf("/nonexistent/arm.urdf", o, "robot.");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.errors[0].field, "robot.model");
+  EXPECT_EQ(r.errors[0].value, "/nonexistent/arm.urdf");
+
+  o.tip_link = "panda_hand";
+  r = kdl::load_urdf(model_path("panda.urdf"), o, "robot.");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.errors[0].field, "robot.tip");
+  EXPECT_EQ(r.errors[0].value, "panda_hand");
+
+  o.tip_link = "panda_link3";
+  o.base_link = "panda_link5";
+  r = kdl::load_urdf(model_path("panda.urdf"), o, "robot.");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(joined(r.errors).find("below the base link 'panda_link5'"), std::string::npos) << joined(r.errors);
+
+  o = {};
+  o.tip_link = "panda_link8";
+  o.armature = {0.1, 0.1};
+  r = kdl::load_urdf(model_path("panda.urdf"), o, "robot.");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.errors[0].field, "robot.armature");
+
+  r = kdl::load_urdf_string("<robot name='x'><link name='a'/>", o, "robot.");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.errors[0].field, "robot.model");
+}
+
+std::string chain_urdf(int joints, const std::string& type = "revolute") {
+  std::string s = "<robot name='chain'><link name='l0'/>";
+  for (int i = 1; i <= joints; ++i) {
+    s += "<joint name='j" + std::to_string(i) + "' type='" + type + "'><parent link='l" + std::to_string(i - 1) +
+         "'/><child link='l" + std::to_string(i) +
+         "'/><origin xyz='0 0 0.1'/><axis xyz='0 1 0'/><limit lower='-1' upper='1' effort='1' velocity='1'/></joint>"
+         "<link name='l" + std::to_string(i) +
+         "'><inertial><mass value='1'/><inertia ixx='0.01' iyy='0.01' izz='0.01' ixy='0' ixz='0' iyz='0'/></inertial></link>";
+  }
+  return s + "</robot>";
+}
+
+TEST(RobotLoaders, AChainLongerThanTheCapacityIsRefused) {
+  kdl::KdlLoadOptions o;
+  o.tip_link = "l" + std::to_string(kMaxJoints);
+  EXPECT_TRUE(kdl::load_urdf_string(chain_urdf(kMaxJoints), o).ok());
+  o.tip_link = "l" + std::to_string(kMaxJoints + 1);
+  const auto r = kdl::load_urdf_string(chain_urdf(kMaxJoints + 1), o, "robot.");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.errors[0].field, "robot.tip");
+  EXPECT_NE(r.errors[0].constraint.find(std::to_string(kMaxJoints + 1) + " moving joints"), std::string::npos);
+}
+
+TEST(RobotLoaders, AFloatingJointIsRefusedNotFrozen) {
+  kdl::KdlLoadOptions o;
+  o.tip_link = "l2";
+  const auto r = kdl::load_urdf_string(chain_urdf(2, "floating"), o, "robot.");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(joined(r.errors).find("floating or planar"), std::string::npos) << joined(r.errors);
+}
+
+TEST(RobotLoaders, MujocoErrorsNameTheField) {
+  mujoco::MujocoLoadOptions o;
+  o.site = "tip";
+  auto r = mujoco::load_mjcf("/nonexistent/arm.xml", o, "robot.");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.errors[0].field, "robot.model");
+
+  o.site = "flange";
+  r = mujoco::load_mjcf(model_path("two_link.xml"), o, "robot.");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.errors[0].field, "robot.site");
+  EXPECT_NE(r.errors[0].constraint.find("its sites: tip"), std::string::npos) << joined(r.errors);
+
+  // today's upstream MJCFs (MuJoCo Menagerie) choose an integrator that 2.2.2 does not know
+  std::string newer = read_text(model_path("two_link.xml"));
+  newer.replace(newer.find("<default>"), 9, "<option integrator=\"implicitfast\"/><default>");
+  r = mujoco::load_mjcf(write_temp("implicitfast.xml", newer), o, "robot.");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.errors[0].field, "robot.model");
+  EXPECT_NE(r.errors[0].constraint.find("invalid keyword: 'implicitfast'"), std::string::npos) << joined(r.errors);
+
+  const std::string floating = write_temp(
+      "free_body.xml",
+      "<mujoco><worldbody><body><freejoint/><geom size='0.1'/><site name='s'/></body></worldbody></mujoco>");
+  o.site = "s";
+  r = mujoco::load_mjcf(floating, o, "robot.");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(joined(r.errors).find("free or ball joint"), std::string::npos) << joined(r.errors);
+}
+
+// --- task axes and the task-space inertia
+
+TEST(TaskAxes, ParseAndSelect) {
+  EXPECT_EQ(TaskAxes::parse("x,y"), TaskAxes::planar_xy());
+  EXPECT_EQ(TaskAxes::parse("x,y,z"), TaskAxes::translation());
+  ASSERT_TRUE(TaskAxes::parse("z,rx"));
+  EXPECT_EQ(TaskAxes::parse("z,rx")->row(1), 3);
+  EXPECT_FALSE(TaskAxes::parse("z,rx")->translational_only());
+  EXPECT_EQ(TaskAxes::parse("y,x")->to_string(), "y,x");
+  EXPECT_FALSE(TaskAxes::parse("x,x"));
+  EXPECT_FALSE(TaskAxes::parse("x,w"));
+  EXPECT_FALSE(TaskAxes::parse(""));
+  EXPECT_FALSE(TaskAxes::parse("x,"));
+  SpatialVector v;
+  v << 1, 2, 3, 4, 5, 6;
+  EXPECT_EQ(TaskAxes::parse("rz,x")->select(v), (TaskVector(2) << 6, 1).finished());
+}
+
+TEST(TaskSpaceInertia, IsTheInverseOfTheMobilityAndItsAxesAreOrthonormal) {
+  const PlanarTwoLinkModel arm(paper_arm());
+  RobotData d = arm.make_data();
+  JointVector q(2), qdot(2);
+  q << 0.4, 1.2;
+  qdot << 0.0, 0.0;
+  arm.compute(q, qdot, d);
+  const TaskSpaceInertia t = task_space_inertia(d, TaskAxes::planar_xy());
+  // by hand: J is 2 x 2 and invertible here, so Lambda = J^-T H J^-1
+  const Eigen::Matrix2d j = d.J_WE.topRows<2>();
+  const Eigen::Matrix2d h = d.H;
+  const Eigen::Matrix2d expected = j.inverse().transpose() * h * j.inverse();
+  EXPECT_LE((t.lambda - expected).cwiseAbs().maxCoeff(), test::kNumericAbsTol * expected.norm());
+  EXPECT_LE((t.principal_axes.transpose() * t.principal_axes - Eigen::Matrix2d::Identity()).norm(), kModelAgreementTol);
+  EXPECT_GE(t.principal_values(0), t.principal_values(1));
+  EXPECT_GT(t.inverse_condition, 0.0);
+  // stretched out, the arm cannot move along its own line: the inertia that way is unbounded
+  q << 0.4, 0.0;
+  arm.compute(q, qdot, d);
+  EXPECT_LT(task_space_inertia(d, TaskAxes::planar_xy()).inverse_condition, 1e-12);
+}
+
+}  // namespace
+}  // namespace impctl
