@@ -1,5 +1,5 @@
-add_subdirectory(yaml)
-add_subdirectory(json)
 add_subdirectory(kdl)
 add_subdirectory(mujoco)
 add_subdirectory(robot_files)
+add_subdirectory(yaml)
+add_subdirectory(json)

@@ -11,6 +11,7 @@
 #include "impctl/analysis1d/sweep.hpp"
 #include "impctl/json/analysis_json.hpp"
 #include "impctl/json/paper_json.hpp"
+#include "impctl/json/scene_json.hpp"
 #include "impctl/version.hpp"
 #include "impctl/yaml/analysis_config.hpp"
 #include "impctl/yaml/scenario_config.hpp"
@@ -202,13 +203,22 @@ py::list simulate(const std::string& scenario, bool is_text, const std::vector<s
   return runs;
 }
 
-std::string scenario_yaml(const std::string& scenario, bool is_text, const std::vector<std::string>& sets) {
+// the resolved scenario, or a ConfigError naming every problem
+PlanarScenario resolved_scenario(const std::string& scenario, bool is_text, const std::vector<std::string>& sets) {
   ParamErrors errors;
   const auto overrides = overrides_of(sets, errors);
   const auto loaded = scenario_source(scenario, is_text).load(overrides);
   errors.insert(errors.end(), loaded.errors.begin(), loaded.errors.end());
   if (!errors.empty()) fail(errors);
-  return yaml::to_yaml(loaded.scenario);
+  return loaded.scenario;
+}
+
+std::string scenario_yaml(const std::string& scenario, bool is_text, const std::vector<std::string>& sets) {
+  return yaml::to_yaml(resolved_scenario(scenario, is_text, sets));
+}
+
+std::string scene_json(const std::string& scenario, bool is_text, const std::vector<std::string>& sets) {
+  return io::scene_json(resolved_scenario(scenario, is_text, sets)).dump();
 }
 
 }  // namespace
@@ -225,4 +235,5 @@ PYBIND11_MODULE(_impctl, m) {
   m.def("closed_loop", &closed_loop, py::arg("config"), py::arg("sets"), py::arg("method"));
   m.def("simulate", &simulate, py::arg("scenario"), py::arg("is_text"), py::arg("sets"), py::arg("controller"));
   m.def("scenario_yaml", &scenario_yaml, py::arg("scenario"), py::arg("is_text"), py::arg("sets"));
+  m.def("scene_json", &scene_json, py::arg("scenario"), py::arg("is_text"), py::arg("sets"));
 }

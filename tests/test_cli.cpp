@@ -477,3 +477,17 @@ TEST_F(Cli, RobotBadInputExitsTwoAndNamesTheField) {
     EXPECT_TRUE(r.out.empty()) << c.args;
   }
 }
+
+TEST_F(Cli, SimulateJsonCarriesTheScene) {
+  const CliRun r = run("simulate configs/paper-2d-double-stiffness.yaml --controller im --set simulation.duration=0.2 "
+                       "--set wall.point=[0.55,0.1] --set robot.model=models/two_link.xml --set robot.site=tip --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto scene = nlohmann::json::parse(r.out)["scene"];
+  EXPECT_EQ(scene["wall"]["point"], nlohmann::json({0.55, 0.1}));
+  EXPECT_EQ(scene["wall"]["normal"], nlohmann::json({1.0, 0.0}));
+  EXPECT_EQ(scene["wall"]["stiffness"], 2e5);  // the double-stiffness scenario's wall
+  EXPECT_EQ(scene["robot"]["model"], "models/two_link.xml");
+  EXPECT_EQ(scene["robot"]["site"], "tip");
+  EXPECT_EQ(scene["controller_model"]["model"], "models/two_link.xml");
+  EXPECT_EQ(scene["task_axes"], nlohmann::json({"x", "y"}));
+}

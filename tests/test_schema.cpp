@@ -64,6 +64,7 @@ std::string all(const ParamErrors& errors) {
 std::string wrong_type(const FieldInfo& f) {
   if (f.type == "boolean") return "perhaps";
   if (f.type.rfind("one of", 0) == 0) return "bogus";
+  if (f.type == "path" || f.type == "name") return "[1, 2]";
   if (f.type == "integer") return "1.5";
   if (f.type == "[a, b]" || f.type == "[lower, upper]") return "[nan, 0]";
   if (f.type == "[d_M, d_B, d_K]") return "[nan, 0, 0]";
@@ -144,6 +145,21 @@ std::vector<BadCase> bad_cases(const FieldInfo& f) {
     return v;
   }
   if (b.empty()) return {};  // a number, vector or matrix must say its bounds
+  if (f.type == "path" && b == "a URDF (.urdf), an MJCF (.xml) or paper-two-link") {
+    one("models/arm.stl", "neither a URDF nor an MJCF");
+    one("paper-two-links", "the analytic arm's name, misspelt");
+    one("/nonexistent/arm.urdf", "a URDF that is not there");
+    return v;
+  }
+  if (f.type == "name") {
+    const std::string section = f.key.substr(0, f.key.find('.'));
+    const bool tip = f.key == section + ".tip";
+    if (b != (tip ? "a link of " : "a site of ") + section + ".model") return {};
+    const std::string file = std::string(IMPCTL_SOURCE_DIR) + (tip ? "/models/two_link.urdf" : "/models/two_link.xml");
+    v.push_back({{{section + ".model", file}, {f.key, "nope"}}, "not in the file"});
+    one("tip", "without " + section + ".model");
+    return v;
+  }
   if (f.type == "number" || integer) {
     if (b == "finite") {
       one(".inf", "infinite");

@@ -3,6 +3,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 add_library(impctl_json
   src/analysis_json.cpp
   src/paper_json.cpp
+  src/scene_json.cpp
 )
 add_library(impctl::json ALIAS impctl_json)
 target_include_directories(impctl_json PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -9,4 +9,4 @@ add_library(impctl_yaml
 )
 add_library(impctl::yaml ALIAS impctl_yaml)
 target_include_directories(impctl_yaml PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(impctl_yaml PUBLIC impctl::core PRIVATE yaml-cpp impctl_warnings)
+target_link_libraries(impctl_yaml PUBLIC impctl::core PRIVATE impctl::robot_files yaml-cpp impctl_warnings)

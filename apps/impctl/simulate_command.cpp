@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "impctl/json/scene_json.hpp"
 #include "impctl/version.hpp"
 #include "impctl/yaml/scenario_config.hpp"
 #include "output.hpp"
@@ -100,6 +101,7 @@ int run_simulate(const SimulateOptions& o) {
                                 {"schema", "impctl.simulate/1"},
                                 {"scenario_file", o.scenario_path},
                                 {"scenario_yaml", yaml::to_yaml(s)},
+                                {"scene", scene_json(s)},
                                 {"runs", out_runs}}
                      .dump(2)
               << "\n";
@@ -108,10 +110,15 @@ int run_simulate(const SimulateOptions& o) {
 
   std::ostringstream os;
   os << "impctl " << kVersion << " (" << kGitCommit << "): planar contact task (Valency & Zacksenhouse 2003, Sec. 5)\n";
-  os << "scenario: " << o.scenario_path << "   wall K_e = " << format_number(s.wall.stiffness)
-     << " N/m   end load " << format_number(s.robot.end_mass) << " kg (controllers believe "
-     << format_number(s.controller_model.end_mass) << " kg)   dt = " << format_number(s.simulation.control_period)
-     << " s   delay " << s.simulation.computation_delay << "\n\n";
+  // the arm: the closed forms' end load, or the robot model files
+  const auto arm = [](const PlanarTwoLinkParams& p, const RobotFileName& f) {
+    return f.model.empty() ? format_number(p.end_mass) + " kg" : f.model;
+  };
+  const std::string label = s.robot_file.model.empty() ? "end load " : "arm ";
+  os << "scenario: " << o.scenario_path << "   wall K_e = " << format_number(s.wall.stiffness) << " N/m   " << label
+     << arm(s.robot, s.robot_file) << " (controllers believe " << arm(s.controller_model, s.controller_file)
+     << ")   dt = " << format_number(s.simulation.control_period) << " s   delay " << s.simulation.computation_delay
+     << "\n\n";
   os << "method  rms err [mm]  peak err [mm]  losses   time out [s] peak F [N] steady F [N] status\n";
   if (!runs.empty()) {
     const RunMetrics& first = runs.front().second.metrics;

@@ -189,5 +189,13 @@ def scenario_yaml(scenario: Scenario = None, set: Overrides = None) -> str:
     return _call(_impctl.scenario_yaml, text, is_text, _sets(set))
 
 
-__all__ = ["ConfigError", "SimulationResult", "analyze", "closed_loop", "paper", "scenario_yaml", "simulate",
+def scene(scenario: Scenario = None, set: Overrides = None) -> dict:
+    """The run's scene as ``impctl simulate --json`` prints it under ``"scene"``: the arms (the
+    closed forms or a robot model file, and their joint names), the task axes, and the wall
+    (``point``, ``normal``, ``stiffness``, ``damping``)."""
+    text, is_text = _scenario(scenario)
+    return json.loads(_call(_impctl.scene_json, text, is_text, _sets(set)))
+
+
+__all__ = ["ConfigError", "SimulationResult", "analyze", "closed_loop", "paper", "scenario_yaml", "scene", "simulate",
            "sweep", "__version__", "git_commit"]

@@ -174,10 +174,8 @@ class Report:
                     f"left branches leave the plot (real roots down to about −220 1/s for PB-IC).")
 
     def wall_x(self, scenario: str) -> float:
-        # the wall's point, from the resolved scenario (its normal is +x in every shipped scenario)
-        text = self.data["scenario_yaml"][scenario]
-        wall = text[text.index("\nwall:"):]
-        return float(re.search(r"point: \[([^,\]]+)", wall).group(1))
+        # the wall's point, from the run's scene (its normal is +x in every shipped scenario)
+        return float(self.data["scene"][scenario]["wall"]["point"][0])
 
     def errata(self) -> list[str]:
         path = os.path.join(self.src, "docs", "paper-errata.md")
@@ -201,6 +199,7 @@ class Report:
             runs[s] = {r.method: r for r in impctl.simulate(self.config(s), set=quick)}
         self.data["scenarios"] = {s: {m: r.metrics for m, r in rs.items()} for s, rs in runs.items()}
         self.data["scenario_yaml"] = {s: impctl.scenario_yaml(self.config(s), set=quick) for s in scenarios}
+        self.data["scene"] = {s: impctl.scene(self.config(s), set=quick) for s in scenarios}
 
         claims = [
             ("Fig. 5", "the model keeps contact and settles on the force", "paper-2d-nominal.yaml", "model",

@@ -107,6 +107,19 @@ def test_a_scenario_built_in_python():
     assert "did you mean wall.stiffness?" in str(e.value)
 
 
+def test_the_scene_is_the_runs():
+    nominal = impctl.scene(config("paper-2d-nominal.yaml"))
+    assert nominal["wall"] == {"point": [0.5, 0.0], "normal": [1.0, 0.0], "stiffness": 1e5, "damping": 0.0}
+    assert nominal["task_axes"] == ["x", "y"]
+    assert nominal["robot"]["joints"] == ["joint1", "joint2"]
+    moved = impctl.scene(config("paper-2d-nominal.yaml"), set={"wall.point": [0.55, 0.1], "wall.stiffness": 2e5})
+    assert moved["wall"]["point"] == [0.55, 0.1] and moved["wall"]["stiffness"] == 2e5
+    urdf = os.path.join(SOURCE, "models", "two_link.urdf")
+    from_file = impctl.scene({"robot": {"model": urdf, "tip": "tip"}})
+    assert from_file["robot"] == {"model": urdf, "tip": "tip", "joints": ["joint1", "joint2"]}
+    assert from_file["controller_model"] == from_file["robot"]
+
+
 @pytest.mark.parametrize("call, field", [
     (lambda: impctl.analyze(set={"plant.mass": -1}), "plant.mass = -1"),
     (lambda: impctl.analyze(set=["impedance.dampng=3"]), "did you mean impedance.damping?"),

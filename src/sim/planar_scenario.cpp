@@ -2,6 +2,7 @@
 
 #include <memory>
 
+#include "impctl/robot/planar_task_view.hpp"
 #include "impctl/sampling.hpp"
 
 #include "impctl/control/db_ic.hpp"
@@ -46,6 +47,15 @@ ParamErrors PlanarScenario::validate() const {
   ParamChecker check(errors);
   check.nonnegative("im.integration_step", im_step, "s");
   add(jacobian_damping.validate("controllers."));
+  const auto two_joints = [&](const std::shared_ptr<const RobotModel>& m, const RobotFileName& name, const char* field) {
+    if (m && m->joint_count() != 2) {
+      check.fail(field, name.model,
+                 "has " + std::to_string(m->joint_count()) +
+                     " joints; the planar task (x and y of the end effector) needs an arm of 2");
+    }
+  };
+  two_joints(robot_model, robot_file, "robot.model");
+  two_joints(controller_robot_model, controller_file, "controller_model.model");
   if (errors.empty()) {
     const IkResult<2> start = planar_start(*this);
     if (start.status != IkStatus::kOk) {
@@ -80,12 +90,12 @@ ParamErrors discrete_time_warnings(const PlanarScenario& s) {
   }
   // the true arm against the wall, integrated at the plant step: its effective mass along the
   // wall normal at the start pose, m_n = 1 / (n^T J H^-1 J^T n)
-  const PlanarTwoLink arm(s.robot);
+  const std::unique_ptr<FixedRobotModel<2, 2>> arm = planar_arm(s);
   const IkResult<2> start = planar_start(s);
   if (start.status == IkStatus::kOk) {
-    const Eigen::Matrix2d j = arm.jacobian(start.q);
+    const Eigen::Matrix2d j = arm->jacobian(start.q);
     const Eigen::Vector2d n = s.wall.normal.normalized();
-    const double mobility = n.dot(j * arm.inertia(start.q).ldlt().solve(j.transpose() * n));
+    const double mobility = n.dot(j * arm->inertia(start.q).ldlt().solve(j.transpose() * n));
     if (mobility > 0.0) {
       warn_omega_step(w, "simulation.plant_step", s.simulation.plant_step, std::sqrt(s.wall.stiffness * mobility),
                       s.simulation.plant_step, "the arm against the wall", "simulation.plant_step");
@@ -95,19 +105,33 @@ ParamErrors discrete_time_warnings(const PlanarScenario& s) {
 }
 
 IkResult<2> planar_start(const PlanarScenario& s) {
-  const PlanarTwoLink arm(s.robot);
   Eigen::Vector2d x0, xd0;
   ContactTaskTrajectory(s.task).sample(0.0, x0, xd0);
-  return arm.inverse_kinematics(x0, s.start_elbow);
+  if (!s.robot_model) return PlanarTwoLink(s.robot).inverse_kinematics(x0, s.start_elbow);
+  const bool up = s.start_elbow == ElbowBranch::kUp;
+  IkResult<2> r = PlanarTaskView(s.robot_model).inverse_kinematics(x0, Eigen::Vector2d(0.0, up ? -1.0 : 1.0));
+  // the branch asked for: q2 <= 0 is up, as for the closed forms
+  if (r.status == IkStatus::kOk && (up ? r.q(1) > 0.0 : r.q(1) < 0.0)) r.status = IkStatus::kNotConverged;
+  return r;
+}
+
+std::unique_ptr<FixedRobotModel<2, 2>> planar_arm(const PlanarScenario& s) {
+  if (s.robot_model) return std::make_unique<PlanarTaskView>(s.robot_model);
+  return std::make_unique<PlanarTwoLink>(s.robot);
+}
+
+std::unique_ptr<FixedRobotModel<2, 2>> planar_belief(const PlanarScenario& s) {
+  if (s.controller_robot_model) return std::make_unique<PlanarTaskView>(s.controller_robot_model);
+  return std::make_unique<PlanarTwoLink>(s.controller_model);
 }
 
 struct PlanarController::Parts {
   explicit Parts(const PlanarScenario& s)
-      : belief(s.controller_model), trajectory(s.task),
+      : belief(planar_belief(s)), trajectory(s.task),
         pb_model(s.impedance, s.simulation.control_period, s.pb_scheme),
         im_model(s.impedance, s.im_step > 0.0 ? s.im_step : s.simulation.control_period, s.im_scheme),
         pb_loop(s.pb_loop), im_loop(s.im_loop) {}
-  PlanarTwoLink belief;
+  std::unique_ptr<FixedRobotModel<2, 2>> belief;
   ContactTaskTrajectory trajectory;
   ImpedanceModel<2> pb_model, im_model;
   PdInverseDynamicsLoop<2, 2> pb_loop, im_loop;
@@ -117,14 +141,14 @@ PlanarController::PlanarController(const PlanarScenario& s, Method method) : par
   Parts& p = *parts_;
   switch (method) {
     case Method::kDynamicsBased:
-      method_ = std::make_unique<DynamicsBasedController<2, 2>>(p.belief, p.pb_model, p.trajectory, s.jacobian_damping);
+      method_ = std::make_unique<DynamicsBasedController<2, 2>>(*p.belief, p.pb_model, p.trajectory, s.jacobian_damping);
       break;
     case Method::kPositionBased:
-      method_ = std::make_unique<PositionBasedController<2, 2>>(p.belief, p.pb_model, p.trajectory, p.pb_loop,
+      method_ = std::make_unique<PositionBasedController<2, 2>>(*p.belief, p.pb_model, p.trajectory, p.pb_loop,
                                                                 s.jacobian_damping);
       break;
     case Method::kInstantaneousModel:
-      method_ = std::make_unique<InstantaneousModelController<2, 2>>(p.belief, p.im_model, p.trajectory, p.im_loop,
+      method_ = std::make_unique<InstantaneousModelController<2, 2>>(*p.belief, p.im_model, p.trajectory, p.im_loop,
                                                                      s.jacobian_damping);
       break;
   }
@@ -140,10 +164,10 @@ GuardParams<2> planar_guard_params(const PlanarScenario& s) {
 }
 
 SimulationResult<2, 2> run_planar(const PlanarScenario& s, ImpedanceController<2, 2>& controller) {
-  const PlanarTwoLink plant(s.robot);
+  const std::unique_ptr<FixedRobotModel<2, 2>> plant = planar_arm(s);
   const ContactTaskTrajectory trajectory(s.task);
   const Wall<2> wall(s.wall);
-  const Simulation<2, 2> sim(plant, wall, s.impedance, trajectory, s.sensor, s.simulation, s.fault);
+  const Simulation<2, 2> sim(*plant, wall, s.impedance, trajectory, s.sensor, s.simulation, s.fault);
   return sim.run(controller, planar_start(s).q);
 }
 

@@ -5,6 +5,7 @@
 #include <functional>
 #include <sstream>
 
+#include "impctl/robot_files/load_robot.hpp"
 #include "yaml_util.hpp"
 
 namespace impctl::yaml {
@@ -99,6 +100,14 @@ struct Ctx {
     fail(n, "must be a number (both joints) or a pair [joint 1, joint 2]");
     return false;
   }
+  bool text(const YAML::Node& n, std::string& out) {
+    if (!n.IsScalar() || n.Scalar().empty()) {
+      fail(n, "must be a name or a path (text)");
+      return false;
+    }
+    out = n.Scalar();
+    return true;
+  }
   bool scheme(const YAML::Node& n, IntegrationScheme& out) {
     const auto v = n.IsScalar() ? scheme_from_key(n.Scalar()) : std::nullopt;
     if (!v) {
@@ -145,11 +154,29 @@ void add_robot_fields(std::vector<Field>& f, const std::string& prefix, PlanarTw
 
 PlanarTwoLinkParams& robot_of(PlanarScenario& s) { return s.robot; }
 PlanarTwoLinkParams& belief_of(PlanarScenario& s) { return s.controller_model; }
+RobotFileName& robot_file_of(PlanarScenario& s) { return s.robot_file; }
+RobotFileName& belief_file_of(PlanarScenario& s) { return s.controller_file; }
+
+// robot.model, .tip, .site (or controller_model.*): the arm from a URDF or an MJCF
+void add_robot_file_fields(std::vector<Field>& f, const std::string& prefix, RobotFileName& (*file)(PlanarScenario&),
+                           const std::string& whose) {
+  f.push_back({{prefix + "model", "", whose + "a robot model file instead of the closed forms: a URDF (.urdf, through KDL) or "
+                "an MJCF (.xml, through MuJoCo) of a two-joint arm, its path relative to the working directory "
+                "(models/two_link.urdf); the section's closed-form keys may not be given with it",
+                false, "path", "a URDF (.urdf), an MJCF (.xml) or paper-two-link"},
+               [file](Ctx& c, const YAML::Node& n) { c.text(n, file(c.s).model); }});
+  f.push_back({{prefix + "tip", "", whose + "the URDF's end-effector link", false, "name", "a link of " + prefix + "model"},
+               [file](Ctx& c, const YAML::Node& n) { c.text(n, file(c.s).tip); }});
+  f.push_back({{prefix + "site", "", whose + "the MJCF's end-effector site", false, "name", "a site of " + prefix + "model"},
+               [file](Ctx& c, const YAML::Node& n) { c.text(n, file(c.s).site); }});
+}
 
 const std::vector<Field>& fields() {
   static const std::vector<Field> table = [] {
     std::vector<Field> f;
+    add_robot_file_fields(f, "robot.", &robot_file_of, "true arm: ");
     add_robot_fields(f, "robot.", &robot_of, "true arm: ");
+    add_robot_file_fields(f, "controller_model.", &belief_file_of, "controllers' model (default: as robot): ");
     add_robot_fields(f, "controller_model.", &belief_of, "controllers' model (default: as robot): ");
     const auto mat = [&](const std::string& key, const char* unit, const char* what, Eigen::Matrix2d ImpedanceParams<2>::*m) {
       f.push_back({{key, unit, what, false, kMatrixType, "symmetric, positive definite"}, [m](Ctx& c, const YAML::Node& n) { c.mat2(n, c.s.impedance.*m); }});
@@ -290,6 +317,57 @@ std::vector<std::string> keys() {
   return k;
 }
 
+// robot.model and controller_model.model: load the files; the closed-form keys of a section that
+// names a file are errors (they would be silently ignored)
+void load_robot_files(const YAML::Node& root, ScenarioLoadResult& result) {
+  PlanarScenario& s = result.scenario;
+  const auto given = [&](const std::string& section, const std::string& key) {
+    const YAML::Node sec = root[section];
+    return sec.IsDefined() && sec.IsMap() && sec[key].IsDefined() && !sec[key].IsNull();
+  };
+  const auto load = [&](const std::string& section, const RobotFileName& name, std::shared_ptr<const RobotModel>& out) {
+    const bool named = given(section, "model");
+    if (!named) {
+      for (const char* key : {"tip", "site"}) {
+        if (given(section, key)) {
+          result.errors.push_back({section + "." + key, describe(root[section][key]), "needs " + section + ".model"});
+        }
+      }
+      return false;
+    }
+    for (const auto& f : fields()) {
+      const std::string& key = f.info.key;
+      if (key.rfind(section + ".", 0) != 0) continue;
+      const std::string item = key.substr(section.size() + 1);
+      if (item != "model" && item != "tip" && item != "site" && given(section, item)) {
+        result.errors.push_back({key, describe(root[section][item]),
+                                 "the arm is " + section + ".model (" + name.model + "); its parameters come from the file"});
+      }
+    }
+    robot_files::RobotSource source;
+    source.model = name.model;
+    source.tip = name.tip;
+    source.site = name.site;
+    robot_files::RobotLoadResult loaded = robot_files::load_robot(source, section + ".");
+    result.errors.insert(result.errors.end(), loaded.errors.begin(), loaded.errors.end());
+    out = loaded.model;
+    return true;
+  };
+  const bool robot_named = load("robot", s.robot_file, s.robot_model);
+  const bool belief_named = load("controller_model", s.controller_file, s.controller_robot_model);
+  if (robot_named && !belief_named) {
+    // the controllers believe the true arm, as controller_model defaults to robot
+    const YAML::Node belief = root["controller_model"];
+    if (belief.IsDefined() && belief.IsMap() && belief.size() > 0) {
+      result.errors.push_back({"controller_model", describe(belief),
+                               "with robot.model, give controller_model.model too (or leave controller_model out: the "
+                               "controllers then believe robot.model)"});
+    }
+    s.controller_robot_model = s.robot_model;
+    s.controller_file = s.robot_file;
+  }
+}
+
 }  // namespace
 
 const std::vector<FieldInfo>& scenario_fields() {
@@ -374,6 +452,7 @@ ScenarioLoadResult ScenarioSource::load(const std::vector<Override>& overrides) 
       result.errors.push_back({key, describe(value), "could not be read: " + std::string(e.what())});
     }
   }
+  load_robot_files(root, result);
   // values that did not parse kept their valid defaults: no duplicate reports
   const ParamErrors invalid = result.scenario.validate();
   result.errors.insert(result.errors.end(), invalid.begin(), invalid.end());
@@ -399,8 +478,22 @@ std::string to_yaml(const PlanarScenario& s) {
        << "  link2_gyration_ratio: " << n(p.link2_gyration_ratio) << "\n"
        << "  gravity: " << v2(p.gravity) << "\n";
   };
-  arm("robot", s.robot);
-  arm("controller_model", s.controller_model);
+  const auto file = [&](const char* name, const RobotFileName& f) {
+    os << name << ":\n  model: " << f.model << "\n";
+    if (!f.tip.empty()) os << "  tip: " << f.tip << "\n";
+    if (!f.site.empty()) os << "  site: " << f.site << "\n";
+  };
+  if (s.robot_file.model.empty()) {
+    arm("robot", s.robot);
+  } else {
+    file("robot", s.robot_file);
+  }
+  if (s.controller_file.model.empty()) {
+    arm("controller_model", s.controller_model);
+  } else if (s.controller_file.model != s.robot_file.model || s.controller_file.tip != s.robot_file.tip ||
+             s.controller_file.site != s.robot_file.site) {
+    file("controller_model", s.controller_file);
+  }
   os << "impedance:\n  mass: " << m2(s.impedance.mass) << "\n  damping: " << m2(s.impedance.damping)
      << "\n  stiffness: " << m2(s.impedance.stiffness) << "\n";
   os << "task:\n  x_outside: " << n(s.task.x_outside) << "\n  x_inside: " << n(s.task.x_inside)

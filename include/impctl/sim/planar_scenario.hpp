@@ -10,10 +10,18 @@
 #include "impctl/control/impedance_model.hpp"
 #include "impctl/control/virtual_trajectory.hpp"
 #include "impctl/robot/planar_two_link.hpp"
+#include "impctl/robot/robot_model.hpp"
 #include "impctl/sim/sensor_fault.hpp"
 #include "impctl/sim/simulation.hpp"
 
 namespace impctl {
+
+/// How a scenario named a robot model file (robot.model, robot.tip, robot.site), for the record.
+struct RobotFileName {
+  std::string model;  ///< a .urdf or .xml path; empty: the closed forms
+  std::string tip;    ///< URDF tip link
+  std::string site;   ///< MJCF site
+};
 
 struct PlanarScenario {
   PlanarTwoLinkParams robot;             ///< the true plant
@@ -35,6 +43,14 @@ struct PlanarScenario {
   bool guard_enabled = false;
   GuardParams<2> guard;
   SensorFaultParams<2> fault;            ///< a measurement fault to inject (none by default)
+  /// The true arm from a robot model (robot.model: a URDF through KDL, an MJCF through MuJoCo)
+  /// instead of the closed forms of `robot`; null: the closed forms. Two joints; the task is x, y
+  /// of its end effector (PlanarTaskView).
+  std::shared_ptr<const RobotModel> robot_model;
+  /// The controllers' arm from a robot model (controller_model.model); null: the closed forms of
+  /// `controller_model`.
+  std::shared_ptr<const RobotModel> controller_robot_model;
+  RobotFileName robot_file, controller_file;
 
   /// The paper's nominal scenario (Sec. 5.1-5.2), with impctl's choices for what it leaves open
   /// (docs/reproduction.md).
@@ -79,7 +95,15 @@ SimulationResult<2, 2> run_planar(const PlanarScenario& scenario, Method method)
 /// method in its own probes this way). Precondition: validate() is empty.
 SimulationResult<2, 2> run_planar(const PlanarScenario& scenario, ImpedanceController<2, 2>& controller);
 
-/// The start configuration: the arm at rest at x_0(0) on scenario.start_elbow.
+/// The start configuration: the arm at rest at x_0(0) on scenario.start_elbow (for a robot model
+/// from a file: damped least squares from q = (0, -1) rad for up, (0, 1) for down, and the sign
+/// of q2 checked).
 IkResult<2> planar_start(const PlanarScenario& scenario);
+
+/// The true arm as the controllers' interface sees it: the closed forms, or the robot model
+/// through the task's x and y. One per user (PlanarTaskView is not shared between threads).
+std::unique_ptr<FixedRobotModel<2, 2>> planar_arm(const PlanarScenario& scenario);
+/// The controllers' arm likewise.
+std::unique_ptr<FixedRobotModel<2, 2>> planar_belief(const PlanarScenario& scenario);
 
 }  // namespace impctl
