@@ -1,4 +1,6 @@
 find_package(benchmark REQUIRED)
-add_executable(impctl_bench bench_controllers.cpp)
-target_link_libraries(impctl_bench PRIVATE impctl::core benchmark::benchmark impctl_warnings)
+add_executable(impctl_bench bench_controllers.cpp bench_robot_models.cpp)
+target_link_libraries(impctl_bench PRIVATE impctl::core impctl::robot_files benchmark::benchmark impctl_warnings)
+target_compile_definitions(impctl_bench PRIVATE IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME bench.runs COMMAND impctl_bench --benchmark_min_time=0.001 --benchmark_filter=BM_Cycle/0)
+add_test(NAME bench.robot_models_run COMMAND impctl_bench --benchmark_min_time=0.001 --benchmark_filter=compute/)

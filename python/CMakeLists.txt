@@ -8,7 +8,7 @@ find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
 find_package(pybind11 2.10 CONFIG REQUIRED)
 
 pybind11_add_module(_impctl bindings.cpp)
-target_link_libraries(_impctl PRIVATE impctl::core impctl::yaml impctl::json)
+target_link_libraries(_impctl PRIVATE impctl::core impctl::yaml impctl::json impctl::robot_files)
 target_compile_options(_impctl PRIVATE -Wall -Wextra -Werror)
 set(IMPCTL_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/impctl)
 set_target_properties(_impctl PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${IMPCTL_PYTHON_DIR})

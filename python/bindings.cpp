@@ -11,7 +11,9 @@
 #include "impctl/analysis1d/sweep.hpp"
 #include "impctl/json/analysis_json.hpp"
 #include "impctl/json/paper_json.hpp"
+#include "impctl/json/robot_json.hpp"
 #include "impctl/json/scene_json.hpp"
+#include "impctl/robot_files/robot_query.hpp"
 #include "impctl/version.hpp"
 #include "impctl/yaml/analysis_config.hpp"
 #include "impctl/yaml/scenario_config.hpp"
@@ -221,6 +223,25 @@ std::string scene_json(const std::string& scenario, bool is_text, const std::vec
   return io::scene_json(resolved_scenario(scenario, is_text, sets)).dump();
 }
 
+// impctl robot --json, with the options as keyword arguments (their names in the errors)
+std::string robot_json(const std::string& model, const std::string& tip, const std::string& site, const std::string& base,
+                       const std::optional<std::vector<double>>& at, const std::string& task,
+                       const std::optional<std::vector<double>>& gravity, const std::vector<double>& armature) {
+  robot_files::RobotQuery query;
+  query.source = {model, tip, site, base, std::nullopt, armature};
+  query.at = at;
+  query.task = task;
+  if (gravity) {
+    if (gravity->size() != 3) {
+      fail({{"gravity", std::to_string(gravity->size()) + " values", "must be three numbers [gx, gy, gz] [m/s^2]"}});
+    }
+    query.source.gravity_W = Eigen::Vector3d((*gravity)[0], (*gravity)[1], (*gravity)[2]);
+  }
+  const robot_files::RobotQueryResult r = robot_files::resolve_robot_query(query, "");
+  if (!r.ok()) fail(r.errors);
+  return io::robot_json(*r.model, r.backend, r.q, r.axes).dump();
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_impctl, m) {
@@ -236,4 +257,6 @@ PYBIND11_MODULE(_impctl, m) {
   m.def("simulate", &simulate, py::arg("scenario"), py::arg("is_text"), py::arg("sets"), py::arg("controller"));
   m.def("scenario_yaml", &scenario_yaml, py::arg("scenario"), py::arg("is_text"), py::arg("sets"));
   m.def("scene_json", &scene_json, py::arg("scenario"), py::arg("is_text"), py::arg("sets"));
+  m.def("robot_json", &robot_json, py::arg("model"), py::arg("tip"), py::arg("site"), py::arg("base"), py::arg("at"),
+        py::arg("task"), py::arg("gravity"), py::arg("armature"));
 }

@@ -249,6 +249,12 @@ TEST_F(Cli, HelpDocumentsEveryOption) {
   for (const char* opt : {"--config", "--set", "--json", "--sweep", "--csv", "--print-config"}) {
     EXPECT_NE(a.out.find(opt), std::string::npos) << opt;
   }
+  EXPECT_NE(top.out.find("robot"), std::string::npos);
+  const CliRun r = run("robot --help");
+  EXPECT_EQ(r.status, 0);
+  for (const char* opt : {"--tip", "--site", "--base", "--at", "--task", "--gravity", "--armature", "--json"}) {
+    EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
+  }
 }
 
 TEST_F(Cli, PrintConfigRoundTrips) {

@@ -18,7 +18,6 @@
 #include <functional>
 #include <memory>
 #include <random>
-#include <regex>
 #include <sstream>
 #include <string>
 
@@ -27,6 +26,7 @@
 #include "impctl/robot/planar_two_link_model.hpp"
 #include "impctl/robot/task_axes.hpp"
 #include "impctl/robot/task_space_inertia.hpp"
+#include "model_text.hpp"
 #include "tolerances.hpp"
 
 namespace impctl {
@@ -38,18 +38,9 @@ using test::kMujocoInertiaRelTol;
 
 std::string model_path(const std::string& name) { return std::string(IMPCTL_SOURCE_DIR) + "/models/" + name; }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = testing::TempDir() + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
+using test::read_text;
+using test::replace_all;
+using test::write_temp;
 
 std::unique_ptr<RobotModel> kdl_model(const std::string& urdf_path, const std::string& tip,
                                       std::optional<Eigen::Vector3d> gravity = std::nullopt,
@@ -171,11 +162,17 @@ TEST(RobotModels, PandaKdlAndMujocoAgree) {
 
 /// the Panda with its link inertias' off-diagonal terms set to zero, as URDF and MJCF
 std::pair<std::string, std::string> diagonal_inertia_panda() {
-  std::string urdf = std::regex_replace(read_text(model_path("panda.urdf")),
-                                        std::regex(R"#(ixy="[^"]*" ixz="[^"]*" iyz="[^"]*")#"), R"(ixy="0" ixz="0" iyz="0")");
-  std::string mjcf = std::regex_replace(read_text(model_path("panda.xml")),
-                                        std::regex(R"#(fullinertia="(\S+) (\S+) (\S+) \S+ \S+ \S+")#"),
-                                        R"(fullinertia="$1 $2 $3 0 0 0")");
+  std::string urdf = read_text(model_path("panda.urdf"));
+  for (const char* product : {"ixy", "ixz", "iyz"}) {
+    urdf = test::edit_attribute(urdf, product, [](const std::string&) { return std::string("0"); });
+  }
+  // fullinertia="ixx iyy izz ixy ixz iyz": keep the first three
+  const std::string mjcf = test::edit_attribute(read_text(model_path("panda.xml")), "fullinertia", [](const std::string& v) {
+    std::stringstream in(v);
+    std::string ixx, iyy, izz;
+    in >> ixx >> iyy >> izz;
+    return ixx + " " + iyy + " " + izz + " 0 0 0";
+  });
   return {write_temp("panda_diagonal.urdf", urdf), write_temp("panda_diagonal.xml", mjcf)};
 }
 
@@ -350,7 +347,7 @@ TEST(RobotModels, CoriolisTermsDoNoWork) {
 TEST(KdlPitfalls, ArmatureIsNotInAUrdf) {
   // an MJCF's joint armature enters MuJoCo's H; a URDF has no field for it, so KDL's H lacks it
   // until the loader is told (KdlLoadOptions::armature)
-  const std::string mjcf = std::regex_replace(read_text(model_path("panda.xml")), std::regex("<joint "), R"(<joint armature="0.1" )");
+  const std::string mjcf = replace_all(read_text(model_path("panda.xml")), "<joint ", R"(<joint armature="0.1" )");
   const auto mj = mujoco_model(write_temp("panda_armature.xml", mjcf), "panda_link8");
   const auto bare = kdl_model(model_path("panda.urdf"), "panda_link8");
   const auto with = kdl_model(model_path("panda.urdf"), "panda_link8", std::nullopt, std::vector<double>(7, 0.1));
@@ -368,8 +365,8 @@ TEST(KdlPitfalls, ArmatureIsNotInAUrdf) {
 TEST(KdlPitfalls, TheBaseLinksInertiaDoesNotEnter) {
   // kdl_parser drops the root link's inertia; for a fixed base that is right (it never moves):
   // a heavy base changes nothing
-  const std::string heavy = std::regex_replace(
-      read_text(model_path("panda.urdf")), std::regex(R"(<link name="panda_link0"/>)"),
+  const std::string heavy = replace_all(
+      read_text(model_path("panda.urdf")), R"(<link name="panda_link0"/>)",
       R"(<link name="panda_link0"><inertial><origin xyz="0.1 0 0.05" rpy="0 0 0"/><mass value="50"/>)"
       R"(<inertia ixx="2" iyy="2" izz="2" ixy="0" ixz="0" iyz="0"/></inertial></link>)");
   const auto a = kdl_model(model_path("panda.urdf"), "panda_link8");

@@ -9,12 +9,12 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 
 #include "impctl/sim/planar_scenario.hpp"
 #include "impctl/yaml/scenario_config.hpp"
+#include "model_text.hpp"
 #include "tolerances.hpp"
 
 namespace impctl {
@@ -22,12 +22,8 @@ namespace {
 
 std::string source_path(const std::string& rel) { return std::string(IMPCTL_SOURCE_DIR) + "/" + rel; }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::read_text;
+using test::replace_all;
 
 /// the scenario's text without its robot: and controller_model: sections
 std::string without_arm_sections(const std::string& yaml) {
@@ -55,16 +51,16 @@ std::string arm_with_load(double end_mass, bool mjcf) {
   std::snprintf(inertia, sizeof inertia, "%.17g", i2p);
   std::string text = read_text(source_path(mjcf ? "models/two_link.xml" : "models/two_link.urdf"));
   if (mjcf) {
-    text = std::regex_replace(text, std::regex(R"#(<inertial pos="0.21666666666666667 0 0" mass="9" diaginertia="0.0875 0.0875 0.0875"/>)#"),
-                              std::string("<inertial pos=\"") + com + " 0 0\" mass=\"" + mass + "\" diaginertia=\"" +
-                                  inertia + " " + inertia + " " + inertia + "\"/>");
+    text = replace_all(text, R"(<inertial pos="0.21666666666666667 0 0" mass="9" diaginertia="0.0875 0.0875 0.0875"/>)",
+                       std::string("<inertial pos=\"") + com + " 0 0\" mass=\"" + mass + "\" diaginertia=\"" + inertia +
+                           " " + inertia + " " + inertia + "\"/>");
   } else {
-    text = std::regex_replace(text, std::regex(R"#(<origin xyz="0.21666666666666667 0 0" rpy="0 0 0"/>)#"),
-                              std::string("<origin xyz=\"") + com + " 0 0\" rpy=\"0 0 0\"/>");
-    text = std::regex_replace(text, std::regex(R"#(<mass value="9"/>)#"), std::string("<mass value=\"") + mass + "\"/>");
-    text = std::regex_replace(text, std::regex(R"#(ixx="0.0875" ixy="0" ixz="0" iyy="0.0875" iyz="0" izz="0.0875")#"),
-                              std::string("ixx=\"") + inertia + "\" ixy=\"0\" ixz=\"0\" iyy=\"" + inertia +
-                                  "\" iyz=\"0\" izz=\"" + inertia + "\"");
+    text = replace_all(text, R"(<origin xyz="0.21666666666666667 0 0" rpy="0 0 0"/>)",
+                       std::string("<origin xyz=\"") + com + " 0 0\" rpy=\"0 0 0\"/>");
+    text = replace_all(text, R"(<mass value="9"/>)", std::string("<mass value=\"") + mass + "\"/>");
+    text = replace_all(text, R"(ixx="0.0875" ixy="0" ixz="0" iyy="0.0875" iyz="0" izz="0.0875")",
+                       std::string("ixx=\"") + inertia + "\" ixy=\"0\" ixz=\"0\" iyy=\"" + inertia + "\" iyz=\"0\" izz=\"" +
+                           inertia + "\"");
   }
   EXPECT_NE(text.find((mjcf ? "mass=\"" : "<mass value=\"") + std::string(mass) + "\""), std::string::npos)
       << "the load's edit did not apply";

@@ -14,10 +14,20 @@ for b in json.load(open(sys.argv[1]))["benchmarks"]:
     if b.get("aggregate_name") == "median":
         runs[b["run_name"]] = b["cpu_time"]
 print("median CPU time per call over 5 repetitions; ratio against the baseline of the same run")
+# each group only when the run has it (a --benchmark_filter may leave some out)
 for m, key in ((0, "db"), (1, "pb"), (2, "im")):
-    bare, guarded = runs[f"BM_Cycle/{m}/0"], runs[f"BM_Cycle/{m}/1"]
-    print(f"  {key}: bare {bare:8.1f} ns   guarded {guarded:8.1f} ns   guarded / bare = {guarded / bare:.3f}")
-plain, damped = runs["BM_Inverse/0"], runs["BM_Inverse/1"]
-print(f"  J^-1 v: plain LDLT {plain:6.1f} ns   damped (rule) {damped:6.1f} ns   damped / plain = {damped / plain:.3f}")
+    if f"BM_Cycle/{m}/0" in runs and f"BM_Cycle/{m}/1" in runs:
+        bare, guarded = runs[f"BM_Cycle/{m}/0"], runs[f"BM_Cycle/{m}/1"]
+        print(f"  {key}: bare {bare:8.1f} ns   guarded {guarded:8.1f} ns   guarded / bare = {guarded / bare:.3f}")
+if "BM_Inverse/0" in runs and "BM_Inverse/1" in runs:
+    plain, damped = runs["BM_Inverse/0"], runs["BM_Inverse/1"]
+    print(f"  J^-1 v: plain LDLT {plain:6.1f} ns   damped (rule) {damped:6.1f} ns   damped / plain = {damped / plain:.3f}")
+if "compute/closed_forms_two_link" in runs:
+    base = runs["compute/closed_forms_two_link"]
+    print(f"  RobotModel::compute (pose, J, Jdot qdot, H, h): closed forms, two-link {base:7.1f} ns = 1")
+    for name in ("kdl_two_link", "mujoco_two_link", "kdl_panda", "mujoco_panda"):
+        if f"compute/{name}" in runs:
+            t = runs[f"compute/{name}"]
+            print(f"    {name:16s} {t:8.1f} ns   / closed forms two-link = {t / base:6.1f}")
 PY
 rm -f "$json"

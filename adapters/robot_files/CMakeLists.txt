@@ -1,5 +1,5 @@
 # impctl::robot_files: a robot model from the name a user gives (URDF, MJCF, the paper's arm)
-add_library(impctl_robot_files src/load_robot.cpp)
+add_library(impctl_robot_files src/load_robot.cpp src/robot_query.cpp)
 add_library(impctl::robot_files ALIAS impctl_robot_files)
 target_include_directories(impctl_robot_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(impctl_robot_files PUBLIC impctl::core PRIVATE impctl::kdl impctl::mujoco impctl_warnings)

@@ -5,12 +5,12 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "commands.hpp"
+#include "impctl/json/robot_json.hpp"
 #include "impctl/robot/task_space_inertia.hpp"
-#include "impctl/robot_files/load_robot.hpp"
+#include "impctl/robot_files/robot_query.hpp"
 #include "impctl/version.hpp"
 #include "output.hpp"
 
@@ -34,28 +34,6 @@ std::vector<double> parse_list(const std::string& text, const std::string& field
       out.push_back(0.0);
     }
   }
-  return out;
-}
-
-std::string unit_of(JointType t, const char* revolute, const char* prismatic) {
-  return t == JointType::kRevolute ? revolute : prismatic;
-}
-
-nlohmann::json limit_json(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
-nlohmann::json matrix_json(const Eigen::MatrixXd& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (int r = 0; r < m.rows(); ++r) {
-    nlohmann::json row = nlohmann::json::array();
-    for (int c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
-    rows.push_back(row);
-  }
-  return rows;
-}
-
-nlohmann::json vector_json(const Eigen::VectorXd& v) {
-  nlohmann::json out = nlohmann::json::array();
-  for (int i = 0; i < v.size(); ++i) out.push_back(v(i));
   return out;
 }
 
@@ -87,94 +65,38 @@ void print_matrix(const std::string& title, const Eigen::MatrixXd& m, const std:
 
 int run_robot(const RobotOptions& o) {
   ParamErrors errors;
-  robot_files::RobotSource source{o.model, o.tip, o.site, o.base, std::nullopt, {}};
+  robot_files::RobotQuery query;
+  query.source = {o.model, o.tip, o.site, o.base, std::nullopt, {}};
+  query.task = o.task;
   if (!o.gravity.empty()) {
     const std::vector<double> g = parse_list(o.gravity, "--gravity", errors);
     if (g.size() != 3) errors.push_back({"--gravity", o.gravity, "must be three numbers gx,gy,gz [m/s^2]"});
-    if (!errors.empty()) return report_errors(errors);
-    source.gravity_W = Eigen::Vector3d(g[0], g[1], g[2]);
+    if (errors.empty()) query.source.gravity_W = Eigen::Vector3d(g[0], g[1], g[2]);
   }
-  if (!o.armature.empty()) {
-    source.armature = parse_list(o.armature, "--armature", errors);
-    if (!errors.empty()) return report_errors(errors);
-  }
-  robot_files::RobotLoadResult loaded = robot_files::load_robot(source, "");
-  // the loader's fields are the command's options here: tip -> --tip (model is the argument)
-  for (ParamError& e : loaded.errors) {
-    if (e.field != "model") e.field = "--" + e.field;
-  }
-  if (!loaded.ok()) return report_errors(loaded.errors);
-  const RobotModel& model = *loaded.model;
-  const int n = model.joint_count();
-
-  // the configuration: given, or the middle of each joint's range (0 where unlimited)
-  JointVector q(n);
-  for (int i = 0; i < n; ++i) {
-    const JointInfo& j = model.joints()[static_cast<std::size_t>(i)];
-    q(i) = std::isfinite(j.position_min) && std::isfinite(j.position_max) ? 0.5 * (j.position_min + j.position_max) : 0.0;
-  }
-  if (!o.at.empty()) {
-    const std::vector<double> given = parse_list(o.at, "--at", errors);
-    if (static_cast<int>(given.size()) != n) {
-      errors.push_back({"--at", o.at, "must give " + std::to_string(n) + " joint values q1,...,q" + std::to_string(n)});
-    } else {
-      for (int i = 0; i < n; ++i) {
-        const JointInfo& j = model.joints()[static_cast<std::size_t>(i)];
-        if (given[static_cast<std::size_t>(i)] < j.position_min || given[static_cast<std::size_t>(i)] > j.position_max) {
-          errors.push_back({"--at[" + std::to_string(i) + "]", format_number(given[static_cast<std::size_t>(i)]),
-                            "must lie within " + j.name + "'s limits [" + format_number(j.position_min) + ", " +
-                                format_number(j.position_max) + "] " + unit_of(j.type, "rad", "m")});
-        }
-        q(i) = given[static_cast<std::size_t>(i)];
-      }
-    }
-  }
-  const std::string task_text = o.task.empty() ? (n >= 3 ? "x,y,z" : "x,y") : o.task;
-  const std::optional<TaskAxes> axes = TaskAxes::parse(task_text);
-  if (!axes) errors.push_back({"--task", task_text, "must list task axes from x,y,z,rx,ry,rz, each at most once"});
+  if (!o.armature.empty()) query.source.armature = parse_list(o.armature, "--armature", errors);
+  if (!o.at.empty()) query.at = parse_list(o.at, "--at", errors);
   if (!errors.empty()) return report_errors(errors);
-
-  RobotData d = model.make_data();
-  model.compute(q, JointVector::Zero(n), d);
-  const TaskSpaceInertia lambda = task_space_inertia(d, *axes);
-  // beyond this, Lambda's largest eigenvalue is the inverse of roundoff: the pose is singular for these axes
-  const bool singular = lambda.inverse_condition < 1e-10;
-  double total_mass = 0.0;
-  for (const BodyInfo& b : model.bodies()) total_mass += b.mass;
+  const robot_files::RobotQueryResult resolved = robot_files::resolve_robot_query(query, "--");
+  if (!resolved.ok()) return report_errors(resolved.errors);
+  const RobotModel& model = *resolved.model;
+  const int n = model.joint_count();
+  const JointVector& q = resolved.q;
+  const TaskAxes& axes = resolved.axes;
 
   if (o.json) {
-    nlohmann::json j;
-    j["schema"] = "impctl.robot/1";
-    j["impctl"] = version_json();
-    j["model"] = {{"source", model.source()}, {"backend", loaded.backend}, {"base", model.base_frame()},
-                  {"tip", model.tip_frame()}, {"gravity_W", vector_json(model.gravity_W())}};
-    for (const JointInfo& ji : model.joints()) {
-      j["joints"].push_back({{"name", ji.name}, {"type", joint_type_name(ji.type)}, {"position_min", limit_json(ji.position_min)},
-                             {"position_max", limit_json(ji.position_max)}, {"velocity_max", limit_json(ji.velocity_max)},
-                             {"effort_max", limit_json(ji.effort_max)}});
-    }
-    for (const BodyInfo& b : model.bodies()) {
-      j["bodies"].push_back({{"name", b.name}, {"mass", b.mass}, {"com_B", vector_json(b.com_B)}});
-    }
-    j["total_mass"] = total_mass;
-    j["q"] = vector_json(q);
-    j["p_WE"] = vector_json(d.X_WE.translation());
-    j["R_WE"] = matrix_json(d.X_WE.linear());
-    j["J_WE"] = matrix_json(d.J_WE);
-    j["H"] = matrix_json(d.H);
-    j["h_gravity"] = vector_json(d.h);
-    j["task"] = {{"axes", axes->to_string()}, {"singular", singular}, {"inverse_condition", lambda.inverse_condition}};
-    if (!singular) {
-      j["task"]["lambda"] = matrix_json(lambda.lambda);
-      j["task"]["principal_values"] = vector_json(lambda.principal_values);
-      j["task"]["principal_axes"] = matrix_json(lambda.principal_axes);
-    }
-    std::cout << j.dump(2) << "\n";
+    std::cout << robot_json(model, resolved.backend, q, axes).dump(2) << "\n";
     return kExitOk;
   }
 
+  RobotData d = model.make_data();
+  model.compute(q, JointVector::Zero(n), d);
+  const TaskSpaceInertia lambda = task_space_inertia(d, axes);
+  const bool singular = lambda.inverse_condition < kSingularInverseCondition;
+  double total_mass = 0.0;
+  for (const BodyInfo& b : model.bodies()) total_mass += b.mass;
+
   std::cout << "impctl " << kVersion << " (" << kGitCommit << "): a robot model as impctl reads it\n";
-  std::cout << "model: " << model.source() << " (" << loaded.backend << "), base " << model.base_frame()
+  std::cout << "model: " << model.source() << " (" << resolved.backend << "), base " << model.base_frame()
             << ", end effector " << model.tip_frame() << ", " << n << " joints\n";
   std::cout << "gravity_W = " << vector_text(model.gravity_W(), 2) << " m/s^2; moving mass " << fixed(total_mass, 3)
             << " kg\n\n";
@@ -203,17 +125,17 @@ int run_robot(const RobotOptions& o) {
   print_matrix("J_WE (V_WE = J_WE qdot; rows [m/s] then [rad/s] per joint unit):", d.J_WE, {"vx", "vy", "vz", "wx", "wy", "wz"});
   print_matrix("H [kg m^2]:", d.H, {});
   std::cout << "h at rest (gravity) [N m] = " << vector_text(d.h) << "\n\n";
-  std::cout << "task-space inertia Lambda = (J H^-1 J^T)^-1 on " << axes->to_string() << ":\n";
+  std::cout << "task-space inertia Lambda = (J H^-1 J^T)^-1 on " << axes.to_string() << ":\n";
   if (singular) {
     std::cout << "  singular here (inverse condition " << format_number(lambda.inverse_condition)
               << "): the arm cannot move along every task axis at this q\n";
     return kExitOk;
   }
   std::vector<std::string> names;
-  for (int i = 0; i < axes->size(); ++i) names.push_back(task_axis_name(axes->axis(i)));
+  for (int i = 0; i < axes.size(); ++i) names.push_back(task_axis_name(axes.axis(i)));
   print_matrix("Lambda [kg, kg m^2]:", lambda.lambda, names);
   std::cout << "principal axes (heaviest first):\n";
-  for (int i = 0; i < axes->size(); ++i) {
+  for (int i = 0; i < axes.size(); ++i) {
     std::cout << "  " << fixed(lambda.principal_values(i), 4) << " along " << vector_text(lambda.principal_axes.col(i), 3)
               << "\n";
   }

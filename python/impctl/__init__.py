@@ -197,5 +197,33 @@ def scene(scenario: Scenario = None, set: Overrides = None) -> dict:
     return json.loads(_call(_impctl.scene_json, text, is_text, _sets(set)))
 
 
-__all__ = ["ConfigError", "SimulationResult", "analyze", "closed_loop", "paper", "scenario_yaml", "scene", "simulate",
+def robot(model: str, tip: str = None, site: str = None, base: str = None, at=None, task: str = None,
+          gravity=None, armature=None) -> dict:
+    """A robot model as impctl reads it, and its terms at one configuration, as ``impctl robot
+    --json`` prints them (schema ``impctl.robot/1``, docs/robots.md).
+
+    Args:
+        model: a URDF (``.urdf``, through KDL), an MJCF (``.xml``, through MuJoCo) or
+            ``"paper-two-link"`` (the closed forms of the paper's arm).
+        tip: the URDF's end-effector link; site: the MJCF's end-effector site; base: the URDF's
+            base link (default: its root).
+        at: the configuration q1..qn [rad or m] (default: the middle of each joint's range).
+        task: task axes for the task-space inertia, from ``"x,y,z,rx,ry,rz"`` (default ``"x,y,z"``,
+            ``"x,y"`` for two joints).
+        gravity: [gx, gy, gz] [m/s^2] (default: the MJCF's, or [0, 0, -9.81]).
+        armature: URDF only, rotor inertia per joint [kg m^2], added to H.
+
+    Returns:
+        A dict: ``joints`` (names, types, limits), ``bodies``, ``q``, ``p_WE``, ``R_WE``, ``J_WE``
+        (6 x n), ``H``, ``h_gravity`` and ``task`` (``lambda``, ``principal_values``,
+        ``principal_axes``, or ``singular``). Matrices are lists of rows; ``np.array`` takes them.
+    """
+    at_list = None if at is None else [float(v) for v in np.ravel(at)]
+    gravity_list = None if gravity is None else [float(v) for v in np.ravel(gravity)]
+    armature_list = [] if armature is None else [float(v) for v in np.ravel(armature)]
+    return json.loads(_call(_impctl.robot_json, str(model), tip or "", site or "", base or "", at_list, task or "",
+                            gravity_list, armature_list))
+
+
+__all__ = ["ConfigError", "SimulationResult", "analyze", "closed_loop", "paper", "robot", "scenario_yaml", "scene", "simulate",
            "sweep", "__version__", "git_commit"]

@@ -120,6 +120,24 @@ def test_the_scene_is_the_runs():
     assert from_file["controller_model"] == from_file["robot"]
 
 
+def test_robot_equals_the_cli_json():
+    urdf = os.path.join(SOURCE, "models", "panda.urdf")
+    mine = impctl.robot(urdf, tip="panda_link8", at=[0, -0.5, 0, -2, 0, 1.5, 0.8])
+    theirs = json.loads(cli("robot", urdf, "--tip", "panda_link8", "--at", "0,-0.5,0,-2,0,1.5,0.8", "--json"))
+    assert mine == theirs
+    assert np.array(mine["J_WE"]).shape == (6, 7)
+    lam = np.array(mine["task"]["lambda"])
+    assert np.allclose(lam, lam.T) and np.all(np.linalg.eigvalsh(lam) > 0)
+    two = impctl.robot("paper-two-link", at=np.array([0.3, 1.2]))
+    assert two["task"]["axes"] == "x,y" and len(two["joints"]) == 2
+    with pytest.raises(impctl.ConfigError) as e:
+        impctl.robot(urdf, tip="panda_link8", at=[0, 0, 0, 0.5, 0, 1, 0])
+    assert "at[3] = 0.5: must lie within panda_joint4's limits" in str(e.value)
+    with pytest.raises(impctl.ConfigError) as e:
+        impctl.robot(urdf)
+    assert "tip = (missing)" in str(e.value)
+
+
 @pytest.mark.parametrize("call, field", [
     (lambda: impctl.analyze(set={"plant.mass": -1}), "plant.mass = -1"),
     (lambda: impctl.analyze(set=["impedance.dampng=3"]), "did you mean impedance.damping?"),
