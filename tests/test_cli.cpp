@@ -286,8 +286,8 @@ TEST_F(Cli, SimulateJsonAndCsv) {
   std::ifstream in(csv);
   std::string header, line;
   std::getline(in, header);
-  EXPECT_EQ(header, "method,t,q1,q2,qdot1,qdot2,x,y,xdot,ydot,x_model,y_model,x0,y0,Fx,Fy,tau1,tau2,ref_x,ref_y,in_contact,"
-                    "Fx_measured,Fy_measured,holding,fault");
+  EXPECT_EQ(header, "method,t,q_joint1,q_joint2,qdot_joint1,qdot_joint2,x,y,xdot,ydot,x_model,y_model,x0,y0,Fx,Fy,"
+                    "tau_joint1,tau_joint2,ref_x,ref_y,in_contact,Fx_measured,Fy_measured,holding,fault");
   int rows = 0;
   while (std::getline(in, line)) ++rows;
   EXPECT_EQ(rows, 3 * 4001);
@@ -496,4 +496,25 @@ TEST_F(Cli, SimulateJsonCarriesTheScene) {
   EXPECT_EQ(scene["robot"]["site"], "tip");
   EXPECT_EQ(scene["controller_model"]["model"], "models/two_link.xml");
   EXPECT_EQ(scene["task_axes"], nlohmann::json({"x", "y"}));
+}
+
+TEST_F(Cli, SimulateCsvNamesTheArmsJoints) {
+  // the two-link MJCF with its joints renamed: the CSV's joint columns follow the file
+  std::string xml = slurp(fs::path(IMPCTL_SOURCE_DIR) / "models" / "two_link.xml");
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"name=\"joint1\"", "name=\"shoulder\""},
+                                 {"name=\"joint2\"", "name=\"elbow\""}}) {
+    const auto at = xml.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    xml.replace(at, from.size(), to);
+  }
+  const fs::path model = dir_ / "renamed.xml", csv = dir_ / "run.csv";
+  std::ofstream(model) << xml;
+  const CliRun r = run("simulate configs/paper-2d-double-stiffness.yaml --controller db --set simulation.duration=0.05 "
+                       "--set robot.model=" + model.string() + " --set robot.site=tip --csv " + csv.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "method,t,q_shoulder,q_elbow,qdot_shoulder,qdot_elbow,x,y,xdot,ydot,x_model,y_model,x0,y0,Fx,Fy,"
+                    "tau_shoulder,tau_elbow,ref_x,ref_y,in_contact,Fx_measured,Fy_measured,holding,fault");
 }

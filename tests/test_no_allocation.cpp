@@ -360,5 +360,43 @@ TEST(NoAllocation, RobotModelComputations) {
   EXPECT_TRUE(std::isfinite(sink));
 }
 
+// The three methods, bare and guarded, on the two-link arm from its URDF (KDL) and its MJCF
+// (MuJoCo) through PlanarTaskView: the scenario's robot.model path
+TEST(NoAllocation, ControllersOnAnArmFromAFile) {
+  const std::string models = std::string(IMPCTL_SOURCE_DIR) + "/models/";
+  kdl::KdlLoadOptions k;
+  k.tip_link = "tip";
+  mujoco::MujocoLoadOptions m;
+  m.site = "tip";
+  std::shared_ptr<const RobotModel> files[] = {kdl::load_urdf(models + "two_link.urdf", k).model,
+                                               mujoco::load_mjcf(models + "two_link.xml", m).model};
+  for (const auto& file : files) {
+    ASSERT_TRUE(file);
+    PlanarScenario s = PlanarScenario::paper_nominal();
+    s.robot_model = s.controller_robot_model = file;
+    for (const bool guarded : {false, true}) {
+      s.guard_enabled = guarded;
+      for (const Method method : {Method::kDynamicsBased, Method::kPositionBased, Method::kInstantaneousModel}) {
+        PlanarController c(s, method);
+        ControllerInput<2, 2> in;
+        in.q = Eigen::Vector2d(0.3, 1.4);
+        in.qdot = Eigen::Vector2d(0.5, -0.8);
+        in.f_int = Eigen::Vector2d(40.0, 0.0);
+        ControllerOutput<2, 2> out;
+        CountAllocations scope;
+        c.controller().reset(in);
+        for (int k = 0; k < 200; ++k) {
+          in.t = 1e-3 * k;
+          in.q(1) = k == 100 ? 0.0 : 1.4 + 1e-4 * k;  // a singular pose among them
+          c.controller().update(in, out);
+        }
+        EXPECT_EQ(scope.count(), 0) << method_name(method) << (guarded ? " guarded" : "") << " on " << file->source();
+        EXPECT_EQ(scope.eigen_refusals(), 0) << method_name(method);
+        EXPECT_TRUE(out.tau.allFinite());
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace impctl

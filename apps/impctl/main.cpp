@@ -43,7 +43,8 @@ int main(int argc, char** argv) {
   sim->add_option("--controller", simulate.controller, "db, pb, im or all (default: all)");
   sim->add_option("--set", simulate.sets, "Override one scenario value, KEY=VALUE (repeatable), e.g. --set wall.stiffness=2e5");
   sim->add_option("--csv", simulate.csv_path,
-                  "Write the time series: method,t,q1,q2,qdot1,qdot2,x,y,xdot,ydot,x_model,y_model,x0,y0,Fx,Fy,tau1,tau2,"
+                  "Write the time series: method,t,q_joint1,q_joint2,qdot_joint1,qdot_joint2,x,y,xdot,ydot,x_model,y_model,x0,y0,Fx,Fy,"
+                  "tau_joint1,tau_joint2,"
                   "ref_x,ref_y,in_contact (docs/simulation.md)");
   sim->add_flag("--json", simulate.json, "Print the metrics as JSON (schema impctl.simulate/1)");
   sim->add_flag("--print-config", simulate.print_config, "Print the resolved scenario as YAML and exit");

@@ -2,6 +2,8 @@
 
 #include <iostream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "impctl/json/scene_json.hpp"
@@ -13,9 +15,28 @@ namespace impctl::app {
 
 namespace {
 
-std::string csv_header() {
-  return "method,t,q1,q2,qdot1,qdot2,x,y,xdot,ydot,x_model,y_model,x0,y0,Fx,Fy,tau1,tau2,ref_x,ref_y,in_contact,"
-         "Fx_measured,Fy_measured,holding,fault\n";
+// the columns from the run's scene: q_<joint>, qdot_<joint>, tau_<joint> for each joint of the
+// true arm, and for each task axis a: a, adot, a_model, a0, Fa, ref_a, Fa_measured
+std::string csv_header(const nlohmann::json& scene) {
+  std::vector<std::string> joints, axes;
+  for (const auto& j : scene["robot"]["joints"]) joints.push_back(j.get<std::string>());
+  for (const auto& a : scene["task_axes"]) axes.push_back(a.get<std::string>());
+  std::string h = "method,t";
+  const auto each = [&](const std::vector<std::string>& names, const std::string& before, const std::string& after) {
+    for (const auto& n : names) h += "," + before + n + after;
+  };
+  each(joints, "q_", "");
+  each(joints, "qdot_", "");
+  each(axes, "", "");
+  each(axes, "", "dot");
+  each(axes, "", "_model");
+  each(axes, "", "0");
+  each(axes, "F", "");
+  each(joints, "tau_", "");
+  each(axes, "ref_", "");
+  h += ",in_contact";
+  each(axes, "F", "_measured");
+  return h + ",holding,fault\n";
 }
 
 void csv_rows(std::ostringstream& os, Method m, const SimulationResult<2, 2>& r) {
@@ -82,7 +103,7 @@ int run_simulate(const SimulateOptions& o) {
 
   if (!o.csv_path.empty()) {
     std::ostringstream csv;
-    csv << csv_header();
+    csv << csv_header(scene_json(s));
     for (const auto& [m, r] : runs) csv_rows(csv, m, r);
     if (const std::string why = write_file_atomically(o.csv_path, csv.str()); !why.empty()) {
       return report_errors({{"--csv", "'" + o.csv_path + "'", why}});
