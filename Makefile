@@ -31,8 +31,12 @@ build-app: deps
 	@cmake -S . -B $(RELEASE) -DCMAKE_BUILD_TYPE=Release >/dev/null
 	@cmake --build $(RELEASE) -j $(JOBS) --target impctl _impctl
 
+# -O1 -g1: the level AddressSanitizer's documentation suggests, and quicker to compile than -O2 -g
+# on the Eigen-heavy tests (make test must stay within CI's 30 minutes on 2 cores); line tables
+# are enough for the sanitizers' stack traces.
 build-sanitize: deps
-	@cmake -S . -B $(SANITIZE) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DIMPCTL_SANITIZE=ON >/dev/null
+	@cmake -S . -B $(SANITIZE) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+	  -DIMPCTL_SANITIZE=ON >/dev/null
 	@cmake --build $(SANITIZE) -j $(JOBS)
 
 # a skipped test fails unless tests/allowed-skips.txt allows it (tools/run-ctest.sh)

@@ -492,6 +492,12 @@ TEST(RobotLoaders, AChainLongerThanTheCapacityIsRefused) {
   EXPECT_NE(r.errors[0].constraint.find(std::to_string(kMaxJoints + 1) + " moving joints"), std::string::npos);
 }
 
+TEST(RobotLoaders, ADataBeyondTheCapacityIsRefusedWhenMade) {
+  EXPECT_NO_THROW((void)RobotData(kMaxJoints));
+  EXPECT_THROW((void)RobotData(kMaxJoints + 1), std::invalid_argument);
+  EXPECT_THROW((void)RobotData(0), std::invalid_argument);
+}
+
 TEST(RobotLoaders, AFloatingJointIsRefusedNotFrozen) {
   kdl::KdlLoadOptions o;
   o.tip_link = "l2";

@@ -17,6 +17,8 @@
 
 #include <Eigen/Geometry>
 #include <memory>
+#include <stdexcept>
+#include <string>
 
 #include "impctl/robot/joint_space.hpp"
 
@@ -30,8 +32,10 @@ class RobotWorkspace {
 };
 
 struct RobotData {
+  /// Sized for `joints` (1 to kMaxJoints; beyond, std::invalid_argument). Made by a model's
+  /// make_data(), whose scratch it may hold: a RobotData must not outlive its model.
   explicit RobotData(int joints)
-      : n(joints),
+      : n(checked(joints)),
         q(JointVector::Zero(joints)),
         qdot(JointVector::Zero(joints)),
         J_WE(SpatialJacobian::Zero(6, joints)),
@@ -50,6 +54,15 @@ struct RobotData {
   bool dynamics_valid = false;  ///< H, h, V_WE and Jdot_qdot_WE are for q, qdot (compute, not compute_kinematics)
 
   std::unique_ptr<RobotWorkspace> workspace;  ///< the model's scratch; null for analytic models
+
+ private:
+  static int checked(int joints) {
+    if (joints < 1 || joints > kMaxJoints) {
+      throw std::invalid_argument("RobotData: " + std::to_string(joints) + " joints; impctl takes 1 to " +
+                                  std::to_string(kMaxJoints) + " (kMaxJoints)");
+    }
+    return joints;
+  }
 };
 
 }  // namespace impctl
