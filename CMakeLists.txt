@@ -29,8 +29,11 @@ option(IMPCTL_BUILD_PYTHON "Build the Python package (pybind11)" ${_python_defau
 add_library(impctl_warnings INTERFACE)
 target_compile_options(impctl_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror
   # GCC 12 reports std::string concatenation at -O2/-O3 as overlapping memcpy (GCC bug 105329,
-  # a false positive fixed in GCC 13); only that one diagnostic is turned off, only there.
-  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
+  # a false positive fixed in GCC 13); and it reports copies of Eigen's fixed-capacity dynamic
+  # vectors (JointVector, TaskVector) as memcpy beyond the maximum object size, the size being
+  # a run-time rows() it cannot bound (-Wstringop-overflow, GCC bug 106199). Those two
+  # diagnostics are turned off, only for GCC 12.
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict -Wno-stringop-overflow>)
 
 if(IMPCTL_SANITIZE)
   # float-cast-overflow is not in GCC's "undefined" group: added, since the guards meet huge values

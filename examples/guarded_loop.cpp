@@ -6,40 +6,42 @@
 
 #include "impctl/control/guarded_controller.hpp"
 #include "impctl/control/pb_ic.hpp"
+#include "impctl/robot/planar_two_link_model.hpp"
 #include "impctl/sim/planar_scenario.hpp"
 
 int main() {
   using namespace impctl;
   // what the controller believes about the arm, the desired impedance and the task
   const PlanarScenario s = PlanarScenario::paper_nominal();
-  const PlanarTwoLink arm(s.controller_model);
+  const PlanarTwoLinkModel arm(s.controller_model);  // or a URDF through impctl::kdl, an MJCF through impctl::mujoco
+  const TaskAxes axes = TaskAxes::planar_xy();       // the end effector's x and y
   const ContactTaskTrajectory task(s.task);
   const double dt = 1e-3;  // the robot's control period [s]
-  const ImpedanceModel<2> impedance(s.impedance, dt, IntegrationScheme::kExact);
-  const PdInverseDynamicsLoop<2, 2> inner(s.pb_loop);
-  PositionBasedController<2, 2> pb(arm, impedance, task, inner);
+  const ImpedanceModel impedance(s.impedance, dt, IntegrationScheme::kExact);
+  const PdInverseDynamicsLoop inner(s.pb_loop);
+  const PositionBasedController pb(arm, axes, impedance, task, inner);
 
   // the guard: limits for this arm and task (configs/guarded-nominal.yaml explains them)
-  GuardParams<2> limits;
+  GuardParams limits(arm.joint_count());
   limits.control_period = dt;
   limits.max_torque.setConstant(250.0);
   limits.max_torque_rate.setConstant(1e5);
   limits.hold_mode = HoldMode::kReference;  // on a fault, a joint spring to the last safe reference
-  if (const ParamErrors errors = limits.validate(); !errors.empty()) {
+  if (const ParamErrors errors = limits.validate("guard.", arm.joint_count()); !errors.empty()) {
     for (const auto& e : errors) std::fprintf(stderr, "%s\n", e.message().c_str());
     return 2;
   }
-  GuardedController<2, 2> controller(pb, limits);
+  const GuardedController controller(pb, limits);
 
   // the "robot": the simulated arm; its driver hands over q, qdot and F_int every period
   PlanarScenario plant = s;
   plant.fault.kind = SensorFaultKind::kNanForce;  // the force sensor reads NaN at t = 1 s
   plant.fault.time = 1.0;
   plant.simulation.duration = 1.5;
-  const SimulationResult<2, 2> run = run_planar(plant, controller);  // calls reset() once, then update() per period
+  const SimulationResult run = run_planar(plant, controller);  // calls reset() once, then update() per period
 
-  // in a real loop: after controller.update(in, out), send out.tau (or out.q_d), and read
-  // out.guard: a fault is latched until the application calls controller.reset(in).
+  // in a real loop: data = controller.make_data() once; each period controller.update(in, data, out),
+  // send out.tau (or out.q_d), and read out.guard: a fault is latched until controller.reset(in, data).
   for (const auto& x : run.samples) {
     if (x.guard.fault != Fault::kNone) {
       std::printf("t = %.3f s: fault %s; holding, |tau| = %.1f N m (limit %.0f)\n", x.t, fault_name(x.guard.fault),

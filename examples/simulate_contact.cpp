@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
     for (const auto& e : errors) std::fprintf(stderr, "%s\n", e.message().c_str());
     return 2;
   }
-  const SimulationResult<2, 2> r = run_planar(s, Method::kInstantaneousModel);
+  const SimulationResult r = run_planar(s, Method::kInstantaneousModel);
   std::printf("IM-IC, double load: rms impedance error %.3f mm, contact losses %d, steady force %.1f N (model %.1f N)\n",
               1e3 * r.metrics.rms_impedance_error, r.metrics.contact_losses, r.metrics.steady_force,
               r.metrics.model_steady_force);

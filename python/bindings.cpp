@@ -152,12 +152,13 @@ py::list simulate(const std::string& scenario, bool is_text, const std::vector<s
 
   py::list runs;
   for (Method m : methods) {
-    SimulationResult<2, 2> r;
+    SimulationResult r;
     {
       py::gil_scoped_release release;
       r = run_planar(loaded.scenario, m);
     }
     const auto n = static_cast<py::ssize_t>(r.samples.size());
+    // (samples, width): width the arm's joints or the task's coordinates, from the run itself
     auto series = [&](auto get, int width) {
       py::array_t<double> a({n, static_cast<py::ssize_t>(width)});
       auto v = a.template mutable_unchecked<2>();
@@ -180,23 +181,25 @@ py::list simulate(const std::string& scenario, bool is_text, const std::vector<s
       hv(i) = sample.guard.holding;
       fv(i) = sample.fault_injected;
     }
-    using S = SimulationSample<2, 2>;
+    using S = SimulationSample;
+    const int joints = planar_arm(loaded.scenario)->joint_count();
+    const int task = PlanarScenario::task_axes().size();
     py::dict run;
     run["method"] = std::string(method_name(m));
     run["key"] = std::string(method_key(m));
     run["metrics_json"] = io::to_json(r.metrics).dump();
     run["t"] = t;
-    run["q"] = series([](const S& s) { return Eigen::VectorXd(s.q); }, 2);
-    run["qdot"] = series([](const S& s) { return Eigen::VectorXd(s.qdot); }, 2);
-    run["x"] = series([](const S& s) { return Eigen::VectorXd(s.x); }, 2);
-    run["xdot"] = series([](const S& s) { return Eigen::VectorXd(s.xdot); }, 2);
-    run["x_model"] = series([](const S& s) { return Eigen::VectorXd(s.x_model); }, 2);
-    run["x0"] = series([](const S& s) { return Eigen::VectorXd(s.x0); }, 2);
-    run["force"] = series([](const S& s) { return Eigen::VectorXd(s.force); }, 2);
-    run["force_model"] = series([](const S& s) { return Eigen::VectorXd(s.force_model); }, 2);
-    run["force_measured"] = series([](const S& s) { return Eigen::VectorXd(s.force_measured); }, 2);
-    run["tau"] = series([](const S& s) { return Eigen::VectorXd(s.tau); }, 2);
-    run["reference"] = series([](const S& s) { return Eigen::VectorXd(s.reference); }, 2);
+    run["q"] = series([](const S& s) { return Eigen::VectorXd(s.q); }, joints);
+    run["qdot"] = series([](const S& s) { return Eigen::VectorXd(s.qdot); }, joints);
+    run["x"] = series([](const S& s) { return Eigen::VectorXd(s.x); }, task);
+    run["xdot"] = series([](const S& s) { return Eigen::VectorXd(s.xdot); }, task);
+    run["x_model"] = series([](const S& s) { return Eigen::VectorXd(s.x_model); }, task);
+    run["x0"] = series([](const S& s) { return Eigen::VectorXd(s.x0); }, task);
+    run["force"] = series([](const S& s) { return Eigen::VectorXd(s.force); }, task);
+    run["force_model"] = series([](const S& s) { return Eigen::VectorXd(s.force_model); }, task);
+    run["force_measured"] = series([](const S& s) { return Eigen::VectorXd(s.force_measured); }, task);
+    run["tau"] = series([](const S& s) { return Eigen::VectorXd(s.tau); }, joints);
+    run["reference"] = series([](const S& s) { return Eigen::VectorXd(s.reference); }, task);
     run["in_contact"] = contact;
     run["holding"] = holding;
     run["fault_injected"] = injected;

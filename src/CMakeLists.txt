@@ -11,10 +11,15 @@ add_library(impctl_core
   analysis1d/sweep.cpp
   analysis1d/analysis.cpp
   param_error.cpp
+  control/impedance_model.cpp
+  control/inner_loop.cpp
+  control/joint_reference.cpp
+  robot/inverse_kinematics.cpp
   robot/planar_two_link.cpp
   robot/planar_two_link_model.cpp
   robot/task_axes.cpp
   sim/planar_scenario.cpp
+  sim/simulation.cpp
 )
 add_library(impctl::core ALIAS impctl_core)
 target_include_directories(impctl_core PUBLIC

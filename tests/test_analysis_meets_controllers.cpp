@@ -56,12 +56,13 @@ const char* input_name(Input i) {
 }
 
 /// x_0(t) = v t, xdot_0 = v
-class RampTrajectory final : public VirtualTrajectory<1> {
+class RampTrajectory final : public VirtualTrajectory {
  public:
   explicit RampTrajectory(double speed) : v_(speed) {}
+  int size() const noexcept override { return 1; }
   void sample(double t, Vector& x0, Vector& xdot0) const noexcept override {
-    x0(0) = v_ * t;
-    xdot0(0) = v_;
+    x0 = Vector::Constant(1, v_ * t);
+    xdot0 = Vector::Constant(1, v_);
   }
 
  private:
@@ -119,41 +120,41 @@ struct Response {
 Response simulate(const Params& p, Method m, Input input, double dt) {
   const LinearAxis plant(axis(p.plant));
   const LinearAxis belief(axis(analysis1d::estimated_plant(p.plant, p.errors)));
-  ImpedanceParams<1> imp;
-  imp.mass(0, 0) = p.impedance.mass;
-  imp.damping(0, 0) = p.impedance.damping;
-  imp.stiffness(0, 0) = p.impedance.stiffness;
-  const ImpedanceModel<1> pb_model(imp, dt, IntegrationScheme::kExact);
-  const ImpedanceModel<1> im_model(imp, p.im_step, p.im_predictor);
-  InnerLoopParams<1> pb_gains, im_gains;
-  pb_gains.p_gain(0, 0) = p.pb.p_gain;
-  pb_gains.d_gain(0, 0) = p.pb.d_gain;
-  im_gains.p_gain(0, 0) = p.im.p_gain;
-  im_gains.d_gain(0, 0) = p.im.d_gain;
-  const PdInverseDynamicsLoop<1, 1> pb_loop(pb_gains), im_loop(im_gains);
+  const TaskAxes x_axis = TaskAxes::parse("x").value();
+  ImpedanceParams imp;
+  imp.mass = TaskMatrix::Constant(1, 1, p.impedance.mass);
+  imp.damping = TaskMatrix::Constant(1, 1, p.impedance.damping);
+  imp.stiffness = TaskMatrix::Constant(1, 1, p.impedance.stiffness);
+  const ImpedanceModel pb_model(imp, dt, IntegrationScheme::kExact);
+  const ImpedanceModel im_model(imp, p.im_step, p.im_predictor);
+  InnerLoopParams pb_gains, im_gains;
+  pb_gains.p_gain = JointMatrix::Constant(1, 1, p.pb.p_gain);
+  pb_gains.d_gain = JointMatrix::Constant(1, 1, p.pb.d_gain);
+  im_gains.p_gain = JointMatrix::Constant(1, 1, p.im.p_gain);
+  im_gains.d_gain = JointMatrix::Constant(1, 1, p.im.d_gain);
+  const PdInverseDynamicsLoop pb_loop(pb_gains), im_loop(im_gains);
 
-  const ConstantTrajectory<1> constant(Vec1(input == Input::kX0Step ? kX0 : 0.0));
+  const ConstantTrajectory constant(TaskVector::Constant(1, input == Input::kX0Step ? kX0 : 0.0));
   const RampTrajectory ramp(kRamp);
-  const VirtualTrajectory<1>& trajectory = input == Input::kX0Ramp ? static_cast<const VirtualTrajectory<1>&>(ramp)
-                                                                    : constant;
-  const StepForce<1> force(Vec1(input == Input::kForceStep ? kForce : 0.0), 0.0);
+  const VirtualTrajectory& trajectory = input == Input::kX0Ramp ? static_cast<const VirtualTrajectory&>(ramp) : constant;
+  const StepForce force(TaskVector::Constant(1, input == Input::kForceStep ? kForce : 0.0), 0.0);
 
-  DynamicsBasedController<1, 1> db(belief, pb_model, trajectory);
-  PositionBasedController<1, 1> pb(belief, pb_model, trajectory, pb_loop);
-  InstantaneousModelController<1, 1> im(belief, im_model, trajectory, im_loop);
-  ImpedanceController<1, 1>& controller = m == Method::kDynamicsBased   ? static_cast<ImpedanceController<1, 1>&>(db)
-                                          : m == Method::kPositionBased ? static_cast<ImpedanceController<1, 1>&>(pb)
+  const DynamicsBasedController db(belief, x_axis, pb_model, trajectory);
+  const PositionBasedController pb(belief, x_axis, pb_model, trajectory, pb_loop);
+  const InstantaneousModelController im(belief, x_axis, im_model, trajectory, im_loop);
+  const ImpedanceController& controller = m == Method::kDynamicsBased   ? static_cast<const ImpedanceController&>(db)
+                                          : m == Method::kPositionBased ? static_cast<const ImpedanceController&>(pb)
                                                                         : im;
-  WallParams<1> far_wall;  // never reached: F_int is the step alone, as in the analysis
-  far_wall.point = Vec1(1e3);
-  const Wall<1> wall(far_wall);
+  WallParams far_wall;  // never reached: F_int is the step alone, as in the analysis
+  far_wall.point = Eigen::Vector3d(1e3, 0.0, 0.0);
+  const Wall wall(far_wall);
   SimulationSettings s;
   s.duration = kHorizon;
   s.control_period = dt;
   s.plant_step = dt / 2.0;
-  Simulation<1, 1> sim(plant, wall, imp, trajectory, ForceSensorParams{}, s);
+  Simulation sim(plant, x_axis, wall, imp, trajectory, ForceSensorParams{}, s);
   sim.set_force_profile(&force);
-  const SimulationResult<1, 1> r = sim.run(controller, Vec1::Zero());
+  const SimulationResult r = sim.run(controller, JointVector::Zero(1));
 
   Response out;
   out.diverged = r.metrics.diverged;
@@ -206,12 +207,20 @@ Params random_case(std::mt19937_64& rng) {
 TEST(AnalysisMeetsControllers, TheLinearAxisIsEquationSix) {
   // H qddot + h = tau - J^T F with the 1-D plant's numbers: M xddot = -B xdot - K x - F + tau
   const LinearAxis a({7.5, 1400.0, 3500.0});
-  const Vec1 q(0.02), qdot(-0.3), qddot(4.0);
-  EXPECT_DOUBLE_EQ(a.inverse_dynamics(q, qdot, qddot)(0), 7.5 * 4.0 + 1400.0 * -0.3 + 3500.0 * 0.02);
-  EXPECT_DOUBLE_EQ(a.forward_kinematics(q)(0), 0.02);
-  EXPECT_DOUBLE_EQ(a.jacobian(q)(0, 0), 1.0);
-  EXPECT_DOUBLE_EQ(a.jacobian_dot_qdot(q, qdot)(0), 0.0);
-  EXPECT_DOUBLE_EQ(a.inverse_kinematics(Vec1(0.3), q).q(0), 0.3);
+  const JointVector q = JointVector::Constant(1, 0.02), qdot = JointVector::Constant(1, -0.3);
+  const double qddot = 4.0;
+  RobotData d = a.make_data();
+  a.compute(q, qdot, d);
+  EXPECT_DOUBLE_EQ(d.H(0, 0) * qddot + d.h(0), 7.5 * 4.0 + 1400.0 * -0.3 + 3500.0 * 0.02);
+  EXPECT_EQ(d.X_WE.translation(), Eigen::Vector3d(0.02, 0.0, 0.0));
+  EXPECT_EQ(d.J_WE.col(0), (SpatialVector() << 1.0, 0.0, 0.0, 0.0, 0.0, 0.0).finished());
+  EXPECT_TRUE(d.Jdot_qdot_WE.isZero(0.0));
+  EXPECT_DOUBLE_EQ(d.V_WE(0), -0.3);
+  // the task x: the inverse kinematics of the generic DLS gives q = x
+  const IkResult ik = inverse_kinematics_dls(a, TaskAxes::parse("x").value(), TaskVector::Constant(1, 0.3), q,
+                                             DlsSettings{}, d);
+  EXPECT_EQ(ik.status, IkStatus::kOk);
+  EXPECT_NEAR(ik.q(0), 0.3, DlsSettings{}.tolerance);
   EXPECT_TRUE(LinearAxisParams{}.validate().empty());
   EXPECT_FALSE((LinearAxisParams{0.0, 1.0, 1.0}.validate().empty()));
 }

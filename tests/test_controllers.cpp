@@ -8,6 +8,7 @@
 #include "impctl/control/db_ic.hpp"
 #include "impctl/control/im_ic.hpp"
 #include "impctl/control/pb_ic.hpp"
+#include "impctl/robot/planar_two_link_model.hpp"
 #include "impctl/sim/planar_scenario.hpp"
 #include "tolerances.hpp"
 
@@ -17,35 +18,52 @@ namespace {
 using Vec2 = Eigen::Vector2d;
 using Mat2 = Eigen::Matrix2d;
 
+// The controllers run on the arm as a RobotModel; the hand calculations use the closed forms
+// directly (PlanarTwoLink), and the analytic inverse kinematics where the controllers iterate.
 struct Fixture {
   PlanarScenario s = PlanarScenario::paper_nominal();
   PlanarTwoLink arm{s.robot};
+  PlanarTwoLinkModel model{s.robot};
+  TaskAxes axes = TaskAxes::planar_xy();
   ContactTaskTrajectory trajectory{s.task};
-  ControllerInput<2, 2> in;
+  ControllerInput in{2, 2};
   Fixture() {
     in.q = Vec2(0.3, 1.4);
     in.qdot = Vec2(0.5, -0.8);
-    in.f_int = Vec2(40.0, -7.0);
+    in.F_int_W = Vec2(40.0, -7.0);
     in.t = 0.7;  // inside phase: x_0 = (x_inside, y_low + speed (0.7 - 0.1))
   }
-  void x0_at(double t, Vec2& x0, Vec2& xd0) const { trajectory.sample(t, x0, xd0); }
+  void x0_at(double t, Vec2& x0, Vec2& xd0) const {
+    TaskVector a, b;
+    trajectory.sample(t, a, b);
+    x0 = a;
+    xd0 = b;
+  }
+  // one cycle of `c` from a fresh data, reset at `start`
+  ControllerOutput cycle(const ImpedanceController& c, const ControllerInput& start) const {
+    ControllerData data = c.make_data();
+    ControllerOutput out = c.make_output();
+    c.reset(start, data);
+    c.update(in, data, out);
+    return out;
+  }
+  ControllerOutput cycle(const ImpedanceController& c) const { return cycle(c, in); }
 };
 
 // Everything below is Eq. 3 / 5 / 19 / 20 written out with exact inverses (J.inverse(),
 // M.inverse()), independently of the library's damped solves.
 TEST(Controllers, DynamicsBasedTorqueByHand) {
   Fixture f;
-  const ImpedanceModel<2> model(f.s.impedance, 1e-3, IntegrationScheme::kExact);
-  DynamicsBasedController<2, 2> db(f.arm, model, f.trajectory);
-  ControllerOutput<2, 2> out;
-  db.update(f.in, out);
+  const ImpedanceModel model(f.s.impedance, 1e-3, IntegrationScheme::kExact);
+  const DynamicsBasedController db(f.model, f.axes, model, f.trajectory);
+  const ControllerOutput out = f.cycle(db);
 
   Vec2 x0, xd0;
   f.x0_at(f.in.t, x0, xd0);
   const Mat2 j = f.arm.jacobian(f.in.q);
   const Mat2 m = f.s.impedance.mass, b = f.s.impedance.damping, k = f.s.impedance.stiffness;
-  const Vec2 xddot = m.inverse() * (k * (x0 - f.arm.forward_kinematics(f.in.q)) + b * (xd0 - j * f.in.qdot) - f.in.f_int);
-  const Vec2 tau = j.transpose() * f.in.f_int + f.arm.bias(f.in.q, f.in.qdot) +
+  const Vec2 xddot = m.inverse() * (k * (x0 - f.arm.forward_kinematics(f.in.q)) + b * (xd0 - j * f.in.qdot) - f.in.F_int_W);
+  const Vec2 tau = j.transpose() * f.in.F_int_W + f.arm.bias(f.in.q, f.in.qdot) +
                    f.arm.inertia(f.in.q) * j.inverse() * (xddot - f.arm.jacobian_dot_qdot(f.in.q, f.in.qdot));
   EXPECT_LT((out.tau - tau).norm(), test::kHandLawRelTol * tau.norm()) << out.tau.transpose() << " vs " << tau.transpose();
   EXPECT_FALSE(out.has_reference);
@@ -53,30 +71,29 @@ TEST(Controllers, DynamicsBasedTorqueByHand) {
 
 TEST(Controllers, PositionBasedTorqueByHand) {
   Fixture f;
-  const ImpedanceModel<2> model(f.s.impedance, 1e-3, IntegrationScheme::kExact);
-  const PdInverseDynamicsLoop<2, 2> loop(f.s.pb_loop);
-  PositionBasedController<2, 2> pb(f.arm, model, f.trajectory, loop);
-  ControllerInput<2, 2> start = f.in;
+  const ImpedanceModel model(f.s.impedance, 1e-3, IntegrationScheme::kExact);
+  const PdInverseDynamicsLoop loop(f.s.pb_loop);
+  const PositionBasedController pb(f.model, f.axes, model, f.trajectory, loop);
+  ControllerInput start = f.in;
   start.q = Vec2(0.35, 1.3);  // the model starts elsewhere than the robot is now
   start.qdot = Vec2(0.2, 0.1);
-  pb.reset(start);
-  ControllerOutput<2, 2> out;
-  pb.update(f.in, out);
+  const ControllerOutput out = f.cycle(pb, start);
 
   // the model state is the reset state; its acceleration from Eq. 4
   Vec2 x0, xd0;
   f.x0_at(f.in.t, x0, xd0);
   const Vec2 xm = f.arm.forward_kinematics(start.q), xdm = f.arm.jacobian(start.q) * start.qdot;
   const Mat2 m = f.s.impedance.mass, b = f.s.impedance.damping, k = f.s.impedance.stiffness;
-  const Vec2 xddm = m.inverse() * (k * (x0 - xm) + b * (xd0 - xdm) - f.in.f_int);
+  const Vec2 xddm = m.inverse() * (k * (x0 - xm) + b * (xd0 - xdm) - f.in.F_int_W);
   // Eq. 19 at the desired configuration
   const Vec2 qd = start.q;  // L^-1(x_m) on the same branch
   const Mat2 jd = f.arm.jacobian(qd);
   const Vec2 qdd = jd.inverse() * xdm;
   const Vec2 qddd = jd.inverse() * (xddm - f.arm.jacobian_dot_qdot(qd, qdd));
   // Eq. 5
-  const Vec2 tau = f.arm.jacobian(f.in.q).transpose() * f.in.f_int + f.arm.bias(f.in.q, f.in.qdot) +
-                   f.arm.inertia(f.in.q) * (qddd + f.s.pb_loop.d_gain * (qdd - f.in.qdot) + f.s.pb_loop.p_gain * (qd - f.in.q));
+  const Mat2 p_gain = f.s.pb_loop.p_gain, d_gain = f.s.pb_loop.d_gain;
+  const Vec2 tau = f.arm.jacobian(f.in.q).transpose() * f.in.F_int_W + f.arm.bias(f.in.q, f.in.qdot) +
+                   f.arm.inertia(f.in.q) * (qddd + d_gain * (qdd - f.in.qdot) + p_gain * (qd - f.in.q));
   EXPECT_LT((out.q_d - qd).norm(), test::kNumericAbsTol);
   EXPECT_LT((out.qdot_d - qdd).norm(), test::kHandLawViaIkRelTol);
   EXPECT_LT((out.tau - tau).norm(), test::kHandLawViaIkRelTol * tau.norm()) << out.tau.transpose() << " vs " << tau.transpose();
@@ -86,16 +103,15 @@ TEST(Controllers, PositionBasedTorqueByHand) {
 TEST(Controllers, InstantaneousModelTorqueByHand) {
   Fixture f;
   const double dt = 0.01;
-  const ImpedanceModel<2> model(f.s.impedance, dt, IntegrationScheme::kEuler);
-  const PdInverseDynamicsLoop<2, 2> loop(f.s.im_loop);
-  InstantaneousModelController<2, 2> im(f.arm, model, f.trajectory, loop);
-  ControllerOutput<2, 2> out;
-  im.update(f.in, out);
+  const ImpedanceModel model(f.s.impedance, dt, IntegrationScheme::kEuler);
+  const PdInverseDynamicsLoop loop(f.s.im_loop);
+  const InstantaneousModelController im(f.model, f.axes, model, f.trajectory, loop);
+  const ControllerOutput out = f.cycle(im);
 
   Vec2 x0, xd0;
   f.x0_at(f.in.t, x0, xd0);
   const Mat2 m = f.s.impedance.mass, b = f.s.impedance.damping, k = f.s.impedance.stiffness;
-  auto acc = [&](const Vec2& x, const Vec2& v) { return Vec2(m.inverse() * (k * (x0 - x) + b * (xd0 - v) - f.in.f_int)); };
+  auto acc = [&](const Vec2& x, const Vec2& v) { return Vec2(m.inverse() * (k * (x0 - x) + b * (xd0 - v) - f.in.F_int_W)); };
   // Eq. 16 started at the robot, one explicit-Euler step (Eq. 17), Eq. 18 there
   const Vec2 x = f.arm.forward_kinematics(f.in.q), v = f.arm.jacobian(f.in.q) * f.in.qdot;
   const Vec2 x_im = x + dt * v, v_im = v + dt * acc(x, v);
@@ -106,96 +122,145 @@ TEST(Controllers, InstantaneousModelTorqueByHand) {
   const Vec2 qdd = jd.inverse() * v_im;
   const Vec2 qddd = jd.inverse() * (a_im - f.arm.jacobian_dot_qdot(qd, qdd));
   // Eq. 20
-  const Vec2 tau = f.arm.jacobian(f.in.q).transpose() * f.in.f_int + f.arm.bias(f.in.q, f.in.qdot) +
-                   f.arm.inertia(f.in.q) * (qddd + f.s.im_loop.d_gain * (qdd - f.in.qdot) + f.s.im_loop.p_gain * (qd - f.in.q));
+  const Mat2 p_gain = f.s.im_loop.p_gain, d_gain = f.s.im_loop.d_gain;
+  const Vec2 tau = f.arm.jacobian(f.in.q).transpose() * f.in.F_int_W + f.arm.bias(f.in.q, f.in.qdot) +
+                   f.arm.inertia(f.in.q) * (qddd + d_gain * (qdd - f.in.qdot) + p_gain * (qd - f.in.q));
   EXPECT_LT((out.x_d - x_im).norm(), test::kRoundoffTol);
   EXPECT_LT((out.tau - tau).norm(), test::kHandLawViaIkRelTol * tau.norm()) << out.tau.transpose() << " vs " << tau.transpose();
 }
 
 TEST(Controllers, WithoutFeedforwardTheInnerLoopDropsQddotD) {
   Fixture f;
-  const ImpedanceModel<2> model(f.s.impedance, 0.01, IntegrationScheme::kEuler);
-  InnerLoopParams<2> params = f.s.im_loop;
-  const PdInverseDynamicsLoop<2, 2> with_ff(params);
+  const ImpedanceModel model(f.s.impedance, 0.01, IntegrationScheme::kEuler);
+  InnerLoopParams params = f.s.im_loop;
+  const PdInverseDynamicsLoop with_ff(params);
   params.acceleration_feedforward = false;
-  const PdInverseDynamicsLoop<2, 2> without_ff(params);
-  InstantaneousModelController<2, 2> with(f.arm, model, f.trajectory, with_ff);
-  InstantaneousModelController<2, 2> without(f.arm, model, f.trajectory, without_ff);
-  ControllerOutput<2, 2> a, b;
-  with.update(f.in, a);
-  without.update(f.in, b);
-  EXPECT_LT((a.tau - b.tau - f.arm.inertia(f.in.q) * a.qddot_d).norm(), test::kHandLawRelTol * a.tau.norm());
+  const PdInverseDynamicsLoop without_ff(params);
+  const InstantaneousModelController with(f.model, f.axes, model, f.trajectory, with_ff);
+  const InstantaneousModelController without(f.model, f.axes, model, f.trajectory, without_ff);
+  const ControllerOutput a = f.cycle(with), b = f.cycle(without);
+  const Vec2 qddot_d = a.qddot_d;
+  EXPECT_LT((Vec2(a.tau - b.tau) - f.arm.inertia(f.in.q) * qddot_d).norm(), test::kHandLawRelTol * a.tau.norm());
 }
 
 // a user's own inner loop plugs in: here one that commands a constant torque
-class ConstantTorqueLoop final : public InnerLoop<2, 2> {
+class ConstantTorqueLoop final : public InnerLoop {
  public:
-  Eigen::Vector2d torque(const FixedRobotModel<2, 2>&, const ControllerInput<2, 2>&,
-                         const ControllerOutput<2, 2>&) const noexcept override {
-    return {1.5, -2.5};
+  void torque(const RobotData&, const TaskJacobian&, const ControllerInput&, const ControllerOutput&,
+              JointVector& tau) const noexcept override {
+    tau = Vec2(1.5, -2.5);
   }
 };
 
 TEST(Controllers, TheInnerLoopIsReplaceable) {
   Fixture f;
-  const ImpedanceModel<2> model(f.s.impedance, 1e-3, IntegrationScheme::kExact);
+  const ImpedanceModel model(f.s.impedance, 1e-3, IntegrationScheme::kExact);
   const ConstantTorqueLoop loop;
-  PositionBasedController<2, 2> pb(f.arm, model, f.trajectory, loop);
-  pb.reset(f.in);
-  ControllerOutput<2, 2> out;
-  pb.update(f.in, out);
-  EXPECT_EQ(out.tau, Eigen::Vector2d(1.5, -2.5));
+  const PositionBasedController pb(f.model, f.axes, model, f.trajectory, loop);
+  const ControllerOutput out = f.cycle(pb);
+  EXPECT_EQ(Vec2(out.tau), Vec2(1.5, -2.5));
   EXPECT_TRUE(out.has_reference);  // the reference is still computed for the loop
   EXPECT_TRUE(out.q_d.allFinite());
 }
 
 TEST(ImpedanceModel, StepSchemesAgreeWithTheExponential) {
   const PlanarScenario s = PlanarScenario::paper_nominal();
-  const Vec2 x0(0.5, 0.1), xd0(0.0, 0.2), f(30.0, 0.0);
-  Vec2 xe(0.45, 0.0), ve(0.1, 0.0);
-  Vec2 xr = xe, vr = ve;
-  ImpedanceModel<2>(s.impedance, 1e-3, IntegrationScheme::kExact).step(xe, ve, x0, xd0, f);
-  ImpedanceModel<2>(s.impedance, 1e-3, IntegrationScheme::kRk4).step(xr, vr, x0, xd0, f);
+  const TaskVector x0 = Vec2(0.5, 0.1), xd0 = Vec2(0.0, 0.2), f = Vec2(30.0, 0.0);
+  TaskVector xe = Vec2(0.45, 0.0), ve = Vec2(0.1, 0.0);
+  TaskVector xr = xe, vr = ve;
+  ImpedanceModel(s.impedance, 1e-3, IntegrationScheme::kExact).step(xe, ve, x0, xd0, f);
+  ImpedanceModel(s.impedance, 1e-3, IntegrationScheme::kRk4).step(xr, vr, x0, xd0, f);
   EXPECT_LT((xe - xr).norm(), test::kRoundoffTol);
   EXPECT_LT((ve - vr).norm(), test::kNumericAbsTol);
   // and the exact step is the exponential of the continuous model
   Eigen::Matrix<double, 5, 5> z = Eigen::Matrix<double, 5, 5>::Zero();
-  const Mat2 mi = s.impedance.mass.inverse();
+  const Mat2 mi = Mat2(s.impedance.mass).inverse(), k = s.impedance.stiffness, b = s.impedance.damping;
   z.block<2, 2>(0, 2).setIdentity();
-  z.block<2, 2>(2, 0) = -mi * s.impedance.stiffness;
-  z.block<2, 2>(2, 2) = -mi * s.impedance.damping;
-  z.block<2, 1>(2, 4) = mi * (s.impedance.stiffness * x0 + s.impedance.damping * xd0 - f);
+  z.block<2, 2>(2, 0) = -mi * k;
+  z.block<2, 2>(2, 2) = -mi * b;
+  z.block<2, 1>(2, 4) = mi * (k * Vec2(x0) + b * Vec2(xd0) - Vec2(f));
   Eigen::Matrix<double, 5, 1> start;
   start << 0.45, 0.0, 0.1, 0.0, 1.0;
   const Eigen::Matrix<double, 5, 1> end = (z * 1e-3).exp() * start;
-  EXPECT_LT((end.head<2>() - xe).norm(), 1e-14);
+  EXPECT_LT((end.head<2>() - Vec2(xe)).norm(), 1e-14);
+}
+
+TEST(ImpedanceModel, EverySizeFromOneToSixStepsAsTheDecoupledAxes) {
+  // a diagonal impedance is m independent 1-D models: the map of each size (a different
+  // compile-time instantiation, impedance_model.cpp) must give the 1-D model's step on each axis
+  const PlanarScenario s = PlanarScenario::paper_nominal();
+  const double mass = s.impedance.mass(0, 0), damping = s.impedance.damping(0, 0), stiffness = s.impedance.stiffness(0, 0);
+  ImpedanceParams one;
+  one.mass = TaskMatrix::Constant(1, 1, mass);
+  one.damping = TaskMatrix::Constant(1, 1, damping);
+  one.stiffness = TaskMatrix::Constant(1, 1, stiffness);
+  const ImpedanceModel single(one, 1e-3, IntegrationScheme::kExact);
+  for (int m = 1; m <= 6; ++m) {
+    ImpedanceParams p;
+    p.mass = mass * TaskMatrix::Identity(m, m);
+    p.damping = damping * TaskMatrix::Identity(m, m);
+    p.stiffness = stiffness * TaskMatrix::Identity(m, m);
+    ASSERT_TRUE(p.validate("impedance.", m).empty()) << m;
+    const ImpedanceModel model(p, 1e-3, IntegrationScheme::kExact);
+    TaskVector x(m), v(m), x0(m), v0(m), f(m);
+    for (int i = 0; i < m; ++i) {
+      x(i) = 0.4 + 0.01 * i;
+      v(i) = 0.1 * (i - 2);
+      x0(i) = 0.5;
+      v0(i) = 0.05 * i;
+      f(i) = 10.0 * i;
+    }
+    TaskVector xm = x, vm = v;
+    model.step(xm, vm, x0, v0, f);
+    for (int i = 0; i < m; ++i) {
+      TaskVector xi = TaskVector::Constant(1, x(i)), vi = TaskVector::Constant(1, v(i));
+      single.step(xi, vi, TaskVector::Constant(1, x0(i)), TaskVector::Constant(1, v0(i)), TaskVector::Constant(1, f(i)));
+      EXPECT_NEAR(xm(i), xi(0), test::kRoundoffTol) << "size " << m << " axis " << i;
+      EXPECT_NEAR(vm(i), vi(0), test::kRoundoffTol) << "size " << m << " axis " << i;
+    }
+  }
 }
 
 TEST(ImpedanceModel, ValidationRejectsNonSpdMatrices) {
-  ImpedanceParams<2> p;
+  ImpedanceParams p = ImpedanceParams::identity(2);
   p.mass << 1, 2, 2, 1;            // symmetric, indefinite
   p.damping << 1, 0.5, 0, 1;       // not symmetric
   p.stiffness << 1, 0, 0, std::nan("");
-  const ParamErrors e = p.validate();
+  const ParamErrors e = p.validate("impedance.", 2);
   ASSERT_EQ(e.size(), 3u);
   EXPECT_NE(e[0].message().find("impedance.mass"), std::string::npos);
   EXPECT_NE(e[0].message().find("positive definite"), std::string::npos);
   EXPECT_NE(e[1].message().find("symmetric"), std::string::npos);
   EXPECT_NE(e[2].message().find("finite"), std::string::npos);
+  // and a matrix of the wrong size, named with its shape
+  const ParamErrors wrong = ImpedanceParams::identity(3).validate("impedance.", 2);
+  ASSERT_EQ(wrong.size(), 3u);
+  EXPECT_NE(wrong[0].message().find("impedance.mass"), std::string::npos);
+  EXPECT_NE(wrong[0].message().find("3 x 3"), std::string::npos);
+  EXPECT_NE(wrong[0].message().find("must be 2 x 2"), std::string::npos);
 }
 
 TEST(Wall, PushesOnlyWhenPenetratedAlongItsNormal) {
-  WallParams<2> p;
-  p.point = Vec2(0.5, 0.0);
-  p.normal = Vec2(1.0, 0.0);
+  using Vec3 = Eigen::Vector3d;
+  WallParams p;
+  p.point = Vec3(0.5, 0.0, 0.0);
+  p.normal = Vec3(1.0, 0.0, 0.0);
   p.stiffness = 1e5;
   p.damping = 100.0;
-  const Wall<2> wall(p);
-  EXPECT_EQ(wall.force(Vec2(0.49, 0.3), Vec2(1.0, 0.0)), Vec2::Zero());
-  const Vec2 f = wall.force(Vec2(0.501, 0.3), Vec2(0.0, 2.0));  // sliding: no normal speed
+  const Wall wall(p);
+  EXPECT_EQ(wall.force(Vec3(0.49, 0.3, 0.0), Vec3(1.0, 0.0, 0.0)), Vec3::Zero());
+  const Vec3 f = wall.force(Vec3(0.501, 0.3, 0.2), Vec3(0.0, 2.0, -1.0));  // sliding: no normal speed
   EXPECT_NEAR(f.x(), 100.0, test::kNumericAbsTol);  // F_int on the wall, along +n
   EXPECT_DOUBLE_EQ(f.y(), 0.0);
-  EXPECT_EQ(wall.force(Vec2(0.501, 0.0), Vec2(-5.0, 0.0)), Vec2::Zero());  // leaving fast: never pulls
+  EXPECT_DOUBLE_EQ(f.z(), 0.0);
+  EXPECT_EQ(wall.force(Vec3(0.501, 0.0, 0.0), Vec3(-5.0, 0.0, 0.0)), Vec3::Zero());  // leaving fast: never pulls
+  // a tilted plane in 3-D: the force is along its normal, K_e times the depth below it
+  WallParams tilted = p;
+  tilted.normal = Vec3(1.0, 0.0, 1.0).normalized();
+  tilted.damping = 0.0;
+  const Vec3 inside = p.point + 0.002 * tilted.normal + Vec3(0.0, 0.7, 0.0);
+  const Vec3 g = Wall(tilted).force(inside, Vec3::Zero());
+  EXPECT_LT((g - 1e5 * 0.002 * tilted.normal).norm(), test::kNumericAbsTol);
 }
 
 // closed-loop runs of the paper's nominal task, shortened

@@ -7,6 +7,7 @@
 
 #include "impctl/control/db_ic.hpp"
 #include "impctl/control/pb_ic.hpp"
+#include "impctl/robot/planar_two_link_model.hpp"
 #include "impctl/sim/planar_scenario.hpp"
 #include "tolerances.hpp"
 
@@ -24,7 +25,7 @@ TEST(DampedInverse, AwayFromSingularPosesItIsTheInverse) {
   const Eigen::Vector2d v(0.3, -0.7);
   for (double q2 : {0.5, 1.0, 2.0, -1.2}) {
     const Eigen::Matrix2d j = jacobian_at_elbow(q2);
-    const DampedInverse<2, 2> inv(j, rule);
+    const DampedInverse inv(j, rule);
     EXPECT_EQ(inv.conditioning().status, JacobianStatus::kRegular) << q2;
     EXPECT_EQ(inv.conditioning().damping, 0.0);
     EXPECT_NEAR(inv.conditioning().sigma_min, sigma_min_by_svd(j), test::kRoundoffTol) << q2;
@@ -37,7 +38,7 @@ TEST(DampedInverse, InTheSingularRegionItIsBoundedByTheDamping) {
   const Eigen::Vector2d v(0.0, 1.0);  // along the arm at q1 = 0.3: the direction a straight arm cannot move
   for (double q2 : {0.05, 1e-3, 1e-6, 0.0}) {
     const Eigen::Matrix2d j = jacobian_at_elbow(q2);
-    const DampedInverse<2, 2> inv(j, rule);
+    const DampedInverse inv(j, rule);
     const JacobianConditioning& c = inv.conditioning();
     EXPECT_EQ(c.status, JacobianStatus::kNearSingular) << q2;
     EXPECT_NEAR(c.sigma_min, sigma_min_by_svd(j), test::kNumericAbsTol) << q2;
@@ -51,7 +52,7 @@ TEST(DampedInverse, InTheSingularRegionItIsBoundedByTheDamping) {
   }
   // the undamped inverse at q2 = 1e-3 would be hundreds of times larger
   const Eigen::Matrix2d j = jacobian_at_elbow(1e-3);
-  const DampedInverse<2, 2> damped(j, rule);
+  const DampedInverse damped(j, rule);
   EXPECT_GT((j.inverse() * v).norm(), 100.0 * damped.solve(v).norm());
 }
 
@@ -63,7 +64,7 @@ TEST(DampedInverse, TheDampingIsContinuousAtTheEdgeOfTheRegion) {
     const double mid = 0.5 * (lo + hi);
     (sigma_min_by_svd(jacobian_at_elbow(mid)) < rule.singular_region ? lo : hi) = mid;
   }
-  const DampedInverse<2, 2> inside(jacobian_at_elbow(lo - 1e-9), rule), outside(jacobian_at_elbow(hi + 1e-9), rule);
+  const DampedInverse inside(jacobian_at_elbow(lo - 1e-9), rule), outside(jacobian_at_elbow(hi + 1e-9), rule);
   EXPECT_EQ(inside.conditioning().status, JacobianStatus::kNearSingular);
   EXPECT_EQ(outside.conditioning().status, JacobianStatus::kRegular);
   // lambda = lambda_max sqrt(1 - r^2) ~ lambda_max sqrt(2 (1 - r)) just inside: continuous (with
@@ -77,20 +78,22 @@ TEST(DampedInverse, TheDampingIsContinuousAtTheEdgeOfTheRegion) {
 
 TEST(DampedInverse, ControllersAtAStraightArmGiveFiniteCommandsAndSaySo) {
   PlanarScenario s = PlanarScenario::paper_nominal();
-  const PlanarTwoLink belief(s.controller_model);
+  const PlanarTwoLinkModel belief(s.controller_model);
+  const TaskAxes axes = TaskAxes::planar_xy();
   const ContactTaskTrajectory trajectory(s.task);
-  const ImpedanceModel<2> model(s.impedance, 1e-3, IntegrationScheme::kExact);
-  const PdInverseDynamicsLoop<2, 2> loop(s.pb_loop);
-  DynamicsBasedController<2, 2> db(belief, model, trajectory);
-  PositionBasedController<2, 2> pb(belief, model, trajectory, loop);
-  ControllerInput<2, 2> in;
+  const ImpedanceModel model(s.impedance, 1e-3, IntegrationScheme::kExact);
+  const PdInverseDynamicsLoop loop(s.pb_loop);
+  const DynamicsBasedController db(belief, axes, model, trajectory);
+  const PositionBasedController pb(belief, axes, model, trajectory, loop);
+  ControllerInput in(2, 2);
   in.q = Eigen::Vector2d(0.0, 0.0);  // straight: singular
   in.qdot = Eigen::Vector2d(0.1, -0.2);
-  in.f_int = Eigen::Vector2d(50.0, 0.0);
-  for (ImpedanceController<2, 2>* c : {static_cast<ImpedanceController<2, 2>*>(&db), static_cast<ImpedanceController<2, 2>*>(&pb)}) {
-    c->reset(in);
-    ControllerOutput<2, 2> out;
-    c->update(in, out);
+  in.F_int_W = Eigen::Vector2d(50.0, 0.0);
+  for (const ImpedanceController* c : {static_cast<const ImpedanceController*>(&db), static_cast<const ImpedanceController*>(&pb)}) {
+    ControllerData data = c->make_data();
+    c->reset(in, data);
+    ControllerOutput out = c->make_output();
+    c->update(in, data, out);
     EXPECT_TRUE(out.tau.allFinite()) << method_name(c->method());
     EXPECT_EQ(out.jacobian.status, JacobianStatus::kNearSingular) << method_name(c->method());
   }

@@ -21,27 +21,30 @@ PlanarScenario guarded(const std::vector<yaml::Override>& overrides = {}) {
   return r.scenario;
 }
 
-// Sits between the guard and the method and records what the method was given.
-class Probe final : public ImpedanceController<2, 2> {
+// Sits between the guard and the method and records what the method was given (its record is
+// mutable: a probe serves one run, not many).
+class Probe final : public ImpedanceController {
  public:
-  Probe(ImpedanceController<2, 2>& inner, const GuardParams<2>& limits) : inner_(inner), limits_(limits) {}
+  Probe(const ImpedanceController& inner, const GuardParams& limits) : inner_(inner), limits_(limits) {}
   Method method() const noexcept override { return inner_.method(); }
-  void reset(const Input& in) noexcept override { inner_.reset(in); }
-  void update(const Input& in, Output& out) noexcept override {
+  const RobotModel& model() const noexcept override { return inner_.model(); }
+  const TaskAxes& task_axes() const noexcept override { return inner_.task_axes(); }
+  void reset(const ControllerInput& in, ControllerData& data) const noexcept override { inner_.reset(in, data); }
+  void update(const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept override {
     ++calls;
     last_t = in.t;
-    const bool good = in.q.allFinite() && in.qdot.allFinite() && in.f_int.allFinite() && std::isfinite(in.t) &&
-                      in.f_int.norm() <= limits_.force_range && in.measurement_age <= limits_.max_measurement_age;
+    const bool good = in.q.allFinite() && in.qdot.allFinite() && in.F_int_W.allFinite() && std::isfinite(in.t) &&
+                      in.F_int_W.norm() <= limits_.force_range && in.measurement_age <= limits_.max_measurement_age;
     if (!good) ++bad_inputs;
-    inner_.update(in, out);
+    inner_.update(in, data, out);
   }
-  int calls = 0;
-  int bad_inputs = 0;
-  double last_t = -1.0;
+  mutable int calls = 0;
+  mutable int bad_inputs = 0;
+  mutable double last_t = -1.0;
 
  private:
-  ImpedanceController<2, 2>& inner_;
-  GuardParams<2> limits_;
+  const ImpedanceController& inner_;
+  GuardParams limits_;
 };
 
 struct Case {
@@ -100,11 +103,11 @@ TEST_P(GuardInTheLoop, EveryInjectedFaultLatchesHoldsAndNeverReachesTheMethod) {
       o.insert(o.end(), c.extra.begin(), c.extra.end());
       PlanarScenario s = guarded(o);
       const std::string what = name_of(method, c) + " under " + limits_name + " limits";
-      const GuardParams<2> limits = planar_guard_params(s);
+      const GuardParams limits = planar_guard_params(s);
       s.guard_enabled = false;  // the method bare; the guard is built here around the probe
       PlanarController bare(s, method);
       Probe probe(bare.method(), limits);
-      GuardedController<2, 2> guard(probe, limits);
+      const GuardedController guard(probe, limits);
       const auto run = run_planar(s, guard);
 
       ASSERT_FALSE(run.metrics.diverged) << what << ": " << run.metrics.status;
@@ -162,7 +165,7 @@ TEST_P(GuardInTheLoop, UnderLibfrankaLimitsTheLimitersActAndBindExactly) {
   // act on hundreds of cycles, and every applied torque is within them exactly, per joint
   for (const auto& [max_torque, expect_torque_limited] : {std::pair{87.0, false}, std::pair{20.0, true}}) {
     PlanarScenario s = guarded({{"guard.max_torque", yaml_text(max_torque)}, {"guard.max_torque_rate", "1000"}});
-    const GuardParams<2> limits = planar_guard_params(s);
+    const GuardParams limits = planar_guard_params(s);
     const auto run = run_planar(s, GetParam());
     ASSERT_FALSE(run.metrics.diverged);
     EXPECT_EQ(run.metrics.fault, "none");
@@ -234,7 +237,7 @@ TEST_P(GuardInTheLoop, TheReferenceHoldIsASpringToTheLastSafeConfiguration) {
     ASSERT_LT((x.tau - expected).norm(), test::kHandLawAbsTol) << "t = " << x.t;
   }
   // and it keeps the arm where it was, while the damping hold lets the wall push it away
-  const auto drift = [&](const SimulationResult<2, 2>& r) { return (r.samples.back().x - r.samples[onset].x).norm(); };
+  const auto drift = [&](const SimulationResult& r) { return (r.samples.back().x - r.samples[onset].x).norm(); };
   EXPECT_LT(drift(spring), 0.2 * drift(damping)) << drift(spring) << " vs " << drift(damping);
 }
 

@@ -10,31 +10,34 @@
 #include "impctl/control/guarded_controller.hpp"
 #include "impctl/control/im_ic.hpp"
 #include "impctl/control/pb_ic.hpp"
+#include "impctl/robot/planar_two_link_model.hpp"
 #include "impctl/sim/planar_scenario.hpp"
+#include "controller_session.hpp"
 #include "tolerances.hpp"
 
 namespace impctl {
 namespace {
 
 using Vec2 = Eigen::Vector2d;
-using In = ControllerInput<2, 2>;
-using Out = ControllerOutput<2, 2>;
+using In = test::PlanarInput;
+using Out = test::PlanarOutput;
 constexpr double kDt = 1e-3;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // the three controllers on the paper's arm, each built twice (bare and guarded)
 struct Stack {
   PlanarScenario s = PlanarScenario::paper_nominal();
-  PlanarTwoLink arm{s.robot};
+  PlanarTwoLinkModel arm{s.robot};
+  TaskAxes axes = TaskAxes::planar_xy();
   ContactTaskTrajectory trajectory{s.task};
-  ImpedanceModel<2> model{s.impedance, kDt, IntegrationScheme::kExact};
-  PdInverseDynamicsLoop<2, 2> pb_loop{s.pb_loop}, im_loop{s.im_loop};
-  std::unique_ptr<ImpedanceController<2, 2>> make(Method m) {
+  ImpedanceModel model{s.impedance, kDt, IntegrationScheme::kExact};
+  PdInverseDynamicsLoop pb_loop{s.pb_loop}, im_loop{s.im_loop};
+  std::unique_ptr<ImpedanceController> make(Method m) {
     switch (m) {
-      case Method::kDynamicsBased: return std::make_unique<DynamicsBasedController<2, 2>>(arm, model, trajectory);
-      case Method::kPositionBased: return std::make_unique<PositionBasedController<2, 2>>(arm, model, trajectory, pb_loop);
+      case Method::kDynamicsBased: return std::make_unique<DynamicsBasedController>(arm, axes, model, trajectory);
+      case Method::kPositionBased: return std::make_unique<PositionBasedController>(arm, axes, model, trajectory, pb_loop);
       case Method::kInstantaneousModel:
-        return std::make_unique<InstantaneousModelController<2, 2>>(arm, model, trajectory, im_loop);
+        return std::make_unique<InstantaneousModelController>(arm, axes, model, trajectory, im_loop);
     }
     return nullptr;
   }
@@ -44,13 +47,13 @@ In valid_input(int k) {
   In in;
   in.q = Vec2(0.3 + 0.01 * std::sin(0.01 * k), 1.4);
   in.qdot = Vec2(0.1 * std::cos(0.01 * k), -0.05);
-  in.f_int = Vec2(k % 300 < 150 ? 0.0 : 40.0 + k % 7, 0.0);
+  in.F_int_W = Vec2(k % 300 < 150 ? 0.0 : 40.0 + k % 7, 0.0);
   in.t = kDt * k;
   return in;
 }
 
-GuardParams<2> generous() {
-  GuardParams<2> g;
+GuardParams generous() {
+  GuardParams g(2);
   g.max_torque.setConstant(1e9);
   g.max_torque_rate.setConstant(1e15);
   g.max_reference_rate.setConstant(1e9);
@@ -58,13 +61,13 @@ GuardParams<2> generous() {
 }
 
 TEST(Guard, ParamsValidate) {
-  EXPECT_TRUE(GuardParams<2>{}.validate().empty());
-  GuardParams<2> g;
+  EXPECT_TRUE(GuardParams(2).validate("guard.", 2).empty());
+  GuardParams g(2);
   g.control_period = 0;
   g.max_torque(1) = -1;
   g.hold_damping(0) = kNaN;
   g.period_tolerance = 0.7;
-  const ParamErrors e = g.validate();
+  const ParamErrors e = g.validate("guard.", 2);
   ASSERT_EQ(e.size(), 4u);
   EXPECT_EQ(e[0].field, "guard.control_period");
   EXPECT_EQ(e[1].field, "guard.period_tolerance");
@@ -75,14 +78,16 @@ TEST(Guard, ParamsValidate) {
 TEST(Guard, ValidInputWithinLimitsPassesThroughBitUnchanged) {
   Stack st;
   for (Method m : kAllMethods) {
-    auto bare = st.make(m);
+    auto bare_controller = st.make(m);
+    test::Session bare(*bare_controller);
     auto inner = st.make(m);
-    GuardedController<2, 2> guard(*inner, generous());
-    bare->reset(valid_input(0));
+    const GuardedController guard_controller(*inner, generous());
+    test::Session guard(guard_controller);
+    bare.reset(valid_input(0));
     guard.reset(valid_input(0));
     for (int k = 0; k < 2000; ++k) {
       Out a, b;
-      bare->update(valid_input(k), a);
+      bare.update(valid_input(k), a);
       guard.update(valid_input(k), b);
       ASSERT_EQ(b.guard.fault, Fault::kNone) << method_name(m) << " " << k;
       ASSERT_EQ(a.tau, b.tau) << method_name(m) << " " << k;  // bit for bit
@@ -104,9 +109,9 @@ TEST(Guard, EveryInputFaultLatchesInItsCycleAndHolds) {
   const BadInput cases[] = {
       {"NaN q", [](In& in) { in.q(1) = kNaN; }, Fault::kNonFiniteJointPosition},
       {"inf qdot", [](In& in) { in.qdot(0) = std::numeric_limits<double>::infinity(); }, Fault::kNonFiniteJointVelocity},
-      {"signalling NaN force", [](In& in) { in.f_int(0) = std::numeric_limits<double>::signaling_NaN(); },
+      {"signalling NaN force", [](In& in) { in.F_int_W(0) = std::numeric_limits<double>::signaling_NaN(); },
        Fault::kNonFiniteForce},
-      {"force beyond the sensor range", [](In& in) { in.f_int(0) = 2e4; }, Fault::kForceOutOfRange},
+      {"force beyond the sensor range", [](In& in) { in.F_int_W(0) = 2e4; }, Fault::kForceOutOfRange},
       {"NaN time", [](In& in) { in.t = kNaN; }, Fault::kNonFiniteTime},
       {"time goes back", [](In& in) { in.t -= 2 * kDt; }, Fault::kTimeWentBackwards},
       {"zero time step", [](In& in) { in.t -= kDt; }, Fault::kBadTimeStep},
@@ -118,7 +123,8 @@ TEST(Guard, EveryInputFaultLatchesInItsCycleAndHolds) {
   for (Method m : kAllMethods) {
     for (const auto& c : cases) {
       auto inner = st.make(m);
-      GuardedController<2, 2> guard(*inner, GuardParams<2>{});
+      const GuardedController guard_controller(*inner, GuardParams(2));
+      test::Session guard(guard_controller);
       guard.reset(valid_input(0));
       Out out;
       for (int k = 0; k < 20; ++k) guard.update(valid_input(k), out);
@@ -135,7 +141,7 @@ TEST(Guard, EveryInputFaultLatchesInItsCycleAndHolds) {
       EXPECT_EQ(out.guard.fault, c.expected) << what;
       // the hold is damping only (rate-limited towards it from the last torque)
       for (int k = 22; k < 400; ++k) guard.update(valid_input(k), out);
-      EXPECT_LT((out.tau + GuardParams<2>{}.hold_damping.cwiseProduct(valid_input(399).qdot)).norm(), test::kRoundoffTol) << what;
+      EXPECT_LT((out.tau + GuardParams(2).hold_damping.cwiseProduct(valid_input(399).qdot)).norm(), test::kRoundoffTol) << what;
       // only reset() leaves it
       guard.reset(valid_input(400));
       guard.update(valid_input(400), out);
@@ -147,7 +153,8 @@ TEST(Guard, EveryInputFaultLatchesInItsCycleAndHolds) {
 TEST(Guard, MissedCyclesWithinTheAllowanceAreAccepted) {
   Stack st;
   auto inner = st.make(Method::kDynamicsBased);
-  GuardedController<2, 2> guard(*inner, GuardParams<2>{});  // max_missed_cycles = 2
+  const GuardedController guard_controller(*inner, GuardParams(2));
+  test::Session guard(guard_controller);  // max_missed_cycles = 2
   guard.reset(valid_input(0));
   Out out;
   guard.update(valid_input(0), out);
@@ -159,34 +166,39 @@ TEST(Guard, MissedCyclesWithinTheAllowanceAreAccepted) {
 TEST(Guard, StuckForceSensor) {
   Stack st;
   auto inner = st.make(Method::kDynamicsBased);
-  GuardParams<2> g;
+  GuardParams g(2);
   g.stuck_force_samples = 10;
-  GuardedController<2, 2> guard(*inner, g);
+  const GuardedController guard_controller(*inner, g);
+  test::Session guard(guard_controller);
   guard.reset(valid_input(0));
   Out out;
   for (int k = 0; k < 50; ++k) {  // zero force repeated: free space, not a stuck sensor
     In in = valid_input(k);
-    in.f_int.setZero();
+    in.F_int_W.setZero();
     guard.update(in, out);
   }
   EXPECT_EQ(out.guard.fault, Fault::kNone);
   for (int k = 50; k < 70; ++k) {
     In in = valid_input(k);
-    in.f_int = Vec2(33.25, 0.0);  // the same non-zero reading every cycle
+    in.F_int_W = Vec2(33.25, 0.0);  // the same non-zero reading every cycle
     guard.update(in, out);
     EXPECT_EQ(out.guard.fault == Fault::kStuckForceSensor, k >= 60) << k;
   }
 }
 
 // a controller that outputs what the test scripts
-class Scripted final : public ImpedanceController<2, 2> {
+class Scripted final : public ImpedanceController {
  public:
   Vec2 tau = Vec2::Zero();
   Vec2 q_d = Vec2::Zero();
   bool reference = false;
+  PlanarTwoLinkModel arm{PlanarScenario::paper_nominal().robot};
+  TaskAxes axes = TaskAxes::planar_xy();
   Method method() const noexcept override { return Method::kPositionBased; }
-  void reset(const In&) noexcept override {}
-  void update(const In&, Out& out) noexcept override {
+  const RobotModel& model() const noexcept override { return arm; }
+  const TaskAxes& task_axes() const noexcept override { return axes; }
+  void reset(const ControllerInput&, ControllerData&) const noexcept override {}
+  void update(const ControllerInput&, ControllerData&, ControllerOutput& out) const noexcept override {
     out.tau = tau;
     out.has_reference = reference;
     out.q_d = q_d;
@@ -197,8 +209,9 @@ class Scripted final : public ImpedanceController<2, 2> {
 
 TEST(Guard, TorqueRateAndReferenceLimits) {
   Scripted inner;
-  GuardParams<2> g;  // 87 N m, 1000 N m/s -> 1 N m per 1 ms cycle, 2.5 rad/s -> 2.5 mrad per cycle
-  GuardedController<2, 2> guard(inner, g);
+  GuardParams g(2);  // 87 N m, 1000 N m/s -> 1 N m per 1 ms cycle, 2.5 rad/s -> 2.5 mrad per cycle
+  const GuardedController guard_controller(inner, g);
+  test::Session guard(guard_controller);
   In in = valid_input(0);
   guard.reset(in);
   Out out;
@@ -215,7 +228,8 @@ TEST(Guard, TorqueRateAndReferenceLimits) {
   // a reference jump is rate-limited from the configuration at reset
   Scripted ref;
   ref.reference = true;
-  GuardedController<2, 2> position(ref, g);
+  const GuardedController position_controller(ref, g);
+  test::Session position(position_controller);
   position.reset(valid_input(0));
   ref.q_d = valid_input(0).q + Vec2(1.0, -1.0);
   position.update(valid_input(0), out);
@@ -234,13 +248,14 @@ TEST(Guard, TorqueRateAndReferenceLimits) {
 
 TEST(Guard, AMeasuredJointBeyondItsRangeIsAFault) {
   // fuzzing fed the controllers q = 1.5e5 rad, finite and absurd; a configured range rejects it
-  GuardParams<2> g;
+  GuardParams g(2);
   g.joint_min = Vec2(-3.0, -3.0);
   g.joint_max = Vec2(3.0, 3.0);
-  ASSERT_TRUE(g.validate().empty());
+  ASSERT_TRUE(g.validate("guard.", 2).empty());
   Stack st;
   auto inner = st.make(Method::kPositionBased);
-  GuardedController<2, 2> guard(*inner, g);
+  const GuardedController guard_controller(*inner, g);
+  test::Session guard(guard_controller);
   guard.reset(valid_input(0));
   Out out;
   In in = valid_input(1);
@@ -254,11 +269,11 @@ TEST(Guard, AMeasuredJointBeyondItsRangeIsAFault) {
   EXPECT_EQ(out.guard.fault, Fault::kJointPositionOutOfRange);
   EXPECT_TRUE(out.guard.holding);
   // the range is validated: min below max, max a number
-  GuardParams<2> bad;
+  GuardParams bad(2);
   bad.joint_min(0) = 1.0;
   bad.joint_max(0) = 1.0;
   bad.joint_max(1) = kNaN;
-  const ParamErrors e = bad.validate();
+  const ParamErrors e = bad.validate("guard.", 2);
   ASSERT_EQ(e.size(), 3u);  // min not below max names both
   EXPECT_EQ(e[0].field, "guard.joint_min[0]");
   EXPECT_EQ(e[1].field, "guard.joint_max[0]");
@@ -281,7 +296,7 @@ TEST(Guard, RateLimitsHoldExactlyInFloatingPoint) {
 // output is finite and within the limits, faults are reported, and recovery needs reset().
 TEST(Guard, PropertyAMillionUpdatesPerMethod) {
   Stack st;
-  const GuardParams<2> g;
+  const GuardParams g(2);
   std::mt19937_64 rng(20031590685ULL);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const double specials[] = {kNaN,
@@ -315,7 +330,8 @@ TEST(Guard, PropertyAMillionUpdatesPerMethod) {
   };
   for (Method m : kAllMethods) {
     auto inner = st.make(m);
-    GuardedController<2, 2> guard(*inner, g);
+    const GuardedController guard_controller(*inner, g);
+    test::Session guard(guard_controller);
     guard.reset(valid_input(0));
     Vec2 last_tau = Vec2::Zero();
     Vec2 last_q_d = valid_input(0).q;
@@ -331,7 +347,7 @@ TEST(Guard, PropertyAMillionUpdatesPerMethod) {
       Expected expected;
       const double r = u(rng);
       if (r < 0.01) {  // a special value somewhere
-        double* fields[] = {&in.q(0), &in.q(1), &in.qdot(0), &in.qdot(1), &in.f_int(0), &in.f_int(1), &in.t};
+        double* fields[] = {&in.q(0), &in.q(1), &in.qdot(0), &in.qdot(1), &in.F_int_W(0), &in.F_int_W(1), &in.t};
         const int field = static_cast<int>(static_cast<std::size_t>(u(rng) * 7) % 7);
         const double value = specials[static_cast<std::size_t>(u(rng) * 8) % 8];
         *fields[field] = value;

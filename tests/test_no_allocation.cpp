@@ -250,79 +250,107 @@ TEST(NoAllocation, ADynamicSizeEigenTemporaryIsReportedByBothNets) {
   }
 }
 
+// The three methods and their guards on any robot: `c` is made (and its data, input and
+// output) outside the counting scope; reset() and `cycles` updates inside it, `perturb` setting
+// the measurement, and for a guard one NaN reading halfway (its fault path; a bare method would
+// carry the NaN on).
+template <typename Perturb>
+void expect_no_allocation(const ImpedanceController& c, ControllerInput in, int cycles, Perturb perturb,
+                          const std::string& what) {
+  const bool guarded = dynamic_cast<const GuardedController*>(&c) != nullptr;
+  ControllerData data = c.make_data();
+  ControllerOutput out = c.make_output();
+  {
+    CountAllocations scope;
+    c.reset(in, data);
+    for (int k = 0; k < cycles; ++k) {
+      in.t = 1e-3 * k;
+      perturb(k, in);
+      if (guarded && k == cycles / 2) in.q(0) = std::nan("");
+      c.update(in, data, out);
+    }
+    EXPECT_EQ(scope.count(), 0) << what;
+    EXPECT_EQ(scope.eigen_refusals(), 0) << what;
+  }
+  EXPECT_TRUE(out.tau.allFinite()) << what;
+}
+
+// the methods, bare and guarded, on `robot` with task `axes`, regulating to x_0 with an
+// impedance of impctl's choosing; `perturb` varies the measurement per cycle
+template <typename Perturb>
+void expect_methods_allocate_nothing(const RobotModel& robot, const TaskAxes& axes, const ControllerInput& in,
+                                     double dt, Perturb perturb) {
+  const int n = robot.joint_count(), m = axes.size();
+  RobotData d = robot.make_data();
+  robot.compute_kinematics(in.q, d);
+  const ConstantTrajectory hold(axes.select_position(d.X_WE.translation()));
+  ImpedanceParams z;
+  z.mass = 10.0 * TaskMatrix::Identity(m, m);
+  z.damping = 400.0 * TaskMatrix::Identity(m, m);
+  z.stiffness = 4000.0 * TaskMatrix::Identity(m, m);
+  const ImpedanceModel model(z, dt, IntegrationScheme::kExact);
+  InnerLoopParams gains;
+  gains.p_gain = 400.0 * JointMatrix::Identity(n, n);
+  gains.d_gain = 40.0 * JointMatrix::Identity(n, n);
+  const PdInverseDynamicsLoop loop(gains);
+  const DynamicsBasedController db(robot, axes, model, hold);
+  const PositionBasedController pb(robot, axes, model, hold, loop);
+  const InstantaneousModelController im(robot, axes, model, hold, loop);
+  GuardParams limits(n);
+  limits.control_period = dt;
+  const GuardedController guarded_db(db, limits), guarded_pb(pb, limits), guarded_im(im, limits);
+  const ImpedanceController* controllers[] = {&db, &pb, &im, &guarded_db, &guarded_pb, &guarded_im};
+  for (std::size_t i = 0; i < 6; ++i) {
+    expect_no_allocation(*controllers[i], in, 1000, perturb,
+                         std::string(method_name(controllers[i]->method())) + (i >= 3 ? " guarded" : "") + " on " +
+                             robot.source());
+  }
+}
+
 TEST(NoAllocation, ControllerUpdates) {
   const PlanarScenario s = PlanarScenario::paper_nominal();
-  const PlanarTwoLink arm(s.robot);
-  const ContactTaskTrajectory trajectory(s.task);
-  const ImpedanceModel<2> model(s.impedance, 1e-3, IntegrationScheme::kExact);
-  DynamicsBasedController<2, 2> db(arm, model, trajectory);
-  const PdInverseDynamicsLoop<2, 2> pb_loop(s.pb_loop), im_loop(s.im_loop);
-  PositionBasedController<2, 2> pb(arm, model, trajectory, pb_loop);
-  InstantaneousModelController<2, 2> im(arm, model, trajectory, im_loop);
-  GuardedController<2, 2> guarded_db(db, GuardParams<2>{}), guarded_pb(pb, GuardParams<2>{}),
-      guarded_im(im, GuardParams<2>{});
-  ImpedanceController<2, 2>* controllers[] = {&db, &pb, &im, &guarded_db, &guarded_pb, &guarded_im};
-
-  ControllerInput<2, 2> in;
+  const PlanarController db(s, Method::kDynamicsBased), pb(s, Method::kPositionBased), im(s, Method::kInstantaneousModel);
+  PlanarScenario guarded = s;
+  guarded.guard_enabled = true;
+  const PlanarController gdb(guarded, Method::kDynamicsBased), gpb(guarded, Method::kPositionBased),
+      gim(guarded, Method::kInstantaneousModel);
+  const PlanarController* controllers[] = {&db, &pb, &im, &gdb, &gpb, &gim};
+  ControllerInput in(2, 2);
   in.q = Eigen::Vector2d(0.3, 1.4);
   in.qdot = Eigen::Vector2d(0.5, -0.8);
-  in.f_int = Eigen::Vector2d(40.0, 0.0);
-  ControllerOutput<2, 2> out;
-  for (auto* c : controllers) {
-    CountAllocations scope;
-    c->reset(in);
-    for (int k = 0; k < 1000; ++k) {
-      in.t = 1e-3 * k;
-      in.q(0) = k == 500 ? std::nan("") : 0.3;  // one bad reading: the guards' fault path too
-      in.q(1) = k == 700 ? 0.0 : 1.4;           // a singular pose: the damped inverse's path
-      c->update(in, out);
-    }
-    in.q(0) = 0.3;
-    EXPECT_EQ(scope.count(), 0) << method_name(c->method());
-    EXPECT_EQ(scope.eigen_refusals(), 0) << method_name(c->method());
-    EXPECT_TRUE(out.tau.allFinite());
+  in.F_int_W = Eigen::Vector2d(40.0, 0.0);
+  for (const auto* c : controllers) {
+    expect_no_allocation(c->controller(), in, 1000,
+                         [](int k, ControllerInput& x) {
+                           x.q(0) = 0.3;
+                           x.q(1) = k == 700 ? 0.0 : 1.4;  // a singular pose: the damped inverse's path
+                         },
+                         std::string(method_name(c->controller().method())));
   }
 }
 
 TEST(NoAllocation, OneJointControllersAndRobotModels) {
   const LinearAxis axis({7.5, 1400.0, 3500.0});
-  ImpedanceParams<1> imp;
-  imp.mass(0, 0) = 30.0;
-  imp.damping(0, 0) = 350.0;
-  imp.stiffness(0, 0) = 3500.0;
-  const ImpedanceModel<1> model(imp, 1e-2, IntegrationScheme::kEuler);
-  const ConstantTrajectory<1> trajectory(Eigen::Matrix<double, 1, 1>(0.01));
-  InnerLoopParams<1> gains;
-  gains.p_gain(0, 0) = 13.0;
-  gains.d_gain(0, 0) = 87.0;
-  const PdInverseDynamicsLoop<1, 1> loop(gains);
-  DynamicsBasedController<1, 1> db(axis, model, trajectory);
-  PositionBasedController<1, 1> pb(axis, model, trajectory, loop);
-  InstantaneousModelController<1, 1> im(axis, model, trajectory, loop);
-  ImpedanceController<1, 1>* controllers[] = {&db, &pb, &im};
-  ControllerInput<1, 1> in;
-  in.f_int(0) = 2.0;
-  ControllerOutput<1, 1> out;
+  const TaskAxes x = TaskAxes::parse("x").value();
+  ControllerInput in(1, 1);
+  in.F_int_W(0) = 2.0;
+  expect_methods_allocate_nothing(axis, x, in, 1e-2, [](int k, ControllerInput& i) { i.q(0) = 1e-4 * k; });
   const PlanarTwoLink arm(PlanarScenario::paper_nominal().robot);
+  const PlanarTwoLinkModel model(PlanarScenario::paper_nominal().robot);
+  RobotData scratch = model.make_data();
   Eigen::Vector2d sink = Eigen::Vector2d::Zero();
+  double residual = 0.0;
   CountAllocations scope;
-  for (auto* c : controllers) {
-    c->reset(in);
-    for (int k = 0; k < 100; ++k) {
-      in.t = 1e-3 * k;
-      in.q(0) = 1e-4 * k;
-      c->update(in, out);
-    }
-  }
-  for (int k = 0; k < 100; ++k) {  // a robot model's compute, and its inverse kinematics
+  for (int k = 0; k < 100; ++k) {  // the closed forms, and the inverse kinematics
     const Eigen::Vector2d q(0.1 * k, 1.0 + 0.01 * k), qdot(0.3, -0.2);
     sink += arm.forward_kinematics(q) + arm.jacobian(q) * qdot + arm.jacobian_dot_qdot(q, qdot) +
-            arm.inertia(q) * qdot + arm.bias(q, qdot) + arm.inverse_kinematics(Eigen::Vector2d(0.5, 0.1), q).q +
-            arm.inverse_kinematics_dls(Eigen::Vector2d(0.5, 0.1), q, DlsSettings{}).q;
+            arm.inertia(q) * qdot + arm.bias(q, qdot) + arm.inverse_kinematics_near(Eigen::Vector2d(0.5, 0.1), q).q;
+    residual += inverse_kinematics_dls(model, TaskAxes::planar_xy(), Eigen::Vector2d(0.5, 0.1), q, DlsSettings{}, scratch)
+                    .residual;
   }
   EXPECT_EQ(scope.count(), 0);
   EXPECT_EQ(scope.eigen_refusals(), 0);
-  EXPECT_TRUE(out.tau.allFinite() && sink.allFinite());
+  EXPECT_TRUE(sink.allFinite() && std::isfinite(residual));
 }
 
 // The run-time-sized models: compute and compute_kinematics of the closed forms, KDL and MuJoCo
@@ -361,7 +389,7 @@ TEST(NoAllocation, RobotModelComputations) {
 }
 
 // The three methods, bare and guarded, on the two-link arm from its URDF (KDL) and its MJCF
-// (MuJoCo) through PlanarTaskView: the scenario's robot.model path
+// (MuJoCo): the scenario's robot.model path
 TEST(NoAllocation, ControllersOnAnArmFromAFile) {
   const std::string models = std::string(IMPCTL_SOURCE_DIR) + "/models/";
   kdl::KdlLoadOptions k;
@@ -377,25 +405,43 @@ TEST(NoAllocation, ControllersOnAnArmFromAFile) {
     for (const bool guarded : {false, true}) {
       s.guard_enabled = guarded;
       for (const Method method : {Method::kDynamicsBased, Method::kPositionBased, Method::kInstantaneousModel}) {
-        PlanarController c(s, method);
-        ControllerInput<2, 2> in;
+        const PlanarController c(s, method);
+        ControllerInput in(2, 2);
         in.q = Eigen::Vector2d(0.3, 1.4);
         in.qdot = Eigen::Vector2d(0.5, -0.8);
-        in.f_int = Eigen::Vector2d(40.0, 0.0);
-        ControllerOutput<2, 2> out;
-        CountAllocations scope;
-        c.controller().reset(in);
-        for (int k = 0; k < 200; ++k) {
-          in.t = 1e-3 * k;
-          in.q(1) = k == 100 ? 0.0 : 1.4 + 1e-4 * k;  // a singular pose among them
-          c.controller().update(in, out);
-        }
-        EXPECT_EQ(scope.count(), 0) << method_name(method) << (guarded ? " guarded" : "") << " on " << file->source();
-        EXPECT_EQ(scope.eigen_refusals(), 0) << method_name(method);
-        EXPECT_TRUE(out.tau.allFinite());
+        in.F_int_W = Eigen::Vector2d(40.0, 0.0);
+        expect_no_allocation(c.controller(), in, 200,
+                             [](int cycle, ControllerInput& x) {
+                               x.q(0) = 0.3;
+                               x.q(1) = cycle == 150 ? 0.0 : 1.4 + 1e-4 * cycle;  // a singular pose among them
+                             },
+                             std::string(method_name(method)) + (guarded ? " guarded" : "") + " on " + file->source());
       }
     }
   }
+}
+
+// Every method, bare and guarded, on the 7-joint Panda through KDL and through MuJoCo, the task
+// x, y, z: the 7-DOF case
+TEST(NoAllocation, ControllersOnThePanda) {
+  const std::string models = std::string(IMPCTL_SOURCE_DIR) + "/models/";
+  kdl::KdlLoadOptions k;
+  k.tip_link = "panda_link8";
+  mujoco::MujocoLoadOptions m;
+  m.site = "panda_link8";
+  const auto kdl_panda = kdl::load_urdf(models + "panda.urdf", k);
+  const auto mujoco_panda = mujoco::load_mjcf(models + "panda.xml", m);
+  ASSERT_TRUE(kdl_panda.ok() && mujoco_panda.ok());
+  ControllerInput in(7, 3);
+  in.q << 0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785;  // franka_ros's ready pose [rad]
+  in.F_int_W << 5.0, 0.0, -2.0;
+  const JointVector home = in.q;
+  const auto sway = [home](int cycle, ControllerInput& x) {
+    for (int j = 0; j < 7; ++j) x.q(j) = home(j) + 0.05 * std::sin(1e-2 * cycle * (j + 1));
+    x.qdot.setConstant(0.1);
+  };
+  expect_methods_allocate_nothing(*kdl_panda.model, TaskAxes::translation(), in, 1e-3, sway);
+  expect_methods_allocate_nothing(*mujoco_panda.model, TaskAxes::translation(), in, 1e-3, sway);
 }
 
 }  // namespace

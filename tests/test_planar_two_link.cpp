@@ -8,6 +8,7 @@
 #include <random>
 
 #include "impctl/robot/inverse_kinematics.hpp"
+#include "impctl/robot/planar_two_link_model.hpp"
 #include "impctl/robot/planar_two_link.hpp"
 #include "tolerances.hpp"
 
@@ -158,7 +159,7 @@ TEST(PlanarTwoLink, AnalyticInverseKinematicsRoundTripOnBothBranches) {
     const double r = radius(rng), a = angle(rng);
     const Eigen::Vector2d x(r * std::cos(a), r * std::sin(a));
     for (ElbowBranch b : {ElbowBranch::kUp, ElbowBranch::kDown}) {
-      const IkResult<2> ik = arm.inverse_kinematics(x, b);
+      const IkResult ik = arm.inverse_kinematics(x, b);
       ASSERT_EQ(ik.status, IkStatus::kOk);
       EXPECT_LT((arm.forward_kinematics(ik.q) - x).norm(), test::kRoundoffTol);
       EXPECT_EQ(ik.q(1) > 0.0, b == ElbowBranch::kDown);
@@ -169,14 +170,14 @@ TEST(PlanarTwoLink, AnalyticInverseKinematicsRoundTripOnBothBranches) {
 TEST(PlanarTwoLink, InverseKinematicsOutOfReach) {
   const PlanarTwoLink arm{PlanarTwoLinkParams{}};
   for (const Eigen::Vector2d& x : {Eigen::Vector2d(0.8, 0.0), Eigen::Vector2d(0.05, 0.0), Eigen::Vector2d(0.0, -2.0)}) {
-    const IkResult<2> ik = arm.inverse_kinematics(x, ElbowBranch::kUp);
+    const IkResult ik = arm.inverse_kinematics(x, ElbowBranch::kUp);
     EXPECT_EQ(ik.status, IkStatus::kOutOfReach) << x.transpose();
     EXPECT_TRUE(ik.q.allFinite());
     // the nearest point of the workspace, on the ray to x
     const Eigen::Vector2d reached = arm.forward_kinematics(ik.q);
     EXPECT_NEAR(reached.normalized().dot(x.normalized()), 1.0, test::kRoundoffTol);
   }
-  const IkResult<2> nan = arm.inverse_kinematics({std::nan(""), 0.1}, ElbowBranch::kUp);
+  const IkResult nan = arm.inverse_kinematics({std::nan(""), 0.1}, ElbowBranch::kUp);
   EXPECT_EQ(nan.status, IkStatus::kOutOfReach);
   EXPECT_TRUE(nan.q.allFinite());
 }
@@ -187,7 +188,7 @@ TEST(PlanarTwoLink, NearestBranchIsContinuous) {
   // follow a path; each solution is the one near the last: no jump between branches
   for (int k = 0; k < 100; ++k) {
     const Eigen::Vector2d x(0.45 + 0.1 * std::sin(0.1 * k), 0.1 * k / 100.0);
-    const IkResult<2> ik = arm.inverse_kinematics_near(x, q);
+    const IkResult ik = arm.inverse_kinematics_near(x, q);
     ASSERT_EQ(ik.status, IkStatus::kOk);
     EXPECT_LT((ik.q - q).norm(), 0.2);
     q = ik.q;
@@ -195,19 +196,24 @@ TEST(PlanarTwoLink, NearestBranchIsContinuous) {
 }
 
 TEST(InverseKinematicsDls, AgreesWithTheAnalyticInverse) {
+  // the DLS of any RobotModel (the controllers' Eq. 19), on the closed forms' model
   const PlanarTwoLink arm{PlanarTwoLinkParams{}};
+  const PlanarTwoLinkModel model{PlanarTwoLinkParams{}};
+  const TaskAxes axes = TaskAxes::planar_xy();
+  RobotData scratch = model.make_data();
   std::mt19937_64 rng(kSeed + 5);
   std::uniform_real_distribution<double> u(-0.2, 0.2);
   for (int trial = 0; trial < 50; ++trial) {
     const Eigen::Vector2d q_true(0.3 + 5 * u(rng), 1.0 + 2 * u(rng));
     const Eigen::Vector2d x = arm.forward_kinematics(q_true);
     const Eigen::Vector2d seed = q_true + Eigen::Vector2d(u(rng), u(rng));
-    const IkResult<2> ik = inverse_kinematics_dls(arm, x, seed);
+    const IkResult ik = inverse_kinematics_dls(model, axes, x, seed, DlsSettings{}, scratch);
     ASSERT_EQ(ik.status, IkStatus::kOk) << trial;
     EXPECT_LT((arm.forward_kinematics(ik.q) - x).norm(), 0.1 * test::kNumericAbsTol);
     EXPECT_LT((ik.q - q_true).norm(), 1e-6);  // the same branch as the seed
   }
-  const IkResult<2> far = inverse_kinematics_dls(arm, Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(0.1, 0.5));
+  const IkResult far =
+      inverse_kinematics_dls(model, axes, Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(0.1, 0.5), DlsSettings{}, scratch);
   EXPECT_NE(far.status, IkStatus::kOk);
   EXPECT_TRUE(far.q.allFinite());
   EXPECT_GT(far.residual, 0.29);

@@ -11,7 +11,7 @@
 namespace impctl {
 namespace {
 
-using Sample = SimulationSample<1, 1>;
+using Sample = SimulationSample;
 using Vec1 = Eigen::Matrix<double, 1, 1>;
 constexpr double kDt = 0.01;
 

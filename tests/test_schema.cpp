@@ -68,7 +68,8 @@ std::string wrong_type(const FieldInfo& f) {
   if (f.type == "integer") return "1.5";
   if (f.type == "[a, b]" || f.type == "[lower, upper]") return "[nan, 0]";
   if (f.type == "[d_M, d_B, d_K]") return "[nan, 0, 0]";
-  if (f.type.rfind("2x2 matrix", 0) == 0) return "[nan, 1]";
+  if (f.type.rfind("m x m matrix", 0) == 0 || f.type.rfind("n x n matrix", 0) == 0) return "[nan, 1]";
+  if (f.type == "[x, y, z]") return "[nan, 0, 0]";
   return "nan";
 }
 
@@ -117,7 +118,11 @@ std::optional<std::vector<double>> outside_interval(const std::string& bounds, b
   return std::nullopt;
 }
 
-bool is_matrix(const FieldInfo& f) { return f.type.rfind("2x2 matrix", 0) == 0; }
+// the planar task's shapes: m = 2 task coordinates, n = 2 joints
+bool is_matrix(const FieldInfo& f) {
+  return f.type.rfind("m x m matrix (m = 2", 0) == 0 || f.type.rfind("n x n matrix (n = 2", 0) == 0;
+}
+bool is_world_vector(const FieldInfo& f) { return f.type == "[x, y, z]"; }
 bool is_per_joint(const FieldInfo& f) { return f.type.rfind("a number (each joint)", 0) == 0; }
 bool is_pair(const FieldInfo& f) { return f.type == "[a, b]"; }
 
@@ -176,6 +181,24 @@ std::vector<BadCase> bad_cases(const FieldInfo& f) {
                    "10 plant steps but for 2e-9"});
       v.push_back({{{f.key, "0.001"}, {"simulation.plant_step", "0.0011"}}, "less than one plant step"});
     } else if (!rest.empty()) {
+      return {};
+    }
+    return v;
+  }
+  if (is_world_vector(f)) {  // [x, y, z] in W, or [x, y] with z = 0
+    one("[1, 2, 3, 4]", "four entries");
+    one("[1]", "one entry");
+    if (b == "finite") {
+      one("[.inf, 0, 0]", "infinite");
+      one("[0, 0, -.inf]", "infinite z");
+      one("[0, -.inf]", "infinite, in the plane");
+    } else if (b == "a unit vector (to 1e-9)") {
+      one("[1, 0, 0.1]", "not unit");
+      one("[0, 0, 0]", "zero");
+      one("[0, 0]", "zero, in the plane");
+      one("[0, 0, " + yaml_number(1.0 + 2e-9) + "]", "longer than one by 2e-9");
+      one("[0, " + yaml_number(-(1.0 - 2e-9)) + "]", "shorter than one by 2e-9, in the plane");
+    } else {
       return {};
     }
     return v;

@@ -19,9 +19,10 @@ namespace {
 
 using Vec1 = Eigen::Matrix<double, 1, 1>;
 using Vec2 = Eigen::Vector2d;
+using Vec3 = Eigen::Vector3d;
 
 TEST(ForceSensor, IdealByDefault) {
-  ForceSensor<2> s(ForceSensorParams{}, 1e-3);
+  ForceSensor s(ForceSensorParams{}, 1e-3);
   for (int k = 0; k < 10; ++k) {
     const Vec2 f(3.0 * k, -1.0 / (k + 1));
     EXPECT_EQ(s.measure(f), f);
@@ -32,7 +33,7 @@ TEST(ForceSensor, NoiseHasTheConfiguredStandardDeviationAndNoBias) {
   ForceSensorParams p;
   p.noise_std = 2.0;
   p.seed = 7;
-  ForceSensor<2> s(p, 1e-3);
+  ForceSensor s(p, 1e-3);
   constexpr int kN = 100000;
   double sum[2] = {0, 0}, sum_sq[2] = {0, 0}, cross = 0.0;
   const Vec2 f(10.0, -5.0);
@@ -53,7 +54,7 @@ TEST(ForceSensor, NoiseHasTheConfiguredStandardDeviationAndNoBias) {
   }
   EXPECT_LT(std::abs(cross / kN), 5 * 4.0 / std::sqrt(kN));  // the axes are independent
   // seeded: the same seed, the same sequence
-  ForceSensor<2> a(p, 1e-3), b(p, 1e-3);
+  ForceSensor a(p, 1e-3), b(p, 1e-3);
   for (int k = 0; k < 100; ++k) EXPECT_EQ(a.measure(f), b.measure(f));
 }
 
@@ -64,7 +65,7 @@ TEST(ForceSensor, TheLowPassHasItsGainAtTheCutoff) {
   ForceSensorParams p;
   p.cutoff_hz = 10.0;
   const double dt = 1e-4;
-  ForceSensor<1> s(p, dt);
+  ForceSensor s(p, dt);
   const double w = 2.0 * std::numbers::pi * p.cutoff_hz;
   const double alpha = 1.0 - std::exp(-w * dt);
   const double gain = std::abs(alpha / (1.0 - (1.0 - alpha) * std::exp(std::complex<double>(0.0, -w * dt))));
@@ -78,7 +79,7 @@ TEST(ForceSensor, TheLowPassHasItsGainAtTheCutoff) {
   EXPECT_NEAR(amplitude, gain, 2e-4);  // the sampled peak of a 1000-sample period: within cos(pi / 1000) = 1 - 5e-6, plus the decayed transient
   EXPECT_NEAR(gain, 1.0 / std::sqrt(2.0), 1e-3);  // the continuous filter's -3 dB
   // and a constant passes unchanged (unit DC gain)
-  ForceSensor<1> dc(p, dt);
+  ForceSensor dc(p, dt);
   double y = 0.0;
   for (int k = 0; k < 20000; ++k) y = dc.measure(Vec1(5.0))(0);
   EXPECT_DOUBLE_EQ(y, 5.0);
@@ -88,7 +89,7 @@ TEST(ForceSensor, DelayIsExactToTheSample) {
   for (int d : {0, 1, 3, 17}) {
     ForceSensorParams p;
     p.delay_samples = d;
-    ForceSensor<1> s(p, 1e-3);
+    ForceSensor s(p, 1e-3);
     for (int k = 0; k < 60; ++k) {
       const double m = s.measure(Vec1(k == 20 ? 1.0 : 0.0))(0);
       EXPECT_EQ(m, k == 20 + d ? 1.0 : 0.0) << "delay " << d << " sample " << k;
@@ -97,23 +98,29 @@ TEST(ForceSensor, DelayIsExactToTheSample) {
 }
 
 // a controller whose torque is its own sample count: what the plant is given shows the delay
-class CountingController final : public ImpedanceController<1, 1> {
+// (its count is its run's state: the guard's last_t slot of the data, which no guard uses here)
+class CountingController final : public ImpedanceController {
  public:
   Method method() const noexcept override { return Method::kDynamicsBased; }
-  void reset(const Input&) noexcept override { k_ = 0; }
-  void update(const Input&, Output& out) noexcept override { out.tau(0) = static_cast<double>(++k_); }
+  const RobotModel& model() const noexcept override { return axis_; }
+  const TaskAxes& task_axes() const noexcept override { return x_; }
+  void reset(const ControllerInput&, ControllerData& d) const noexcept override { d.guard.stuck_count = 0; }
+  void update(const ControllerInput&, ControllerData& d, ControllerOutput& out) const noexcept override {
+    out.tau(0) = static_cast<double>(++d.guard.stuck_count);
+  }
 
  private:
-  int k_ = 0;
+  LinearAxis axis_{LinearAxisParams{1.0, 0.0, 0.0}};
+  TaskAxes x_ = TaskAxes::parse("x").value();
 };
 
-SimulationResult<1, 1> run_axis(int computation_delay, int sensor_delay, ImpedanceController<1, 1>& c) {
+SimulationResult run_axis(int computation_delay, int sensor_delay, const ImpedanceController& c) {
   const LinearAxis plant({1.0, 0.0, 0.0});
-  WallParams<1> far;
-  far.point = Vec1(1e3);
-  const Wall<1> wall(far);
-  ImpedanceParams<1> imp;
-  const ConstantTrajectory<1> traj(Vec1::Zero());
+  WallParams far;
+  far.point = Eigen::Vector3d(1e3, 0.0, 0.0);
+  const Wall wall(far);
+  const ImpedanceParams imp = ImpedanceParams::identity(1);
+  const ConstantTrajectory traj(TaskVector::Zero(1));
   SimulationSettings s;
   s.duration = 0.05;
   s.control_period = 1e-3;
@@ -121,14 +128,14 @@ SimulationResult<1, 1> run_axis(int computation_delay, int sensor_delay, Impedan
   s.computation_delay = computation_delay;
   ForceSensorParams sensor;
   sensor.delay_samples = sensor_delay;
-  Simulation<1, 1> sim(plant, wall, imp, traj, sensor, s);
+  Simulation sim(plant, TaskAxes::parse("x").value(), wall, imp, traj, sensor, s);
   // a force that changes every sample, F = 1000 t: the delayed reading shows which sample it is
-  struct Ramp final : ForceProfile<1> {
-    Vector at(double t) const noexcept override { return Vector(1000.0 * t); }
+  struct Ramp final : ForceProfile {
+    Vector at(double t) const noexcept override { return Vector::Constant(1, 1000.0 * t); }
   };
   static const Ramp ramp;
   sim.set_force_profile(&ramp);
-  return sim.run(c, Vec1::Zero());
+  return sim.run(c, JointVector::Zero(1));
 }
 
 TEST(SimulationDelays, ComputationDelayIsExactToTheSample) {
@@ -162,19 +169,21 @@ TEST(Wall, AnyNormalPushesAlongItWithTheSpringsForce) {
   std::mt19937_64 rng(test::kSeed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int i = 0; i < 1000; ++i) {
-    WallParams<2> p;
-    const double angle = std::numbers::pi * u(rng);
-    p.normal = Vec2(std::cos(angle), std::sin(angle));
-    p.point = Vec2(u(rng), u(rng));
+    WallParams p;
+    p.normal = Vec3(u(rng), u(rng), u(rng)).normalized();  // any direction in W
+    p.point = Vec3(u(rng), u(rng), u(rng));
     p.stiffness = 1e5 * (1.5 + u(rng));
-    const Wall<2> wall(p);
-    const Vec2 tangent(-p.normal.y(), p.normal.x());
+    const Wall wall(p);
+    // a direction in the plane, at a random angle about the normal
+    const Vec3 t1 = p.normal.unitOrthogonal(), t2 = p.normal.cross(t1);
+    const double turn = std::numbers::pi * u(rng);
+    const Vec3 tangent = std::cos(turn) * t1 + std::sin(turn) * t2;
     const double depth = 0.01 * u(rng);  // inside for depth > 0
-    const Vec2 x = p.point + depth * p.normal + 0.3 * u(rng) * tangent;
-    const Vec2 f = wall.force(x, 0.2 * u(rng) * tangent);  // sliding along the surface
+    const Vec3 x = p.point + depth * p.normal + 0.3 * u(rng) * tangent;
+    const Vec3 f = wall.force(x, 0.2 * u(rng) * tangent);  // sliding along the surface
     EXPECT_NEAR(wall.penetration(x), depth, test::kRoundoffTol);
     EXPECT_EQ(wall.in_contact(x), depth > 0.0);
-    const Vec2 expected = depth > 0.0 ? Vec2(p.stiffness * depth * p.normal) : Vec2::Zero();
+    const Vec3 expected = depth > 0.0 ? Vec3(p.stiffness * depth * p.normal) : Vec3::Zero();
     EXPECT_LT((f - expected).norm(), test::kNumericAbsTol * (1.0 + expected.norm())) << "normal " << p.normal.transpose();
     EXPECT_NEAR(f.dot(tangent), 0.0, test::kNumericAbsTol);  // frictionless
   }
@@ -184,16 +193,15 @@ TEST(Wall, DampingAddsOnApproachAndNeverPulls) {
   std::mt19937_64 rng(test::kSeed + 1);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int i = 0; i < 1000; ++i) {
-    WallParams<2> p;
-    const double angle = std::numbers::pi * u(rng);
-    p.normal = Vec2(std::cos(angle), std::sin(angle));
+    WallParams p;
+    p.normal = Vec3(u(rng), u(rng), u(rng)).normalized();
     p.stiffness = 1e5;
     p.damping = 500.0;
-    const Wall<2> wall(p);
+    const Wall wall(p);
     const double depth = 0.001 * (1.0 + u(rng));  // inside
     const double approach = 2.0 * u(rng);         // > 0: moving into the wall
-    const Vec2 x = depth * p.normal;
-    const Vec2 f = wall.force(x, approach * p.normal);
+    const Vec3 x = depth * p.normal;
+    const Vec3 f = wall.force(x, approach * p.normal);
     const double magnitude = p.stiffness * depth + p.damping * approach;
     // along the normal, never pulling: max(0, K d + B ddot)
     EXPECT_GE(f.dot(p.normal), 0.0);

@@ -19,6 +19,12 @@ for m, key in ((0, "db"), (1, "pb"), (2, "im")):
     if f"BM_Cycle/{m}/0" in runs and f"BM_Cycle/{m}/1" in runs:
         bare, guarded = runs[f"BM_Cycle/{m}/0"], runs[f"BM_Cycle/{m}/1"]
         print(f"  {key}: bare {bare:8.1f} ns   guarded {guarded:8.1f} ns   guarded / bare = {guarded / bare:.3f}")
+for m, key in ((0, "db"), (1, "pb"), (2, "im")):
+    if f"BM_CyclePanda/{m}/0" in runs and f"BM_CyclePanda/{m}/1" in runs:
+        bare, guarded = runs[f"BM_CyclePanda/{m}/0"], runs[f"BM_CyclePanda/{m}/1"]
+        planar = runs.get(f"BM_Cycle/{m}/0")
+        against = f"   Panda / two-link = {bare / planar:.1f}" if planar else ""
+        print(f"  {key} Panda (MuJoCo): bare {bare:8.1f} ns   guarded {guarded:8.1f} ns   guarded / bare = {guarded / bare:.3f}{against}")
 if "BM_Inverse/0" in runs and "BM_Inverse/1" in runs:
     plain, damped = runs["BM_Inverse/0"], runs["BM_Inverse/1"]
     print(f"  J^-1 v: plain LDLT {plain:6.1f} ns   damped (rule) {damped:6.1f} ns   damped / plain = {damped / plain:.3f}")

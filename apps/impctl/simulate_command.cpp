@@ -39,18 +39,28 @@ std::string csv_header(const nlohmann::json& scene) {
   return h + ",holding,fault\n";
 }
 
-void csv_rows(std::ostringstream& os, Method m, const SimulationResult<2, 2>& r) {
+// the rows in csv_header's order; the vectors' sizes are the arm's and the task's
+void csv_rows(std::ostringstream& os, Method m, const SimulationResult& r) {
   const auto n = [](double v) { return format_number(v); };
+  const auto each = [&](const auto& v) {
+    for (Eigen::Index i = 0; i < v.size(); ++i) os << "," << n(v(i));
+  };
   for (const auto& s : r.samples) {
-    os << method_name(m) << "," << n(s.t) << "," << n(s.q(0)) << "," << n(s.q(1)) << "," << n(s.qdot(0)) << ","
-       << n(s.qdot(1)) << "," << n(s.x(0)) << "," << n(s.x(1)) << "," << n(s.xdot(0)) << "," << n(s.xdot(1)) << ","
-       << n(s.x_model(0)) << "," << n(s.x_model(1)) << "," << n(s.x0(0)) << "," << n(s.x0(1)) << "," << n(s.force(0))
-       << "," << n(s.force(1)) << "," << n(s.tau(0)) << "," << n(s.tau(1)) << "," << n(s.reference(0)) << ","
-       << n(s.reference(1)) << "," << (s.in_contact ? 1 : 0) << "," << n(s.force_measured(0)) << ","
-       << n(s.force_measured(1)) << "," << (s.guard.holding ? 1 : 0) << "," << fault_name(s.guard.fault) << "\n";
+    os << method_name(m) << "," << n(s.t);
+    each(s.q);
+    each(s.qdot);
+    each(s.x);
+    each(s.xdot);
+    each(s.x_model);
+    each(s.x0);
+    each(s.force);
+    each(s.tau);
+    each(s.reference);
+    os << "," << (s.in_contact ? 1 : 0);
+    each(s.force_measured);
+    os << "," << (s.guard.holding ? 1 : 0) << "," << fault_name(s.guard.fault) << "\n";
   }
 }
-
 
 std::string row(const std::string& name, const RunMetrics& m) {
   char line[256];
@@ -98,7 +108,7 @@ int run_simulate(const SimulateOptions& o) {
     return kExitOk;
   }
 
-  std::vector<std::pair<Method, SimulationResult<2, 2>>> runs;
+  std::vector<std::pair<Method, SimulationResult>> runs;
   for (Method m : methods) runs.emplace_back(m, run_planar(s, m));
 
   if (!o.csv_path.empty()) {

@@ -94,14 +94,14 @@ PlanarTwoLink::JointVector PlanarTwoLink::bias(const JointVector& q, const Joint
   return h;
 }
 
-IkResult<2> PlanarTwoLink::inverse_kinematics(const TaskVector& x, ElbowBranch branch) const noexcept {
+IkResult PlanarTwoLink::inverse_kinematics(const TaskVector& x, ElbowBranch branch) const noexcept {
   const double l1 = params_.link1_length, l2 = params_.link2_length;
-  IkResult<2> r;
+  IkResult r;
   r.iterations = 0;
   // law of cosines: |x|^2 = l1^2 + l2^2 + 2 l1 l2 cos q2
   const double c2 = (x.squaredNorm() - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
   if (!std::isfinite(c2)) {
-    r.q.setZero();
+    r.q = JointVector::Zero();
     r.status = IkStatus::kOutOfReach;
     r.residual = std::numeric_limits<double>::infinity();
     return r;
@@ -111,21 +111,21 @@ IkResult<2> PlanarTwoLink::inverse_kinematics(const TaskVector& x, ElbowBranch b
   const double q2 = std::atan2(s2, c2_clamped);
   const double q1 = std::atan2(x.y(), x.x()) - std::atan2(l2 * s2, l1 + l2 * c2_clamped);
   r.q = JointVector(q1, q2);
-  r.residual = (forward_kinematics(r.q) - x).norm();
+  r.residual = (forward_kinematics(JointVector(q1, q2)) - x).norm();
   r.status = (c2 > 1.0 || c2 < -1.0) ? IkStatus::kOutOfReach : IkStatus::kOk;
   return r;
 }
 
-IkResult<2> PlanarTwoLink::inverse_kinematics_near(const TaskVector& x, const JointVector& reference) const noexcept {
-  IkResult<2> up = inverse_kinematics(x, ElbowBranch::kUp);
-  IkResult<2> down = inverse_kinematics(x, ElbowBranch::kDown);
+IkResult PlanarTwoLink::inverse_kinematics_near(const TaskVector& x, const JointVector& reference) const noexcept {
+  IkResult up = inverse_kinematics(x, ElbowBranch::kUp);
+  IkResult down = inverse_kinematics(x, ElbowBranch::kDown);
   // compare joint angles modulo 2 pi
   auto distance = [&](const JointVector& q) {
     JointVector d = q - reference;
     for (int i = 0; i < 2; ++i) d(i) = std::remainder(d(i), 2.0 * std::numbers::pi);
     return d.norm();
   };
-  IkResult<2> best = distance(up.q) <= distance(down.q) ? up : down;
+  IkResult best = distance(up.q) <= distance(down.q) ? up : down;
   // unwrap onto the reference's revolution so that q moves continuously
   for (int i = 0; i < 2; ++i) best.q(i) = reference(i) + std::remainder(best.q(i) - reference(i), 2.0 * std::numbers::pi);
   return best;

@@ -2,7 +2,7 @@
 
 #include <memory>
 
-#include "impctl/robot/planar_task_view.hpp"
+#include "impctl/robot/planar_two_link_model.hpp"
 #include "impctl/sampling.hpp"
 
 #include "impctl/control/db_ic.hpp"
@@ -14,18 +14,18 @@ namespace impctl {
 PlanarScenario PlanarScenario::paper_nominal() {
   PlanarScenario s;
   // Eq. 26
-  s.impedance.mass = Eigen::Vector2d(100.0, 100.0).asDiagonal();
-  s.impedance.damping = Eigen::Vector2d(3500.0, 3500.0).asDiagonal();
-  s.impedance.stiffness = Eigen::Vector2d(62500.0, 62500.0).asDiagonal();
+  s.impedance.mass = Eigen::Matrix2d(Eigen::Vector2d(100.0, 100.0).asDiagonal());
+  s.impedance.damping = Eigen::Matrix2d(Eigen::Vector2d(3500.0, 3500.0).asDiagonal());
+  s.impedance.stiffness = Eigen::Matrix2d(Eigen::Vector2d(62500.0, 62500.0).asDiagonal());
   // Sec. 5.1: K_e = 1e5 N/m; a vertical wall at x = 0.5 m, its normal along +x
-  s.wall.point = Eigen::Vector2d(0.5, 0.0);
-  s.wall.normal = Eigen::Vector2d::UnitX();
+  s.wall.point = Eigen::Vector3d(0.5, 0.0, 0.0);
+  s.wall.normal = Eigen::Vector3d::UnitX();
   s.wall.stiffness = 1e5;
   // Eq. 27
-  s.pb_loop.p_gain = Eigen::Vector2d(150.0, 170.0).asDiagonal();
-  s.pb_loop.d_gain = Eigen::Vector2d(18.0, 10.0).asDiagonal();
-  s.im_loop.p_gain = Eigen::Vector2d(0.5, 0.5).asDiagonal();
-  s.im_loop.d_gain = Eigen::Vector2d(0.1, 0.1).asDiagonal();
+  s.pb_loop.p_gain = Eigen::Matrix2d(Eigen::Vector2d(150.0, 170.0).asDiagonal());
+  s.pb_loop.d_gain = Eigen::Matrix2d(Eigen::Vector2d(18.0, 10.0).asDiagonal());
+  s.im_loop.p_gain = Eigen::Matrix2d(Eigen::Vector2d(0.5, 0.5).asDiagonal());
+  s.im_loop.d_gain = Eigen::Matrix2d(Eigen::Vector2d(0.1, 0.1).asDiagonal());
   s.controller_model = s.robot;
   return s;
 }
@@ -35,15 +35,15 @@ ParamErrors PlanarScenario::validate() const {
   const auto add = [&](ParamErrors more) { errors.insert(errors.end(), more.begin(), more.end()); };
   add(robot.validate("robot."));
   add(controller_model.validate("controller_model."));
-  add(impedance.validate("impedance."));
+  add(impedance.validate("impedance.", kTaskSize));
   add(task.validate("task."));
   add(wall.validate("wall."));
   add(sensor.validate("sensor."));
   add(simulation.validate("simulation."));
-  add(pb_loop.validate("pb."));
-  add(im_loop.validate("im."));
-  add(guard.validate("guard."));  // its control_period is the simulation's, checked there
-  add(fault.validate("fault."));
+  add(pb_loop.validate("pb.", kJoints));
+  add(im_loop.validate("im.", kJoints));
+  add(guard.validate("guard.", kJoints));  // its control_period is the simulation's, checked there
+  add(fault.validate("fault.", kTaskSize));
   ParamChecker check(errors);
   check.nonnegative("im.integration_step", im_step, "s");
   add(jacobian_damping.validate("controllers."));
@@ -57,7 +57,7 @@ ParamErrors PlanarScenario::validate() const {
   two_joints(robot_model, robot_file, "robot.model");
   two_joints(controller_robot_model, controller_file, "controller_model.model");
   if (errors.empty()) {
-    const IkResult<2> start = planar_start(*this);
+    const IkResult start = planar_start(*this);
     if (start.status != IkStatus::kOk) {
       check.fail("task", "start (" + format_number(task.x_outside) + ", " + format_number(task.y_low) + ")",
                  "x_0(0) must be reachable by the arm (|x| in [|l1 - l2|, l1 + l2])");
@@ -69,14 +69,17 @@ ParamErrors PlanarScenario::validate() const {
 ParamErrors discrete_time_warnings(const PlanarScenario& s) {
   ParamErrors w;
   const double dt = s.simulation.control_period;
-  const Eigen::Matrix2d& m = s.impedance.mass;
-  const Eigen::Matrix2d wall_k = s.wall.stiffness * s.wall.normal.normalized() * s.wall.normal.normalized().transpose();
-  const double omega_m = max_natural_frequency<2>(m, s.impedance.stiffness);
+  const Eigen::Matrix2d m = s.impedance.mass;
+  const Eigen::Matrix2d k = s.impedance.stiffness;
+  // the wall's stiffness in the task's coordinates: K_e S n n^T S^T
+  const Eigen::Vector2d n_task = s.wall.normal.head<2>();
+  const Eigen::Matrix2d wall_k = s.wall.stiffness * n_task * n_task.transpose();
+  const double omega_m = max_natural_frequency<2>(m, k);
   warn_omega_step(w, "impedance.stiffness", s.impedance.stiffness.maxCoeff(), omega_m, dt, "the desired impedance",
                   "simulation.control_period");
-  warn_omega_step(w, "wall.stiffness", s.wall.stiffness, max_natural_frequency<2>(m, s.impedance.stiffness + wall_k), dt,
+  warn_omega_step(w, "wall.stiffness", s.wall.stiffness, max_natural_frequency<2>(m, Eigen::Matrix2d(k + wall_k)), dt,
                   "the desired impedance against the wall", "simulation.control_period");
-  const auto loop = [&](const std::string& name, const InnerLoopParams<2>& l) {
+  const auto loop = [&](const std::string& name, const InnerLoopParams& l) {
     // per unit inertia: qddot = P (q_d - q) + D (qdot_d - qdot)
     const Eigen::Matrix2d p_sym = 0.5 * (l.p_gain + l.p_gain.transpose());
     warn_omega_step(w, name + ".p_gain", l.p_gain.maxCoeff(), max_natural_frequency<2>(Eigen::Matrix2d::Identity(), p_sym),
@@ -90,12 +93,14 @@ ParamErrors discrete_time_warnings(const PlanarScenario& s) {
   }
   // the true arm against the wall, integrated at the plant step: its effective mass along the
   // wall normal at the start pose, m_n = 1 / (n^T J H^-1 J^T n)
-  const std::unique_ptr<FixedRobotModel<2, 2>> arm = planar_arm(s);
-  const IkResult<2> start = planar_start(s);
+  const std::shared_ptr<const RobotModel> arm = planar_arm(s);
+  const IkResult start = planar_start(s);
   if (start.status == IkStatus::kOk) {
-    const Eigen::Matrix2d j = arm->jacobian(start.q);
-    const Eigen::Vector2d n = s.wall.normal.normalized();
-    const double mobility = n.dot(j * arm->inertia(start.q).ldlt().solve(j.transpose() * n));
+    RobotData d = arm->make_data();
+    arm->compute(start.q, JointVector::Zero(arm->joint_count()), d);
+    const Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::ColMajor, 3, kMaxJoints> j = d.J_WE.topRows<3>();
+    const Eigen::Vector3d n = s.wall.normal.normalized();
+    const double mobility = n.dot(j * d.H.ldlt().solve(JointVector(j.transpose() * n)));
     if (mobility > 0.0) {
       warn_omega_step(w, "simulation.plant_step", s.simulation.plant_step, std::sqrt(s.wall.stiffness * mobility),
                       s.simulation.plant_step, "the arm against the wall", "simulation.plant_step");
@@ -104,75 +109,79 @@ ParamErrors discrete_time_warnings(const PlanarScenario& s) {
   return w;
 }
 
-IkResult<2> planar_start(const PlanarScenario& s) {
-  Eigen::Vector2d x0, xd0;
+IkResult planar_start(const PlanarScenario& s) {
+  TaskVector x0, xd0;
   ContactTaskTrajectory(s.task).sample(0.0, x0, xd0);
-  if (!s.robot_model) return PlanarTwoLink(s.robot).inverse_kinematics(x0, s.start_elbow);
+  const std::shared_ptr<const RobotModel> arm = planar_arm(s);
+  RobotData scratch = arm->make_data();
   const bool up = s.start_elbow == ElbowBranch::kUp;
-  IkResult<2> r = PlanarTaskView(s.robot_model).inverse_kinematics(x0, Eigen::Vector2d(0.0, up ? -1.0 : 1.0));
+  IkResult r = inverse_kinematics_dls(*arm, PlanarScenario::task_axes(), x0, Eigen::Vector2d(0.0, up ? -1.0 : 1.0),
+                                      DlsSettings{}, scratch);
   // the branch asked for: q2 <= 0 is up, as for the closed forms
   if (r.status == IkStatus::kOk && (up ? r.q(1) > 0.0 : r.q(1) < 0.0)) r.status = IkStatus::kNotConverged;
   return r;
 }
 
-std::unique_ptr<FixedRobotModel<2, 2>> planar_arm(const PlanarScenario& s) {
-  if (s.robot_model) return std::make_unique<PlanarTaskView>(s.robot_model);
-  return std::make_unique<PlanarTwoLink>(s.robot);
+std::shared_ptr<const RobotModel> planar_arm(const PlanarScenario& s) {
+  if (s.robot_model) return s.robot_model;
+  return std::make_shared<const PlanarTwoLinkModel>(s.robot);
 }
 
-std::unique_ptr<FixedRobotModel<2, 2>> planar_belief(const PlanarScenario& s) {
-  if (s.controller_robot_model) return std::make_unique<PlanarTaskView>(s.controller_robot_model);
-  return std::make_unique<PlanarTwoLink>(s.controller_model);
+std::shared_ptr<const RobotModel> planar_belief(const PlanarScenario& s) {
+  if (s.controller_robot_model) return s.controller_robot_model;
+  return std::make_shared<const PlanarTwoLinkModel>(s.controller_model);
 }
 
 struct PlanarController::Parts {
   explicit Parts(const PlanarScenario& s)
-      : belief(planar_belief(s)), trajectory(s.task),
+      : belief(planar_belief(s)), axes(PlanarScenario::task_axes()), trajectory(s.task),
         pb_model(s.impedance, s.simulation.control_period, s.pb_scheme),
         im_model(s.impedance, s.im_step > 0.0 ? s.im_step : s.simulation.control_period, s.im_scheme),
         pb_loop(s.pb_loop), im_loop(s.im_loop) {}
-  std::unique_ptr<FixedRobotModel<2, 2>> belief;
+  std::shared_ptr<const RobotModel> belief;
+  TaskAxes axes;
   ContactTaskTrajectory trajectory;
-  ImpedanceModel<2> pb_model, im_model;
-  PdInverseDynamicsLoop<2, 2> pb_loop, im_loop;
+  ImpedanceModel pb_model, im_model;
+  PdInverseDynamicsLoop pb_loop, im_loop;
 };
 
 PlanarController::PlanarController(const PlanarScenario& s, Method method) : parts_(std::make_unique<Parts>(s)) {
-  Parts& p = *parts_;
+  const Parts& p = *parts_;
   switch (method) {
     case Method::kDynamicsBased:
-      method_ = std::make_unique<DynamicsBasedController<2, 2>>(*p.belief, p.pb_model, p.trajectory, s.jacobian_damping);
+      method_ = std::make_unique<DynamicsBasedController>(*p.belief, p.axes, p.pb_model, p.trajectory, s.jacobian_damping);
       break;
     case Method::kPositionBased:
-      method_ = std::make_unique<PositionBasedController<2, 2>>(*p.belief, p.pb_model, p.trajectory, p.pb_loop,
-                                                                s.jacobian_damping);
+      method_ = std::make_unique<PositionBasedController>(*p.belief, p.axes, p.pb_model, p.trajectory, p.pb_loop,
+                                                          s.jacobian_damping);
       break;
     case Method::kInstantaneousModel:
-      method_ = std::make_unique<InstantaneousModelController<2, 2>>(*p.belief, p.im_model, p.trajectory, p.im_loop,
-                                                                     s.jacobian_damping);
+      method_ = std::make_unique<InstantaneousModelController>(*p.belief, p.axes, p.im_model, p.trajectory, p.im_loop,
+                                                               s.jacobian_damping);
       break;
   }
-  if (s.guard_enabled) guard_ = std::make_unique<GuardedController<2, 2>>(*method_, planar_guard_params(s));
+  if (s.guard_enabled) guard_ = std::make_unique<GuardedController>(*method_, planar_guard_params(s));
 }
 
 PlanarController::~PlanarController() = default;
 
-GuardParams<2> planar_guard_params(const PlanarScenario& s) {
-  GuardParams<2> g = s.guard;
+GuardParams planar_guard_params(const PlanarScenario& s) {
+  GuardParams g = s.guard;
   g.control_period = s.simulation.control_period;
   return g;
 }
 
-SimulationResult<2, 2> run_planar(const PlanarScenario& s, ImpedanceController<2, 2>& controller) {
-  const std::unique_ptr<FixedRobotModel<2, 2>> plant = planar_arm(s);
+SimulationResult run_planar(const PlanarScenario& s, const ImpedanceController& controller) {
+  const std::shared_ptr<const RobotModel> plant = planar_arm(s);
   const ContactTaskTrajectory trajectory(s.task);
-  const Wall<2> wall(s.wall);
-  const Simulation<2, 2> sim(*plant, wall, s.impedance, trajectory, s.sensor, s.simulation, s.fault);
+  const Wall wall(s.wall);
+  const Simulation sim(*plant, PlanarScenario::task_axes(), wall, s.impedance, trajectory, s.sensor, s.simulation,
+                       s.fault);
   return sim.run(controller, planar_start(s).q);
 }
 
-SimulationResult<2, 2> run_planar(const PlanarScenario& s, Method method) {
-  PlanarController c(s, method);
+SimulationResult run_planar(const PlanarScenario& s, Method method) {
+  const PlanarController c(s, method);
   return run_planar(s, c.controller());
 }
 

@@ -1,6 +1,8 @@
 # Fuzz targets (libFuzzer) and their corpus replay.
 #   Always: impctl_fuzz_replay_<target>, the target's code with a plain main() that runs every
 #   file of tests/fuzz/corpus/<target>/ (in the sanitizer build too): ctest fuzz.replay.<target>.
+#   The controller targets also replay on the Panda (models/panda.xml through MuJoCo):
+#   ctest fuzz.replay.<target>.panda, the robot given by IMPCTL_FUZZ_ROBOT (fuzz_controller.cpp).
 #   With IMPCTL_FUZZ=ON (Clang only; `make fuzz`): impctl_fuzz_<target>, the libFuzzer binaries.
 set(_fuzz_targets config db pb im)
 
@@ -14,7 +16,7 @@ endfunction()
 
 function(impctl_fuzz_setup exe target)
   target_include_directories(${exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${exe} PRIVATE impctl::core impctl::yaml impctl_warnings)
+  target_link_libraries(${exe} PRIVATE impctl::core impctl::yaml impctl::robot_files impctl_warnings)
   if(target STREQUAL "db")
     target_compile_definitions(${exe} PRIVATE IMPCTL_FUZZ_METHOD=0)
   elseif(target STREQUAL "pb")
@@ -30,6 +32,12 @@ foreach(t IN LISTS _fuzz_targets)
   impctl_fuzz_setup(impctl_fuzz_replay_${t} ${t})
   add_test(NAME fuzz.replay.${t}
            COMMAND impctl_fuzz_replay_${t} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t})
+  if(NOT t STREQUAL "config")
+    add_test(NAME fuzz.replay.${t}.panda
+             COMMAND impctl_fuzz_replay_${t} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t})
+    set_tests_properties(fuzz.replay.${t}.panda PROPERTIES
+      ENVIRONMENT "IMPCTL_FUZZ_ROBOT=${PROJECT_SOURCE_DIR}/models/panda.xml;IMPCTL_FUZZ_SITE=panda_link8")
+  endif()
   if(IMPCTL_FUZZ)
     add_executable(impctl_fuzz_${t} ${_src})
     impctl_fuzz_setup(impctl_fuzz_${t} ${t})

@@ -59,45 +59,82 @@ struct Ctx {
     fail(n, "must be a pair of numbers [a, b]");
     return false;
   }
-  // a number (times I), a diagonal [a, b] or a full [[a, b], [c, d]]
-  bool mat2(const YAML::Node& n, Eigen::Matrix2d& out) {
+  // exactly `size` numbers; no error of its own
+  bool numbers(const YAML::Node& n, int size, Eigen::VectorXd& out) {
+    if (!n.IsSequence() || static_cast<int>(n.size()) != size) return false;
+    out.resize(size);
+    for (int i = 0; i < size; ++i) {
+      if (!n[i].IsScalar() || !scalar_to_double(n[i].Scalar(), out(i))) return false;
+    }
+    return true;
+  }
+  // a size x size matrix: a number (times I), a diagonal [a, b, ...] or full rows [[a, b], [c, d]]
+  template <typename Matrix>
+  bool matrix(const YAML::Node& n, int size, Matrix& out) {
     double a = 0.0;
     if (n.IsScalar() && scalar_to_double(n.Scalar(), a)) {
-      out = a * Eigen::Matrix2d::Identity();
+      out = a * Matrix::Identity(size, size);
       return true;
     }
-    Eigen::Vector2d d;
-    if (n.IsSequence() && n.size() == 2 && n[0].IsScalar()) {
-      ParamErrors scratch;
-      Ctx quiet{s, scratch, key};
-      if (quiet.vec2(n, d)) {
-        out = d.asDiagonal();
+    Eigen::VectorXd row;
+    if (n.IsSequence() && numbers(n, size, row)) {
+      out = Matrix(row.asDiagonal());
+      return true;
+    }
+    if (n.IsSequence() && static_cast<int>(n.size()) == size) {
+      Matrix m(size, size);
+      bool ok = true;
+      for (int i = 0; ok && i < size; ++i) {
+        ok = numbers(n[i], size, row);
+        if (ok) m.row(i) = row.transpose();
+      }
+      if (ok) {
+        out = m;
         return true;
       }
     }
-    if (n.IsSequence() && n.size() == 2 && n[0].IsSequence() && n[1].IsSequence()) {
-      ParamErrors scratch;
-      Ctx quiet{s, scratch, key};
-      Eigen::Vector2d r0, r1;
-      if (quiet.vec2(n[0], r0) && quiet.vec2(n[1], r1)) {
-        out << r0.transpose(), r1.transpose();
-        return true;
-      }
-    }
-    fail(n, "must be a number, a diagonal [a, b] or a matrix [[a, b], [c, d]]");
+    const std::string k = std::to_string(size);
+    fail(n, "must be a " + k + " x " + k + " matrix: a number (times I), a diagonal of " + k + " numbers or " + k +
+                " rows of " + k + " numbers");
     return false;
   }
-  // a number for both joints, or [a, b]
-  bool per_joint(const YAML::Node& n, Eigen::Vector2d& out) {
+  // a number for each of `size` joints, or one per joint
+  bool per_joint(const YAML::Node& n, int size, JointVector& out) {
     double a = 0.0;
     if (n.IsScalar() && scalar_to_double(n.Scalar(), a)) {
-      out.setConstant(a);
+      out = JointVector::Constant(size, a);
       return true;
     }
-    ParamErrors scratch;
-    Ctx quiet{s, scratch, key};
-    if (quiet.vec2(n, out)) return true;
-    fail(n, "must be a number (both joints) or a pair [joint 1, joint 2]");
+    Eigen::VectorXd v;
+    if (numbers(n, size, v)) {
+      out = v;
+      return true;
+    }
+    fail(n, "must be a number (every joint) or a list of " + std::to_string(size) + " (one per joint)");
+    return false;
+  }
+  // one number per task coordinate
+  bool task_vector(const YAML::Node& n, int size, TaskVector& out) {
+    Eigen::VectorXd v;
+    if (numbers(n, size, v)) {
+      out = v;
+      return true;
+    }
+    fail(n, "must be a list of " + std::to_string(size) + " numbers (one per task coordinate)");
+    return false;
+  }
+  // a point or direction in W: [x, y, z], or [x, y] in the plane z = 0
+  bool in_world(const YAML::Node& n, Eigen::Vector3d& out) {
+    Eigen::VectorXd v;
+    if (numbers(n, 3, v)) {
+      out = v;
+      return true;
+    }
+    if (numbers(n, 2, v)) {
+      out = Eigen::Vector3d(v(0), v(1), 0.0);
+      return true;
+    }
+    fail(n, "must be [x, y, z] in the world frame W (or [x, y]: z = 0)");
     return false;
   }
   bool text(const YAML::Node& n, std::string& out) {
@@ -119,8 +156,12 @@ struct Ctx {
   }
 };
 
-constexpr const char* kMatrixType = "2x2 matrix: a number (times I), [a, b] (diagonal) or [[a, b], [c, d]]";
-constexpr const char* kPerJointType = "a number (each joint) or [joint 1, joint 2]";
+// the planar task: m = 2 task coordinates, n = 2 joints (the loader's shapes come from these)
+constexpr int kTask = PlanarScenario::kTaskSize;
+constexpr int kJoints = PlanarScenario::kJoints;
+constexpr const char* kMatrixType = "m x m matrix (m = 2, the task's size): a number (times I), a diagonal [a, b] or rows [[a, b], [c, d]]";
+constexpr const char* kJointMatrixType = "n x n matrix (n = 2 joints): a number (times I), a diagonal [a, b] or rows [[a, b], [c, d]]";
+constexpr const char* kPerJointType = "a number (each joint) or one per joint [joint 1, ..., joint n]";
 // a PD law per unit inertia needs P and D symmetric and positive semi-definite (InnerLoopParams)
 constexpr const char* kGainBounds = "symmetric, positive semi-definite";
 
@@ -178,12 +219,12 @@ const std::vector<Field>& fields() {
     add_robot_fields(f, "robot.", &robot_of, "true arm: ");
     add_robot_file_fields(f, "controller_model.", &belief_file_of, "controllers' model (default: as robot): ");
     add_robot_fields(f, "controller_model.", &belief_of, "controllers' model (default: as robot): ");
-    const auto mat = [&](const std::string& key, const char* unit, const char* what, Eigen::Matrix2d ImpedanceParams<2>::*m) {
-      f.push_back({{key, unit, what, false, kMatrixType, "symmetric, positive definite"}, [m](Ctx& c, const YAML::Node& n) { c.mat2(n, c.s.impedance.*m); }});
+    const auto mat = [&](const std::string& key, const char* unit, const char* what, TaskMatrix ImpedanceParams::*m) {
+      f.push_back({{key, unit, what, false, kMatrixType, "symmetric, positive definite"}, [m](Ctx& c, const YAML::Node& n) { c.matrix(n, kTask, c.s.impedance.*m); }});
     };
-    mat("impedance.mass", "kg", "desired inertia M (Eq. 26)", &ImpedanceParams<2>::mass);
-    mat("impedance.damping", "N s/m", "desired damping B", &ImpedanceParams<2>::damping);
-    mat("impedance.stiffness", "N/m", "desired stiffness K", &ImpedanceParams<2>::stiffness);
+    mat("impedance.mass", "kg", "desired inertia M (Eq. 26)", &ImpedanceParams::mass);
+    mat("impedance.damping", "N s/m", "desired damping B", &ImpedanceParams::damping);
+    mat("impedance.stiffness", "N/m", "desired stiffness K", &ImpedanceParams::stiffness);
     const auto task = [&](const char* name, const char* unit, const char* what, const char* bounds,
                           double ContactTaskParams::*m) {
       f.push_back({{std::string("task.") + name, unit, what, false, "number", bounds}, [m](Ctx& c, const YAML::Node& n) { c.number(n, c.s.task.*m); }});
@@ -194,10 +235,10 @@ const std::vector<Field>& fields() {
     task("y_high", "m", "highest y_0", "finite", &ContactTaskParams::y_high);
     task("period", "s", "one cycle: inside and up, then outside and down", "> 0", &ContactTaskParams::period);
     task("start_time", "s", "rest at (x_outside, y_low) before the first cycle", ">= 0", &ContactTaskParams::start_time);
-    f.push_back({{"wall.point", "m", "a point of the wall surface [x, y]", false, "[a, b]", "finite"},
-                 [](Ctx& c, const YAML::Node& n) { c.vec2(n, c.s.wall.point); }});
-    f.push_back({{"wall.normal", "", "unit normal into the wall [nx, ny]", false, "[a, b]", "a unit vector (to 1e-9)"},
-                 [](Ctx& c, const YAML::Node& n) { c.vec2(n, c.s.wall.normal); }});
+    f.push_back({{"wall.point", "m", "a point of the wall plane in W [x, y, z] ([x, y]: z = 0)", false, "[x, y, z]", "finite"},
+                 [](Ctx& c, const YAML::Node& n) { c.in_world(n, c.s.wall.point); }});
+    f.push_back({{"wall.normal", "", "unit normal into the wall in W [nx, ny, nz] ([nx, ny]: nz = 0)", false, "[x, y, z]", "a unit vector (to 1e-9)"},
+                 [](Ctx& c, const YAML::Node& n) { c.in_world(n, c.s.wall.normal); }});
     f.push_back({{"wall.stiffness", "N/m", "wall stiffness K_e (Sec. 5.1)", false, "number", "> 0"},
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.wall.stiffness); }});
     f.push_back({{"wall.damping", "N s/m", "wall damping", false, "number", ">= 0"},
@@ -227,11 +268,11 @@ const std::vector<Field>& fields() {
                  [](Ctx& c, const YAML::Node& n) { c.integer(n, c.s.simulation.computation_delay); }});
     f.push_back({{"simulation.divergence_speed", "m/s", "end-effector speed that stops a run as diverged", false, "number", "> 0"},
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.simulation.divergence_speed); }});
-    const auto loop = [&](const std::string& m, InnerLoopParams<2> PlanarScenario::*l, const char* eq) {
-      f.push_back({{m + ".p_gain", "1/s^2", std::string("inner-loop P, joint space (") + eq + ")", false, kMatrixType, kGainBounds},
-                   [l](Ctx& c, const YAML::Node& n) { c.mat2(n, (c.s.*l).p_gain); }});
-      f.push_back({{m + ".d_gain", "1/s", "inner-loop D, joint space", false, kMatrixType, kGainBounds},
-                   [l](Ctx& c, const YAML::Node& n) { c.mat2(n, (c.s.*l).d_gain); }});
+    const auto loop = [&](const std::string& m, InnerLoopParams PlanarScenario::*l, const char* eq) {
+      f.push_back({{m + ".p_gain", "1/s^2", std::string("inner-loop P, joint space (") + eq + ")", false, kJointMatrixType, kGainBounds},
+                   [l](Ctx& c, const YAML::Node& n) { c.matrix(n, kJoints, (c.s.*l).p_gain); }});
+      f.push_back({{m + ".d_gain", "1/s", "inner-loop D, joint space", false, kJointMatrixType, kGainBounds},
+                   [l](Ctx& c, const YAML::Node& n) { c.matrix(n, kJoints, (c.s.*l).d_gain); }});
       f.push_back({{m + ".acceleration_feedforward", "", "qddot_d in the inner loop (false: as an industrial servo)", false, "boolean", ""},
                    [l](Ctx& c, const YAML::Node& n) { c.boolean(n, (c.s.*l).acceleration_feedforward); }});
     };
@@ -269,15 +310,15 @@ const std::vector<Field>& fields() {
     f.push_back({{"guard.stuck_force_samples", "", "identical non-zero force readings that mean a stuck sensor (0: off)", false, "integer", ">= 0"},
                  [](Ctx& c, const YAML::Node& n) { c.integer(n, c.s.guard.stuck_force_samples); }});
     const auto joints = [&](const char* name, const char* unit, const char* what, const char* bounds,
-                            Eigen::Vector2d GuardParams<2>::*m) {
+                            JointVector GuardParams::*m) {
       f.push_back({{std::string("guard.") + name, unit, what, false, kPerJointType, bounds},
-                   [m](Ctx& c, const YAML::Node& n) { c.per_joint(n, c.s.guard.*m); }});
+                   [m](Ctx& c, const YAML::Node& n) { c.per_joint(n, kJoints, c.s.guard.*m); }});
     };
-    joints("max_torque", "N m", "per-joint torque limit", "> 0", &GuardParams<2>::max_torque);
-    joints("max_torque_rate", "N m/s", "per-joint torque-rate limit (also from zero after a reset)", "> 0", &GuardParams<2>::max_torque_rate);
-    joints("max_reference_rate", "rad/s", "per-joint rate limit of the joint reference q_d", "> 0", &GuardParams<2>::max_reference_rate);
+    joints("max_torque", "N m", "per-joint torque limit", "> 0", &GuardParams::max_torque);
+    joints("max_torque_rate", "N m/s", "per-joint torque-rate limit (also from zero after a reset)", "> 0", &GuardParams::max_torque_rate);
+    joints("max_reference_rate", "rad/s", "per-joint rate limit of the joint reference q_d", "> 0", &GuardParams::max_reference_rate);
     joints("hold_damping", "N m s/rad", "D_hold of the fault hold tau = [K_hold (q_hold - q)] - D_hold qdot", ">= 0",
-           &GuardParams<2>::hold_damping);
+           &GuardParams::hold_damping);
     f.push_back({{"guard.hold", "", "the fault hold: damping (tau = -D_hold qdot) or reference (a spring to the last safe q)",
                   false, "one of damping, reference", ""},
                  [](Ctx& c, const YAML::Node& n) {
@@ -287,10 +328,10 @@ const std::vector<Field>& fields() {
                      c.fail(n, "must be one of damping, reference");
                    }
                  }});
-    joints("hold_stiffness", "N m/rad", "K_hold of the reference hold", ">= 0", &GuardParams<2>::hold_stiffness);
+    joints("hold_stiffness", "N m/rad", "K_hold of the reference hold", ">= 0", &GuardParams::hold_stiffness);
     joints("joint_min", "rad", "lowest plausible measured q (-inf: none); below it faults", "below guard.joint_max",
-           &GuardParams<2>::joint_min);
-    joints("joint_max", "rad", "highest plausible measured q (inf: none)", "above guard.joint_min", &GuardParams<2>::joint_max);
+           &GuardParams::joint_min);
+    joints("joint_max", "rad", "highest plausible measured q (inf: none)", "above guard.joint_min", &GuardParams::joint_max);
     f.push_back({{"fault.kind", "", "measurement fault to inject (docs/reliability.md)", false, "one of " + sensor_fault_keys(), ""},
                  [](Ctx& c, const YAML::Node& n) {
                    const auto k = n.IsScalar() ? sensor_fault_from_key(n.Scalar()) : std::nullopt;
@@ -304,8 +345,8 @@ const std::vector<Field>& fields() {
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.fault.time); }});
     f.push_back({{"fault.duration", "s", "how long it acts (0: one sample, or to the end for stuck, stale, dropped, jump)", false, "number", ">= 0"},
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.fault.duration); }});
-    f.push_back({{"fault.spike", "N", "force_spike: added to F_int [Fx, Fy]; time_jump: its first entry [s]", false, "[a, b]", "finite"},
-                 [](Ctx& c, const YAML::Node& n) { c.vec2(n, c.s.fault.spike); }});
+    f.push_back({{"fault.spike", "N", "force_spike: added to F_int, one per task coordinate [Fx, Fy] (default 2e4 each); time_jump: its first entry [s]", false, "[a, b]", "finite"},
+                 [](Ctx& c, const YAML::Node& n) { c.task_vector(n, kTask, c.s.fault.spike); }});
     return f;
   }();
   return table;
@@ -463,9 +504,18 @@ ScenarioLoadResult ScenarioSource::load(const std::vector<Override>& overrides) 
 std::string to_yaml(const PlanarScenario& s) {
   const auto n = [](double v) { return format_number(v); };
   const auto v2 = [&](const Eigen::Vector2d& v) { return "[" + n(v.x()) + ", " + n(v.y()) + "]"; };
-  const auto m2 = [&](const Eigen::Matrix2d& m) {
-    if (m(0, 1) == 0.0 && m(1, 0) == 0.0) return "[" + n(m(0, 0)) + ", " + n(m(1, 1)) + "]";
-    return "[[" + n(m(0, 0)) + ", " + n(m(0, 1)) + "], [" + n(m(1, 0)) + ", " + n(m(1, 1)) + "]]";
+  const auto list = [&](const auto& v) {
+    std::string text = "[";
+    for (Eigen::Index i = 0; i < v.size(); ++i) text += (i ? ", " : "") + n(v(i));
+    return text + "]";
+  };
+  // a diagonal matrix as its diagonal, any other as its rows
+  const auto m2 = [&](const auto& m) {
+    const Eigen::MatrixXd d = m;
+    if (d.isApprox(Eigen::MatrixXd(d.diagonal().asDiagonal()), 0.0)) return list(d.diagonal());
+    std::string text = "[";
+    for (Eigen::Index i = 0; i < d.rows(); ++i) text += (i ? ", " : "") + list(d.row(i));
+    return text + "]";
   };
   std::ostringstream os;
   const auto arm = [&](const char* name, const PlanarTwoLinkParams& p) {
@@ -499,7 +549,7 @@ std::string to_yaml(const PlanarScenario& s) {
   os << "task:\n  x_outside: " << n(s.task.x_outside) << "\n  x_inside: " << n(s.task.x_inside)
      << "\n  y_low: " << n(s.task.y_low) << "\n  y_high: " << n(s.task.y_high) << "\n  period: " << n(s.task.period)
      << "\n  start_time: " << n(s.task.start_time) << "\n";
-  os << "wall:\n  point: " << v2(s.wall.point) << "\n  normal: " << v2(s.wall.normal)
+  os << "wall:\n  point: " << list(s.wall.point) << "\n  normal: " << list(s.wall.normal)
      << "\n  stiffness: " << n(s.wall.stiffness) << "\n  damping: " << n(s.wall.damping) << "\n";
   os << "sensor:\n  noise_std: " << n(s.sensor.noise_std) << "\n  cutoff_hz: " << n(s.sensor.cutoff_hz)
      << "\n  delay_samples: " << s.sensor.delay_samples << "\n  seed: " << s.sensor.seed << "\n";
@@ -507,7 +557,7 @@ std::string to_yaml(const PlanarScenario& s) {
      << "\n  control_period: " << n(s.simulation.control_period)
      << "\n  computation_delay: " << s.simulation.computation_delay
      << "\n  divergence_speed: " << n(s.simulation.divergence_speed) << "\n";
-  const auto loop = [&](const char* name, const InnerLoopParams<2>& l) {
+  const auto loop = [&](const char* name, const InnerLoopParams& l) {
     os << name << ":\n  p_gain: " << m2(l.p_gain) << "\n  d_gain: " << m2(l.d_gain)
        << "\n  acceleration_feedforward: " << (l.acceleration_feedforward ? "true" : "false") << "\n";
   };
@@ -518,17 +568,17 @@ std::string to_yaml(const PlanarScenario& s) {
   os << "start:\n  elbow: " << (s.start_elbow == ElbowBranch::kUp ? "up" : "down") << "\n";
   os << "controllers:\n  singular_region: " << n(s.jacobian_damping.singular_region)
      << "\n  max_damping: " << n(s.jacobian_damping.max_damping) << "\n";
-  const GuardParams<2>& g = s.guard;
+  const GuardParams& g = s.guard;
   os << "guard:\n  enabled: " << (s.guard_enabled ? "true" : "false") << "\n  period_tolerance: " << n(g.period_tolerance)
      << "\n  max_missed_cycles: " << g.max_missed_cycles << "\n  max_measurement_age: " << n(g.max_measurement_age)
      << "\n  force_range: " << n(g.force_range) << "\n  stuck_force_samples: " << g.stuck_force_samples
-     << "\n  max_torque: " << v2(g.max_torque) << "\n  max_torque_rate: " << v2(g.max_torque_rate)
-     << "\n  max_reference_rate: " << v2(g.max_reference_rate) << "\n  hold_damping: " << v2(g.hold_damping)
+     << "\n  max_torque: " << list(g.max_torque) << "\n  max_torque_rate: " << list(g.max_torque_rate)
+     << "\n  max_reference_rate: " << list(g.max_reference_rate) << "\n  hold_damping: " << list(g.hold_damping)
      << "\n  hold: " << (g.hold_mode == HoldMode::kDamping ? "damping" : "reference")
-     << "\n  hold_stiffness: " << v2(g.hold_stiffness) << "\n  joint_min: " << v2(g.joint_min)
-     << "\n  joint_max: " << v2(g.joint_max) << "\n";
+     << "\n  hold_stiffness: " << list(g.hold_stiffness) << "\n  joint_min: " << list(g.joint_min)
+     << "\n  joint_max: " << list(g.joint_max) << "\n";
   os << "fault:\n  kind: " << sensor_fault_key(s.fault.kind) << "\n  time: " << n(s.fault.time)
-     << "\n  duration: " << n(s.fault.duration) << "\n  spike: " << v2(s.fault.spike) << "\n";
+     << "\n  duration: " << n(s.fault.duration) << "\n  spike: " << list(s.fault.spike_for(PlanarScenario::kTaskSize)) << "\n";
   return os.str();
 }
 

@@ -11,7 +11,7 @@
 // damping grows smoothly to lambda_max at the singularity, so that |J^-1 v| stays below
 // |v| / (2 lambda) there instead of growing without bound. A Jacobian with fewer joints than
 // task coordinates is always inside the region (sigma_min = 0). The status and sigma_min go into
-// the controller's output. Real-time safe: yes (fixed-size, no allocation).
+// the controller's output. Real-time safe: yes (fixed-capacity types, no allocation).
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -21,6 +21,7 @@
 #include <string>
 
 #include "impctl/param_error.hpp"
+#include "impctl/robot/task_axes.hpp"
 
 namespace impctl {
 
@@ -53,18 +54,16 @@ struct JacobianConditioning {
   double damping = 0.0;                                          ///< lambda used [m]
 };
 
-/// One factorisation of J J^T + lambda^2 I per Jacobian, for as many solves as needed.
-template <int Nq, int Nx>
+/// One factorisation of J J^T + lambda^2 I per Jacobian (task size x n), for as many solves as
+/// needed.
 class DampedInverse {
  public:
-  using Jacobian = Eigen::Matrix<double, Nx, Nq>;
-  using TaskMatrix = Eigen::Matrix<double, Nx, Nx>;
-
-  DampedInverse(const Jacobian& j, const JacobianDamping& rule) noexcept : j_(j) {
+  DampedInverse(const TaskJacobian& j, const JacobianDamping& rule) noexcept : j_(j) {
     const TaskMatrix jjt = j * j.transpose();
     const Eigen::SelfAdjointEigenSolver<TaskMatrix> eig(jjt, Eigen::EigenvaluesOnly);
     const double smallest = eig.eigenvalues()(0);  // ascending
-    c_.sigma_min = std::sqrt(std::max(0.0, smallest));
+    // fewer joints than task coordinates: J J^T is singular, sigma_min = 0
+    c_.sigma_min = j.cols() < j.rows() ? 0.0 : std::sqrt(std::max(0.0, smallest));
     double lambda2 = 0.0;
     if (!(c_.sigma_min >= rule.singular_region)) {
       const double ratio = std::isfinite(c_.sigma_min) ? c_.sigma_min / rule.singular_region : 0.0;
@@ -72,17 +71,15 @@ class DampedInverse {
       c_.status = JacobianStatus::kNearSingular;
     }
     c_.damping = std::sqrt(lambda2);
-    ldlt_.compute(jjt + lambda2 * TaskMatrix::Identity());
+    ldlt_.compute(jjt + lambda2 * TaskMatrix::Identity(j.rows(), j.rows()));
   }
 
   /// J^-1 v, damped by the rule
-  Eigen::Matrix<double, Nq, 1> solve(const Eigen::Matrix<double, Nx, 1>& v) const noexcept {
-    return j_.transpose() * ldlt_.solve(v);
-  }
+  JointVector solve(const TaskVector& v) const noexcept { return j_.transpose() * ldlt_.solve(v); }
   const JacobianConditioning& conditioning() const noexcept { return c_; }
 
  private:
-  Jacobian j_;
+  TaskJacobian j_;
   Eigen::LDLT<TaskMatrix> ldlt_;
   JacobianConditioning c_;
 };

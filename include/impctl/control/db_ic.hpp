@@ -4,7 +4,8 @@
 //   xddot* = M^-1 {K [x_0 - L(q)] + B (xdot_0 - J qdot) - F_int}
 //   tau    = J^T F_int + h(q, qdot) + H(q) J^-1 (xddot* - Jdot qdot)
 //
-// With the estimated model exact, the end effector obeys the desired impedance.
+// With the estimated model exact, the end effector obeys the desired impedance. Every term at
+// the measured state comes from one RobotModel::compute per cycle.
 
 #include "impctl/control/controller.hpp"
 #include "impctl/control/impedance_model.hpp"
@@ -12,43 +13,46 @@
 
 namespace impctl {
 
-template <int Nq, int Nx>
-class DynamicsBasedController final : public ImpedanceController<Nq, Nx> {
+class DynamicsBasedController final : public ImpedanceController {
  public:
-  using Input = ControllerInput<Nq, Nx>;
-  using Output = ControllerOutput<Nq, Nx>;
-
-  /// `model` is the controller's belief about the robot (not the plant); all references must
-  /// outlive the controller.
-  DynamicsBasedController(const FixedRobotModel<Nq, Nx>& model, const ImpedanceModel<Nx>& impedance,
-                          const VirtualTrajectory<Nx>& trajectory, const JacobianDamping& jacobian_damping = {})
-      : model_(model), impedance_(impedance), trajectory_(trajectory), jacobian_damping_(jacobian_damping) {}
+  /// `model` is the controller's belief about the robot (not the plant); `axes` the task, of
+  /// impedance.size() translational coordinates. All references must outlive the controller.
+  DynamicsBasedController(const RobotModel& model, const TaskAxes& axes, const ImpedanceModel& impedance,
+                          const VirtualTrajectory& trajectory, const JacobianDamping& jacobian_damping = {})
+      : model_(model), axes_(axes), impedance_(impedance), trajectory_(trajectory), jacobian_damping_(jacobian_damping) {
+    check_task_sizes(axes_, {{"the impedance", impedance.size()}, {"the virtual trajectory", trajectory.size()}});
+  }
 
   Method method() const noexcept override { return Method::kDynamicsBased; }
-  void reset(const Input&) noexcept override {}
+  const RobotModel& model() const noexcept override { return model_; }
+  const TaskAxes& task_axes() const noexcept override { return axes_; }
+  void reset(const ControllerInput&, ControllerData&) const noexcept override {}
 
-  void update(const Input& in, Output& out) noexcept override {
-    Eigen::Matrix<double, Nx, 1> x0, xdot0;
+  void update(const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept override {
+    TaskVector x0, xdot0;
     trajectory_.sample(in.t, x0, xdot0);
-    const Eigen::Matrix<double, Nx, Nq> j = model_.jacobian(in.q);
-    const Eigen::Matrix<double, Nx, 1> x = model_.forward_kinematics(in.q);
-    const Eigen::Matrix<double, Nx, 1> xdot = j * in.qdot;
+    RobotData& r = data.robot;
+    model_.compute(in.q, in.qdot, r);
+    const TaskJacobian j = axes_.select_rows(r.J_WE);
+    const TaskVector x = axes_.select_position(r.X_WE.translation());
+    const TaskVector xdot = axes_.select(r.V_WE);
     // xddot* = M^-1 {K [x_0 - L(q)] + B (xdot_0 - J qdot) - F_int}
-    const Eigen::Matrix<double, Nx, 1> xddot = impedance_.acceleration(x, xdot, x0, xdot0, in.f_int);
+    const TaskVector xddot = impedance_.acceleration(x, xdot, x0, xdot0, in.F_int_W);
     // qddot = J^-1 (xddot* - Jdot qdot), damped near singular poses (damped_inverse.hpp)
-    const DampedInverse<Nq, Nx> j_inv(j, jacobian_damping_);
-    const Eigen::Matrix<double, Nq, 1> qddot = j_inv.solve(xddot - model_.jacobian_dot_qdot(in.q, in.qdot));
+    const DampedInverse j_inv(j, jacobian_damping_);
+    const JointVector qddot = j_inv.solve(xddot - axes_.select(r.Jdot_qdot_WE));
     out.jacobian = j_inv.conditioning();
     // tau = J^T F_int + h + H qddot
-    out.tau = j.transpose() * in.f_int + model_.bias(in.q, in.qdot) + model_.inertia(in.q) * qddot;
+    out.tau = j.transpose() * in.F_int_W + r.h + r.H * qddot;
     out.has_reference = false;
     out.ik_status = IkStatus::kOk;
   }
 
  private:
-  const FixedRobotModel<Nq, Nx>& model_;
-  const ImpedanceModel<Nx>& impedance_;
-  const VirtualTrajectory<Nx>& trajectory_;
+  const RobotModel& model_;
+  TaskAxes axes_;
+  const ImpedanceModel& impedance_;
+  const VirtualTrajectory& trajectory_;
   JacobianDamping jacobian_damping_;
 };
 

@@ -26,13 +26,18 @@
 // diagnostics (which limit acted, why a fault) are in the output, never printed.
 // Real-time safe: yes (no allocation, no exceptions, no I/O, no clock: the caller passes t).
 //
+// The guard's memory (the latched fault, the last torque and reference) is in the run's
+// ControllerData (guard_state.hpp): a guard, like the method it wraps, is constant.
+//
 // impctl is a client-side library, not a safety-rated system: this is the behaviour of a good
 // client driver, not a substitute for the robot's own safety layer.
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "impctl/control/controller.hpp"
 
@@ -41,28 +46,51 @@ namespace impctl {
 /// What the guard outputs while a fault is latched (see above).
 enum class HoldMode : std::uint8_t { kDamping, kReference };
 
-template <int Nq>
 struct GuardParams {
-  using JointVector = Eigen::Matrix<double, Nq, 1>;
+  /// The defaults below for n joints (the per-joint limits are sized n; default-constructed
+  /// GuardParams have none, and validate() says so).
+  explicit GuardParams(int joints = 0)
+      : max_torque(JointVector::Constant(joints, 87.0)),
+        max_torque_rate(JointVector::Constant(joints, 1000.0)),
+        max_reference_rate(JointVector::Constant(joints, 2.5)),
+        hold_damping(JointVector::Constant(joints, 10.0)),
+        hold_stiffness(JointVector::Constant(joints, 100.0)),
+        joint_min(JointVector::Constant(joints, -std::numeric_limits<double>::infinity())),
+        joint_max(JointVector::Constant(joints, std::numeric_limits<double>::infinity())) {}
   double control_period = 1e-3;       ///< [s]
   double period_tolerance = 0.25;     ///< of a period, on each time step
   int max_missed_cycles = 2;          ///< whole periods that may be skipped between two cycles
   double max_measurement_age = 5e-3;  ///< [s]
   double force_range = 1e4;           ///< the sensor's range, on |F_int| [N]
   int stuck_force_samples = 100;      ///< identical non-zero readings that mean a stuck sensor (0: off)
-  JointVector max_torque = JointVector::Constant(87.0);         ///< [N m] (libfranka's large joints)
-  JointVector max_torque_rate = JointVector::Constant(1000.0);  ///< [N m/s] (libfranka)
-  JointVector max_reference_rate = JointVector::Constant(2.5);  ///< [rad/s], on q_d
-  JointVector hold_damping = JointVector::Constant(10.0);       ///< D_hold [N m s/rad]
+  JointVector max_torque;          ///< [N m] (default 87: libfranka's large joints)
+  JointVector max_torque_rate;     ///< [N m/s] (default 1000: libfranka)
+  JointVector max_reference_rate;  ///< [rad/s], on q_d (default 2.5)
+  JointVector hold_damping;        ///< D_hold [N m s/rad] (default 10)
   HoldMode hold_mode = HoldMode::kDamping;
-  JointVector hold_stiffness = JointVector::Constant(100.0);    ///< K_hold [N m/rad], hold_mode reference
+  JointVector hold_stiffness;      ///< K_hold [N m/rad], hold_mode reference (default 100)
   /// the plausible range of a measured q [rad] (default: any finite value)
-  JointVector joint_min = JointVector::Constant(-std::numeric_limits<double>::infinity());
-  JointVector joint_max = JointVector::Constant(std::numeric_limits<double>::infinity());
+  JointVector joint_min;
+  JointVector joint_max;
 
-  ParamErrors validate(const std::string& prefix = "guard.") const {
+  /// Every problem, each naming prefix + field; every per-joint limit must have `joints` entries.
+  ParamErrors validate(const std::string& prefix, int joints) const {
     ParamErrors errors;
     ParamChecker check(errors);
+    bool sized = true;
+    for (const auto& [name, v] : {std::pair<const char*, const JointVector*>{"max_torque", &max_torque},
+                                  {"max_torque_rate", &max_torque_rate},
+                                  {"max_reference_rate", &max_reference_rate},
+                                  {"hold_damping", &hold_damping},
+                                  {"hold_stiffness", &hold_stiffness},
+                                  {"joint_min", &joint_min},
+                                  {"joint_max", &joint_max}}) {
+      if (v->size() != joints) {
+        check.fail(prefix + name, std::to_string(v->size()) + " entries",
+                   "must have " + std::to_string(joints) + " (one per joint)");
+        sized = false;
+      }
+    }
     check.positive(prefix + "control_period", control_period, "s");
     if (!(std::isfinite(period_tolerance) && period_tolerance > 0.0 && period_tolerance < 0.5)) {
       check.fail(prefix + "period_tolerance", format_number(period_tolerance), "must be a number in (0, 0.5)");
@@ -74,7 +102,7 @@ struct GuardParams {
       check.fail(prefix + "stuck_force_samples", std::to_string(stuck_force_samples), "must be >= 0 (0: off)");
     }
     const auto positive_vector = [&](const char* name, const JointVector& v, const char* unit) {
-      for (int i = 0; i < Nq; ++i) {
+      for (int i = 0; i < v.size(); ++i) {
         if (!(std::isfinite(v(i)) && v(i) > 0.0)) {
           check.fail(prefix + name + "[" + std::to_string(i) + "]", format_number(v(i)),
                      std::string("must be a finite number > 0 [") + unit + "]");
@@ -84,7 +112,7 @@ struct GuardParams {
     positive_vector("max_torque", max_torque, "N m");
     positive_vector("max_torque_rate", max_torque_rate, "N m/s");
     positive_vector("max_reference_rate", max_reference_rate, "rad/s");
-    for (int i = 0; i < Nq; ++i) {
+    for (int i = 0; sized && i < joints; ++i) {
       if (!(std::isfinite(hold_damping(i)) && hold_damping(i) >= 0.0)) {
         check.fail(prefix + "hold_damping[" + std::to_string(i) + "]", format_number(hold_damping(i)),
                    "must be a finite number >= 0 [N m s/rad]");
@@ -118,68 +146,77 @@ inline double clamp_to_step(double x, double center, double step) noexcept {
   return r;
 }
 
-template <int Nq, int Nx>
-class GuardedController final : public ImpedanceController<Nq, Nx> {
+class GuardedController final : public ImpedanceController {
  public:
-  using Input = ControllerInput<Nq, Nx>;
-  using Output = ControllerOutput<Nq, Nx>;
-  using JointVector = Eigen::Matrix<double, Nq, 1>;
-
-  /// Precondition: params.validate() is empty. `inner` must outlive the guard.
-  GuardedController(ImpedanceController<Nq, Nx>& inner, const GuardParams<Nq>& params) : inner_(inner), p_(params) {}
+  /// Precondition: params.validate(prefix, inner.joint_count()) is empty. `inner` must outlive
+  /// the guard, and is a method, not another guard (the two would share one GuardState).
+  GuardedController(const ImpedanceController& inner, const GuardParams& params) : inner_(inner), p_(params) {
+    if (dynamic_cast<const GuardedController*>(&inner) != nullptr) {
+      throw std::invalid_argument("GuardedController: the wrapped controller is a guard already");
+    }
+    if (params.max_torque.size() != inner.joint_count()) {
+      throw std::invalid_argument("GuardedController: limits for " + std::to_string(params.max_torque.size()) +
+                                  " joints around a controller of " + std::to_string(inner.joint_count()));
+    }
+  }
 
   Method method() const noexcept override { return inner_.method(); }
-  Fault fault() const noexcept { return fault_; }
+  const RobotModel& model() const noexcept override { return inner_.model(); }
+  const TaskAxes& task_axes() const noexcept override { return inner_.task_axes(); }
+  const ImpedanceController& inner() const noexcept { return inner_; }
+  const GuardParams& params() const noexcept { return p_; }
 
   /// Activation, or recovery from a fault: clears the fault; the torque-rate limit starts from
   /// zero torque. The wrapped controller is reset at the measured state when it is finite.
-  void reset(const Input& in) noexcept override {
-    fault_ = Fault::kNone;
-    last_t_ = std::numeric_limits<double>::quiet_NaN();
-    last_tau_.setZero();
+  void reset(const ControllerInput& in, ControllerData& data) const noexcept override {
+    GuardState& g = data.guard;
+    g.fault = Fault::kNone;
+    g.last_t = GuardState::kNaN;
+    g.last_tau.setZero();
     // the first reference after activation is rate-limited from where the robot is
-    seeded_ = in.q.allFinite();
-    if (seeded_) last_q_d_ = in.q;
-    reference_interface_ = false;
-    stuck_count_ = 0;
-    last_force_.setConstant(std::numeric_limits<double>::quiet_NaN());
-    have_valid_q_ = in.q.allFinite();
-    if (have_valid_q_) last_valid_q_ = in.q;
-    if (in.q.allFinite() && in.qdot.allFinite() && in.f_int.allFinite()) inner_.reset(in);
+    g.seeded = in.q.allFinite();
+    if (g.seeded) g.last_q_d = in.q;
+    g.reference_interface = false;
+    g.stuck_count = 0;
+    g.last_force.setConstant(GuardState::kNaN);
+    g.have_valid_q = in.q.allFinite();
+    if (g.have_valid_q) g.last_valid_q = in.q;
+    if (in.q.allFinite() && in.qdot.allFinite() && in.F_int_W.allFinite()) inner_.reset(in, data);
   }
 
-  void update(const Input& in, Output& out) noexcept override {
+  void update(const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept override {
+    GuardState& g = data.guard;
     GuardDiagnostics d;
-    Fault found = check_input(in, d);
-    if (fault_ == Fault::kNone && found == Fault::kNone) {
-      last_valid_q_ = in.q;
-      have_valid_q_ = true;
-      inner_.update(in, out);
+    Fault found = check_input(in, g, d);
+    if (g.fault == Fault::kNone && found == Fault::kNone) {
+      g.last_valid_q = in.q;
+      g.have_valid_q = true;
+      inner_.update(in, data, out);
       const bool finite = out.tau.allFinite() && (!out.has_reference || (out.q_d.allFinite() && out.qdot_d.allFinite() &&
                                                                           out.qddot_d.allFinite()));
       if (!finite) found = Fault::kNonFiniteCommand;
     }
-    if (fault_ == Fault::kNone && found != Fault::kNone) fault_ = found;  // latch in this cycle
-    if (fault_ != Fault::kNone) hold(in, out);
-    limit(out, d);
-    d.fault = fault_;
-    d.holding = fault_ != Fault::kNone;
+    if (g.fault == Fault::kNone && found != Fault::kNone) g.fault = found;  // latch in this cycle
+    if (g.fault != Fault::kNone) hold(in, g, out);
+    limit(g, out, d);
+    d.fault = g.fault;
+    d.holding = g.fault != Fault::kNone;
     out.guard = d;
   }
 
  private:
-  Fault check_input(const Input& in, GuardDiagnostics& d) noexcept {
+  Fault check_input(const ControllerInput& in, GuardState& g, GuardDiagnostics& d) const noexcept {
     if (!in.q.allFinite()) return Fault::kNonFiniteJointPosition;
     if ((in.q.array() < p_.joint_min.array()).any() || (in.q.array() > p_.joint_max.array()).any()) {
       return Fault::kJointPositionOutOfRange;
     }
     if (!in.qdot.allFinite()) return Fault::kNonFiniteJointVelocity;
-    if (!in.f_int.allFinite()) return Fault::kNonFiniteForce;
+    if (!in.F_int_W.allFinite()) return Fault::kNonFiniteForce;
     if (!std::isfinite(in.t) || !std::isfinite(in.measurement_age)) return Fault::kNonFiniteTime;
-    if (in.f_int.norm() > p_.force_range) return Fault::kForceOutOfRange;
+    if (in.F_int_W.norm() > p_.force_range) return Fault::kForceOutOfRange;
     Fault f = Fault::kNone;
-    if (std::isfinite(last_t_)) {
-      const double step = in.t - last_t_;
+    if (std::isfinite(g.last_t)) {
+      const double step = in.t - g.last_t;
       if (step < 0.0) {
         f = Fault::kTimeWentBackwards;
       } else {
@@ -196,24 +233,24 @@ class GuardedController final : public ImpedanceController<Nq, Nx> {
     }
     if (f == Fault::kNone && !(in.measurement_age <= p_.max_measurement_age)) f = Fault::kStaleMeasurement;
     // a stuck sensor repeats a non-zero reading bit for bit
-    const bool repeated = in.f_int == last_force_ && !in.f_int.isZero(0.0);
-    stuck_count_ = repeated ? stuck_count_ + 1 : 0;
-    last_force_ = in.f_int;
-    if (f == Fault::kNone && p_.stuck_force_samples > 0 && stuck_count_ >= p_.stuck_force_samples) {
+    const bool repeated = in.F_int_W == g.last_force && !in.F_int_W.isZero(0.0);
+    g.stuck_count = repeated ? g.stuck_count + 1 : 0;
+    g.last_force = in.F_int_W;
+    if (f == Fault::kNone && p_.stuck_force_samples > 0 && g.stuck_count >= p_.stuck_force_samples) {
       f = Fault::kStuckForceSensor;
     }
-    if (in.t >= last_t_ || !std::isfinite(last_t_)) last_t_ = in.t;  // time never moves back
+    if (in.t >= g.last_t || !std::isfinite(g.last_t)) g.last_t = in.t;  // time never moves back
     return f;
   }
 
   // the documented safe output: damping, or a spring to the last safe configuration
-  void hold(const Input& in, Output& out) const noexcept {
+  void hold(const ControllerInput& in, const GuardState& g, ControllerOutput& out) const noexcept {
     // a velocity (or position) that is stale or not finite gets no torque: zero instead
     const bool fresh = in.measurement_age <= p_.max_measurement_age;  // false for NaN
     const bool to_reference = p_.hold_mode == HoldMode::kReference;
-    const bool have_target = reference_interface_ ? seeded_ : have_valid_q_;
-    const JointVector& target = reference_interface_ ? last_q_d_ : last_valid_q_;
-    for (int i = 0; i < Nq; ++i) {
+    const bool have_target = g.reference_interface ? g.seeded : g.have_valid_q;
+    const JointVector& target = g.reference_interface ? g.last_q_d : g.last_valid_q;
+    for (int i = 0; i < out.tau.size(); ++i) {
       const bool velocity_ok = fresh && std::isfinite(in.qdot(i));
       double tau = velocity_ok ? -p_.hold_damping(i) * in.qdot(i) : 0.0;
       if (to_reference) {
@@ -222,9 +259,9 @@ class GuardedController final : public ImpedanceController<Nq, Nx> {
       }
       out.tau(i) = tau;
     }
-    if (reference_interface_ && seeded_) {
+    if (g.reference_interface && g.seeded) {
       out.has_reference = true;
-      out.q_d = last_q_d_;
+      out.q_d = g.last_q_d;
       out.qdot_d.setZero();
       out.qddot_d.setZero();
     } else {
@@ -232,46 +269,36 @@ class GuardedController final : public ImpedanceController<Nq, Nx> {
     }
   }
 
-  void limit(Output& out, GuardDiagnostics& d) noexcept {
-    for (int i = 0; i < Nq; ++i) {
+  void limit(GuardState& g, ControllerOutput& out, GuardDiagnostics& d) const noexcept {
+    for (int i = 0; i < out.tau.size(); ++i) {
       const std::uint32_t bit = 1u << i;
       double tau = out.tau(i);
       if (!std::isfinite(tau)) tau = 0.0;  // never reached: hold() is finite; kept as a last line
       const double clamped = std::clamp(tau, -p_.max_torque(i), p_.max_torque(i));
       if (clamped != tau) d.torque_limited |= bit;
       const double step = p_.max_torque_rate(i) * p_.control_period;
-      const double rated = clamp_to_step(clamped, last_tau_(i), step);
+      const double rated = clamp_to_step(clamped, g.last_tau(i), step);
       if (rated != clamped) d.rate_limited |= bit;
       out.tau(i) = rated;
-      last_tau_(i) = rated;
+      g.last_tau(i) = rated;
     }
     if (out.has_reference) {
-      reference_interface_ = true;
-      if (seeded_) {
-        for (int i = 0; i < Nq; ++i) {
+      g.reference_interface = true;
+      if (g.seeded) {
+        for (int i = 0; i < out.q_d.size(); ++i) {
           const double step = p_.max_reference_rate(i) * p_.control_period;
-          const double q = clamp_to_step(out.q_d(i), last_q_d_(i), step);
+          const double q = clamp_to_step(out.q_d(i), g.last_q_d(i), step);
           if (q != out.q_d(i)) d.reference_limited |= 1u << i;
           out.q_d(i) = q;
         }
       }
-      last_q_d_ = out.q_d;
-      seeded_ = true;
+      g.last_q_d = out.q_d;
+      g.seeded = true;
     }
   }
 
-  ImpedanceController<Nq, Nx>& inner_;
-  GuardParams<Nq> p_;
-  Fault fault_ = Fault::kNone;
-  double last_t_ = std::numeric_limits<double>::quiet_NaN();
-  JointVector last_tau_ = JointVector::Zero();
-  JointVector last_q_d_ = JointVector::Zero();
-  bool seeded_ = false;               // last_q_d_ holds a safe reference (or the configuration at reset)
-  bool reference_interface_ = false;  // the wrapped controller gives a joint reference
-  int stuck_count_ = 0;
-  JointVector last_valid_q_ = JointVector::Zero();  // the last measured q that passed every check
-  bool have_valid_q_ = false;
-  Eigen::Matrix<double, Nx, 1> last_force_ = Eigen::Matrix<double, Nx, 1>::Constant(std::numeric_limits<double>::quiet_NaN());
+  const ImpedanceController& inner_;
+  GuardParams p_;
 };
 
 }  // namespace impctl

@@ -14,34 +14,30 @@
 
 namespace impctl {
 
-template <int Nq, int Nx>
-class InstantaneousModelController final : public ReferenceTrackingController<Nq, Nx> {
-  using Base = ReferenceTrackingController<Nq, Nx>;
-
+class InstantaneousModelController final : public ReferenceTrackingController {
  public:
-  using typename Base::Input;
-  using typename Base::Output;
-
   /// `instantaneous_model.step()` is Delta t.
-  InstantaneousModelController(const FixedRobotModel<Nq, Nx>& model, const ImpedanceModel<Nx>& instantaneous_model,
-                               const VirtualTrajectory<Nx>& trajectory, const InnerLoop<Nq, Nx>& loop,
+  InstantaneousModelController(const RobotModel& model, const TaskAxes& axes, const ImpedanceModel& instantaneous_model,
+                               const VirtualTrajectory& trajectory, const InnerLoop& loop,
                                const JacobianDamping& jacobian_damping = {})
-      : Base(model, instantaneous_model, trajectory, loop, jacobian_damping) {}
+      : ReferenceTrackingController(model, axes, instantaneous_model, trajectory, loop, jacobian_damping) {}
 
   Method method() const noexcept override { return Method::kInstantaneousModel; }
-  void reset(const Input&) noexcept override {}
+  void reset(const ControllerInput&, ControllerData&) const noexcept override {}
 
-  void update(const Input& in, Output& out) noexcept override {
-    Eigen::Matrix<double, Nx, 1> x0, xdot0;
-    this->trajectory_.sample(in.t, x0, xdot0);
+  void update(const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept override {
+    TaskVector x0, xdot0;
+    trajectory_.sample(in.t, x0, xdot0);
+    RobotData& r = data.robot;
+    model_.compute(in.q, in.qdot, r);
     // the instantaneous model starts at the measured state
-    Eigen::Matrix<double, Nx, 1> x_im = this->model_.forward_kinematics(in.q);
-    Eigen::Matrix<double, Nx, 1> xdot_im = this->model_.jacobian(in.q) * in.qdot;
+    TaskVector x_im = axes_.select_position(r.X_WE.translation());
+    TaskVector xdot_im = axes_.select(r.V_WE);
     // predict one step ahead (Eq. 17), then its acceleration there (Eq. 18)
-    this->impedance_.step(x_im, xdot_im, x0, xdot0, in.f_int);
-    const Eigen::Matrix<double, Nx, 1> xddot_im = this->impedance_.acceleration(x_im, xdot_im, x0, xdot0, in.f_int);
+    impedance_.step(x_im, xdot_im, x0, xdot0, in.F_int_W);
+    const TaskVector xddot_im = impedance_.acceleration(x_im, xdot_im, x0, xdot0, in.F_int_W);
     // Eq. 19 and the inner loop (Eq. 20), the IK seeded at the measured configuration
-    this->track(x_im, xdot_im, xddot_im, in.q, in, out);
+    track(x_im, xdot_im, xddot_im, in.q, in, data, out);
   }
 };
 

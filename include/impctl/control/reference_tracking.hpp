@@ -5,36 +5,40 @@
 
 #include "impctl/control/controller.hpp"
 #include "impctl/control/impedance_model.hpp"
+#include "impctl/control/inner_loop.hpp"
+#include "impctl/control/joint_reference.hpp"
 #include "impctl/control/virtual_trajectory.hpp"
 
 namespace impctl {
 
-template <int Nq, int Nx>
-class ReferenceTrackingController : public ImpedanceController<Nq, Nx> {
+class ReferenceTrackingController : public ImpedanceController {
  public:
-  using Input = ControllerInput<Nq, Nx>;
-  using Output = ControllerOutput<Nq, Nx>;
-  using TaskVector = Eigen::Matrix<double, Nx, 1>;
-  using JointVector = Eigen::Matrix<double, Nq, 1>;
+  const RobotModel& model() const noexcept override { return model_; }
+  const TaskAxes& task_axes() const noexcept override { return axes_; }
 
  protected:
   /// All references must outlive the controller. `model` is the controller's belief about the robot.
-  ReferenceTrackingController(const FixedRobotModel<Nq, Nx>& model, const ImpedanceModel<Nx>& impedance,
-                              const VirtualTrajectory<Nx>& trajectory, const InnerLoop<Nq, Nx>& loop,
+  ReferenceTrackingController(const RobotModel& model, const TaskAxes& axes, const ImpedanceModel& impedance,
+                              const VirtualTrajectory& trajectory, const InnerLoop& loop,
                               const JacobianDamping& jacobian_damping)
-      : model_(model), impedance_(impedance), trajectory_(trajectory), loop_(loop), jacobian_damping_(jacobian_damping) {}
-
-  /// Eq. 19 (IK seeded with `seed`), then the inner loop's torque. Real-time safe: yes.
-  void track(const TaskVector& x_d, const TaskVector& xdot_d, const TaskVector& xddot_d, const JointVector& seed,
-             const Input& in, Output& out) const noexcept {
-    joint_reference<Nq, Nx>(model_, x_d, xdot_d, xddot_d, seed, jacobian_damping_, out);
-    out.tau = loop_.torque(model_, in, out);
+      : model_(model), axes_(axes), impedance_(impedance), trajectory_(trajectory), loop_(loop),
+        jacobian_damping_(jacobian_damping) {
+    check_task_sizes(axes_, {{"the impedance", impedance.size()}, {"the virtual trajectory", trajectory.size()}});
   }
 
-  const FixedRobotModel<Nq, Nx>& model_;
-  const ImpedanceModel<Nx>& impedance_;
-  const VirtualTrajectory<Nx>& trajectory_;
-  const InnerLoop<Nq, Nx>& loop_;
+  /// Eq. 19 (IK seeded with `seed`), then the inner loop's torque at the measured state, whose
+  /// terms data.robot holds. Real-time safe: yes.
+  void track(const TaskVector& x_d, const TaskVector& xdot_d, const TaskVector& xddot_d, const JointVector& seed,
+             const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept {
+    joint_reference(model_, axes_, x_d, xdot_d, xddot_d, seed, jacobian_damping_, data.reference, out);
+    loop_.torque(data.robot, axes_.select_rows(data.robot.J_WE), in, out, out.tau);
+  }
+
+  const RobotModel& model_;
+  TaskAxes axes_;
+  const ImpedanceModel& impedance_;
+  const VirtualTrajectory& trajectory_;
+  const InnerLoop& loop_;
   JacobianDamping jacobian_damping_;
 };
 

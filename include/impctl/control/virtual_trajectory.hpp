@@ -5,15 +5,18 @@
 #include <cmath>
 
 #include "impctl/param_error.hpp"
+#include "impctl/robot/task_axes.hpp"
 
 namespace impctl {
 
-template <int N>
+/// x_0(t) and xdot_0(t) in task coordinates (task_axes.hpp), size() of them.
 class VirtualTrajectory {
  public:
-  using Vector = Eigen::Matrix<double, N, 1>;
+  using Vector = TaskVector;
   virtual ~VirtualTrajectory() = default;
-  /// x_0(t) [m] and xdot_0(t) [m/s]. Real-time safe: yes.
+  /// the task's size m
+  virtual int size() const noexcept = 0;
+  /// x_0(t) [m] and xdot_0(t) [m/s], each resized to size(). Real-time safe: yes.
   virtual void sample(double t, Vector& x0, Vector& xdot0) const noexcept = 0;
 };
 
@@ -46,26 +49,28 @@ struct ContactTaskParams {
   }
 };
 
-class ContactTaskTrajectory final : public VirtualTrajectory<2> {
+/// In the planar task's coordinates (x, y): x is the wall normal's, y the sliding direction's.
+class ContactTaskTrajectory final : public VirtualTrajectory {
  public:
   explicit ContactTaskTrajectory(const ContactTaskParams& p) : p_(p) {}
   const ContactTaskParams& params() const noexcept { return p_; }
+  int size() const noexcept override { return 2; }
 
   void sample(double t, Vector& x0, Vector& xdot0) const noexcept override {
     if (!(t >= p_.start_time)) {  // also catches NaN
-      x0 = Vector(p_.x_outside, p_.y_low);
-      xdot0.setZero();
+      x0 = Eigen::Vector2d(p_.x_outside, p_.y_low);
+      xdot0 = Eigen::Vector2d::Zero();
       return;
     }
     const double half = 0.5 * p_.period;
     const double phase = std::fmod(t - p_.start_time, p_.period);
     const double speed = (p_.y_high - p_.y_low) / half;
     if (phase < half) {  // inside the wall, moving up
-      x0 = Vector(p_.x_inside, p_.y_low + speed * phase);
-      xdot0 = Vector(0.0, speed);
+      x0 = Eigen::Vector2d(p_.x_inside, p_.y_low + speed * phase);
+      xdot0 = Eigen::Vector2d(0.0, speed);
     } else {  // outside, moving down
-      x0 = Vector(p_.x_outside, p_.y_high - speed * (phase - half));
-      xdot0 = Vector(0.0, -speed);
+      x0 = Eigen::Vector2d(p_.x_outside, p_.y_high - speed * (phase - half));
+      xdot0 = Eigen::Vector2d(0.0, -speed);
     }
   }
 
@@ -74,14 +79,13 @@ class ContactTaskTrajectory final : public VirtualTrajectory<2> {
 };
 
 /// A constant x_0 (regulation).
-template <int N>
-class ConstantTrajectory final : public VirtualTrajectory<N> {
+class ConstantTrajectory final : public VirtualTrajectory {
  public:
-  using Vector = typename VirtualTrajectory<N>::Vector;
   explicit ConstantTrajectory(const Vector& x0) : x0_(x0) {}
+  int size() const noexcept override { return static_cast<int>(x0_.size()); }
   void sample(double, Vector& x0, Vector& xdot0) const noexcept override {
     x0 = x0_;
-    xdot0.setZero();
+    xdot0.setZero(x0_.size());
   }
 
  private:

@@ -14,25 +14,29 @@
 namespace impctl {
 
 namespace detail {
-template <int N>
-std::string show_matrix(const Eigen::Matrix<double, N, N>& m) {
+template <typename Derived>
+std::string show_matrix(const Eigen::MatrixBase<Derived>& m) {
   std::string s = "[";
-  for (int i = 0; i < N; ++i) {
-    for (int j = 0; j < N; ++j) s += (j ? ", " : (i ? "; " : "")) + format_number(m(i, j));
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    for (Eigen::Index j = 0; j < m.cols(); ++j) s += (j ? ", " : (i ? "; " : "")) + format_number(m(i, j));
   }
   return s + "]";
 }
 
 /// finite and symmetric, else an error; returns whether both hold
-template <int N>
-bool check_finite_symmetric(ParamChecker& check, const std::string& field, const Eigen::Matrix<double, N, N>& m) {
+template <typename Derived>
+bool check_finite_symmetric(ParamChecker& check, const std::string& field, const Eigen::MatrixBase<Derived>& m) {
+  if (m.rows() != m.cols()) {
+    check.fail(field, show_matrix(m), "must be a square matrix");
+    return false;
+  }
   if (!m.allFinite()) {
-    check.fail(field, show_matrix<N>(m), "must be a finite matrix");
+    check.fail(field, show_matrix(m), "must be a finite matrix");
     return false;
   }
   const double scale = std::max(1.0, m.cwiseAbs().maxCoeff());
   if ((m - m.transpose()).cwiseAbs().maxCoeff() > 1e-12 * scale) {
-    check.fail(field, show_matrix<N>(m), "must be symmetric");
+    check.fail(field, show_matrix(m), "must be symmetric");
     return false;
   }
   return true;
@@ -40,22 +44,22 @@ bool check_finite_symmetric(ParamChecker& check, const std::string& field, const
 }  // namespace detail
 
 /// Appends an error unless `m` is finite, symmetric (to 1e-12 relative) and positive definite.
-template <int N>
-void check_spd(ParamChecker& check, const std::string& field, const Eigen::Matrix<double, N, N>& m) {
-  if (!detail::check_finite_symmetric<N>(check, field, m)) return;
-  Eigen::LLT<Eigen::Matrix<double, N, N>> llt(m);
-  if (llt.info() != Eigen::Success) check.fail(field, detail::show_matrix<N>(m), "must be positive definite");
+template <typename Derived>
+void check_spd(ParamChecker& check, const std::string& field, const Eigen::MatrixBase<Derived>& m) {
+  if (!detail::check_finite_symmetric(check, field, m)) return;
+  const Eigen::LLT<Eigen::MatrixXd> llt(m.eval());
+  if (llt.info() != Eigen::Success) check.fail(field, detail::show_matrix(m), "must be positive definite");
 }
 
 /// Appends an error unless `m` is finite, symmetric (to 1e-12 relative) and positive
 /// semi-definite: no eigenvalue below -1e-12 times the largest magnitude.
-template <int N>
-void check_spsd(ParamChecker& check, const std::string& field, const Eigen::Matrix<double, N, N>& m) {
-  if (!detail::check_finite_symmetric<N>(check, field, m)) return;
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>> eig(m, Eigen::EigenvaluesOnly);
+template <typename Derived>
+void check_spsd(ParamChecker& check, const std::string& field, const Eigen::MatrixBase<Derived>& m) {
+  if (!detail::check_finite_symmetric(check, field, m)) return;
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(Eigen::MatrixXd(m), Eigen::EigenvaluesOnly);
   const double scale = std::max(1.0, m.cwiseAbs().maxCoeff());
   if (eig.eigenvalues().minCoeff() < -1e-12 * scale) {
-    check.fail(field, detail::show_matrix<N>(m), "must be positive semi-definite");
+    check.fail(field, detail::show_matrix(m), "must be positive semi-definite");
   }
 }
 

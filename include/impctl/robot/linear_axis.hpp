@@ -1,6 +1,7 @@
 #pragma once
-// One prismatic joint: the paper's one-dimensional manipulator (Eq. 6, Fig. 1) as a robot that
-// the real controllers can drive. The joint coordinate is the end-effector position, so
+// One prismatic joint along W's x axis: the paper's one-dimensional manipulator (Eq. 6, Fig. 1)
+// as a RobotModel that the real controllers can drive. The joint coordinate is the end
+// effector's x, so with the task {x}
 //
 //   x = L(q) = q,   J = 1,   Jdot qdot = 0,   H = M_p,   h(q, qdot) = B_p qdot + K_p q
 //
@@ -10,13 +11,12 @@
 //
 // A controller holds a LinearAxis built from the estimated parameters (Eq. 28), the simulated
 // plant one built from the true ones: the 1-D analysis's closed loops with the real DB-IC,
-// PB-IC and IM-IC classes in them (tests/test_analysis_meets_controllers.cpp).
+// PB-IC and IM-IC in them (tests/test_analysis_meets_controllers.cpp).
 
-#include <cmath>
 #include <string>
 
 #include "impctl/param_error.hpp"
-#include "impctl/robot/fixed_robot_model.hpp"
+#include "impctl/robot/robot_model.hpp"
 
 namespace impctl {
 
@@ -36,34 +36,30 @@ struct LinearAxisParams {
   }
 };
 
-class LinearAxis final : public FixedRobotModel<1, 1> {
+class LinearAxis final : public RobotModel {
  public:
   /// Precondition: params.validate() is empty.
-  explicit LinearAxis(const LinearAxisParams& params) : p_(params) {}
+  explicit LinearAxis(const LinearAxisParams& params)
+      : RobotModel({JointInfo{"axis", JointType::kPrismatic}}, {BodyInfo{"carriage", params.mass, Eigen::Vector3d::Zero()}},
+                   "base", "carriage", Eigen::Vector3d::Zero(), "analytic linear axis (Eq. 6)"),
+        p_(params) {}
   const LinearAxisParams& params() const noexcept { return p_; }
 
-  /// x = q [m]
-  TaskVector forward_kinematics(const JointVector& q) const noexcept override { return q; }
-  /// J = 1
-  Jacobian jacobian(const JointVector&) const noexcept override { return Jacobian::Ones(); }
-  /// Jdot qdot = 0: J is constant
-  TaskVector jacobian_dot_qdot(const JointVector&, const JointVector&) const noexcept override {
-    return TaskVector::Zero();
+ protected:
+  // p_WE = (q, 0, 0), R_WE = I, J_WE = e_x
+  void do_compute_kinematics(RobotData& d) const noexcept override {
+    d.X_WE.setIdentity();
+    d.X_WE.translation().x() = d.q(0);
+    d.J_WE.setZero();
+    d.J_WE(0, 0) = 1.0;
   }
-  /// H = M_p [kg]
-  JointMatrix inertia(const JointVector&) const noexcept override { return JointMatrix::Constant(p_.mass); }
-  /// h = B_p qdot + K_p q [N]
-  JointVector bias(const JointVector& q, const JointVector& qdot) const noexcept override {
-    return p_.damping * qdot + p_.stiffness * q;
-  }
-  /// q = x, exactly
-  IkResult<1> inverse_kinematics(const TaskVector& x, const JointVector&) const noexcept override {
-    IkResult<1> r;
-    r.q = x;
-    r.status = x.allFinite() ? IkStatus::kOk : IkStatus::kNotConverged;
-    r.iterations = 0;
-    r.residual = 0.0;
-    return r;
+  void do_compute(RobotData& d) const noexcept override {
+    do_compute_kinematics(d);
+    d.V_WE = d.J_WE * d.qdot;
+    d.Jdot_qdot_WE.setZero();  // J is constant
+    d.H(0, 0) = p_.mass;       // H = M_p [kg]
+    // h = B_p qdot + K_p q [N]
+    d.h(0) = p_.damping * d.qdot(0) + p_.stiffness * d.q(0);
   }
 
  private:

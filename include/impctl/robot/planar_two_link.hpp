@@ -18,7 +18,6 @@
 
 #include "impctl/param_error.hpp"
 #include "impctl/robot/inverse_kinematics.hpp"
-#include "impctl/robot/fixed_robot_model.hpp"
 
 namespace impctl {
 
@@ -43,31 +42,38 @@ struct PlanarTwoLinkParams {
 
 enum class ElbowBranch { kUp, kDown };  ///< kUp: q2 <= 0 (elbow above the line base-tip for q1 > 0)
 
-class PlanarTwoLink final : public FixedRobotModel<2, 2> {
+/// The closed forms at compile-time sizes; PlanarTwoLinkModel (planar_two_link_model.hpp) is
+/// this arm as a RobotModel, which the controllers and the simulation take.
+class PlanarTwoLink final {
  public:
+  using JointVector = Eigen::Vector2d;
+  using TaskVector = Eigen::Vector2d;
+  using Jacobian = Eigen::Matrix2d;
+  using JointMatrix = Eigen::Matrix2d;
+
   /// Precondition: params.validate() is empty.
   explicit PlanarTwoLink(const PlanarTwoLinkParams& params);
 
   const PlanarTwoLinkParams& params() const noexcept { return params_; }
 
-  TaskVector forward_kinematics(const JointVector& q) const noexcept override;
-  Jacobian jacobian(const JointVector& q) const noexcept override;
-  TaskVector jacobian_dot_qdot(const JointVector& q, const JointVector& qdot) const noexcept override;
-  JointMatrix inertia(const JointVector& q) const noexcept override;
-  JointVector bias(const JointVector& q, const JointVector& qdot) const noexcept override;
+  TaskVector forward_kinematics(const JointVector& q) const noexcept;
+  Jacobian jacobian(const JointVector& q) const noexcept;
+  TaskVector jacobian_dot_qdot(const JointVector& q, const JointVector& qdot) const noexcept;
+  JointMatrix inertia(const JointVector& q) const noexcept;
+  JointVector bias(const JointVector& q, const JointVector& qdot) const noexcept;
 
   /// Analytic inverse kinematics on the given elbow branch. Out of reach: status kOutOfReach and
   /// q the configuration pointing at x, fully stretched or folded. Real-time safe: yes.
-  IkResult<2> inverse_kinematics(const TaskVector& x, ElbowBranch branch) const noexcept;
+  IkResult inverse_kinematics(const TaskVector& x, ElbowBranch branch) const noexcept;
 
   /// The branch nearer to `reference` (the continuous choice for a moving target).
-  IkResult<2> inverse_kinematics_near(const TaskVector& x, const JointVector& reference) const noexcept;
+  IkResult inverse_kinematics_near(const TaskVector& x, const JointVector& reference) const noexcept;
 
-  /// FixedRobotModel's inverse: the analytic one, on the branch nearer to the seed.
-  IkResult<2> inverse_kinematics(const TaskVector& x, const JointVector& seed) const noexcept override {
-    return inverse_kinematics_near(x, seed);
+
+  /// tau = H qddot + h: the torque that produces qddot with no contact [N m]
+  JointVector inverse_dynamics(const JointVector& q, const JointVector& qdot, const JointVector& qddot) const noexcept {
+    return inertia(q) * qddot + bias(q, qdot);
   }
-
   /// Kinetic and potential energy [J] (the potential relative to the base height).
   double kinetic_energy(const JointVector& q, const JointVector& qdot) const noexcept;
   double potential_energy(const JointVector& q) const noexcept;

@@ -43,7 +43,9 @@ class TaskAxes {
   /// "x,y" or "x,y,z,rx,ry,rz": each axis at most once, in any order; nullopt if not that
   static std::optional<TaskAxes> parse(std::string_view text);
 
-  int size() const noexcept { return size_; }
+  /// m, 0 to 6 (written so that the compiler sees the bound: GCC 12 otherwise warns that a
+  /// copy of a task vector may overflow)
+  int size() const noexcept { return size_ < 0 ? 0 : (size_ > 6 ? 6 : size_); }
   TaskAxis axis(int i) const noexcept { return axes_[static_cast<std::size_t>(i)]; }
   /// the row of V_WE that task coordinate i is
   int row(int i) const noexcept { return static_cast<int>(axes_[static_cast<std::size_t>(i)]); }
@@ -53,20 +55,20 @@ class TaskAxes {
 
   /// S V: the selected components of a spatial vector
   TaskVector select(const SpatialVector& v) const noexcept {
-    TaskVector out(size_);
-    for (int i = 0; i < size_; ++i) out(i) = v(row(i));
+    TaskVector out(size());
+    for (int i = 0; i < size(); ++i) out(i) = v(row(i));
     return out;
   }
   /// S p: the selected components of a position (translational tasks only)
   TaskVector select_position(const Eigen::Vector3d& p) const noexcept {
-    TaskVector out(size_);
-    for (int i = 0; i < size_; ++i) out(i) = row(i) < 3 ? p(row(i)) : 0.0;
+    TaskVector out(size());
+    for (int i = 0; i < size(); ++i) out(i) = row(i) < 3 ? p(row(i)) : 0.0;
     return out;
   }
   /// S J: the selected rows of a spatial Jacobian
   TaskJacobian select_rows(const SpatialJacobian& j) const noexcept {
-    TaskJacobian out(size_, j.cols());
-    for (int i = 0; i < size_; ++i) out.row(i) = j.row(row(i));
+    TaskJacobian out(size(), j.cols());
+    for (int i = 0; i < size(); ++i) out.row(i) = j.row(row(i));
     return out;
   }
 

@@ -5,24 +5,24 @@
 
 #include <Eigen/Core>
 
+#include "impctl/robot/task_axes.hpp"
+
 namespace impctl {
 
-template <int N>
+/// In the task's coordinates (task_axes.hpp).
 class ForceProfile {
  public:
-  using Vector = Eigen::Matrix<double, N, 1>;
+  using Vector = TaskVector;
   virtual ~ForceProfile() = default;
   /// F_int(t) [N], on the environment. Real-time safe: yes.
   virtual Vector at(double t) const noexcept = 0;
 };
 
 /// F_int = value from `onset` on, zero before.
-template <int N>
-class StepForce final : public ForceProfile<N> {
+class StepForce final : public ForceProfile {
  public:
-  using Vector = typename ForceProfile<N>::Vector;
   StepForce(const Vector& value, double onset) : value_(value), onset_(onset) {}
-  Vector at(double t) const noexcept override { return t >= onset_ ? value_ : Vector::Zero(); }
+  Vector at(double t) const noexcept override { return t >= onset_ ? value_ : Vector(Vector::Zero(value_.size())); }
 
  private:
   Vector value_;

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "impctl/param_error.hpp"
+#include "impctl/robot/task_axes.hpp"
 
 namespace impctl {
 
@@ -31,10 +32,10 @@ struct ForceSensorParams {
   }
 };
 
-template <int N>
+/// Measures F_int in the task's coordinates (task_axes.hpp), per axis.
 class ForceSensor {
  public:
-  using Vector = Eigen::Matrix<double, N, 1>;
+  using Vector = TaskVector;
   ForceSensor(const ForceSensorParams& p, double sample_period)
       : p_(p), rng_(p.seed), alpha_(p.cutoff_hz > 0.0 ? 1.0 - std::exp(-2.0 * std::numbers::pi * p.cutoff_hz * sample_period) : 1.0) {}
 
@@ -42,7 +43,7 @@ class ForceSensor {
   Vector measure(const Vector& f_true) {
     Vector f = f_true;
     if (p_.noise_std > 0.0) {
-      for (int i = 0; i < N; ++i) f(i) += p_.noise_std * normal_(rng_);
+      for (int i = 0; i < f.size(); ++i) f(i) += p_.noise_std * normal_(rng_);
     }
     filtered_ = first_ ? f : Vector(filtered_ + alpha_ * (f - filtered_));
     first_ = false;
@@ -57,7 +58,7 @@ class ForceSensor {
   std::normal_distribution<double> normal_{0.0, 1.0};
   double alpha_;
   bool first_ = true;
-  Vector filtered_ = Vector::Zero();
+  Vector filtered_;
   std::deque<Vector> history_;
 };
 

@@ -8,6 +8,7 @@
 #include "impctl/control/controller.hpp"
 #include "impctl/control/guarded_controller.hpp"
 #include "impctl/control/impedance_model.hpp"
+#include "impctl/control/inner_loop.hpp"
 #include "impctl/control/virtual_trajectory.hpp"
 #include "impctl/robot/planar_two_link.hpp"
 #include "impctl/robot/robot_model.hpp"
@@ -24,16 +25,21 @@ struct RobotFileName {
 };
 
 struct PlanarScenario {
+  /// The task's coordinates: x and y of p_WE (the wall's normal and the sliding direction).
+  static TaskAxes task_axes() { return TaskAxes::planar_xy(); }
+  static constexpr int kTaskSize = 2;
+  static constexpr int kJoints = 2;  ///< the planar task's arm
+
   PlanarTwoLinkParams robot;             ///< the true plant
   PlanarTwoLinkParams controller_model;  ///< what every controller believes (Sec. 5.3 changes the load)
-  ImpedanceParams<2> impedance;          ///< Eq. 26
+  ImpedanceParams impedance = ImpedanceParams::identity(kTaskSize);  ///< Eq. 26, 2 x 2
   ContactTaskParams task;                ///< Fig. 4
-  WallParams<2> wall;                    ///< K_e = 1e5 N/m (Sec. 5.1), 2e5 in Sec. 5.4
+  WallParams wall;                       ///< K_e = 1e5 N/m (Sec. 5.1), 2e5 in Sec. 5.4; a plane in W
   ForceSensorParams sensor;
   SimulationSettings simulation;
-  InnerLoopParams<2> pb_loop;            ///< Eq. 27
+  InnerLoopParams pb_loop = InnerLoopParams::zero(kJoints);  ///< Eq. 27, n x n
   IntegrationScheme pb_scheme = IntegrationScheme::kExact;  ///< PB-IC's model step over one control period
-  InnerLoopParams<2> im_loop;            ///< Eq. 27
+  InnerLoopParams im_loop = InnerLoopParams::zero(kJoints);  ///< Eq. 27
   double im_step = 0.0;                  ///< IM-IC Delta t [s]; 0: the control period
   IntegrationScheme im_scheme = IntegrationScheme::kExact;
   ElbowBranch start_elbow = ElbowBranch::kUp;  ///< the arm starts at rest at x_0(0), on this branch
@@ -41,11 +47,11 @@ struct PlanarScenario {
   /// GuardedController around the method; its control_period is simulation.control_period.
   /// Off in the paper's scenarios: the paper's controllers are unguarded.
   bool guard_enabled = false;
-  GuardParams<2> guard;
-  SensorFaultParams<2> fault;            ///< a measurement fault to inject (none by default)
+  GuardParams guard{kJoints};           ///< per-joint limits, one per joint
+  SensorFaultParams fault;               ///< a measurement fault to inject (none by default)
   /// The true arm from a robot model (robot.model: a URDF through KDL, an MJCF through MuJoCo)
   /// instead of the closed forms of `robot`; null: the closed forms. Two joints; the task is x, y
-  /// of its end effector (PlanarTaskView).
+  /// of its end effector.
   std::shared_ptr<const RobotModel> robot_model;
   /// The controllers' arm from a robot model (controller_model.model); null: the closed forms of
   /// `controller_model`.
@@ -64,8 +70,14 @@ struct PlanarScenario {
 /// against the wall against the plant step. Precondition: validate() is empty.
 ParamErrors discrete_time_warnings(const PlanarScenario& scenario);
 
+/// The true arm: the robot model, or the closed forms (PlanarTwoLinkModel) of scenario.robot.
+std::shared_ptr<const RobotModel> planar_arm(const PlanarScenario& scenario);
+/// The controllers' arm likewise (controller_robot_model, or the closed forms of controller_model).
+std::shared_ptr<const RobotModel> planar_belief(const PlanarScenario& scenario);
+
 /// One method on the scenario's controller model, and its guard when scenario.guard_enabled: the
-/// objects the controller refers to, owned together. Precondition: scenario.validate() is empty.
+/// objects the controller refers to, owned together; constant once made (each run makes its own
+/// ControllerData). Precondition: scenario.validate() is empty.
 class PlanarController {
  public:
   PlanarController(const PlanarScenario& scenario, Method method);
@@ -74,36 +86,29 @@ class PlanarController {
   PlanarController& operator=(const PlanarController&) = delete;
 
   /// The method itself, unguarded.
-  ImpedanceController<2, 2>& method() { return *method_; }
+  const ImpedanceController& method() const { return *method_; }
   /// What the robot gets: the guard around the method, or the method when the guard is off.
-  ImpedanceController<2, 2>& controller() { return guard_ ? *guard_ : *method_; }
+  const ImpedanceController& controller() const { return guard_ ? *guard_ : *method_; }
 
  private:
   struct Parts;
   std::unique_ptr<Parts> parts_;
-  std::unique_ptr<ImpedanceController<2, 2>> method_;
-  std::unique_ptr<GuardedController<2, 2>> guard_;
+  std::unique_ptr<ImpedanceController> method_;
+  std::unique_ptr<GuardedController> guard_;
 };
 
 /// The guard's parameters as run: scenario.guard with the simulation's control period.
-GuardParams<2> planar_guard_params(const PlanarScenario& scenario);
+GuardParams planar_guard_params(const PlanarScenario& scenario);
 
 /// Runs one method on the scenario. Precondition: validate() is empty.
-SimulationResult<2, 2> run_planar(const PlanarScenario& scenario, Method method);
+SimulationResult run_planar(const PlanarScenario& scenario, Method method);
 
 /// Runs any controller on the scenario's arm, wall, task, sensor and fault (a test wraps the
 /// method in its own probes this way). Precondition: validate() is empty.
-SimulationResult<2, 2> run_planar(const PlanarScenario& scenario, ImpedanceController<2, 2>& controller);
+SimulationResult run_planar(const PlanarScenario& scenario, const ImpedanceController& controller);
 
-/// The start configuration: the arm at rest at x_0(0) on scenario.start_elbow (for a robot model
-/// from a file: damped least squares from q = (0, -1) rad for up, (0, 1) for down, and the sign
-/// of q2 checked).
-IkResult<2> planar_start(const PlanarScenario& scenario);
-
-/// The true arm as the controllers' interface sees it: the closed forms, or the robot model
-/// through the task's x and y. One per user (PlanarTaskView is not shared between threads).
-std::unique_ptr<FixedRobotModel<2, 2>> planar_arm(const PlanarScenario& scenario);
-/// The controllers' arm likewise.
-std::unique_ptr<FixedRobotModel<2, 2>> planar_belief(const PlanarScenario& scenario);
+/// The start configuration: the arm at rest at x_0(0) on scenario.start_elbow, by damped least
+/// squares from q = (0, -1) rad for up, (0, 1) for down, and the sign of q2 checked (up: q2 <= 0).
+IkResult planar_start(const PlanarScenario& scenario);
 
 }  // namespace impctl

@@ -56,9 +56,7 @@ struct RunMetrics {
 
 /// The metrics of `samples`, taken every `control_period` [s]. `m` carries what the run itself
 /// knows (diverged, diverged_at, status); the rest is computed here.
-template <int Nq, int Nx>
-RunMetrics run_metrics(const std::vector<SimulationSample<Nq, Nx>>& samples, double control_period,
-                       RunMetrics m = {}) {
+inline RunMetrics run_metrics(const std::vector<SimulationSample>& samples, double control_period, RunMetrics m = {}) {
   if (samples.empty()) return m;
   double sum_sq = 0.0;
   // contact bookkeeping per inside phase (x_0 inside the wall)

@@ -21,6 +21,7 @@
 #include <string_view>
 
 #include "impctl/param_error.hpp"
+#include "impctl/robot/task_axes.hpp"
 
 namespace impctl {
 
@@ -58,22 +59,29 @@ inline std::string sensor_fault_keys() {
   return text;
 }
 
-template <int Nx>
 struct SensorFaultParams {
   SensorFaultKind kind = SensorFaultKind::kNone;
   double time = 1.0;      ///< onset [s]
   double duration = 0.0;  ///< [s]; 0: one sample, or to the end for stuck_force, stale, time_jump
-  Eigen::Matrix<double, Nx, 1> spike = Eigen::Matrix<double, Nx, 1>::Constant(2e4);  ///< force_spike [N]; time_jump: (0) [s]
+  /// force_spike: added to F_int, one entry per task coordinate [N] (empty: 2e4 N along each);
+  /// time_jump: entry 0 [s] (empty: 2e4 s)
+  TaskVector spike;
 
-  ParamErrors validate(const std::string& prefix = "fault.") const {
+  ParamErrors validate(const std::string& prefix, int task_size) const {
     ParamErrors errors;
     ParamChecker check(errors);
+    if (spike.size() != 0 && spike.size() != task_size) {
+      check.fail(prefix + "spike", std::to_string(spike.size()) + " entries",
+                 "must have " + std::to_string(task_size) + " (one per task coordinate)");
+    }
     check.nonnegative(prefix + "time", time, "s");
     check.nonnegative(prefix + "duration", duration, "s");
     if (!spike.allFinite()) check.fail(prefix + "spike", "(non-finite)", "must be finite");
     return errors;
   }
 
+  /// the spike for a task of m coordinates
+  TaskVector spike_for(int m) const { return spike.size() == 0 ? TaskVector(TaskVector::Constant(m, 2e4)) : spike; }
   /// Is the fault acting at sample time t (control period dt)?
   bool active(double t, double dt) const {
     if (kind == SensorFaultKind::kNone || t < time - 1e-9 * dt) return false;

@@ -1,0 +1,62 @@
+#pragma once
+// The inner position loop of PB-IC and IM-IC (Eqs. 5 and 20), PD with dynamic compensation:
+//
+//   tau = J^T F_int + h(q, qdot) + H(q) [a qddot_d + D (qdot_d - qdot) + P (q_d - q)]
+//
+// with a = 1 (the paper) or a = 0 (no acceleration feed-forward, as an industrial servo).
+// +J^T F_int cancels the contact force under impctl's sign convention (docs/notation.md).
+
+#include <string>
+
+#include "impctl/control/controller_io.hpp"
+#include "impctl/param_error.hpp"
+#include "impctl/robot/robot_data.hpp"
+
+namespace impctl {
+
+struct InnerLoopParams {
+  JointMatrix p_gain;  ///< P [1/s^2], joint space, per unit inertia (n x n)
+  JointMatrix d_gain;  ///< D [1/s] (n x n)
+  bool acceleration_feedforward = true;
+
+  /// P = D = 0, n x n
+  static InnerLoopParams zero(int joints) {
+    InnerLoopParams p;
+    p.p_gain = p.d_gain = JointMatrix::Zero(joints, joints);
+    return p;
+  }
+  /// P and D n x n, symmetric and positive semi-definite: a negative direction would push the
+  /// joint away from its reference.
+  ParamErrors validate(const std::string& prefix, int joints) const;
+};
+
+/// From the joint reference (q_d, qdot_d, qddot_d in `ref`) and the measurement to a torque.
+/// Replaceable: a user's own position controller implements this. Real-time safe: torque() must be.
+class InnerLoop {
+ public:
+  virtual ~InnerLoop() = default;
+  /// `robot`: the controller's model at the measured (q, qdot); `j`: its task Jacobian there
+  virtual void torque(const RobotData& robot, const TaskJacobian& j, const ControllerInput& in,
+                      const ControllerOutput& ref, JointVector& tau) const noexcept = 0;
+};
+
+/// PD with dynamic compensation (Eqs. 5 and 20), with or without the acceleration feed-forward.
+class PdInverseDynamicsLoop final : public InnerLoop {
+ public:
+  /// Precondition: params.validate(...) is empty.
+  explicit PdInverseDynamicsLoop(const InnerLoopParams& p) : p_(p) {}
+  const InnerLoopParams& params() const noexcept { return p_; }
+
+  void torque(const RobotData& robot, const TaskJacobian& j, const ControllerInput& in, const ControllerOutput& ref,
+              JointVector& tau) const noexcept override {
+    const double a = p_.acceleration_feedforward ? 1.0 : 0.0;
+    // tau = J^T F_int + h(q, qdot) + H(q) [a qddot_d + D (qdot_d - qdot) + P (q_d - q)]
+    const JointVector command = a * ref.qddot_d + p_.d_gain * (ref.qdot_d - in.qdot) + p_.p_gain * (ref.q_d - in.q);
+    tau = j.transpose() * in.F_int_W + robot.h + robot.H * command;
+  }
+
+ private:
+  InnerLoopParams p_;
+};
+
+}  // namespace impctl

@@ -1,0 +1,24 @@
+#include "impctl/control/joint_reference.hpp"
+
+namespace impctl {
+
+void joint_reference(const RobotModel& model, const TaskAxes& axes, const TaskVector& x_d, const TaskVector& xdot_d,
+                     const TaskVector& xddot_d, const JointVector& seed, const JacobianDamping& jacobian_damping,
+                     RobotData& d, ControllerOutput& out) noexcept {
+  // q_d = L^-1(x_d), from the seed; the IK leaves d with the pose and J at q_d
+  const IkResult ik = inverse_kinematics_dls(model, axes, x_d, seed, DlsSettings{}, d);
+  out.ik_status = ik.status;
+  out.q_d = ik.q;
+  const DampedInverse j_inv(axes.select_rows(d.J_WE), jacobian_damping);
+  out.jacobian = j_inv.conditioning();
+  // qdot_d = J(q_d)^-1 xdot_d
+  out.qdot_d = j_inv.solve(xdot_d);
+  // qddot_d = J(q_d)^-1 [xddot_d - Jdot(q_d, qdot_d) qdot_d]
+  model.compute(out.q_d, out.qdot_d, d);
+  out.qddot_d = j_inv.solve(xddot_d - axes.select(d.Jdot_qdot_WE));
+  out.x_d = x_d;
+  out.xdot_d = xdot_d;
+  out.has_reference = true;
+}
+
+}  // namespace impctl
