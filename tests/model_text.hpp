@@ -2,7 +2,9 @@
 // Editing a robot model file's text in a test (a variant of a shipped model): plain string
 // replacement, since GCC 12's <regex> trips -Wmaybe-uninitialized under the sanitizers.
 
+#include <filesystem>
 #include <fstream>
+#include <unistd.h>
 #include <sstream>
 #include <string>
 
@@ -45,8 +47,13 @@ std::string edit_attribute(std::string text, const std::string& name, Edit edit)
 }
 
 /// the text written to the test's temporary directory; returns its path
+/// `text` in a file of the test's own (CTest runs tests in parallel processes: a shared name in
+/// the temporary directory let one test read another's half-written file). A directory per
+/// process keeps the file name, which MJCF and URDF messages show.
 inline std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = testing::TempDir() + "/" + name;
+  const std::string dir = testing::TempDir() + "/impctl-test-" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/" + name;
   std::ofstream(path) << text;
   return path;
 }

@@ -5,10 +5,13 @@
 //   tau    = J^T F_int + h(q, qdot) + H(q) J^-1 (xddot* - Jdot qdot)
 //
 // With the estimated model exact, the end effector obeys the desired impedance. Every term at
-// the measured state comes from one RobotModel::compute per cycle.
+// the measured state comes from one RobotModel::compute per cycle. On an arm with more joints
+// than task coordinates, an optional posture impedance acts in the null space
+// (null_space.hpp):  tau += N^T [K_ns (q_ns - q) - D_ns qdot].
 
 #include "impctl/control/controller.hpp"
 #include "impctl/control/impedance_model.hpp"
+#include "impctl/control/null_space.hpp"
 #include "impctl/control/virtual_trajectory.hpp"
 
 namespace impctl {
@@ -17,10 +20,16 @@ class DynamicsBasedController final : public ImpedanceController {
  public:
   /// `model` is the controller's belief about the robot (not the plant); `axes` the task, of
   /// impedance.size() translational coordinates. All references must outlive the controller.
+  /// Precondition: null_space.validate(...) is empty.
   DynamicsBasedController(const RobotModel& model, const TaskAxes& axes, const ImpedanceModel& impedance,
-                          const VirtualTrajectory& trajectory, const JacobianDamping& jacobian_damping = {})
-      : model_(model), axes_(axes), impedance_(impedance), trajectory_(trajectory), jacobian_damping_(jacobian_damping) {
+                          const VirtualTrajectory& trajectory, const JacobianDamping& jacobian_damping = {},
+                          const NullSpaceParams& null_space = {})
+      : model_(model), axes_(axes), impedance_(impedance), trajectory_(trajectory), jacobian_damping_(jacobian_damping),
+        null_space_(null_space) {
     check_task_sizes(axes_, {{"the impedance", impedance.size()}, {"the virtual trajectory", trajectory.size()}});
+    if (const ParamErrors e = null_space.validate("null_space.", model.joint_count()); !e.empty()) {
+      throw std::invalid_argument("DynamicsBasedController: " + e.front().message());
+    }
   }
 
   Method method() const noexcept override { return Method::kDynamicsBased; }
@@ -44,6 +53,11 @@ class DynamicsBasedController final : public ImpedanceController {
     out.jacobian = j_inv.conditioning();
     // tau = J^T F_int + h + H qddot
     out.tau = j.transpose() * in.F_int_W + r.h + r.H * qddot;
+    // + N^T [K_ns (q_ns - q) - D_ns qdot], the posture out of the task's way
+    if (null_space_.enabled) {
+      out.tau += null_space_projection(null_space_.projector, r, j, posture_torque(null_space_, in.q, in.qdot),
+                                       out.jacobian.damping, jacobian_damping_);
+    }
     out.has_reference = false;
     out.ik_status = IkStatus::kOk;
   }
@@ -54,6 +68,7 @@ class DynamicsBasedController final : public ImpedanceController {
   const ImpedanceModel& impedance_;
   const VirtualTrajectory& trajectory_;
   JacobianDamping jacobian_damping_;
+  NullSpaceParams null_space_;
 };
 
 }  // namespace impctl
