@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "impctl/control/db_ic.hpp"
+#include "impctl/control/guarded_controller.hpp"
 #include "impctl/control/im_ic.hpp"
 #include "impctl/control/pb_ic.hpp"
 #include "impctl/kdl/kdl_robot_model.hpp"
@@ -109,6 +110,30 @@ TEST(SimulationAnyRobot, KdlAndMujocoGiveTheSameRun) {
   // the two libraries' terms agree to kMujocoInertiaRelTol (MuJoCo rebuilds the inertia tensors)
   EXPECT_LT(worst, 1e-7) << "largest end-effector difference " << worst << " m";
   RecordProperty("kdl_vs_mujoco_max_position_difference_m", std::to_string(worst));
+}
+
+TEST(SimulationAnyRobot, TheGuardTakesItsJointLimitsFromTheModel) {
+  // the Panda's URDF: position limits and efforts (franka_ros's joint_limits.yaml)
+  const auto panda = kdl_panda();
+  ASSERT_TRUE(panda);
+  const GuardParams g = GuardParams::for_model(*panda);
+  ASSERT_TRUE(g.validate("guard.", 7).empty());
+  EXPECT_DOUBLE_EQ(g.joint_min(0), -2.8973);
+  EXPECT_DOUBLE_EQ(g.joint_max(3), -0.0698);
+  EXPECT_DOUBLE_EQ(g.max_torque(0), 87.0);
+  EXPECT_DOUBLE_EQ(g.max_torque(6), 12.0);
+  // and both libraries read the same limits from their files
+  const auto mujoco = mujoco_panda();
+  ASSERT_TRUE(mujoco);
+  const GuardParams h = GuardParams::for_model(*mujoco);
+  EXPECT_EQ(g.joint_min, h.joint_min);
+  EXPECT_EQ(g.joint_max, h.joint_max);
+  EXPECT_EQ(g.max_torque, h.max_torque);
+  // a model without limits (the paper's arm) keeps the defaults: unlimited range, 87 N m
+  const GuardParams p = GuardParams::for_model(*kdl::load_urdf(std::string(IMPCTL_SOURCE_DIR) + "/models/two_link.urdf",
+                                                              kdl::KdlLoadOptions{"", "tip", std::nullopt, {}})
+                                                     .model);
+  EXPECT_EQ(p.max_torque, GuardParams(2).max_torque);
 }
 
 }  // namespace

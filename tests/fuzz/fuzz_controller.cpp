@@ -110,7 +110,7 @@ struct Fixture {
     z.mass = 10.0 * TaskMatrix::Identity(m, m);
     z.damping = 400.0 * TaskMatrix::Identity(m, m);
     z.stiffness = 4000.0 * TaskMatrix::Identity(m, m);
-    limits = GuardParams(n);
+    limits = GuardParams::for_model(*robot);  // the file's joint ranges and efforts
     impedance = std::make_unique<ImpedanceModel>(z, limits.control_period, IntegrationScheme::kExact);
     InnerLoopParams gains;
     gains.p_gain = 400.0 * JointMatrix::Identity(n, n);

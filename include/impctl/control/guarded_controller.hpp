@@ -63,6 +63,20 @@ struct GuardParams {
   double max_measurement_age = 5e-3;  ///< [s]
   double force_range = 1e4;           ///< the sensor's range, on |F_int| [N]
   int stuck_force_samples = 100;      ///< identical non-zero readings that mean a stuck sensor (0: off)
+  /// The defaults for `model`'s joints, with its limits where the model gives them (a URDF's
+  /// <limit>, an MJCF's range and actuator ctrlrange): joint_min and joint_max its position
+  /// range, max_torque its effort. What the model leaves out keeps the default.
+  static GuardParams for_model(const RobotModel& model) {
+    GuardParams g(model.joint_count());
+    for (int i = 0; i < model.joint_count(); ++i) {
+      const JointInfo& j = model.joints()[static_cast<std::size_t>(i)];
+      g.joint_min(i) = j.position_min;
+      g.joint_max(i) = j.position_max;
+      if (std::isfinite(j.effort_max) && j.effort_max > 0.0) g.max_torque(i) = j.effort_max;
+    }
+    return g;
+  }
+
   JointVector max_torque;          ///< [N m] (default 87: libfranka's large joints)
   JointVector max_torque_rate;     ///< [N m/s] (default 1000: libfranka)
   JointVector max_reference_rate;  ///< [rad/s], on q_d (default 2.5)
