@@ -11,14 +11,21 @@ add_library(impctl_core
   analysis1d/sweep.cpp
   analysis1d/analysis.cpp
   param_error.cpp
+  control/damped_inverse.cpp
+  control/db_ic.cpp
+  control/guarded_controller.cpp
   control/impedance_model.cpp
   control/inner_loop.cpp
   control/joint_reference.cpp
+  control/null_space.cpp
+  control/reference_tracking.cpp
   robot/inverse_kinematics.cpp
   robot/planar_two_link.cpp
   robot/planar_two_link_model.cpp
   robot/task_axes.cpp
+  robot/task_space_inertia.cpp
   sim/planar_scenario.cpp
+  sim/run_metrics.cpp
   sim/simulation.cpp
 )
 add_library(impctl::core ALIAS impctl_core)

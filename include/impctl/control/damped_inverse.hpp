@@ -14,7 +14,6 @@
 // the controller's output. Real-time safe: yes (fixed-capacity types, no allocation).
 
 #include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -58,21 +57,7 @@ struct JacobianConditioning {
 /// needed.
 class DampedInverse {
  public:
-  DampedInverse(const TaskJacobian& j, const JacobianDamping& rule) noexcept : j_(j) {
-    const TaskMatrix jjt = j * j.transpose();
-    const Eigen::SelfAdjointEigenSolver<TaskMatrix> eig(jjt, Eigen::EigenvaluesOnly);
-    const double smallest = eig.eigenvalues()(0);  // ascending
-    // fewer joints than task coordinates: J J^T is singular, sigma_min = 0
-    c_.sigma_min = j.cols() < j.rows() ? 0.0 : std::sqrt(std::max(0.0, smallest));
-    double lambda2 = 0.0;
-    if (!(c_.sigma_min >= rule.singular_region)) {
-      const double ratio = std::isfinite(c_.sigma_min) ? c_.sigma_min / rule.singular_region : 0.0;
-      lambda2 = (1.0 - ratio * ratio) * rule.max_damping * rule.max_damping;
-      c_.status = JacobianStatus::kNearSingular;
-    }
-    c_.damping = std::sqrt(lambda2);
-    ldlt_.compute(jjt + lambda2 * TaskMatrix::Identity(j.rows(), j.rows()));
-  }
+  DampedInverse(const TaskJacobian& j, const JacobianDamping& rule) noexcept;
 
   /// J^-1 v, damped by the rule
   JointVector solve(const TaskVector& v) const noexcept { return j_.transpose() * ldlt_.solve(v); }

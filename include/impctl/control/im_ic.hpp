@@ -25,20 +25,7 @@ class InstantaneousModelController final : public ReferenceTrackingController {
   Method method() const noexcept override { return Method::kInstantaneousModel; }
   void reset(const ControllerInput&, ControllerData&) const noexcept override {}
 
-  void update(const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept override {
-    TaskVector x0, xdot0;
-    trajectory_.sample(in.t, x0, xdot0);
-    RobotData& r = data.robot;
-    model_.compute(in.q, in.qdot, r);
-    // the instantaneous model starts at the measured state
-    TaskVector x_im = axes_.select_position(r.X_WE.translation());
-    TaskVector xdot_im = axes_.select(r.V_WE);
-    // predict one step ahead (Eq. 17), then its acceleration there (Eq. 18)
-    impedance_.step(x_im, xdot_im, x0, xdot0, in.F_int_W);
-    const TaskVector xddot_im = impedance_.acceleration(x_im, xdot_im, x0, xdot0, in.F_int_W);
-    // Eq. 19 and the inner loop (Eq. 20), the IK seeded at the measured configuration
-    track(x_im, xdot_im, xddot_im, in.q, in, data, out);
-  }
+  void update(const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept override;
 };
 
 }  // namespace impctl

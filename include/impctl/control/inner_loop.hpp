@@ -48,12 +48,7 @@ class PdInverseDynamicsLoop final : public InnerLoop {
   const InnerLoopParams& params() const noexcept { return p_; }
 
   void torque(const RobotData& robot, const TaskJacobian& j, const ControllerInput& in, const ControllerOutput& ref,
-              JointVector& tau) const noexcept override {
-    const double a = p_.acceleration_feedforward ? 1.0 : 0.0;
-    // tau = J^T F_int + h(q, qdot) + H(q) [a qddot_d + D (qdot_d - qdot) + P (q_d - q)]
-    const JointVector command = a * ref.qddot_d + p_.d_gain * (ref.qdot_d - in.qdot) + p_.p_gain * (ref.q_d - in.q);
-    tau = j.transpose() * in.F_int_W + robot.h + robot.H * command;
-  }
+              JointVector& tau) const noexcept override;
 
  private:
   InnerLoopParams p_;

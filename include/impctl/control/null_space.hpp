@@ -22,7 +22,6 @@
 //
 // Real-time safe: yes (fixed-capacity types).
 
-#include <Eigen/Cholesky>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -71,28 +70,10 @@ struct NullSpaceParams {
 /// N^T tau for the projector `kind`, at the terms in `robot` (H at its q) and the task Jacobian
 /// `j` (m x n); `damping` is the task inverse's lambda this cycle and `rule` its region
 /// (the regularisation above). Preconditions: robot.dynamics_valid; j.cols() == robot.n.
-inline JointVector null_space_projection(NullSpaceProjector kind, const RobotData& robot, const TaskJacobian& j,
-                                         const JointVector& tau, double damping, const JacobianDamping& rule) noexcept {
-  const int m = static_cast<int>(j.rows());
-  const double r = damping / rule.singular_region;
-  if (kind == NullSpaceProjector::kKinematic) {
-    // N^T tau = tau - J^T (J^+)^T tau = tau - J^T (J J^T)^-1 J tau
-    TaskMatrix jjt = j * j.transpose();
-    jjt += (r * r * jjt.trace() / m) * TaskMatrix::Identity(m, m);
-    return tau - j.transpose() * jjt.ldlt().solve(TaskVector(j * tau));
-  }
-  // N^T tau = tau - J^T Lambda J H^-1 tau,  Lambda^-1 = J H^-1 J^T
-  const Eigen::LDLT<JointMatrix> h(robot.H);
-  const JointVector h_inv_tau = h.solve(tau);
-  const TaskJacobian h_inv_jt = h.solve(j.transpose()).transpose();  // (H^-1 J^T)^T, m x n
-  TaskMatrix mobility = j * h_inv_jt.transpose();
-  mobility += (r * r * mobility.trace() / m) * TaskMatrix::Identity(m, m);
-  return tau - j.transpose() * mobility.ldlt().solve(TaskVector(j * h_inv_tau));
-}
+JointVector null_space_projection(NullSpaceProjector kind, const RobotData& robot, const TaskJacobian& j,
+                                  const JointVector& tau, double damping, const JacobianDamping& rule) noexcept;
 
 /// tau_0 = K_ns (q_ns - q) - D_ns qdot [N m]
-inline JointVector posture_torque(const NullSpaceParams& p, const JointVector& q, const JointVector& qdot) noexcept {
-  return p.stiffness.cwiseProduct(p.posture - q) - p.damping.cwiseProduct(qdot);
-}
+JointVector posture_torque(const NullSpaceParams& p, const JointVector& q, const JointVector& qdot) noexcept;
 
 }  // namespace impctl

@@ -25,24 +25,8 @@ class PositionBasedController final : public ReferenceTrackingController {
 
   Method method() const noexcept override { return Method::kPositionBased; }
 
-  void reset(const ControllerInput& in, ControllerData& data) const noexcept override {
-    model_.compute_kinematics(in.q, data.robot);
-    data.x_m = axes_.select_position(data.robot.X_WE.translation());
-    data.xdot_m = axes_.select_rows(data.robot.J_WE) * in.qdot;
-    data.q_d = in.q;
-  }
-
-  void update(const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept override {
-    TaskVector x0, xdot0;
-    trajectory_.sample(in.t, x0, xdot0);
-    model_.compute(in.q, in.qdot, data.robot);  // for the inner loop
-    // the model's acceleration at its current state (Eq. 4), then Eq. 19 and the inner loop
-    const TaskVector xddot_m = impedance_.acceleration(data.x_m, data.xdot_m, x0, xdot0, in.F_int_W);
-    track(data.x_m, data.xdot_m, xddot_m, data.q_d, in, data, out);
-    data.q_d = out.q_d;
-    // advance the model to the next control instant, force held
-    impedance_.step(data.x_m, data.xdot_m, x0, xdot0, in.F_int_W);
-  }
+  void reset(const ControllerInput& in, ControllerData& data) const noexcept override;
+  void update(const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept override;
 };
 
 }  // namespace impctl

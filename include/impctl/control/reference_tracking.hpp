@@ -20,19 +20,12 @@ class ReferenceTrackingController : public ImpedanceController {
   /// All references must outlive the controller. `model` is the controller's belief about the robot.
   ReferenceTrackingController(const RobotModel& model, const TaskAxes& axes, const ImpedanceModel& impedance,
                               const VirtualTrajectory& trajectory, const InnerLoop& loop,
-                              const JacobianDamping& jacobian_damping)
-      : model_(model), axes_(axes), impedance_(impedance), trajectory_(trajectory), loop_(loop),
-        jacobian_damping_(jacobian_damping) {
-    check_task_sizes(axes_, {{"the impedance", impedance.size()}, {"the virtual trajectory", trajectory.size()}});
-  }
+                              const JacobianDamping& jacobian_damping);
 
   /// Eq. 19 (IK seeded with `seed`), then the inner loop's torque at the measured state, whose
   /// terms data.robot holds. Real-time safe: yes.
   void track(const TaskVector& x_d, const TaskVector& xdot_d, const TaskVector& xddot_d, const JointVector& seed,
-             const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept {
-    joint_reference(model_, axes_, x_d, xdot_d, xddot_d, seed, jacobian_damping_, data.reference, out);
-    loop_.torque(data.robot, axes_.select_rows(data.robot.J_WE), in, out, out.tau);
-  }
+             const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept;
 
   const RobotModel& model_;
   TaskAxes axes_;

@@ -1,0 +1,132 @@
+#include "impctl/control/guarded_controller.hpp"
+
+namespace impctl {
+
+void GuardedController::reset(const ControllerInput& in, ControllerData& data) const noexcept {
+  GuardState& g = data.guard;
+  g.fault = Fault::kNone;
+  g.last_t = GuardState::kNaN;
+  g.last_tau.setZero();
+  // the first reference after activation is rate-limited from where the robot is
+  g.seeded = in.q.allFinite();
+  if (g.seeded) g.last_q_d = in.q;
+  g.reference_interface = false;
+  g.stuck_count = 0;
+  g.last_force.setConstant(GuardState::kNaN);
+  g.have_valid_q = in.q.allFinite();
+  if (g.have_valid_q) g.last_valid_q = in.q;
+  if (in.q.allFinite() && in.qdot.allFinite() && in.F_int_W.allFinite()) inner_.reset(in, data);
+}
+
+void GuardedController::update(const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept {
+  GuardState& g = data.guard;
+  GuardDiagnostics d;
+  Fault found = check_input(in, g, d);
+  if (g.fault == Fault::kNone && found == Fault::kNone) {
+    g.last_valid_q = in.q;
+    g.have_valid_q = true;
+    inner_.update(in, data, out);
+    const bool finite = out.tau.allFinite() && (!out.has_reference || (out.q_d.allFinite() && out.qdot_d.allFinite() &&
+                                                                        out.qddot_d.allFinite()));
+    if (!finite) found = Fault::kNonFiniteCommand;
+  }
+  if (g.fault == Fault::kNone && found != Fault::kNone) g.fault = found;  // latch in this cycle
+  if (g.fault != Fault::kNone) hold(in, g, out);
+  limit(g, out, d);
+  d.fault = g.fault;
+  d.holding = g.fault != Fault::kNone;
+  out.guard = d;
+}
+
+Fault GuardedController::check_input(const ControllerInput& in, GuardState& g, GuardDiagnostics& d) const noexcept {
+  if (!in.q.allFinite()) return Fault::kNonFiniteJointPosition;
+  if ((in.q.array() < p_.joint_min.array()).any() || (in.q.array() > p_.joint_max.array()).any()) {
+    return Fault::kJointPositionOutOfRange;
+  }
+  if (!in.qdot.allFinite()) return Fault::kNonFiniteJointVelocity;
+  if (!in.F_int_W.allFinite()) return Fault::kNonFiniteForce;
+  if (!std::isfinite(in.t) || !std::isfinite(in.measurement_age)) return Fault::kNonFiniteTime;
+  if (in.F_int_W.norm() > p_.force_range) return Fault::kForceOutOfRange;
+  Fault f = Fault::kNone;
+  if (std::isfinite(g.last_t)) {
+    const double step = in.t - g.last_t;
+    if (step < 0.0) {
+      f = Fault::kTimeWentBackwards;
+    } else {
+      const double periods = std::round(step / p_.control_period);
+      if (periods < 1.0 || std::abs(step - periods * p_.control_period) > p_.period_tolerance * p_.control_period) {
+        f = Fault::kBadTimeStep;
+      } else {
+        // compared as doubles: a huge step must not overflow the int (undefined behaviour)
+        const double missed = periods - 1.0;
+        d.missed_cycles = missed < 1e6 ? static_cast<int>(missed) : 1000000;
+        if (missed > static_cast<double>(p_.max_missed_cycles)) f = Fault::kMissedCycles;
+      }
+    }
+  }
+  if (f == Fault::kNone && !(in.measurement_age <= p_.max_measurement_age)) f = Fault::kStaleMeasurement;
+  // a stuck sensor repeats a non-zero reading bit for bit
+  const bool repeated = in.F_int_W == g.last_force && !in.F_int_W.isZero(0.0);
+  g.stuck_count = repeated ? g.stuck_count + 1 : 0;
+  g.last_force = in.F_int_W;
+  if (f == Fault::kNone && p_.stuck_force_samples > 0 && g.stuck_count >= p_.stuck_force_samples) {
+    f = Fault::kStuckForceSensor;
+  }
+  if (in.t >= g.last_t || !std::isfinite(g.last_t)) g.last_t = in.t;  // time never moves back
+  return f;
+}
+
+void GuardedController::hold(const ControllerInput& in, const GuardState& g, ControllerOutput& out) const noexcept {
+  // a velocity (or position) that is stale or not finite gets no torque: zero instead
+  const bool fresh = in.measurement_age <= p_.max_measurement_age;  // false for NaN
+  const bool to_reference = p_.hold_mode == HoldMode::kReference;
+  const bool have_target = g.reference_interface ? g.seeded : g.have_valid_q;
+  const JointVector& target = g.reference_interface ? g.last_q_d : g.last_valid_q;
+  for (int i = 0; i < out.tau.size(); ++i) {
+    const bool velocity_ok = fresh && std::isfinite(in.qdot(i));
+    double tau = velocity_ok ? -p_.hold_damping(i) * in.qdot(i) : 0.0;
+    if (to_reference) {
+      const bool position_ok = velocity_ok && have_target && std::isfinite(in.q(i));
+      tau = position_ok ? tau + p_.hold_stiffness(i) * (target(i) - in.q(i)) : 0.0;
+    }
+    out.tau(i) = tau;
+  }
+  if (g.reference_interface && g.seeded) {
+    out.has_reference = true;
+    out.q_d = g.last_q_d;
+    out.qdot_d.setZero();
+    out.qddot_d.setZero();
+  } else {
+    out.has_reference = false;
+  }
+}
+
+void GuardedController::limit(GuardState& g, ControllerOutput& out, GuardDiagnostics& d) const noexcept {
+  for (int i = 0; i < out.tau.size(); ++i) {
+    const std::uint32_t bit = 1u << i;
+    double tau = out.tau(i);
+    if (!std::isfinite(tau)) tau = 0.0;  // never reached: hold() is finite; kept as a last line
+    const double clamped = std::clamp(tau, -p_.max_torque(i), p_.max_torque(i));
+    if (clamped != tau) d.torque_limited |= bit;
+    const double step = p_.max_torque_rate(i) * p_.control_period;
+    const double rated = clamp_to_step(clamped, g.last_tau(i), step);
+    if (rated != clamped) d.rate_limited |= bit;
+    out.tau(i) = rated;
+    g.last_tau(i) = rated;
+  }
+  if (out.has_reference) {
+    g.reference_interface = true;
+    if (g.seeded) {
+      for (int i = 0; i < out.q_d.size(); ++i) {
+        const double step = p_.max_reference_rate(i) * p_.control_period;
+        const double q = clamp_to_step(out.q_d(i), g.last_q_d(i), step);
+        if (q != out.q_d(i)) d.reference_limited |= 1u << i;
+        out.q_d(i) = q;
+      }
+    }
+    g.last_q_d = out.q_d;
+    g.seeded = true;
+  }
+}
+
+}  // namespace impctl

@@ -1,0 +1,62 @@
+// PB-IC and IM-IC (pb_ic.hpp, im_ic.hpp) and what they share (reference_tracking.hpp).
+#include "impctl/control/im_ic.hpp"
+#include "impctl/control/pb_ic.hpp"
+
+namespace impctl {
+
+ReferenceTrackingController::ReferenceTrackingController(const RobotModel& model, const TaskAxes& axes,
+                                                         const ImpedanceModel& impedance,
+                                                         const VirtualTrajectory& trajectory, const InnerLoop& loop,
+                                                         const JacobianDamping& jacobian_damping)
+    : model_(model), axes_(axes), impedance_(impedance), trajectory_(trajectory), loop_(loop),
+      jacobian_damping_(jacobian_damping) {
+  check_task_sizes(axes_, {{"the impedance", impedance.size()}, {"the virtual trajectory", trajectory.size()}});
+}
+
+void ReferenceTrackingController::track(const TaskVector& x_d, const TaskVector& xdot_d, const TaskVector& xddot_d,
+                                        const JointVector& seed, const ControllerInput& in, ControllerData& data,
+                                        ControllerOutput& out) const noexcept {
+  // Eq. 19 at the desired configuration, then the inner loop at the measured state
+  joint_reference(model_, axes_, x_d, xdot_d, xddot_d, seed, jacobian_damping_, data.reference, out);
+  loop_.torque(data.robot, axes_.select_rows(data.robot.J_WE), in, out, out.tau);
+}
+
+// PB-IC: the model starts at the robot's state
+void PositionBasedController::reset(const ControllerInput& in, ControllerData& data) const noexcept {
+  model_.compute_kinematics(in.q, data.robot);
+  data.x_m = axes_.select_position(data.robot.X_WE.translation());
+  data.xdot_m = axes_.select_rows(data.robot.J_WE) * in.qdot;
+  data.q_d = in.q;
+}
+
+void PositionBasedController::update(const ControllerInput& in, ControllerData& data,
+                                     ControllerOutput& out) const noexcept {
+  TaskVector x0, xdot0;
+  trajectory_.sample(in.t, x0, xdot0);
+  model_.compute(in.q, in.qdot, data.robot);  // for the inner loop
+  // M xddot_m = K (x_0 - x_m) + B (xdot_0 - xdot_m) - F_int at the model's current state (Eq. 4)
+  const TaskVector xddot_m = impedance_.acceleration(data.x_m, data.xdot_m, x0, xdot0, in.F_int_W);
+  // Eq. 19 and the inner loop (Eq. 5), the IK seeded at the last reference
+  track(data.x_m, data.xdot_m, xddot_m, data.q_d, in, data, out);
+  data.q_d = out.q_d;
+  // advance the model to the next control instant, force held
+  impedance_.step(data.x_m, data.xdot_m, x0, xdot0, in.F_int_W);
+}
+
+void InstantaneousModelController::update(const ControllerInput& in, ControllerData& data,
+                                          ControllerOutput& out) const noexcept {
+  TaskVector x0, xdot0;
+  trajectory_.sample(in.t, x0, xdot0);
+  RobotData& r = data.robot;
+  model_.compute(in.q, in.qdot, r);
+  // the instantaneous model starts at the measured state: x_im = L(q), xdot_im = J qdot
+  TaskVector x_im = axes_.select_position(r.X_WE.translation());
+  TaskVector xdot_im = axes_.select(r.V_WE);
+  // predict one step ahead (Eq. 17), then its acceleration there (Eq. 18)
+  impedance_.step(x_im, xdot_im, x0, xdot0, in.F_int_W);
+  const TaskVector xddot_im = impedance_.acceleration(x_im, xdot_im, x0, xdot0, in.F_int_W);
+  // Eq. 19 and the inner loop (Eq. 20), the IK seeded at the measured configuration
+  track(x_im, xdot_im, xddot_im, in.q, in, data, out);
+}
+
+}  // namespace impctl
