@@ -114,7 +114,7 @@ void BM_CyclePanda(benchmark::State& state) {
       i.q(j) = home(j) + 0.05 * std::sin(1e-3 * k * (j + 1));
       i.qdot(j) = 0.05 * (j + 1) * std::cos(1e-3 * k * (j + 1));
     }
-    i.F_int_W(0) = 5.0;
+    i.F_int_W(0) = 5.0 + 0.1 * std::sin(1e-2 * k);  // a live sensor: never the same reading twice (the guard's stuck check)
     i.t = 1e-3 * k;
     in.push_back(i);
   }

@@ -2,6 +2,17 @@
 
 namespace impctl {
 
+GuardParams GuardParams::for_model(const RobotModel& model) {
+  GuardParams g(model.joint_count());
+  for (int i = 0; i < model.joint_count(); ++i) {
+    const JointInfo& j = model.joints()[static_cast<std::size_t>(i)];
+    g.joint_min(i) = j.position_min;
+    g.joint_max(i) = j.position_max;
+    if (std::isfinite(j.effort_max) && j.effort_max > 0.0) g.max_torque(i) = j.effort_max;
+  }
+  return g;
+}
+
 void GuardedController::reset(const ControllerInput& in, ControllerData& data) const noexcept {
   GuardState& g = data.guard;
   g.fault = Fault::kNone;

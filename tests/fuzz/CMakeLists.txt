@@ -1,8 +1,9 @@
 # Fuzz targets (libFuzzer) and their corpus replay.
 #   Always: impctl_fuzz_replay_<target>, the target's code with a plain main() that runs every
 #   file of tests/fuzz/corpus/<target>/ (in the sanitizer build too): ctest fuzz.replay.<target>.
-#   The controller targets also replay on the Panda (models/panda.xml through MuJoCo):
-#   ctest fuzz.replay.<target>.panda, the robot given by IMPCTL_FUZZ_ROBOT (fuzz_controller.cpp).
+#   The controller targets also replay on the Panda (models/panda.xml through MuJoCo), in the
+#   release build: ctest fuzz.replay.<target>.panda, the robot given by IMPCTL_FUZZ_ROBOT
+#   (fuzz_controller.cpp).
 #   With IMPCTL_FUZZ=ON (Clang only; `make fuzz`): impctl_fuzz_<target>, the libFuzzer binaries.
 set(_fuzz_targets config db pb im)
 
@@ -32,7 +33,9 @@ foreach(t IN LISTS _fuzz_targets)
   impctl_fuzz_setup(impctl_fuzz_replay_${t} ${t})
   add_test(NAME fuzz.replay.${t}
            COMMAND impctl_fuzz_replay_${t} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t})
-  if(NOT t STREQUAL "config")
+  # on the Panda in the release build only: under the sanitizers these three took 49 s of
+  # make test (2026-12-13), and the 7-joint path is under them in test_no_allocation already
+  if(NOT t STREQUAL "config" AND NOT IMPCTL_SANITIZE)
     add_test(NAME fuzz.replay.${t}.panda
              COMMAND impctl_fuzz_replay_${t} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t})
     set_tests_properties(fuzz.replay.${t}.panda PROPERTIES

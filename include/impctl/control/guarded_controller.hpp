@@ -66,16 +66,7 @@ struct GuardParams {
   /// The defaults for `model`'s joints, with its limits where the model gives them (a URDF's
   /// <limit>, an MJCF's range and actuator ctrlrange): joint_min and joint_max its position
   /// range, max_torque its effort. What the model leaves out keeps the default.
-  static GuardParams for_model(const RobotModel& model) {
-    GuardParams g(model.joint_count());
-    for (int i = 0; i < model.joint_count(); ++i) {
-      const JointInfo& j = model.joints()[static_cast<std::size_t>(i)];
-      g.joint_min(i) = j.position_min;
-      g.joint_max(i) = j.position_max;
-      if (std::isfinite(j.effort_max) && j.effort_max > 0.0) g.max_torque(i) = j.effort_max;
-    }
-    return g;
-  }
+  static GuardParams for_model(const RobotModel& model);
 
   JointVector max_torque;          ///< [N m] (default 87: libfranka's large joints)
   JointVector max_torque_rate;     ///< [N m/s] (default 1000: libfranka)
