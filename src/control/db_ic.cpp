@@ -11,6 +11,7 @@ DynamicsBasedController::DynamicsBasedController(const RobotModel& model, const 
     : model_(model), axes_(axes), impedance_(impedance), trajectory_(trajectory), jacobian_damping_(jacobian_damping),
       null_space_(null_space) {
   check_task_sizes(axes_, {{"the impedance", impedance.size()}, {"the virtual trajectory", trajectory.size()}});
+  check_impedance_geometry(axes_, impedance);
   if (const ParamErrors e = null_space.validate("null_space.", model.joint_count()); !e.empty()) {
     throw std::invalid_argument("DynamicsBasedController: " + e.front().message());
   }
@@ -23,12 +24,12 @@ void DynamicsBasedController::update(const ControllerInput& in, ControllerData& 
   RobotData& r = data.robot;
   model_.compute(in.q, in.qdot, r);
   const TaskJacobian j = axes_.select_rows(r.J_WE);
-  const TaskVector x = axes_.select_position(r.X_WE.translation());
+  const TaskVector x = axes_.coordinates(r.X_WE);
   const TaskVector xdot = axes_.select(r.V_WE);
-  // xddot* = M^-1 {K [x_0 - L(q)] + B (xdot_0 - J qdot) - F_int}
+  // xddot* = M^-1 {K [x_0 (-) L(q)] + B (xdot_0 - J qdot) - F_int}     ((-): on SO(3) for rotation)
   const TaskVector xddot = impedance_.acceleration(x, xdot, x0, xdot0, in.F_int_W);
   // qddot = J^-1 (xddot* - Jdot qdot), damped near singular poses (damped_inverse.hpp)
-  const DampedInverse j_inv(j, jacobian_damping_);
+  const DampedInverse j_inv(j, jacobian_damping_, axes_);
   const JointVector qddot = j_inv.solve(xddot - axes_.select(r.Jdot_qdot_WE));
   out.jacobian = j_inv.conditioning();
   // tau = J^T F_int + h + H qddot

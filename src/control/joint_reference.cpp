@@ -9,7 +9,7 @@ void joint_reference(const RobotModel& model, const TaskAxes& axes, const TaskVe
   const IkResult ik = inverse_kinematics_dls(model, axes, x_d, seed, DlsSettings{}, d);
   out.ik_status = ik.status;
   out.q_d = ik.q;
-  const DampedInverse j_inv(axes.select_rows(d.J_WE), jacobian_damping);
+  const DampedInverse j_inv(axes.select_rows(d.J_WE), jacobian_damping, axes);
   out.jacobian = j_inv.conditioning();
   // qdot_d = J(q_d)^-1 xdot_d
   out.qdot_d = j_inv.solve(xdot_d);

@@ -11,6 +11,7 @@ ReferenceTrackingController::ReferenceTrackingController(const RobotModel& model
     : model_(model), axes_(axes), impedance_(impedance), trajectory_(trajectory), loop_(loop),
       jacobian_damping_(jacobian_damping) {
   check_task_sizes(axes_, {{"the impedance", impedance.size()}, {"the virtual trajectory", trajectory.size()}});
+  check_impedance_geometry(axes_, impedance);
 }
 
 void ReferenceTrackingController::track(const TaskVector& x_d, const TaskVector& xdot_d, const TaskVector& xddot_d,
@@ -24,7 +25,7 @@ void ReferenceTrackingController::track(const TaskVector& x_d, const TaskVector&
 // PB-IC: the model starts at the robot's state
 void PositionBasedController::reset(const ControllerInput& in, ControllerData& data) const noexcept {
   model_.compute_kinematics(in.q, data.robot);
-  data.x_m = axes_.select_position(data.robot.X_WE.translation());
+  data.x_m = axes_.coordinates(data.robot.X_WE);
   data.xdot_m = axes_.select_rows(data.robot.J_WE) * in.qdot;
   data.q_d = in.q;
 }
@@ -50,7 +51,7 @@ void InstantaneousModelController::update(const ControllerInput& in, ControllerD
   RobotData& r = data.robot;
   model_.compute(in.q, in.qdot, r);
   // the instantaneous model starts at the measured state: x_im = L(q), xdot_im = J qdot
-  TaskVector x_im = axes_.select_position(r.X_WE.translation());
+  TaskVector x_im = axes_.coordinates(r.X_WE);
   TaskVector xdot_im = axes_.select(r.V_WE);
   // predict one step ahead (Eq. 17), then its acceleration there (Eq. 18)
   impedance_.step(x_im, xdot_im, x0, xdot0, in.F_int_W);

@@ -11,7 +11,7 @@ IkResult inverse_kinematics_dls(const RobotModel& model, const TaskAxes& axes, c
   const int m = axes.size();
   const auto error_at = [&](const JointVector& q) {
     model.compute_kinematics(q, d);
-    return TaskVector(x - axes.select_position(d.X_WE.translation()));
+    return axes.difference(x, axes.coordinates(d.X_WE));
   };
   TaskVector error = error_at(r.q);
   double previous = error.norm();

@@ -1,5 +1,7 @@
 #include "impctl/robot/task_axes.hpp"
 
+#include "impctl/robot/so3.hpp"
+
 namespace impctl {
 
 std::optional<TaskAxes> TaskAxes::parse(std::string_view text) {
@@ -27,6 +29,70 @@ bool TaskAxes::translational_only() const noexcept {
     if (row(i) >= 3) return false;
   }
   return true;
+}
+
+bool TaskAxes::has_orientation() const noexcept {
+  int rotational = 0;
+  for (int i = 0; i < size(); ++i) rotational += row(i) >= 3 ? 1 : 0;
+  return rotational == 3;
+}
+
+std::string TaskAxes::unsupported_reason() const {
+  if (size() == 0) return "no axes";
+  if (translational_only() || has_orientation()) return {};
+  return to_string() + ": a task takes all three rotational axes (rx, ry, rz) or none (the orientation on SO(3))";
+}
+
+namespace {
+// the rotation vector among x's coordinates (zero where the task has none)
+Eigen::Vector3d rotation_vector(const TaskAxes& axes, const TaskVector& x) noexcept {
+  Eigen::Vector3d phi = Eigen::Vector3d::Zero();
+  for (int i = 0; i < axes.size(); ++i) {
+    if (axes.row(i) >= 3) phi(axes.row(i) - 3) = x(i);
+  }
+  return phi;
+}
+void set_rotation_vector(const TaskAxes& axes, const Eigen::Vector3d& phi, TaskVector& x) noexcept {
+  for (int i = 0; i < axes.size(); ++i) {
+    if (axes.row(i) >= 3) x(i) = phi(axes.row(i) - 3);
+  }
+}
+}  // namespace
+
+TaskVector TaskAxes::coordinates(const Eigen::Isometry3d& X_WE) const noexcept {
+  TaskVector x = select_position(X_WE.translation());
+  if (has_orientation()) set_rotation_vector(*this, so3_log(X_WE.linear()), x);
+  return x;
+}
+
+TaskVector TaskAxes::difference(const TaskVector& a, const TaskVector& b) const noexcept {
+  // [p_a - p_b; log(exp(phi_a) exp(phi_b)^T)]
+  TaskVector d = a - b;
+  if (has_orientation()) {
+    set_rotation_vector(*this, rotation_error(so3_exp(rotation_vector(*this, a)), so3_exp(rotation_vector(*this, b))), d);
+  }
+  return d;
+}
+
+TaskVector TaskAxes::retract(const TaskVector& x, const TaskVector& delta) const noexcept {
+  // [p + d_p; log(exp(d_phi) exp(phi))]
+  TaskVector out = x + delta;
+  if (has_orientation()) {
+    set_rotation_vector(*this, so3_log(so3_exp(rotation_vector(*this, delta)) * so3_exp(rotation_vector(*this, x))), out);
+  }
+  return out;
+}
+
+Eigen::Matrix3d TaskAxes::rotation(const TaskVector& x) const noexcept {
+  return has_orientation() ? so3_exp(rotation_vector(*this, x)) : Eigen::Matrix3d::Identity();
+}
+
+Eigen::Vector3d TaskAxes::position(const TaskVector& x, const Eigen::Vector3d& rest) const noexcept {
+  Eigen::Vector3d p = rest;
+  for (int i = 0; i < size(); ++i) {
+    if (row(i) < 3) p(row(i)) = x(i);
+  }
+  return p;
 }
 
 std::string TaskAxes::to_string() const {

@@ -5,9 +5,10 @@
 
 namespace impctl {
 
-RunMetrics run_metrics(const std::vector<SimulationSample>& samples, double control_period, RunMetrics m) {
+RunMetrics run_metrics(const std::vector<SimulationSample>& samples, double control_period, RunMetrics m,
+                       const TaskAxes* axes) {
   if (samples.empty()) return m;
-  double sum_sq = 0.0;
+  double sum_sq = 0.0, sum_sq_rotation = 0.0;
   // contact bookkeeping per inside phase (x_0 inside the wall)
   bool robot_touched = false, model_touched = false;
   bool prev_robot = false, prev_model = false;
@@ -15,7 +16,18 @@ RunMetrics run_metrics(const std::vector<SimulationSample>& samples, double cont
   bool sigma_seen = false;
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const auto& s = samples[i];
-    const double e = (s.x - s.x_model).norm();
+    double e = 0.0;
+    if (axes != nullptr && axes->has_orientation()) {
+      // x (-) x_model: translation [m] and rotation [rad] apart
+      const TaskVector d = axes->difference(s.x, s.x_model);
+      double translation = 0.0, rotation = 0.0;
+      for (int a = 0; a < axes->size(); ++a) (axes->row(a) < 3 ? translation : rotation) += d(a) * d(a);
+      e = std::sqrt(translation);
+      sum_sq_rotation += rotation;
+      m.peak_orientation_error = std::max(m.peak_orientation_error, std::sqrt(rotation));
+    } else {
+      e = (s.x - s.x_model).norm();
+    }
     sum_sq += e * e;
     m.peak_impedance_error = std::max(m.peak_impedance_error, e);
     m.peak_force = std::max(m.peak_force, s.force.norm());
@@ -51,6 +63,7 @@ RunMetrics run_metrics(const std::vector<SimulationSample>& samples, double cont
     }
   }
   m.rms_impedance_error = std::sqrt(sum_sq / static_cast<double>(samples.size()));
+  m.rms_orientation_error = std::sqrt(sum_sq_rotation / static_cast<double>(samples.size()));
   // steady force: the last quarter of each completed inside phase
   double force_sum = 0.0, model_sum = 0.0;
   int count = 0;

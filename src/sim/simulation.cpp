@@ -9,7 +9,7 @@ namespace impctl {
 Simulation::Simulation(const RobotModel& plant, const TaskAxes& axes, const Wall& wall, const ImpedanceParams& impedance,
                        const VirtualTrajectory& trajectory, const ForceSensorParams& sensor, const SimulationSettings& s,
                        const SensorFaultParams& fault)
-    : plant_(plant), axes_(axes), wall_(wall), impedance_(impedance, s.plant_step, IntegrationScheme::kExact),
+    : plant_(plant), axes_(axes), wall_(wall), impedance_(impedance, s.plant_step, IntegrationScheme::kExact, axes),
       trajectory_(trajectory), sensor_(sensor), s_(s), fault_(fault) {
   check_task_sizes(axes_, {{"the impedance", impedance.size()}, {"the virtual trajectory", trajectory.size()}});
 }
@@ -24,25 +24,33 @@ struct Simulation::Run {
   TaskVector external(double t) const {
     return sim.profile_ ? sim.profile_->at(t) : TaskVector(TaskVector::Zero(sim.axes_.size()));
   }
-  // a task position (velocity) in W: the rest position (zero) with the task's coordinates replaced
+  // a task position in W: the rest position with the task's translational coordinates replaced
   Eigen::Vector3d in_world(const TaskVector& x, const Eigen::Vector3d& rest) const {
-    Eigen::Vector3d p = rest;
-    for (int i = 0; i < sim.axes_.size(); ++i) p(sim.axes_.row(i)) = x(i);
-    return p;
+    return sim.axes_.position(x, rest);
   }
+  // a task vector's translational part in W (zero elsewhere)
   Eigen::Vector3d along_axes(const TaskVector& f) const { return in_world(f, Eigen::Vector3d::Zero()); }
+  // a task vector (a wrench along the task's axes) as a spatial vector of W (zero elsewhere)
+  SpatialVector spatial(const TaskVector& f) const {
+    SpatialVector w = SpatialVector::Zero();
+    for (int i = 0; i < sim.axes_.size(); ++i) w(sim.axes_.row(i)) = f(i);
+    return w;
+  }
 
-  // F_int_W at the state in `plant` and time t [N]: the wall's, plus the force profile's
-  Eigen::Vector3d contact_force_W(double t) const {
+  // F_int_W = [force; moment] at E, at the state in `plant` and time t [N, N m]: the wall's
+  // (a force at E's origin: no moment there), plus the force profile's
+  SpatialVector contact_wrench_W(double t) const {
     const Eigen::Vector3d v_WE = plant.V_WE.head<3>();
-    return sim.wall_.force(plant.X_WE.translation(), v_WE) + along_axes(external(t));
+    SpatialVector w = spatial(external(t));
+    w.head<3>() += sim.wall_.force(plant.X_WE.translation(), v_WE);
+    return w;
   }
 
   // qddot = H^-1 [tau - h - J_WE^T F_int_W(p, v, t)]          (Eq. 1, F_int on the environment)
   JointVector forward_dynamics(const JointVector& q, const JointVector& qdot, const JointVector& tau, double t) {
     sim.plant_.compute(q, qdot, plant);
-    const Eigen::Vector3d f = contact_force_W(t);
-    return plant.H.ldlt().solve(tau - plant.h - plant.J_WE.topRows<3>().transpose() * f);
+    const SpatialVector f = contact_wrench_W(t);
+    return plant.H.ldlt().solve(tau - plant.h - plant.J_WE.transpose() * f);
   }
 
   // one RK4 step of the true robot, torque and external force held
@@ -61,26 +69,32 @@ struct Simulation::Run {
 
   // the wall's force on the reference, in task coordinates
   TaskVector wall_force(const TaskVector& x, const TaskVector& xdot) const {
-    return sim.axes_.select_position(sim.wall_.force(in_world(x, p_rest_WE), along_axes(xdot)));
+    SpatialVector w = SpatialVector::Zero();
+    w.head<3>() = sim.wall_.force(in_world(x, p_rest_WE), along_axes(xdot));
+    return sim.axes_.select(w);
   }
 
-  // the desired impedance against the wall: M xddot = K (x_0 - x) + B (xdot_0 - xdot) - F_wall(x, xdot)
+  // the desired impedance against the wall: M xddot = K (x_0 (-) x) + B (xdot_0 - xdot) - F_wall(x, xdot),
+  // by RK4 in the chart at x (x (+) z, z = 0 at the step's start; for a translational task x + z)
   void reference_step(TaskVector& x, TaskVector& xd, double t) const {
     const double h = sim.s_.plant_step;
     TaskVector x0, xd0;
     sim.trajectory_.sample(t, x0, xd0);  // x_0 held over the plant step
     const TaskVector f_ext = external(t);
-    auto acc = [&](const TaskVector& p, const TaskVector& v) {
+    const TaskAxes& axes = sim.axes_;
+    auto acc = [&](const TaskVector& z, const TaskVector& v) {
+      const TaskVector p = axes.retract(x, z);
       return sim.impedance_.acceleration(p, v, x0, xd0, TaskVector(wall_force(p, v) + f_ext));
     };
-    const TaskVector a1 = acc(x, xd);
-    const TaskVector p2 = x + 0.5 * h * xd, v2 = xd + 0.5 * h * a1;
-    const TaskVector a2 = acc(p2, v2);
-    const TaskVector p3 = x + 0.5 * h * v2, v3 = xd + 0.5 * h * a2;
-    const TaskVector a3 = acc(p3, v3);
-    const TaskVector p4 = x + h * v3, v4 = xd + h * a3;
-    const TaskVector a4 = acc(p4, v4);
-    x += h / 6.0 * (xd + 2.0 * v2 + 2.0 * v3 + v4);
+    const TaskVector z1 = TaskVector::Zero(axes.size());
+    const TaskVector a1 = acc(z1, xd);
+    const TaskVector z2 = z1 + 0.5 * h * xd, v2 = xd + 0.5 * h * a1;
+    const TaskVector a2 = acc(z2, v2);
+    const TaskVector z3 = z1 + 0.5 * h * v2, v3 = xd + 0.5 * h * a2;
+    const TaskVector a3 = acc(z3, v3);
+    const TaskVector z4 = z1 + h * v3, v4 = xd + h * a3;
+    const TaskVector a4 = acc(z4, v4);
+    x = axes.retract(x, TaskVector(h / 6.0 * (xd + 2.0 * v2 + 2.0 * v3 + v4)));
     xd += h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
   }
 
@@ -128,7 +142,7 @@ SimulationResult Simulation::run(const ImpedanceController& controller, const Jo
   JointVector q = q_start, qdot = JointVector::Zero(n);
   plant_.compute(q, qdot, r.plant);
   r.p_rest_WE = r.plant.X_WE.translation();
-  TaskVector xm = axes_.select_position(r.p_rest_WE), xdm = TaskVector::Zero(axes_.size());  // the ideal reference
+  TaskVector xm = axes_.coordinates(r.plant.X_WE), xdm = TaskVector::Zero(axes_.size());  // the ideal reference
   std::vector<JointVector> pending(static_cast<std::size_t>(s_.computation_delay) + 1,
                                    r.plant.h);  // torque queue; starts holding gravity
 
@@ -138,7 +152,7 @@ SimulationResult Simulation::run(const ImpedanceController& controller, const Jo
   bool fault_started = false;
   in.q = q;
   in.qdot = qdot;
-  in.F_int_W = sensor.measure(axes_.select_position(r.contact_force_W(0.0)));
+  in.F_int_W = sensor.measure(axes_.select(r.contact_wrench_W(0.0)));
   controller.reset(in, data);
 
   for (int k = 0; k < samples; ++k) {
@@ -149,9 +163,9 @@ SimulationResult Simulation::run(const ImpedanceController& controller, const Jo
     sample.t = t;
     sample.q = q;
     sample.qdot = qdot;
-    sample.x = axes_.select_position(r.plant.X_WE.translation());
+    sample.x = axes_.coordinates(r.plant.X_WE);
     sample.xdot = axes_.select(r.plant.V_WE);
-    sample.force = axes_.select_position(r.contact_force_W(t));
+    sample.force = axes_.select(r.contact_wrench_W(t));
     sample.force_measured = sensor.measure(sample.force);
     in.q = q;
     in.qdot = qdot;
@@ -198,7 +212,7 @@ SimulationResult Simulation::run(const ImpedanceController& controller, const Jo
       r.reference_step(xm, xdm, ti);
     }
   }
-  result.metrics = run_metrics(result.samples, s_.control_period, result.metrics);
+  result.metrics = run_metrics(result.samples, s_.control_period, result.metrics, &axes_);
   return result;
 }
 

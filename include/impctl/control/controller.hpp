@@ -17,24 +17,35 @@
 
 #include "impctl/control/controller_data.hpp"
 #include "impctl/control/controller_io.hpp"
+#include "impctl/control/impedance_model.hpp"
 #include "impctl/method.hpp"
 #include "impctl/robot/robot_model.hpp"
 #include "impctl/robot/task_axes.hpp"
 
 namespace impctl {
 
-/// Throws std::invalid_argument unless the task is translational (orientation comes with 6-D
-/// impedance) and `parts` (the impedance's and the trajectory's sizes) match it. Construction only.
+/// Throws std::invalid_argument unless the controllers take the task (translation in 1 to 3
+/// axes, or with all three rotational axes) and `parts` (the impedance's and the trajectory's
+/// sizes) match it. Construction only.
 inline void check_task_sizes(const TaskAxes& axes, std::initializer_list<std::pair<const char*, int>> parts) {
-  if (!axes.translational_only()) {
-    throw std::invalid_argument("controller: task axes " + axes.to_string() +
-                                "; the controllers take translational axes (x, y, z) only");
+  if (const std::string why = axes.unsupported_reason(); !why.empty()) {
+    throw std::invalid_argument("controller: task axes " + why);
   }
   for (const auto& [what, size] : parts) {
     if (size != axes.size()) {
       throw std::invalid_argument(std::string("controller: ") + what + " has " + std::to_string(size) +
                                   " coordinates; the task " + axes.to_string() + " has " + std::to_string(axes.size()));
     }
+  }
+}
+
+/// Throws std::invalid_argument unless `impedance` has the task's geometry: made for `axes`
+/// where the task has orientation (its errors then on SO(3)). Construction only.
+inline void check_impedance_geometry(const TaskAxes& axes, const ImpedanceModel& impedance) {
+  if (axes.has_orientation() && !(impedance.axes() && *impedance.axes() == axes)) {
+    throw std::invalid_argument("controller: the task " + axes.to_string() +
+                                " has orientation; its ImpedanceModel must be made for these axes "
+                                "(ImpedanceModel(params, step, scheme, axes)), not for Euclidean coordinates");
   }
 }
 

@@ -4,11 +4,21 @@
 // The six axes are those of V_WE = [v; w]: x, y, z (translation along W's axes) and rx, ry, rz
 // (rotation about them). A task is an ordered selection of them: the paper's planar task is
 // {x, y}, a 3-D contact task {x, y, z}, a full 6-D task all six. J_task = S J_WE and
-// Jdot_qdot_task = S Jdot_qdot_WE, with S the selection's rows of the 6 x 6 identity; the
-// task's position coordinates are the selected components of p_WE (translation only: the
-// orientation's coordinates, a rotation vector, come with 6-D impedance).
+// Jdot_qdot_task = S Jdot_qdot_WE, with S the selection's rows of the 6 x 6 identity.
+//
+// Coordinates of a pose. A task's translational coordinates are the selected components of
+// p_WE [m]. Its rotational ones (a task takes all three of rx, ry, rz or none) are the rotation
+// vector phi = log(R_WE) [rad] (so3.hpp): a label of the orientation, never added or
+// subtracted component-wise. Every difference and every step goes through the group:
+//
+//   a (-) b = [p_a - p_b;  log(exp(phi_a) exp(phi_b)^T)]     the error, in W (|rotation| <= pi)
+//   x (+) d = [p + d_p;    log(exp(d_phi) exp(phi))]         a step d in W's tangent space
+//
+// so that an error through pi, or a coordinate label jumping from +pi to -pi, changes nothing
+// physical. d/dt of a pose in these terms is the task's part of V_WE = [v; w] (w in W).
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -50,6 +60,21 @@ class TaskAxes {
   /// the row of V_WE that task coordinate i is
   int row(int i) const noexcept { return static_cast<int>(axes_[static_cast<std::size_t>(i)]); }
   bool translational_only() const noexcept;
+  /// the task includes rx, ry and rz (the orientation on SO(3))
+  bool has_orientation() const noexcept;
+  /// empty if the controllers take this task; else why not ("rx without ry and rz: ...")
+  std::string unsupported_reason() const;
+
+  /// the pose's coordinates: p_WE's and log(R_WE)'s selected components [m, rad]
+  TaskVector coordinates(const Eigen::Isometry3d& X_WE) const noexcept;
+  /// a (-) b (above): the error of pose a from pose b, in W [m, rad]
+  TaskVector difference(const TaskVector& a, const TaskVector& b) const noexcept;
+  /// x (+) delta (above)
+  TaskVector retract(const TaskVector& x, const TaskVector& delta) const noexcept;
+  /// exp(phi) of x's rotational coordinates; the identity for a translational task
+  Eigen::Matrix3d rotation(const TaskVector& x) const noexcept;
+  /// `rest` with the task's translational coordinates replaced by x's [m]
+  Eigen::Vector3d position(const TaskVector& x, const Eigen::Vector3d& rest) const noexcept;
   /// "x,y"
   std::string to_string() const;
 

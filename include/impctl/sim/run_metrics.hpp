@@ -7,8 +7,10 @@
 // ends between samples is no loss). An "inside phase" is a maximal run of samples with x_0
 // inside the wall (x0_inside); it is completed when a sample with x_0 outside follows it.
 //
-//   rms_impedance_error   sqrt(mean_k |x_k - x_model,k|^2), over every sample
-//   peak_impedance_error  max_k |x_k - x_model,k|
+//   rms_impedance_error   sqrt(mean_k |x_k - x_model,k|^2), over every sample; on a task with
+//                         orientation, of the translational part of x_k (-) x_model,k [m]
+//   peak_impedance_error  max_k |x_k - x_model,k|, the same way
+//   *_orientation_error   the same for |log(R_k R_model,k^T)|, the rotational part [rad]
 //   contact_losses        samples k inside a phase with in_contact[k-1] and !in_contact[k], after
 //                         the phase's first contact; a loss in the sample where x_0 leaves the
 //                         wall is no loss (x_0 itself pulls the robot out)
@@ -32,6 +34,8 @@ namespace impctl {
 struct RunMetrics {
   double rms_impedance_error = 0.0;   ///< RMS over samples of |x - x_model| [m]
   double peak_impedance_error = 0.0;  ///< [m]
+  double rms_orientation_error = 0.0;   ///< a task with orientation: RMS of |log(R R_model^T)| [rad]
+  double peak_orientation_error = 0.0;  ///< [rad]
   int contact_losses = 0;             ///< contact -> free transitions while x_0 is inside the wall
   double time_out_of_contact = 0.0;   ///< while x_0 is inside, after the phase's first contact [s]
   double peak_force = 0.0;            ///< max |F_int| [N]
@@ -55,7 +59,9 @@ struct RunMetrics {
 };
 
 /// The metrics of `samples`, taken every `control_period` [s]. `m` carries what the run itself
-/// knows (diverged, diverged_at, status); the rest is computed here.
-RunMetrics run_metrics(const std::vector<SimulationSample>& samples, double control_period, RunMetrics m = {});
+/// knows (diverged, diverged_at, status); the rest is computed here. `axes`: the task, whose
+/// rotational coordinates are errors on SO(3); nullptr: Euclidean coordinates.
+RunMetrics run_metrics(const std::vector<SimulationSample>& samples, double control_period, RunMetrics m = {},
+                       const TaskAxes* axes = nullptr);
 
 }  // namespace impctl
