@@ -13,6 +13,7 @@ add_library(impctl_core
   param_error.cpp
   control/damped_inverse.cpp
   control/db_ic.cpp
+  control/force_torque_sensor.cpp
   control/guarded_controller.cpp
   control/impedance_model.cpp
   control/inner_loop.cpp
@@ -20,6 +21,7 @@ add_library(impctl_core
   control/null_space.cpp
   control/reference_tracking.cpp
   robot/inverse_kinematics.cpp
+  robot/payload.cpp
   robot/planar_two_link.cpp
   robot/planar_two_link_model.cpp
   robot/task_axes.cpp

@@ -42,7 +42,7 @@ add_test(NAME docs.quoted_outputs_are_current
 
 # the robot models: closed forms, KDL and MuJoCo against each other and against calculus
 add_executable(impctl_robot_model_tests test_robot_models.cpp test_simulation_any_robot.cpp test_null_space.cpp
-  test_orientation.cpp)
+  test_orientation.cpp test_wrench.cpp)
 target_link_libraries(impctl_robot_model_tests PRIVATE impctl::core impctl::kdl impctl::mujoco GTest::gtest_main impctl_warnings)
 target_compile_definitions(impctl_robot_model_tests PRIVATE IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(impctl_robot_model_tests DISCOVERY_TIMEOUT 60)

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "impctl/control/db_ic.hpp"
+#include "impctl/control/guarded_controller.hpp"
 #include "impctl/control/im_ic.hpp"
 #include "impctl/control/pb_ic.hpp"
 #include "impctl/kdl/kdl_robot_model.hpp"
@@ -469,6 +470,36 @@ TEST(DecoupledArm, TheInverseKinematicsTakesTheShortWayThroughPi) {
   EXPECT_EQ(ik.status, IkStatus::kOk);
   EXPECT_NEAR(ik.q(3) - seed(3), 2.0 * kPi - 6.2, 1e-9);
   EXPECT_LT(ik.iterations, 10);
+}
+
+TEST(DecoupledArm, TheGuardLimitsForceInNAndMomentInNm) {
+  // 5000 N and 500 N m pass (ranges 1e4 N, 1e3 N m); 2000 N m faults as a moment, and 2e4 N as a
+  // force, though |F_int| as one vector would pass, or fault, the other way
+  const auto arm = load_arm(true);
+  const TaskAxes axes = TaskAxes::all();
+  const ImpedanceParams z = Press6D::six_d_params();
+  const ImpedanceModel model(z, 1e-3, IntegrationScheme::kExact, axes);
+  JointVector q = JointVector::Zero(6);
+  RobotData d = arm->make_data();
+  arm->compute_kinematics(q, d);
+  const ConstantTrajectory x0(axes.coordinates(d.X_WE));
+  const DynamicsBasedController db(*arm, axes, model, x0);
+  GuardParams limits = GuardParams::for_model(*arm);
+  const GuardedController guard(db, limits);
+  const auto fault_for = [&](double force, double moment) {
+    ControllerData data = guard.make_data();
+    ControllerInput in = guard.make_input();
+    ControllerOutput out = guard.make_output();
+    in.q = q;
+    guard.reset(in, data);
+    in.F_int_W << force, 0.0, 0.0, 0.0, moment, 0.0;
+    guard.update(in, data, out);
+    return out.guard.fault;
+  };
+  EXPECT_EQ(fault_for(5000.0, 500.0), Fault::kNone);
+  EXPECT_EQ(fault_for(100.0, 2000.0), Fault::kMomentOutOfRange);
+  EXPECT_EQ(fault_for(2e4, 10.0), Fault::kForceOutOfRange);
+  EXPECT_EQ(fault_for(9990.0, 900.0), Fault::kNone);  // |[f; n]| = 10030 would fault
 }
 
 TEST(DecoupledArm, AControllerRefusesAnImpedanceWithoutTheTasksGeometry) {

@@ -57,7 +57,12 @@ Fault GuardedController::check_input(const ControllerInput& in, GuardState& g, G
   if (!in.qdot.allFinite()) return Fault::kNonFiniteJointVelocity;
   if (!in.F_int_W.allFinite()) return Fault::kNonFiniteForce;
   if (!std::isfinite(in.t) || !std::isfinite(in.measurement_age)) return Fault::kNonFiniteTime;
-  if (in.F_int_W.norm() > p_.force_range) return Fault::kForceOutOfRange;
+  // N and N m apart: |f| against the force range, |n| against the moment range
+  const TaskAxes& axes = inner_.task_axes();
+  double force2 = 0.0, moment2 = 0.0;
+  for (int i = 0; i < axes.size(); ++i) (axes.row(i) < 3 ? force2 : moment2) += in.F_int_W(i) * in.F_int_W(i);
+  if (std::sqrt(force2) > p_.force_range) return Fault::kForceOutOfRange;
+  if (std::sqrt(moment2) > p_.moment_range) return Fault::kMomentOutOfRange;
   Fault f = Fault::kNone;
   if (std::isfinite(g.last_t)) {
     const double step = in.t - g.last_t;

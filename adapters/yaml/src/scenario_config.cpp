@@ -307,6 +307,8 @@ const std::vector<Field>& fields() {
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.guard.max_measurement_age); }});
     f.push_back({{"guard.force_range", "N", "the force sensor's range: a larger |F_int| faults", false, "number", "> 0"},
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.guard.force_range); }});
+    f.push_back({{"guard.moment_range", "N m", "the sensor's moment range, for a task with orientation: a larger |moment| faults", false, "number", "> 0"},
+                 [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.guard.moment_range); }});
     f.push_back({{"guard.stuck_force_samples", "", "identical non-zero force readings that mean a stuck sensor (0: off)", false, "integer", ">= 0"},
                  [](Ctx& c, const YAML::Node& n) { c.integer(n, c.s.guard.stuck_force_samples); }});
     const auto joints = [&](const char* name, const char* unit, const char* what, const char* bounds,
@@ -571,7 +573,8 @@ std::string to_yaml(const PlanarScenario& s) {
   const GuardParams& g = s.guard;
   os << "guard:\n  enabled: " << (s.guard_enabled ? "true" : "false") << "\n  period_tolerance: " << n(g.period_tolerance)
      << "\n  max_missed_cycles: " << g.max_missed_cycles << "\n  max_measurement_age: " << n(g.max_measurement_age)
-     << "\n  force_range: " << n(g.force_range) << "\n  stuck_force_samples: " << g.stuck_force_samples
+     << "\n  force_range: " << n(g.force_range) << "\n  moment_range: " << n(g.moment_range)
+     << "\n  stuck_force_samples: " << g.stuck_force_samples
      << "\n  max_torque: " << list(g.max_torque) << "\n  max_torque_rate: " << list(g.max_torque_rate)
      << "\n  max_reference_rate: " << list(g.max_reference_rate) << "\n  hold_damping: " << list(g.hold_damping)
      << "\n  hold: " << (g.hold_mode == HoldMode::kDamping ? "damping" : "reference")

@@ -22,6 +22,7 @@ enum class Fault : std::uint8_t {
   kStuckForceSensor,   ///< the same non-zero force, bit for bit, for too many cycles
   kNonFiniteCommand,   ///< the wrapped controller produced a non-finite torque or reference
   kJointPositionOutOfRange,  ///< a measured q outside [joint_min, joint_max]: an implausible reading
+  kMomentOutOfRange,   ///< |moment| of F_int (a task with orientation) above the sensor's range
 };
 
 constexpr const char* fault_name(Fault f) {
@@ -39,6 +40,7 @@ constexpr const char* fault_name(Fault f) {
     case Fault::kStuckForceSensor: return "stuck_force_sensor";
     case Fault::kNonFiniteCommand: return "non_finite_command";
     case Fault::kJointPositionOutOfRange: return "joint_position_out_of_range";
+    case Fault::kMomentOutOfRange: return "moment_out_of_range";
   }
   return "?";
 }

@@ -4,7 +4,8 @@
 //
 // Each cycle, in this order:
 //   1. the input: q, qdot, F_int and t finite; q within [joint_min, joint_max] (a measurement
-//      beyond the joint's travel is implausible); |F_int| within the sensor range; t not going back;
+//      beyond the joint's travel is implausible); the force |f| [N] and, for a task with
+//      orientation, the moment |n| [N m] of F_int = [f; n] within the sensor's ranges; t not going back;
 //      the step since the last cycle a whole number n >= 1 of control periods (within
 //      period_tolerance), with n - 1 <= max_missed_cycles; measurement_age <= max_measurement_age;
 //      the same non-zero F_int, bit for bit, for no more than stuck_force_samples cycles.
@@ -61,7 +62,8 @@ struct GuardParams {
   double period_tolerance = 0.25;     ///< of a period, on each time step
   int max_missed_cycles = 2;          ///< whole periods that may be skipped between two cycles
   double max_measurement_age = 5e-3;  ///< [s]
-  double force_range = 1e4;           ///< the sensor's range, on |F_int| [N]
+  double force_range = 1e4;           ///< the sensor's range, on |f| of F_int = [f; n] [N]
+  double moment_range = 1e3;          ///< on |n|, for a task with orientation [N m]
   int stuck_force_samples = 100;      ///< identical non-zero readings that mean a stuck sensor (0: off)
   /// The defaults for `model`'s joints, with its limits where the model gives them (a URDF's
   /// <limit>, an MJCF's range and actuator ctrlrange): joint_min and joint_max its position
@@ -103,6 +105,7 @@ struct GuardParams {
     if (max_missed_cycles < 0) check.fail(prefix + "max_missed_cycles", std::to_string(max_missed_cycles), "must be >= 0");
     check.positive(prefix + "max_measurement_age", max_measurement_age, "s");
     check.positive(prefix + "force_range", force_range, "N");
+    check.positive(prefix + "moment_range", moment_range, "N m");
     if (stuck_force_samples < 0) {
       check.fail(prefix + "stuck_force_samples", std::to_string(stuck_force_samples), "must be >= 0 (0: off)");
     }
