@@ -29,6 +29,8 @@ add_library(impctl_core
   sim/planar_scenario.cpp
   sim/run_metrics.cpp
   sim/simulation.cpp
+  sim/wall_slide_trajectory.cpp
+  sim/robot_scenario.cpp
 )
 add_library(impctl::core ALIAS impctl_core)
 target_include_directories(impctl_core PUBLIC

@@ -5,6 +5,7 @@ add_library(impctl_yaml
   src/overrides.cpp
   src/yaml_util.cpp
   src/scenario_config.cpp
+  src/robot_scenario_config.cpp
   src/parameters_doc.cpp
 )
 add_library(impctl::yaml ALIAS impctl_yaml)

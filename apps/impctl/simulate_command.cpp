@@ -1,6 +1,7 @@
 // impctl simulate: the planar contact task of Sec. 5 under DB-IC, PB-IC and IM-IC.
 
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -8,6 +9,7 @@
 #include "commands.hpp"
 #include "impctl/json/scene_json.hpp"
 #include "impctl/version.hpp"
+#include "impctl/yaml/robot_scenario_config.hpp"
 #include "impctl/yaml/scenario_config.hpp"
 #include "output.hpp"
 
@@ -15,12 +17,10 @@ namespace impctl::app {
 
 namespace {
 
-// the columns from the run's scene: q_<joint>, qdot_<joint>, tau_<joint> for each joint of the
-// true arm, and for each task axis a: a, adot, a_model, a0, Fa, ref_a, Fa_measured
-std::string csv_header(const nlohmann::json& scene) {
-  std::vector<std::string> joints, axes;
-  for (const auto& j : scene["robot"]["joints"]) joints.push_back(j.get<std::string>());
-  for (const auto& a : scene["task_axes"]) axes.push_back(a.get<std::string>());
+// the columns: q_<joint>, qdot_<joint>, tau_<joint> for each joint of the true arm, and for each
+// task axis a: a, adot, a_model, a0, Fa, ref_a, Fa_measured (a rotational axis' a is its
+// component of the rotation vector log(R_WE) [rad], Fa a moment [N m])
+std::string csv_header(const std::vector<std::string>& joints, const std::vector<std::string>& axes) {
   std::string h = "method,t";
   const auto each = [&](const std::vector<std::string>& names, const std::string& before, const std::string& after) {
     for (const auto& n : names) h += "," + before + n + after;
@@ -62,6 +62,14 @@ void csv_rows(std::ostringstream& os, Method m, const SimulationResult& r) {
   }
 }
 
+// the planar run's scene names the joints and the axes
+std::string csv_header(const nlohmann::json& scene) {
+  std::vector<std::string> joints, axes;
+  for (const auto& j : scene["robot"]["joints"]) joints.push_back(j.get<std::string>());
+  for (const auto& a : scene["task_axes"]) axes.push_back(a.get<std::string>());
+  return csv_header(joints, axes);
+}
+
 std::string row(const std::string& name, const RunMetrics& m) {
   char line[256];
   std::snprintf(line, sizeof(line), "%-7s %-13s %-14s %-8d %-12s %-10s %-11s %s\n", name.c_str(),
@@ -69,6 +77,86 @@ std::string row(const std::string& name, const RunMetrics& m) {
                 m.contact_losses, fixed(m.time_out_of_contact, 3).c_str(), fixed(m.peak_force, 1).c_str(),
                 fixed(m.steady_force, 1).c_str(), m.status.c_str());
   return line;
+}
+
+// a contact task for any arm (robot_scenario.hpp): the same outputs, with the orientation's error
+int run_simulate_robot(const SimulateOptions& o, const std::string& text, const std::vector<yaml::Override>& overrides,
+                       const std::vector<Method>& methods) {
+  const yaml::RobotScenarioLoadResult loaded = yaml::load_robot_scenario(text, o.scenario_path, overrides);
+  if (!loaded.errors.empty()) return report_errors(loaded.errors);
+  const RobotScenario& s = loaded.scenario;
+  if (o.print_config) {
+    std::cout << yaml::to_yaml(s);
+    return kExitOk;
+  }
+  std::vector<std::pair<Method, SimulationResult>> runs;
+  for (Method m : methods) runs.emplace_back(m, run_robot_scenario(s, m));
+  if (!o.csv_path.empty()) {
+    std::vector<std::string> joints, axes;
+    for (const auto& j : s.robot_model->joints()) joints.push_back(j.name);
+    for (int i = 0; i < s.axes.size(); ++i) axes.emplace_back(task_axis_name(s.axes.axis(i)));
+    std::ostringstream csv;
+    csv << csv_header(joints, axes);
+    for (const auto& [m, r] : runs) csv_rows(csv, m, r);
+    if (const std::string why = write_file_atomically(o.csv_path, csv.str()); !why.empty()) {
+      return report_errors({{"--csv", "'" + o.csv_path + "'", why}});
+    }
+  }
+  if (o.json) {
+    nlohmann::json out_runs = nlohmann::json::array();
+    for (const auto& [m, r] : runs) {
+      out_runs.push_back({{"method", std::string(method_name(m))},
+                          {"key", std::string(method_key(m))},
+                          {"samples", r.samples.size()},
+                          {"metrics", to_json(r.metrics)}});
+    }
+    std::cout << nlohmann::json{{"impctl", version_json()},
+                                {"schema", "impctl.simulate/1"},
+                                {"scenario_file", o.scenario_path},
+                                {"scenario_yaml", yaml::to_yaml(s)},
+                                {"task_axes", s.axes.to_string()},
+                                {"runs", out_runs}}
+                     .dump(2)
+              << "\n";
+    return kExitOk;
+  }
+  std::ostringstream os;
+  os << "impctl " << kVersion << " (" << kGitCommit << "): wall-and-slide contact task on " << s.robot_file.model
+     << " (" << s.robot_model->joint_count() << " joints), task " << s.axes.to_string() << "\n";
+  os << "scenario: " << o.scenario_path << "   wall K_e = " << format_number(s.wall.stiffness) << " N/m   tool "
+     << format_number(s.tool.mass) << " kg (controllers believe " << format_number(s.controller_tool.mass)
+     << " kg)   dt = " << format_number(s.simulation.control_period) << " s\n\n";
+  os << "method  rms err [mm]  peak err [mm]  rms rot [mrad] losses  peak F [N] steady F [N] status\n";
+  if (!runs.empty()) {
+    const RunMetrics& first = runs.front().second.metrics;
+    char line[256];
+    std::snprintf(line, sizeof(line), "%-7s %-13s %-14s %-14s %-7d %-10s %-11s %s\n", "model", "-", "-", "-",
+                  first.model_contact_losses, fixed(first.model_peak_force, 1).c_str(),
+                  fixed(first.model_steady_force, 1).c_str(), "the ideal impedance against the wall");
+    os << line;
+  }
+  for (const auto& [m, r] : runs) {
+    const RunMetrics& g = r.metrics;
+    char line[256];
+    std::snprintf(line, sizeof(line), "%-7s %-13s %-14s %-14s %-7d %-10s %-11s %s\n", method_name(m).data(),
+                  fixed(1e3 * g.rms_impedance_error, 3).c_str(), fixed(1e3 * g.peak_impedance_error, 3).c_str(),
+                  s.axes.has_orientation() ? fixed(1e3 * g.rms_orientation_error, 3).c_str() : "-", g.contact_losses,
+                  fixed(g.peak_force, 1).c_str(), fixed(g.steady_force, 1).c_str(), g.status.c_str());
+    os << line;
+  }
+  os << "  err: |p - p_model|;  rot: |log(R R_model^T)|;  F: |F_int| on the task's axes (the wall's force, at E)\n";
+  for (const auto& [m, r] : runs) {
+    const RunMetrics& g = r.metrics;
+    if (m == Method::kDynamicsBased) continue;
+    os << "  " << method_name(m) << " Eq. 19 IK: " << fixed(g.mean_ik_iterations, 2) << " DLS iterations per cycle (max "
+       << g.max_ik_iterations << "), " << g.ik_failed_cycles << " cycles not converged";
+    os << (s.guard_enabled ? ";  guard: fault " + g.fault + ", " + std::to_string(g.rate_limited_cycles) +
+                                 " cycles torque-rate limited\n"
+                           : "\n");
+  }
+  if (!o.csv_path.empty()) os << "time series: " << o.csv_path << "\n";
+  std::cout << os.str();
+  return kExitOk;
 }
 
 }  // namespace
@@ -96,6 +184,12 @@ int run_simulate(const SimulateOptions& o) {
     methods.push_back(*m);
   } else {
     errors.push_back({"--controller", "'" + o.controller + "'", "must be one of db, pb, im, all"});
+  }
+  if (errors.empty()) {
+    // a file that gives task.axes is a contact task for any arm
+    ParamErrors read_errors;
+    const std::optional<std::string> text = yaml::read_scenario_text(o.scenario_path, read_errors);
+    if (text && yaml::is_robot_scenario(*text)) return run_simulate_robot(o, *text, overrides, methods);
   }
   const yaml::ScenarioLoadResult loaded = yaml::ScenarioSource::from_file(o.scenario_path).load(overrides);
   errors.insert(errors.end(), loaded.errors.begin(), loaded.errors.end());

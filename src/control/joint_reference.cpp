@@ -4,10 +4,11 @@ namespace impctl {
 
 void joint_reference(const RobotModel& model, const TaskAxes& axes, const TaskVector& x_d, const TaskVector& xdot_d,
                      const TaskVector& xddot_d, const JointVector& seed, const JacobianDamping& jacobian_damping,
-                     RobotData& d, ControllerOutput& out) noexcept {
+                     const DlsSettings& ik_settings, RobotData& d, ControllerOutput& out) noexcept {
   // q_d = L^-1(x_d), from the seed; the IK leaves d with the pose and J at q_d
-  const IkResult ik = inverse_kinematics_dls(model, axes, x_d, seed, DlsSettings{}, d);
+  const IkResult ik = inverse_kinematics_dls(model, axes, x_d, seed, ik_settings, d);
   out.ik_status = ik.status;
+  out.ik_iterations = ik.iterations;
   out.q_d = ik.q;
   const DampedInverse j_inv(axes.select_rows(d.J_WE), jacobian_damping, axes);
   out.jacobian = j_inv.conditioning();

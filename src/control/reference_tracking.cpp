@@ -2,14 +2,32 @@
 #include "impctl/control/im_ic.hpp"
 #include "impctl/control/pb_ic.hpp"
 
+#include <stdexcept>
+#include <string>
+
 namespace impctl {
 
 ReferenceTrackingController::ReferenceTrackingController(const RobotModel& model, const TaskAxes& axes,
                                                          const ImpedanceModel& impedance,
                                                          const VirtualTrajectory& trajectory, const InnerLoop& loop,
-                                                         const JacobianDamping& jacobian_damping)
+                                                         const JacobianDamping& jacobian_damping,
+                                                         const DlsSettings& ik)
     : model_(model), axes_(axes), impedance_(impedance), trajectory_(trajectory), loop_(loop),
-      jacobian_damping_(jacobian_damping) {
+      jacobian_damping_(jacobian_damping), ik_(ik) {
+  const int n = model.joint_count();
+  if (ik_.lower.size() == 0 && ik_.upper.size() == 0) {
+    ik_.lower.resize(n);
+    ik_.upper.resize(n);
+    for (int i = 0; i < n; ++i) {
+      ik_.lower(i) = model.joints()[static_cast<std::size_t>(i)].position_min;
+      ik_.upper(i) = model.joints()[static_cast<std::size_t>(i)].position_max;
+    }
+  }
+  if (ik_.lower.size() != n || ik_.upper.size() != n || (ik_.posture_gain > 0.0 && ik_.posture.size() != n) ||
+      !(ik_.posture_gain >= 0.0 && ik_.posture_gain <= 1.0)) {
+    throw std::invalid_argument("controller: the IK's posture and ranges must have " + std::to_string(n) +
+                                " entries (one per joint) and its posture_gain be in [0, 1]");
+  }
   check_task_sizes(axes_, {{"the impedance", impedance.size()}, {"the virtual trajectory", trajectory.size()}});
   check_impedance_geometry(axes_, impedance);
 }
@@ -18,7 +36,7 @@ void ReferenceTrackingController::track(const TaskVector& x_d, const TaskVector&
                                         const JointVector& seed, const ControllerInput& in, ControllerData& data,
                                         ControllerOutput& out) const noexcept {
   // Eq. 19 at the desired configuration, then the inner loop at the measured state
-  joint_reference(model_, axes_, x_d, xdot_d, xddot_d, seed, jacobian_damping_, data.reference, out);
+  joint_reference(model_, axes_, x_d, xdot_d, xddot_d, seed, jacobian_damping_, ik_, data.reference, out);
   loop_.torque(data.robot, axes_.select_rows(data.robot.J_WE), in, out, out.tau);
 }
 

@@ -8,7 +8,7 @@ namespace impctl {
 RunMetrics run_metrics(const std::vector<SimulationSample>& samples, double control_period, RunMetrics m,
                        const TaskAxes* axes) {
   if (samples.empty()) return m;
-  double sum_sq = 0.0, sum_sq_rotation = 0.0;
+  double sum_sq = 0.0, sum_sq_rotation = 0.0, ik_sum = 0.0;
   // contact bookkeeping per inside phase (x_0 inside the wall)
   bool robot_touched = false, model_touched = false;
   bool prev_robot = false, prev_model = false;
@@ -54,6 +54,9 @@ RunMetrics run_metrics(const std::vector<SimulationSample>& samples, double cont
       m.min_jacobian_sigma = s.jacobian.sigma_min;
       sigma_seen = true;
     }
+    ik_sum += s.ik_iterations;
+    m.max_ik_iterations = std::max(m.max_ik_iterations, s.ik_iterations);
+    m.ik_failed_cycles += s.ik_status != IkStatus::kOk ? 1 : 0;
     m.torque_limited_cycles += s.guard.torque_limited != 0 ? 1 : 0;
     m.rate_limited_cycles += s.guard.rate_limited != 0 ? 1 : 0;
     m.peak_torque = std::max(m.peak_torque, s.tau.cwiseAbs().maxCoeff());
@@ -64,6 +67,7 @@ RunMetrics run_metrics(const std::vector<SimulationSample>& samples, double cont
   }
   m.rms_impedance_error = std::sqrt(sum_sq / static_cast<double>(samples.size()));
   m.rms_orientation_error = std::sqrt(sum_sq_rotation / static_cast<double>(samples.size()));
+  m.mean_ik_iterations = ik_sum / static_cast<double>(samples.size());
   // steady force: the last quarter of each completed inside phase
   double force_sum = 0.0, model_sum = 0.0;
   int count = 0;

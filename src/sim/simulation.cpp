@@ -179,6 +179,8 @@ SimulationResult Simulation::run(const ImpedanceController& controller, const Jo
     if (sample.controller_called) controller.update(in, data, out);  // else out keeps the last command
     sample.guard = out.guard;
     sample.jacobian = out.jacobian;
+    sample.ik_iterations = out.has_reference ? out.ik_iterations : 0;
+    sample.ik_status = out.ik_status;
     // computation delay: the torque computed now is applied `delay` samples later
     for (std::size_t i = 0; i + 1 < pending.size(); ++i) pending[i] = pending[i + 1];
     pending.back() = out.tau;

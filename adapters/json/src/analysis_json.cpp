@@ -132,6 +132,8 @@ nlohmann::json version_json() { return {{"version", kVersion}, {"commit", kGitCo
 nlohmann::json to_json(const RunMetrics& m) {
   return {{"rms_impedance_error", m.rms_impedance_error},
           {"peak_impedance_error", m.peak_impedance_error},
+          {"rms_orientation_error", m.rms_orientation_error},
+          {"peak_orientation_error", m.peak_orientation_error},
           {"contact_losses", m.contact_losses},
           {"time_out_of_contact", m.time_out_of_contact},
           {"peak_force", m.peak_force},
@@ -143,6 +145,8 @@ nlohmann::json to_json(const RunMetrics& m) {
           {"diverged_at", m.diverged ? nlohmann::json(m.diverged_at) : nlohmann::json()},
           {"status", m.status},
           {"jacobian", {{"near_singular_cycles", m.near_singular_cycles}, {"min_sigma", m.min_jacobian_sigma}}},
+          {"ik", {{"mean_iterations", m.mean_ik_iterations}, {"max_iterations", m.max_ik_iterations},
+                  {"failed_cycles", m.ik_failed_cycles}}},
           {"guard",
            {{"fault", m.fault},
             {"fault_at", m.fault != "none" ? nlohmann::json(m.fault_at) : nlohmann::json()},

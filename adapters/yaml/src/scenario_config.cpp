@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "impctl/robot_files/load_robot.hpp"
+#include "field_reader.hpp"
 #include "yaml_util.hpp"
 
 namespace impctl::yaml {
@@ -15,145 +16,10 @@ namespace {
 using detail::describe;
 using detail::scalar_to_double;
 
-// Reads one field's value; every problem names the field.
-struct Ctx {
+// a field's reader with the planar scenario it fills
+struct Ctx : detail::FieldReader {
+  Ctx(PlanarScenario& scenario, ParamErrors& e, std::string k) : FieldReader(e, std::move(k)), s(scenario) {}
   PlanarScenario& s;
-  ParamErrors& errors;
-  std::string key;
-
-  void fail(const YAML::Node& node, const std::string& constraint) { errors.push_back({key, describe(node), constraint}); }
-
-  bool number(const YAML::Node& n, double& out) {
-    double v = 0.0;
-    if (!n.IsScalar() || !scalar_to_double(n.Scalar(), v)) {
-      fail(n, "must be a number");
-      return false;
-    }
-    out = v;
-    return true;
-  }
-  bool integer(const YAML::Node& n, int& out) {
-    double v = 0.0;
-    if (!n.IsScalar() || !scalar_to_double(n.Scalar(), v) || !std::isfinite(v) || v != std::floor(v) || std::abs(v) > 1e9) {
-      fail(n, "must be an integer");
-      return false;
-    }
-    out = static_cast<int>(v);
-    return true;
-  }
-  bool boolean(const YAML::Node& n, bool& out) {
-    if (n.IsScalar() && (n.Scalar() == "true" || n.Scalar() == "false")) {
-      out = n.Scalar() == "true";
-      return true;
-    }
-    fail(n, "must be true or false");
-    return false;
-  }
-  bool vec2(const YAML::Node& n, Eigen::Vector2d& out) {
-    double a = 0.0, b = 0.0;
-    if (n.IsSequence() && n.size() == 2 && n[0].IsScalar() && n[1].IsScalar() && scalar_to_double(n[0].Scalar(), a) &&
-        scalar_to_double(n[1].Scalar(), b)) {
-      out = Eigen::Vector2d(a, b);
-      return true;
-    }
-    fail(n, "must be a pair of numbers [a, b]");
-    return false;
-  }
-  // exactly `size` numbers; no error of its own
-  bool numbers(const YAML::Node& n, int size, Eigen::VectorXd& out) {
-    if (!n.IsSequence() || static_cast<int>(n.size()) != size) return false;
-    out.resize(size);
-    for (int i = 0; i < size; ++i) {
-      if (!n[i].IsScalar() || !scalar_to_double(n[i].Scalar(), out(i))) return false;
-    }
-    return true;
-  }
-  // a size x size matrix: a number (times I), a diagonal [a, b, ...] or full rows [[a, b], [c, d]]
-  template <typename Matrix>
-  bool matrix(const YAML::Node& n, int size, Matrix& out) {
-    double a = 0.0;
-    if (n.IsScalar() && scalar_to_double(n.Scalar(), a)) {
-      out = a * Matrix::Identity(size, size);
-      return true;
-    }
-    Eigen::VectorXd row;
-    if (n.IsSequence() && numbers(n, size, row)) {
-      out = Matrix(row.asDiagonal());
-      return true;
-    }
-    if (n.IsSequence() && static_cast<int>(n.size()) == size) {
-      Matrix m(size, size);
-      bool ok = true;
-      for (int i = 0; ok && i < size; ++i) {
-        ok = numbers(n[i], size, row);
-        if (ok) m.row(i) = row.transpose();
-      }
-      if (ok) {
-        out = m;
-        return true;
-      }
-    }
-    const std::string k = std::to_string(size);
-    fail(n, "must be a " + k + " x " + k + " matrix: a number (times I), a diagonal of " + k + " numbers or " + k +
-                " rows of " + k + " numbers");
-    return false;
-  }
-  // a number for each of `size` joints, or one per joint
-  bool per_joint(const YAML::Node& n, int size, JointVector& out) {
-    double a = 0.0;
-    if (n.IsScalar() && scalar_to_double(n.Scalar(), a)) {
-      out = JointVector::Constant(size, a);
-      return true;
-    }
-    Eigen::VectorXd v;
-    if (numbers(n, size, v)) {
-      out = v;
-      return true;
-    }
-    fail(n, "must be a number (every joint) or a list of " + std::to_string(size) + " (one per joint)");
-    return false;
-  }
-  // one number per task coordinate
-  bool task_vector(const YAML::Node& n, int size, TaskVector& out) {
-    Eigen::VectorXd v;
-    if (numbers(n, size, v)) {
-      out = v;
-      return true;
-    }
-    fail(n, "must be a list of " + std::to_string(size) + " numbers (one per task coordinate)");
-    return false;
-  }
-  // a point or direction in W: [x, y, z], or [x, y] in the plane z = 0
-  bool in_world(const YAML::Node& n, Eigen::Vector3d& out) {
-    Eigen::VectorXd v;
-    if (numbers(n, 3, v)) {
-      out = v;
-      return true;
-    }
-    if (numbers(n, 2, v)) {
-      out = Eigen::Vector3d(v(0), v(1), 0.0);
-      return true;
-    }
-    fail(n, "must be [x, y, z] in the world frame W (or [x, y]: z = 0)");
-    return false;
-  }
-  bool text(const YAML::Node& n, std::string& out) {
-    if (!n.IsScalar() || n.Scalar().empty()) {
-      fail(n, "must be a name or a path (text)");
-      return false;
-    }
-    out = n.Scalar();
-    return true;
-  }
-  bool scheme(const YAML::Node& n, IntegrationScheme& out) {
-    const auto v = n.IsScalar() ? scheme_from_key(n.Scalar()) : std::nullopt;
-    if (!v) {
-      fail(n, "must be one of euler, semi_implicit_euler, rk4, exact");
-      return false;
-    }
-    out = *v;
-    return true;
-  }
 };
 
 // the planar task: m = 2 task coordinates, n = 2 joints (the loader's shapes come from these)
@@ -449,31 +315,7 @@ ScenarioLoadResult ScenarioSource::load(const std::vector<Override>& overrides) 
     return result;
   }
 
-  // unknown sections and keys
-  for (const auto& section : root) {
-    const std::string name = detail::key_name(section.first);
-    if (name.empty()) {
-      result.errors.push_back({"(document)", describe(section.first), std::string("a section name ") + detail::kNotAPlainKey});
-      continue;
-    }
-    if (!section.second.IsMap()) {
-      const bool known = std::any_of(all_keys.begin(), all_keys.end(), [&](const std::string& k) { return k.rfind(name + ".", 0) == 0; });
-      result.errors.push_back({name, describe(section.second),
-                               known ? "must be a mapping of keys to values" : detail::unknown_key_message(name, all_keys)});
-      continue;
-    }
-    for (const auto& item : section.second) {
-      const std::string item_name = detail::key_name(item.first);
-      if (item_name.empty()) {
-        result.errors.push_back({name, describe(item.first), std::string("a key ") + detail::kNotAPlainKey});
-        continue;
-      }
-      const std::string key = name + "." + item_name;
-      if (std::find(all_keys.begin(), all_keys.end(), key) == all_keys.end()) {
-        result.errors.push_back({key, describe(item.second), detail::unknown_key_message(key, all_keys)});
-      }
-    }
-  }
+  detail::check_known_keys(root, all_keys, result.errors);
 
   // the fields, in table order; controller_model starts as the robot once robot.* is read
   bool belief_copied = false;

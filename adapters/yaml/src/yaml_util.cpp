@@ -105,4 +105,32 @@ YAML::Node parse_with_overrides(const std::string& text, const std::string& orig
   return root;
 }
 
+void check_known_keys(const YAML::Node& root, const std::vector<std::string>& all_keys, ParamErrors& errors) {
+  for (const auto& section : root) {
+    const std::string name = detail::key_name(section.first);
+    if (name.empty()) {
+      errors.push_back({"(document)", describe(section.first), std::string("a section name ") + detail::kNotAPlainKey});
+      continue;
+    }
+    if (!section.second.IsMap()) {
+      const bool known = std::any_of(all_keys.begin(), all_keys.end(), [&](const std::string& k) { return k.rfind(name + ".", 0) == 0; });
+      errors.push_back({name, describe(section.second),
+                               known ? "must be a mapping of keys to values" : detail::unknown_key_message(name, all_keys)});
+      continue;
+    }
+    for (const auto& item : section.second) {
+      const std::string item_name = detail::key_name(item.first);
+      if (item_name.empty()) {
+        errors.push_back({name, describe(item.first), std::string("a key ") + detail::kNotAPlainKey});
+        continue;
+      }
+      const std::string key = name + "." + item_name;
+      if (std::find(all_keys.begin(), all_keys.end(), key) == all_keys.end()) {
+        errors.push_back({key, describe(item.second), detail::unknown_key_message(key, all_keys)});
+      }
+    }
+  }
+
+}
+
 }  // namespace impctl::yaml::detail

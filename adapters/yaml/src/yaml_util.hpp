@@ -38,6 +38,10 @@ std::optional<std::string> read_text_file(const std::string& path, const std::st
 /// Parses `text` (an empty document is an empty mapping) and applies `overrides`, each of whose
 /// keys must be in `keys` (dotted section.name). Problems go to `errors`; the root is returned
 /// even when there are some, so that the rest can still be checked.
+/// Every section and key of `root` not among `all_keys` (section.key) is an error, with a "did
+/// you mean"; a section that is not a mapping too.
+void check_known_keys(const YAML::Node& root, const std::vector<std::string>& all_keys, ParamErrors& errors);
+
 YAML::Node parse_with_overrides(const std::string& text, const std::string& origin,
                                 const std::vector<Override>& overrides, const std::vector<std::string>& keys,
                                 ParamErrors& errors, bool& parsed);

@@ -50,6 +50,7 @@ struct ControllerOutput {
   TaskVector x_d;
   TaskVector xdot_d;
   IkStatus ik_status = IkStatus::kOk;
+  int ik_iterations = 0;          ///< DLS iterations of Eq. 19's IK this cycle (PB-IC, IM-IC)
   JacobianConditioning jacobian;  ///< of the Jacobian the task-to-joint map inverted this cycle
   GuardDiagnostics guard;         ///< filled by GuardedController; default for a bare controller
 };

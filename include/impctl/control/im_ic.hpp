@@ -19,8 +19,8 @@ class InstantaneousModelController final : public ReferenceTrackingController {
   /// `instantaneous_model.step()` is Delta t.
   InstantaneousModelController(const RobotModel& model, const TaskAxes& axes, const ImpedanceModel& instantaneous_model,
                                const VirtualTrajectory& trajectory, const InnerLoop& loop,
-                               const JacobianDamping& jacobian_damping = {})
-      : ReferenceTrackingController(model, axes, instantaneous_model, trajectory, loop, jacobian_damping) {}
+                               const JacobianDamping& jacobian_damping = {}, const DlsSettings& ik = {})
+      : ReferenceTrackingController(model, axes, instantaneous_model, trajectory, loop, jacobian_damping, ik) {}
 
   Method method() const noexcept override { return Method::kInstantaneousModel; }
   void reset(const ControllerInput&, ControllerData&) const noexcept override {}

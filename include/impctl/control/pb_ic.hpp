@@ -20,8 +20,8 @@ class PositionBasedController final : public ReferenceTrackingController {
   /// `impedance.step()` is the control period: the model advances by it each update.
   PositionBasedController(const RobotModel& model, const TaskAxes& axes, const ImpedanceModel& impedance,
                           const VirtualTrajectory& trajectory, const InnerLoop& loop,
-                          const JacobianDamping& jacobian_damping = {})
-      : ReferenceTrackingController(model, axes, impedance, trajectory, loop, jacobian_damping) {}
+                          const JacobianDamping& jacobian_damping = {}, const DlsSettings& ik = {})
+      : ReferenceTrackingController(model, axes, impedance, trajectory, loop, jacobian_damping, ik) {}
 
   Method method() const noexcept override { return Method::kPositionBased; }
 

@@ -17,10 +17,18 @@ class ReferenceTrackingController : public ImpedanceController {
   const TaskAxes& task_axes() const noexcept override { return axes_; }
 
  protected:
-  /// All references must outlive the controller. `model` is the controller's belief about the robot.
+  /// All references must outlive the controller. `model` is the controller's belief about the
+  /// robot. `ik`: Eq. 19's inverse kinematics (a posture for a redundant arm); its joint ranges,
+  /// when it gives none, are the model's.
   ReferenceTrackingController(const RobotModel& model, const TaskAxes& axes, const ImpedanceModel& impedance,
                               const VirtualTrajectory& trajectory, const InnerLoop& loop,
-                              const JacobianDamping& jacobian_damping);
+                              const JacobianDamping& jacobian_damping, const DlsSettings& ik);
+
+ public:
+  /// Eq. 19's inverse kinematics as used (the model's joint ranges filled in)
+  const DlsSettings& ik_settings() const noexcept { return ik_; }
+
+ protected:
 
   /// Eq. 19 (IK seeded with `seed`), then the inner loop's torque at the measured state, whose
   /// terms data.robot holds. Real-time safe: yes.
@@ -33,6 +41,7 @@ class ReferenceTrackingController : public ImpedanceController {
   const VirtualTrajectory& trajectory_;
   const InnerLoop& loop_;
   JacobianDamping jacobian_damping_;
+  DlsSettings ik_;
 };
 
 }  // namespace impctl

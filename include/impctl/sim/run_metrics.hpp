@@ -56,6 +56,9 @@ struct RunMetrics {
   double peak_torque_rate = 0.0;      ///< max |tau_i(k) - tau_i(k-1)| / dt applied [N m/s]
   int near_singular_cycles = 0;       ///< samples whose J^-1 was damped (damped_inverse.hpp)
   double min_jacobian_sigma = 0.0;    ///< smallest sigma_min of the inverted Jacobian [m]
+  double mean_ik_iterations = 0.0;    ///< PB-IC, IM-IC: DLS iterations of Eq. 19 per sample
+  int max_ik_iterations = 0;
+  int ik_failed_cycles = 0;           ///< samples whose IK status was not ok
 };
 
 /// The metrics of `samples`, taken every `control_period` [s]. `m` carries what the run itself

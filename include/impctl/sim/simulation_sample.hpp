@@ -26,6 +26,8 @@ struct SimulationSample {
   bool controller_called = true;  ///< false while cycles are dropped (the last torque is held)
   GuardDiagnostics guard;         ///< what a GuardedController did (default for a bare one)
   JacobianConditioning jacobian;  ///< of the Jacobian the controller inverted
+  int ik_iterations = 0;          ///< of the controller's IK this sample (PB-IC, IM-IC)
+  IkStatus ik_status = IkStatus::kOk;
 };
 
 }  // namespace impctl

@@ -1,0 +1,141 @@
+#include "impctl/sim/robot_scenario.hpp"
+
+#include <stdexcept>
+
+#include "impctl/control/db_ic.hpp"
+#include "impctl/control/im_ic.hpp"
+#include "impctl/control/pb_ic.hpp"
+
+namespace impctl {
+
+namespace {
+std::shared_ptr<const RobotModel> with_tool(const std::shared_ptr<const RobotModel>& arm, const PayloadParams& tool) {
+  if (tool.mass == 0.0 && tool.inertia_E.isZero(0.0)) return arm;
+  return std::make_shared<const RobotWithPayload>(arm, tool);
+}
+}  // namespace
+
+std::shared_ptr<const RobotModel> scenario_plant(const RobotScenario& s) { return with_tool(s.robot_model, s.tool); }
+
+std::shared_ptr<const RobotModel> scenario_belief(const RobotScenario& s) {
+  return with_tool(s.controller_robot_model ? s.controller_robot_model : s.robot_model, s.controller_tool);
+}
+
+WallSlideTrajectory scenario_trajectory(const RobotScenario& s) {
+  const std::shared_ptr<const RobotModel> plant = scenario_plant(s);
+  RobotData d = plant->make_data();
+  plant->compute_kinematics(s.q_start, d);
+  return WallSlideTrajectory(s.axes, d.X_WE, s.wall, s.task);
+}
+
+ParamErrors RobotScenario::validate() const {
+  ParamErrors errors;
+  const auto add = [&](ParamErrors more) { errors.insert(errors.end(), more.begin(), more.end()); };
+  ParamChecker check(errors);
+  if (!robot_model) {
+    check.fail("robot.model", "(missing)", "required: a URDF (.urdf) or an MJCF (.xml) of the arm");
+    return errors;
+  }
+  const int n = robot_model->joint_count();
+  if (controller_robot_model && controller_robot_model->joint_count() != n) {
+    check.fail("controller_model.model", controller_file.model,
+               "has " + std::to_string(controller_robot_model->joint_count()) + " joints; robot.model has " +
+                   std::to_string(n));
+  }
+  if (const std::string why = axes.unsupported_reason(); !why.empty()) check.fail("task.axes", axes.to_string(), why);
+  add(tool.validate("tool."));
+  add(controller_tool.validate("controller_tool."));
+  add(impedance.validate("impedance.", axes));
+  add(task.validate("task."));
+  add(wall.validate("wall."));
+  add(sensor.validate("sensor."));
+  add(simulation.validate("simulation."));
+  add(pb_loop.validate("pb.", n));
+  add(im_loop.validate("im.", n));
+  check.nonnegative("im.integration_step", im_step, "s");
+  if (!(ik_posture_gain >= 0.0 && ik_posture_gain <= 1.0)) {
+    check.fail("ik.posture_gain", format_number(ik_posture_gain), "must be a number in [0, 1]");
+  }
+  add(jacobian_damping.validate("controllers."));
+  add(null_space.validate("null_space.", n));
+  add(guard.validate("guard.", n));
+  if (q_start.size() != n) {
+    check.fail("start.q", std::to_string(q_start.size()) + " entries", "must have " + std::to_string(n) + " (one per joint)");
+  } else if (!q_start.allFinite()) {
+    check.fail("start.q", "(vector)", "must be finite [rad]");
+  } else {
+    for (int i = 0; i < n; ++i) {
+      const JointInfo& j = robot_model->joints()[static_cast<std::size_t>(i)];
+      if (q_start(i) < j.position_min || q_start(i) > j.position_max) {
+        check.fail("start.q[" + std::to_string(i) + "]", format_number(q_start(i)),
+                   "must be within joint " + j.name + "'s range [" + format_number(j.position_min) + ", " +
+                       format_number(j.position_max) + "]");
+      }
+    }
+  }
+  if (errors.empty()) {
+    try {
+      (void)scenario_trajectory(*this);
+    } catch (const std::invalid_argument& e) {
+      const std::string what = e.what();
+      const auto colon = what.find(':');
+      check.fail(what.substr(0, colon), "(the start pose)", what.substr(colon + 2));
+    }
+  }
+  return errors;
+}
+
+struct RobotController::Parts {
+  explicit Parts(const RobotScenario& s)
+      : belief(scenario_belief(s)), axes(s.axes), trajectory(scenario_trajectory(s)),
+        pb_model(s.impedance, s.simulation.control_period, s.pb_scheme, s.axes),
+        im_model(s.impedance, s.im_step > 0.0 ? s.im_step : s.simulation.control_period, s.im_scheme, s.axes),
+        pb_loop(s.pb_loop), im_loop(s.im_loop) {
+    if (s.ik_posture_gain > 0.0) {
+      ik.posture = s.null_space.posture;
+      ik.posture_gain = s.ik_posture_gain;
+    }
+  }
+  std::shared_ptr<const RobotModel> belief;
+  DlsSettings ik;
+  TaskAxes axes;
+  WallSlideTrajectory trajectory;
+  ImpedanceModel pb_model, im_model;
+  PdInverseDynamicsLoop pb_loop, im_loop;
+};
+
+RobotController::RobotController(const RobotScenario& s, Method method) : parts_(std::make_unique<Parts>(s)) {
+  const Parts& p = *parts_;
+  switch (method) {
+    case Method::kDynamicsBased:
+      method_ = std::make_unique<DynamicsBasedController>(*p.belief, p.axes, p.pb_model, p.trajectory,
+                                                          s.jacobian_damping, s.null_space);
+      break;
+    case Method::kPositionBased:
+      method_ = std::make_unique<PositionBasedController>(*p.belief, p.axes, p.pb_model, p.trajectory, p.pb_loop,
+                                                          s.jacobian_damping, p.ik);
+      break;
+    case Method::kInstantaneousModel:
+      method_ = std::make_unique<InstantaneousModelController>(*p.belief, p.axes, p.im_model, p.trajectory, p.im_loop,
+                                                               s.jacobian_damping, p.ik);
+      break;
+  }
+  if (s.guard_enabled) {
+    GuardParams g = s.guard;
+    g.control_period = s.simulation.control_period;
+    guard_ = std::make_unique<GuardedController>(*method_, g);
+  }
+}
+
+RobotController::~RobotController() = default;
+
+SimulationResult run_robot_scenario(const RobotScenario& s, Method method) {
+  const RobotController c(s, method);
+  const std::shared_ptr<const RobotModel> plant = scenario_plant(s);
+  const WallSlideTrajectory trajectory = scenario_trajectory(s);
+  const Wall wall(s.wall);
+  const Simulation sim(*plant, s.axes, wall, s.impedance, trajectory, s.sensor, s.simulation);
+  return sim.run(c.controller(), s.q_start);
+}
+
+}  // namespace impctl

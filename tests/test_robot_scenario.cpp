@@ -1,0 +1,226 @@
+// The contact task for any arm (robot_scenario.hpp, configs/panda-wall*.yaml): the loader's
+// errors, the three methods on the Panda in 6-D against closed forms (the springs in series;
+// DB-IC's static error under a tool heavier than believed), and Eq. 19's inverse kinematics on
+// the redundant arm (posture, joint ranges).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "impctl/robot/inverse_kinematics.hpp"
+#include "impctl/yaml/robot_scenario_config.hpp"
+#include "tolerances.hpp"
+
+namespace impctl {
+namespace {
+
+std::string read(const std::string& relative) {
+  std::ifstream in(std::string(IMPCTL_SOURCE_DIR) + "/" + relative);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// the configs name models/ relative to the repository: load them from there
+RobotScenario load(const std::string& config, const std::vector<yaml::Override>& overrides = {}) {
+  std::string text = read(config);
+  const std::string from = "model: models/", to = std::string("model: ") + IMPCTL_SOURCE_DIR + "/models/";
+  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
+    text.replace(at, from.size(), to);
+  }
+  const yaml::RobotScenarioLoadResult r = yaml::load_robot_scenario(text, config, overrides);
+  std::string all;
+  for (const auto& e : r.errors) all += e.message() + "\n";
+  EXPECT_TRUE(r.ok()) << all;
+  return r.scenario;
+}
+
+yaml::Override set(const std::string& key, const std::string& value) { return {key, value}; }
+
+TEST(RobotScenarioConfig, EveryProblemNamedAtOnce) {
+  const std::string text = R"(
+robot: {model: )" + std::string(IMPCTL_SOURCE_DIR) + R"(/models/panda.urdf, tip: panda_link8}
+task: {axes: "x,y,z", slide_lenght: 0.1}
+impedance: {mass: [1, 2], compliance_frame: [0, 0, 0.5]}
+pb: {p_gain: [[1, 2], [3, 4]]}
+null_space: {stiffness: [1, 2, 3]}
+)";
+  const yaml::RobotScenarioLoadResult r = yaml::load_robot_scenario(text, "<test>");
+  std::string all;
+  for (const auto& e : r.errors) all += e.message() + "\n";
+  for (const char* field : {"task.slide_lenght", "impedance.mass", "pb.p_gain", "null_space.stiffness", "start.q"}) {
+    EXPECT_NE(all.find(std::string(field) + " = "), std::string::npos) << field << "\n" << all;
+  }
+  EXPECT_NE(all.find("did you mean task.slide_length?"), std::string::npos) << all;
+  // sized by the arm: 7 joints, and by the task: 3 coordinates
+  EXPECT_NE(all.find("list of 7"), std::string::npos) << all;
+  EXPECT_NE(all.find("3 x 3 matrix"), std::string::npos) << all;
+}
+
+TEST(RobotScenarioConfig, TheStartMustBeOutsideTheWallAndInTheJointsRanges) {
+  for (const auto& [key, value, field] :
+       std::vector<std::tuple<std::string, std::string, std::string>>{{"wall.point", "[0.2, 0, 0]", "start.q"},
+                                                                      {"start.q", "[0, -0.785, 0, -0.01, 0, 1.571, 0.785]",
+                                                                       "start.q[3]"},
+                                                                      {"task.slide_direction", "[1, 0, 0]",
+                                                                       "task.slide_direction"}}) {
+    std::string text = read("configs/panda-wall.yaml");
+    text.replace(text.find("model: models/"), 14, std::string("model: ") + IMPCTL_SOURCE_DIR + "/models/");
+    const yaml::RobotScenarioLoadResult r = yaml::load_robot_scenario(text, "panda-wall", {set(key, value)});
+    ASSERT_FALSE(r.ok()) << key;
+    EXPECT_EQ(r.errors.front().field, field) << r.errors.front().message();
+  }
+}
+
+TEST(RobotScenarioConfig, WhatItWritesItReadsBack) {
+  const RobotScenario s = load("configs/panda-wall-heavy-tool.yaml");
+  const yaml::RobotScenarioLoadResult again = yaml::load_robot_scenario(yaml::to_yaml(s), "<again>");
+  ASSERT_TRUE(again.ok()) << again.errors.front().message();
+  EXPECT_EQ(yaml::to_yaml(again.scenario), yaml::to_yaml(s));
+  EXPECT_EQ(s.tool.mass, 2.0);
+  EXPECT_EQ(s.controller_tool.mass, 1.0);
+  EXPECT_EQ(s.controller_tool.com_E, s.tool.com_E);  // defaults to the true tool's
+}
+
+// the end of the first inside phase (t = 1.1 s, before x_0 leaves): the contact is steady and the
+// force along the normal is the two springs in series, K_m K_e / (K_m + K_e) times x_0's depth
+double force_at_end_of_contact(const SimulationResult& r) {
+  for (const auto& s : r.samples) {
+    if (s.t >= 1.099) return s.force(0);
+  }
+  return 0.0;
+}
+
+TEST(PandaWall, EachMethodPressesWithTheSpringsInSeriesAndHoldsTheOrientation) {
+  const RobotScenario s = load("configs/panda-wall.yaml", {set("simulation.duration", "1.2")});
+  const double k_m = s.impedance.stiffness(0, 0), k_e = s.wall.stiffness;
+  const double series = k_m * k_e / (k_m + k_e) * s.task.depth;
+  for (Method m : {Method::kDynamicsBased, Method::kPositionBased, Method::kInstantaneousModel}) {
+    const SimulationResult r = run_robot_scenario(s, m);
+    ASSERT_FALSE(r.metrics.diverged) << method_name(m);
+    EXPECT_EQ(r.metrics.fault, "none") << method_name(m);
+    EXPECT_NEAR(force_at_end_of_contact(r), series, 0.01 * series) << method_name(m);
+    // the orientation held: the end effector's against x_0's (the start's), in rad
+    double worst = 0.0;
+    for (const auto& x : r.samples) worst = std::max(worst, s.axes.difference(x.x, x.x0).tail(3).norm());
+    std::printf("[ measured ] %s: orientation from x_0's at most %.4f rad\n", std::string(method_name(m)).c_str(), worst);
+    RobotScenario bare = s;
+    bare.guard_enabled = false;
+    const SimulationResult u = run_robot_scenario(bare, m);
+    double worst_bare = 0.0;
+    for (const auto& x : u.samples) worst_bare = std::max(worst_bare, s.axes.difference(x.x, x.x0).tail(3).norm());
+    std::printf("[ measured ] %s unguarded: %.6f rad\n", std::string(method_name(m)).c_str(), worst_bare);
+    // unguarded, only the sampled loop moves it (a milliradian); the guard's torque-rate limit
+    // (1000 N m/s) clips the impact's torque steps and costs tens of milliradians
+    EXPECT_LT(worst_bare, 5e-3) << method_name(m);
+    EXPECT_LT(worst, 0.05) << method_name(m);
+    EXPECT_GT(r.metrics.rate_limited_cycles, 0) << method_name(m);
+    if (m != Method::kDynamicsBased) {
+      EXPECT_EQ(r.metrics.ik_failed_cycles, 0) << method_name(m);
+      EXPECT_LE(r.metrics.max_ik_iterations, 5) << method_name(m);
+    }
+  }
+}
+
+TEST(PandaWall, DbIcsErrorUnderAHeavierToolIsItsClosedForm) {
+  // At rest with the tool heavier than believed, DB-IC's torque lacks the extra weight's
+  // Delta g = h_plant(q, 0) - h_belief(q, 0). The plant at rest: Delta g = H_b J^# M^-1 K e + N^T
+  // tau_ns, and J H_b^-1 N^T = 0 (the dynamically consistent projector), so the pose error is
+  //   e = x_0 (-) x = K^-1 M J H_b^-1 Delta g.
+  // Free of the wall and at rest: no slide, the second half of the first cycle (x_0 at the start).
+  const RobotScenario s = load("configs/panda-wall-heavy-tool.yaml",
+                               {set("task.slide_length", "0"), set("simulation.duration", "2.09")});
+  const SimulationResult r = run_robot_scenario(s, Method::kDynamicsBased);
+  ASSERT_FALSE(r.metrics.diverged);
+  const SimulationSample& last = r.samples.back();
+  ASSERT_LT(last.qdot.norm(), 1e-3);  // at rest
+  const auto plant = scenario_plant(s), belief = scenario_belief(s);
+  RobotData p = plant->make_data(), b = belief->make_data();
+  const JointVector zero = JointVector::Zero(7);
+  plant->compute(last.q, zero, p);
+  belief->compute(last.q, zero, b);
+  const TaskJacobian j = s.axes.select_rows(b.J_WE);
+  const TaskVector predicted = s.impedance.stiffness.llt().solve(
+      TaskVector(s.impedance.mass * (j * b.H.ldlt().solve(JointVector(p.h - b.h)))));
+  const TaskVector measured = s.axes.difference(last.x0, last.x);
+  EXPECT_GT(predicted.head(3).norm(), 2e-3);  // millimetres: the test can see it
+  EXPECT_NEAR((measured - predicted).norm(), 0.0, 0.02 * predicted.norm()) << measured.transpose() << "\n"
+                                                                            << predicted.transpose();
+  // the nominal tool: no such error
+  const RobotScenario nominal = load("configs/panda-wall.yaml", {set("task.slide_length", "0"),
+                                                                 set("simulation.duration", "2.09")});
+  const SimulationResult nominal_run = run_robot_scenario(nominal, Method::kDynamicsBased);
+  const SimulationSample& rest = nominal_run.samples.back();
+  EXPECT_LT(s.axes.difference(rest.x0, rest.x).norm(), 0.05 * predicted.norm());
+}
+
+// ---------------------------------------------------------------- Eq. 19's IK on the Panda
+
+struct PandaIk {
+  RobotScenario s = load("configs/panda-wall.yaml");
+  std::shared_ptr<const RobotModel> arm = scenario_belief(s);
+  RobotData d = arm->make_data();
+  TaskVector target() {
+    arm->compute_kinematics(s.q_start, d);
+    return s.axes.coordinates(d.X_WE);
+  }
+};
+
+TEST(PandaIk, ThePostureStepMovesTheElbowWithoutMovingTheTask) {
+  PandaIk p;
+  const TaskVector x = p.target();
+  DlsSettings settings;
+  settings.posture = p.s.q_start;
+  settings.posture(2) += 0.5;  // a posture along the self-motion: joint 3 turned
+  settings.posture_gain = 0.2;
+  JointVector q = p.s.q_start, q_plain = p.s.q_start;
+  for (int call = 0; call < 30; ++call) {
+    const IkResult with = inverse_kinematics_dls(*p.arm, p.s.axes, x, q, settings, p.d);
+    ASSERT_EQ(with.status, IkStatus::kOk) << call;
+    q = with.q;
+    const IkResult without = inverse_kinematics_dls(*p.arm, p.s.axes, x, q_plain, DlsSettings{}, p.d);
+    q_plain = without.q;
+  }
+  // the posture step alone (no iterations) moves the task at second order only: halving the
+  // gain quarters the error it leaves
+  DlsSettings only = settings;
+  only.max_iterations = 0;
+  const double big = inverse_kinematics_dls(*p.arm, p.s.axes, x, p.s.q_start, only, p.d).residual;
+  only.posture_gain *= 0.5;
+  const double small = inverse_kinematics_dls(*p.arm, p.s.axes, x, p.s.q_start, only, p.d).residual;
+  EXPECT_GT(small, 0.0);
+  EXPECT_NEAR(big / small, 4.0, 0.4);
+  // the minimum-norm step stays where it was; the posture step moves towards q_ns
+  EXPECT_NEAR((q_plain - p.s.q_start).norm(), 0.0, 1e-9);
+  EXPECT_GT(q(2) - p.s.q_start(2), 0.1);
+  // and the task is where it was asked
+  p.arm->compute_kinematics(q, p.d);
+  EXPECT_NEAR(p.s.axes.difference(x, p.s.axes.coordinates(p.d.X_WE)).norm(), 0.0, 1e-9);
+}
+
+TEST(PandaIk, AJointAtItsRangeIsLockedAndTheStatusSaysSo) {
+  // a target 1.2 m in front: beyond the reach; the elbow (joint 4, range up to -0.0698 rad)
+  // straightens against its stop and stays within it
+  PandaIk p;
+  TaskVector x = p.target();
+  x(0) = 1.2;
+  DlsSettings settings;
+  settings.lower.resize(7);
+  settings.upper.resize(7);
+  for (int i = 0; i < 7; ++i) {
+    settings.lower(i) = p.arm->joints()[static_cast<std::size_t>(i)].position_min;
+    settings.upper(i) = p.arm->joints()[static_cast<std::size_t>(i)].position_max;
+  }
+  const IkResult r = inverse_kinematics_dls(*p.arm, p.s.axes, x, p.s.q_start, settings, p.d);
+  EXPECT_EQ(r.status, IkStatus::kJointLimit);
+  EXPECT_GE(r.locked_joints, 1);
+  EXPECT_TRUE((r.q.array() >= settings.lower.array()).all() && (r.q.array() <= settings.upper.array()).all())
+      << r.q.transpose();
+  // without the ranges the iteration takes the elbow beyond its stop
+  const IkResult free = inverse_kinematics_dls(*p.arm, p.s.axes, x, p.s.q_start, DlsSettings{}, p.d);
+  EXPECT_FALSE((free.q.array() >= settings.lower.array()).all() && (free.q.array() <= settings.upper.array()).all());
+}
+
+}  // namespace
+}  // namespace impctl
