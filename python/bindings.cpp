@@ -6,6 +6,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <optional>
 #include <stdexcept>
 
 #include "impctl/analysis1d/sweep.hpp"
@@ -16,6 +17,7 @@
 #include "impctl/robot_files/robot_query.hpp"
 #include "impctl/version.hpp"
 #include "impctl/yaml/analysis_config.hpp"
+#include "impctl/yaml/robot_scenario_config.hpp"
 #include "impctl/yaml/scenario_config.hpp"
 
 namespace py = pybind11;
@@ -145,17 +147,33 @@ py::list simulate(const std::string& scenario, bool is_text, const std::vector<s
   } else {
     errors.push_back({"controller", "'" + controller + "'", "must be one of db, pb, im, all"});
   }
-  const auto loaded = scenario_source(scenario, is_text).load(overrides);
-  errors.insert(errors.end(), loaded.errors.begin(), loaded.errors.end());
+  // a file or text that gives task.axes is a contact task for any arm (robot_scenario.hpp)
+  std::optional<std::string> text = is_text ? std::optional<std::string>(scenario) : std::nullopt;
+  if (!is_text) {
+    ParamErrors unread;
+    text = yaml::read_scenario_text(scenario, unread);
+  }
+  const bool any_arm = text && yaml::is_robot_scenario(*text);
+  yaml::ScenarioLoadResult loaded;
+  yaml::RobotScenarioLoadResult loaded_arm;
+  if (any_arm) {
+    loaded_arm = yaml::load_robot_scenario(*text, is_text ? "<python scenario>" : scenario, overrides);
+    errors.insert(errors.end(), loaded_arm.errors.begin(), loaded_arm.errors.end());
+  } else {
+    loaded = scenario_source(scenario, is_text).load(overrides);
+    errors.insert(errors.end(), loaded.errors.begin(), loaded.errors.end());
+  }
   if (!errors.empty()) fail(errors);
-  warn(loaded.warnings);
+  if (!any_arm) warn(loaded.warnings);
+  const int joints = any_arm ? loaded_arm.scenario.joint_count() : planar_arm(loaded.scenario)->joint_count();
+  const int task = any_arm ? loaded_arm.scenario.axes.size() : PlanarScenario::task_axes().size();
 
   py::list runs;
   for (Method m : methods) {
     SimulationResult r;
     {
       py::gil_scoped_release release;
-      r = run_planar(loaded.scenario, m);
+      r = any_arm ? run_robot_scenario(loaded_arm.scenario, m) : run_planar(loaded.scenario, m);
     }
     const auto n = static_cast<py::ssize_t>(r.samples.size());
     // (samples, width): width the arm's joints or the task's coordinates, from the run itself
@@ -182,8 +200,6 @@ py::list simulate(const std::string& scenario, bool is_text, const std::vector<s
       fv(i) = sample.fault_injected;
     }
     using S = SimulationSample;
-    const int joints = planar_arm(loaded.scenario)->joint_count();
-    const int task = PlanarScenario::task_axes().size();
     py::dict run;
     run["method"] = std::string(method_name(m));
     run["key"] = std::string(method_key(m));
@@ -219,6 +235,16 @@ PlanarScenario resolved_scenario(const std::string& scenario, bool is_text, cons
 }
 
 std::string scenario_yaml(const std::string& scenario, bool is_text, const std::vector<std::string>& sets) {
+  ParamErrors errors;
+  const std::optional<std::string> text = is_text ? std::optional<std::string>(scenario)
+                                                  : yaml::read_scenario_text(scenario, errors);
+  if (text && yaml::is_robot_scenario(*text)) {  // a contact task for any arm
+    const auto overrides = overrides_of(sets, errors);
+    const auto loaded = yaml::load_robot_scenario(*text, is_text ? "<python scenario>" : scenario, overrides);
+    errors.insert(errors.end(), loaded.errors.begin(), loaded.errors.end());
+    if (!errors.empty()) fail(errors);
+    return yaml::to_yaml(loaded.scenario);
+  }
   return yaml::to_yaml(resolved_scenario(scenario, is_text, sets));
 }
 

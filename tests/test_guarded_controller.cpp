@@ -225,6 +225,18 @@ TEST(Guard, TorqueRateAndReferenceLimits) {
   for (int k = 1; k < 200; ++k) guard.update(valid_input(k), out);
   EXPECT_DOUBLE_EQ(out.tau(0), 87.0);  // ramped to the torque limit, no further
   EXPECT_EQ(out.guard.fault, Fault::kNone);
+  // activated where the robot applies 40 N m (tau_measured): the ramp starts there, bumpless
+  In held = valid_input(0);
+  held.tau_measured = Vec2(40.0, -0.5);
+  guard.reset(held);
+  inner.tau = Vec2(40.5, -0.5);
+  guard.update(held, out);
+  EXPECT_DOUBLE_EQ(out.tau(0), 40.5);  // within 1 N m of 40: untouched
+  EXPECT_EQ(out.guard.rate_limited, 0u);
+  inner.tau = Vec2(500.0, -0.5);
+  guard.reset(held);
+  guard.update(held, out);
+  EXPECT_DOUBLE_EQ(out.tau(0), 41.0);  // from 40, one cycle's 1 N m
   // a reference jump is rate-limited from the configuration at reset
   Scripted ref;
   ref.reference = true;

@@ -159,10 +159,13 @@ def _scenario(scenario: Scenario):
 
 
 def simulate(scenario: Scenario = None, controller: str = "all", set: Overrides = None):
-    """The planar contact task of Sec. 5 (Figs. 4-9).
+    """The planar contact task of Sec. 5 (Figs. 4-9), or the contact task for any arm.
 
     Args:
-        scenario: a scenario YAML file (``configs/paper-2d-*.yaml``); or a scenario built in
+        scenario: a scenario YAML file (``configs/paper-2d-*.yaml``; a file that gives
+            ``task.axes`` is the wall-and-slide task for any arm, ``configs/panda-wall.yaml``,
+            whose x, x0, ... have a column per task axis, a rotational one the rotation
+            vector's component [rad]); or a scenario built in
             Python as a dict of sections, ``{"robot": {"end_mass": 8}, "wall": {"stiffness": 2e5}}``
             (what it leaves out is the paper's nominal scenario); or ``None``, that nominal
             scenario itself.

@@ -375,6 +375,60 @@ class Report:
     FAULTS = [("nan_force", {}), ("force_spike", {}), ("stuck_force", {}), ("stale", {}), ("nan_velocity", {}),
               ("dropped_cycles", {"fault.duration": 0.005}), ("time_jump", {"fault.spike": [0.5, 0.0]})]
 
+    # beyond the paper: the same task on a 7-joint arm in 6-D ----------------------------------
+    def any_arm(self) -> None:
+        self.progress("the Panda in 6-D (configs/panda-wall*.yaml)")
+        self.heading("5. Beyond the paper: the task of Fig. 4 on the Panda, in 6-D")
+        self.para("The Franka Emika Panda (models/panda.urdf through KDL, 7 joints) approaches a wall 3 cm in "
+                  "front of its flange, presses 1 cm beyond it and slides 15 cm along it and back, its orientation "
+                  "held by a rotational impedance on SO(3) (the rotation vector log(R<sub>0</sub> R<sup>T</sup>)); "
+                  "the guard applies the URDF's torque limits and libfranka's 1000 N m/s torque rate. Variants: the "
+                  "nominal one; a tool twice as heavy as every controller believes (Sec. 5.3's double load, on the "
+                  "tool); a wall twice as stiff (Sec. 5.4). docs/robots.md gives the conventions.")
+        variants = [("panda-wall.yaml", "nominal"), ("panda-wall-heavy-tool.yaml", "tool twice as heavy as believed"),
+                    ("panda-wall-stiff.yaml", "wall twice as stiff")]
+        model_file = os.path.join(self.src, "models", "panda.urdf")
+        quick = {"simulation.duration": 2.2} if self.quick else {}
+        fig, axes = plt.subplots(2, 3, figsize=(13, 6.5), sharex=True)
+        rows = []
+        self.data["panda"] = {}
+        for col, (name, label) in enumerate(variants):
+            runs = {r.method: r for r in impctl.simulate(self.config(name), set={"robot.model": model_file, **quick})}
+            self.data["scenario_yaml"][name] = impctl.scenario_yaml(self.config(name),
+                                                                    set={"robot.model": model_file, **quick})
+            self.data["panda"][name] = {m: r.metrics for m, r in runs.items()}
+            af, ar = axes[0][col], axes[1][col]
+            ref = runs["DB-IC"]
+            af.plot(ref.t, ref.force_model[:, 0], "--", color=COLORS["model"], lw=1.4, label="ideal model")
+            for m in METHODS:
+                r = runs[m]
+                af.plot(r.t, r.force[:, 0], "-", color=COLORS[m], lw=1.0, label=m)
+                ar.plot(r.t, 1e3 * _rotation_angle(r.x[:, 3:6], r.x0[:, 3:6]), "-", color=COLORS[m], lw=1.0, label=m)
+                g = r.metrics
+                rows.append([label, m, f"{1e3 * g['rms_impedance_error']:.3f}", f"{1e3 * g['peak_impedance_error']:.3f}",
+                             f"{1e3 * g['rms_orientation_error']:.3f}", g["contact_losses"], f"{g['peak_force']:.1f}",
+                             f"{g['steady_force']:.1f}", f"{g['ik']['mean_iterations']:.2f}" if m != "DB-IC" else "-",
+                             g["guard"]["fault"], g["guard"]["rate_limited_cycles"]])
+            af.set_title(label, fontsize=9)
+            af.set_ylabel("force on the wall, along its normal [N]" if col == 0 else "")
+            ar.set_ylabel("orientation from x₀'s [mrad]" if col == 0 else "")
+            ar.set_xlabel("time [s]")
+            for a in (af, ar):
+                a.grid(alpha=0.3)
+            if col == 0:
+                af.legend(fontsize=7)
+        fig.suptitle("The Panda pressing and sliding along a wall in 6-D (configs/panda-wall*.yaml)", fontsize=10)
+        self.figure(fig, "panda-wall",
+                    "Top: the contact force along the wall normal, each method against the ideal impedance; bottom: "
+                    "the end effector's orientation from the held one, |log(R R₀ᵀ)|. Columns: nominal, a tool twice "
+                    "as heavy as believed, a wall twice as stiff.")
+        self.table(["variant", "method", "rms err [mm]", "peak err [mm]", "rms rot [mrad]", "losses", "peak F [N]",
+                    "steady F [N]", "IK iterations / cycle", "guard fault", "rate-limited cycles"], rows)
+        self.para("err: |p − p<sub>model</sub>| against the ideal impedance; rot: |log(R R<sub>model</sub><sup>T</sup>)|. "
+                  "The heavier tool costs DB-IC, whose torque lacks the extra weight, a static error whose closed "
+                  "form K<sup>−1</sup> M J H<sup>−1</sup> Δg the tests check (tests/test_robot_scenario.cpp); "
+                  "PB-IC's inner loop takes most of it back, as the paper's Sec. 5.3 finds on the planar arm.")
+
     def guard(self) -> None:
         self.heading("4. Beyond the paper: the controllers under bad input")
         self.progress("the guard")
@@ -430,6 +484,7 @@ class Report:
         self.two_d()
         self.trade_off()
         self.guard()
+        self.any_arm()
         seconds = time.monotonic() - self.started
         self.data["impctl"] = {"version": impctl.__version__, "commit": impctl.git_commit}
         self.data["seconds"] = seconds
@@ -453,7 +508,7 @@ pre {{ font-size: 0.75em; background: #f8f8f8; padding: 0.5em; }}
 (commit {html.escape(impctl.git_commit)}), written {stamp} in {seconds:.1f} s{' (quick configuration)' if self.quick else ''}.
 Every number on this page comes from this run.</p>
 {''.join(self.sections)}
-<h2>5. Parameters of each scenario</h2>
+<h2>6. Parameters of each scenario</h2>
 {params}
 <p>The 1-D example is configs/paper-1d.yaml (the built-in default). The notation and signs are in docs/notation.md.</p>
 </body></html>
@@ -466,6 +521,22 @@ Every number on this page comes from this run.</p>
         with open(os.path.join(self.out, "report.json"), "w", encoding="utf-8") as f:
             json.dump(self.data, f, indent=1, default=_jsonable)
         return index
+
+
+def _rotation_angle(phi_a: np.ndarray, phi_b: np.ndarray) -> np.ndarray:
+    """|log(exp(a) exp(b)^T)| row by row, for plotting (the library's own metrics use so3.hpp)."""
+    def exp(phi):
+        theta = np.linalg.norm(phi)
+        if theta == 0.0:
+            return np.eye(3)
+        k = phi / theta
+        kx = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+        return np.eye(3) + np.sin(theta) * kx + (1 - np.cos(theta)) * kx @ kx
+    out = np.empty(len(phi_a))
+    for i, (a, b) in enumerate(zip(phi_a, phi_b)):
+        c = (np.trace(exp(a) @ exp(b).T) - 1.0) / 2.0
+        out[i] = np.arccos(np.clip(c, -1.0, 1.0))
+    return out
 
 
 def _robust_accuracy(method_doc: dict) -> tuple:

@@ -17,7 +17,12 @@ void GuardedController::reset(const ControllerInput& in, ControllerData& data) c
   GuardState& g = data.guard;
   g.fault = Fault::kNone;
   g.last_t = GuardState::kNaN;
-  g.last_tau.setZero();
+  // the rate limit starts from the torque the robot applies, when known; else from zero
+  if (in.tau_measured.size() == g.last_tau.size() && in.tau_measured.allFinite()) {
+    g.last_tau = in.tau_measured;
+  } else {
+    g.last_tau.setZero();
+  }
   // the first reference after activation is rate-limited from where the robot is
   g.seeded = in.q.allFinite();
   if (g.seeded) g.last_q_d = in.q;

@@ -153,6 +153,7 @@ SimulationResult Simulation::run(const ImpedanceController& controller, const Jo
   in.q = q;
   in.qdot = qdot;
   in.F_int_W = sensor.measure(axes_.select(r.contact_wrench_W(0.0)));
+  in.tau_measured = pending.front();  // the plant holds its weight at the start: a bumpless activation
   controller.reset(in, data);
 
   for (int k = 0; k < samples; ++k) {
@@ -172,6 +173,7 @@ SimulationResult Simulation::run(const ImpedanceController& controller, const Jo
     in.F_int_W = sample.force_measured;
     in.t = t;
     in.measurement_age = 0.0;
+    in.tau_measured = pending.front();
     sample.fault_injected = fault_.active(t, s_.control_period);
     if (sample.fault_injected) r.inject(in, frozen, fault_started);
     sample.force_measured = in.F_int_W;

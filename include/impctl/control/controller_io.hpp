@@ -21,12 +21,18 @@ struct ControllerInput {
   ControllerInput() = default;
   /// zeros, n joints and m task coordinates
   ControllerInput(int joints, int task_size)
-      : q(JointVector::Zero(joints)), qdot(JointVector::Zero(joints)), F_int_W(TaskVector::Zero(task_size)) {}
+      : q(JointVector::Zero(joints)),
+        qdot(JointVector::Zero(joints)),
+        F_int_W(TaskVector::Zero(task_size)),
+        tau_measured(JointVector::Constant(joints, std::numeric_limits<double>::quiet_NaN())) {}
   JointVector q;         ///< measured [rad or m]
   JointVector qdot;      ///< measured [rad/s or m/s]
   TaskVector F_int_W;    ///< on the environment, along the task axes of W [N]
   double t = 0.0;        ///< [s]
   double measurement_age = 0.0;  ///< how old q, qdot, F_int are at t [s], as the caller's driver knows it
+  /// the torque the robot applies now [N m], where the driver knows it (NaN: not known): a
+  /// guard's reset() starts its torque-rate limit there, for a bumpless activation
+  JointVector tau_measured;
 };
 
 struct ControllerOutput {

@@ -21,7 +21,8 @@
 //      finite, or the measurement is older than max_measurement_age, that joint's hold torque is
 //      zero (the robot's own brakes or safety layer take over). Only reset() leaves the hold.
 //   4. always: |tau_i| <= max_torque_i; |tau_i - tau_i(previous)| <= max_torque_rate_i * period
-//      (from zero torque on the first cycle after reset()); |q_d,i - q_d,i(previous)| <=
+//      (on the first cycle after reset(), from the input's tau_measured where it is finite, the
+//      torque the robot applied at activation, else from zero); |q_d,i - q_d,i(previous)| <=
 //      max_reference_rate_i * period (on the first cycle, from the configuration at reset()).
 // A valid input whose command is within the limits passes through bit-unchanged. The
 // diagnostics (which limit acted, why a fault) are in the output, never printed.
