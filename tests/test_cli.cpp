@@ -89,6 +89,43 @@ TEST_F(Cli, AnalyzeJsonMatchesThePaperExample) {
   }
 }
 
+// analyze --robot: the plant's mass is the arm's apparent mass along the axis, 1 / (u^T J H^-1 J^T u),
+// here by hand from the H and J that `impctl robot` prints (2 x 2: the closed forms' arm)
+TEST_F(Cli, AnalyzeOnARealArmTakesItsApparentMass) {
+  const CliRun robot = run("robot paper-two-link --at 0.3,1.2 --task x --json");
+  ASSERT_EQ(robot.status, 0) << robot.err;
+  const auto r = nlohmann::json::parse(robot.out);
+  const double h00 = r["H"][0][0], h01 = r["H"][0][1], h11 = r["H"][1][1];
+  const double j0 = r["J_WE"][0][0], j1 = r["J_WE"][0][1];
+  const double det = h00 * h11 - h01 * h01;
+  const double mobility = (j0 * (h11 * j0 - h01 * j1) + j1 * (-h01 * j0 + h00 * j1)) / det;  // j H^-1 j^T
+  const CliRun a = run("analyze --robot paper-two-link --at 0.3,1.2 --axis x --json");
+  ASSERT_EQ(a.status, 0) << a.err;
+  const auto doc = nlohmann::json::parse(a.out);
+  EXPECT_NEAR(doc["config"]["plant"]["mass"].get<double>(), 1.0 / mobility, 1e-12 / mobility);
+  EXPECT_EQ(doc["config"]["plant"]["stiffness"].get<double>(), 3500.0);  // the config's, kept
+  // the table says where the mass came from; a conflicting --set and a bad axis are named
+  EXPECT_NE(run("analyze --robot paper-two-link --at 0.3,1.2").out.find("plant.mass = "), std::string::npos);
+  const CliRun clash = run("analyze --robot paper-two-link --set plant.mass=3");
+  EXPECT_EQ(clash.status, 2);
+  EXPECT_NE(clash.err.find("--set plant.mass = 3"), std::string::npos) << clash.err;
+  const CliRun axis = run("analyze --robot paper-two-link --axis x,y");
+  EXPECT_EQ(axis.status, 2);
+  EXPECT_NE(axis.err.find("--axis"), std::string::npos) << axis.err;
+}
+
+// impctl simulate on a 6-D scenario for any arm: a table with the orientation, exit 0; a bad
+// key named, exit 2
+TEST_F(Cli, SimulateAnyArm) {
+  const CliRun ok = run("simulate configs/panda-wall.yaml --controller db --set simulation.duration=0.3");
+  ASSERT_EQ(ok.status, 0) << ok.err;
+  EXPECT_NE(ok.out.find("task x,y,z,rx,ry,rz"), std::string::npos) << ok.out;
+  EXPECT_NE(ok.out.find("rms rot [mrad]"), std::string::npos) << ok.out;
+  const CliRun bad = run("simulate configs/panda-wall.yaml --set impedance.mass=[1,2]");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("impedance.mass = [1, 2]: must be a 6 x 6 matrix"), std::string::npos) << bad.err;
+}
+
 TEST_F(Cli, DirectionInterval) {
   // along [1, 1, 0] DB-IC's damping coefficient is (1 + t) B_m/M_m - (B_p/M_p) t
   const CliRun r = run("analyze --json --set 'robustness.direction=[1, 1, 0]'");

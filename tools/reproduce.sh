@@ -23,11 +23,18 @@ for scenario in configs/paper-2d-*.yaml; do
   "$impctl" simulate "$scenario" --json > "$out/$name.json"
 done
 echo
+echo "impctl: beyond the paper: the task of Fig. 4 on the Panda in 6-D (configs/panda-wall*.yaml)"
+for scenario in configs/panda-wall*.yaml; do
+  name=$(basename "$scenario" .yaml)
+  echo
+  "$impctl" simulate "$scenario" --csv "$out/$name.csv" | tee "$out/$name.txt"
+done
+echo
 echo "impctl: the experiments of docs/reproduction.md"
 tools/reproduction-experiments.sh "$impctl" | tee "$out/reproduction-experiments.txt"
 echo
 echo "impctl: the report (python3 -m impctl.report)"
 PYTHONPATH="$(dirname "$impctl")/../../python" /usr/bin/python3 -m impctl.report --out "$out/report"
 echo
-echo "impctl: everything is in $out/ (paper-1d-*, analysis-1d.*, fig2-eps_B-sweep.csv, paper-2d-*.{txt,json,csv}, reproduction-experiments.txt)"
+echo "impctl: everything is in $out/ (paper-1d-*, analysis-1d.*, fig2-eps_B-sweep.csv, paper-2d-*.{txt,json,csv}, panda-wall*.{txt,csv}, reproduction-experiments.txt)"
 echo "impctl: open the report: $out/report/index.html"

@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "impctl/analysis1d/sweep.hpp"
+#include "impctl/robot_files/robot_query.hpp"
 #include "impctl/version.hpp"
 #include "impctl/yaml/analysis_config.hpp"
 #include "output.hpp"
@@ -120,6 +121,49 @@ int run_analyze(const AnalyzeOptions& o) {
     errors.push_back({"--csv", "'" + o.csv_path + "'", "needs --sweep (the CSV holds the sweep)"});
   }
 
+  // a real arm: its apparent mass along the axis at q, as the plant's mass (the config's
+  // damping and stiffness kept)
+  std::string robot_line;
+  if (!o.robot.empty()) {
+    robot_files::RobotQuery query;
+    query.source.model = o.robot;
+    query.source.tip = o.tip;
+    query.source.site = o.site;
+    if (!o.at.empty()) query.at = parse_list(o.at, "--at", errors);
+    query.task = o.axis;
+    const robot_files::RobotQueryResult arm = errors.empty() ? robot_files::resolve_robot_query(query, "--")
+                                                             : robot_files::RobotQueryResult{};
+    errors.insert(errors.end(), arm.errors.begin(), arm.errors.end());
+    if (errors.empty() && arm.axes.size() != 1) {
+      errors.push_back({"--axis", "'" + o.axis + "'", "must be one axis: x, y, z, rx, ry or rz"});
+    }
+    for (const auto& ov : overrides) {
+      if (ov.key == "plant.mass" || ov.key == "plant.gain") {
+        errors.push_back({"--set " + ov.key, ov.value, "conflicts with --robot, which gives the plant's mass"});
+      }
+    }
+    if (errors.empty()) {
+      RobotData d = arm.model->make_data();
+      arm.model->compute(arm.q, JointVector::Zero(arm.model->joint_count()), d);
+      // 1 / (u^T J H^-1 J^T u): the mass a force along u meets, every other direction free
+      const TaskJacobian j = arm.axes.select_rows(d.J_WE);
+      const double mobility = (j * d.H.ldlt().solve(JointVector(j.transpose().col(0)))).value();
+      if (!(mobility > 0.0)) {
+        errors.push_back({"--at", o.at.empty() ? "(mid-range)" : o.at,
+                          "the arm cannot move along " + o.axis + " there (a singular configuration)"});
+      } else {
+        overrides.push_back({"plant.mass", format_number(1.0 / mobility)});
+        std::ostringstream line;
+        line << "plant: " << o.robot << " along " << o.axis << " at q = [";
+        for (int i = 0; i < arm.q.size(); ++i) line << (i ? ", " : "") << format_number(arm.q(i));
+        line << "]: plant.mass = " << format_number(1.0 / mobility) << (o.axis[0] == 'r' ? " kg m^2" : " kg")
+             << " (1 / (u^T J H^-1 J^T u)); the config's plant damping and stiffness kept\n";
+        robot_line = line.str();
+      }
+    }
+    if (!errors.empty()) return report_errors(errors);
+  }
+
   const auto source = o.config_path.empty() ? yaml::AnalysisConfigSource::builtin()
                                             : yaml::AnalysisConfigSource::from_file(o.config_path);
   const std::string origin = o.config_path.empty() ? "built-in paper example (Sec. 3.5)" : o.config_path;
@@ -155,7 +199,7 @@ int run_analyze(const AnalyzeOptions& o) {
   if (o.json) {
     std::cout << to_json(report, loaded.config).dump(2) << "\n";
   } else {
-    std::cout << table(report, loaded.config, origin);
+    std::cout << robot_line << table(report, loaded.config, origin);
   }
   return kExitOk;
 }

@@ -13,6 +13,11 @@ struct AnalyzeOptions {
   bool print_config = false;        ///< print the resolved config as YAML and stop
   std::string sweep;                ///< NAME=START:STOP:COUNT
   std::string csv_path;             ///< where the sweep goes ("" : stdout)
+  /// a real arm as the plant: its apparent mass along `axis` at `at` is plant.mass
+  std::string robot;                ///< a .urdf or .xml ("" : the config's plant)
+  std::string tip, site;            ///< the end effector (URDF link, MJCF site)
+  std::string at;                   ///< "q1,...,qn" ("" : mid-range)
+  std::string axis = "x";           ///< one of x, y, z, rx, ry, rz
 };
 
 int run_analyze(const AnalyzeOptions& options);

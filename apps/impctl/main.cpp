@@ -31,6 +31,13 @@ int main(int argc, char** argv) {
                 "eps_B, eps_K or a numeric config key (e.g. im.integration_step). Fig. 2: eps_B=-0.8:0.8:161");
   a->add_option("--csv", analyze.csv_path, "Write the --sweep CSV to this file (default: stdout)");
   a->add_flag("--print-config", analyze.print_config, "Print the resolved configuration as YAML and exit");
+  a->add_option("--robot", analyze.robot,
+                "A real arm as the plant: a URDF (.urdf) or an MJCF (.xml); plant.mass becomes its apparent mass "
+                "along --axis at --at, 1 / (u^T J H^-1 J^T u)");
+  a->add_option("--tip", analyze.tip, "--robot's URDF end-effector link (e.g. panda_link8)");
+  a->add_option("--site", analyze.site, "--robot's MJCF end-effector site");
+  a->add_option("--at", analyze.at, "--robot's configuration q1,...,qn [rad or m] (default: mid-range)");
+  a->add_option("--axis", analyze.axis, "--robot's task axis: x, y, z, rx, ry or rz (default: x)");
   a->footer("Config keys (all in configs/paper-1d.yaml): plant.{mass,damping,stiffness} or plant.{zeta,omega,gain}; "
             "impedance.{...} likewise; pb.{p_gain,d_gain}; im.{p_gain,d_gain,integration_step,predictor}; "
             "errors.{eps_M,eps_B,eps_K}; robustness.{range,tolerance,scan_points}; "

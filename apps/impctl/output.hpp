@@ -5,6 +5,9 @@
 #include "impctl/json/paper_json.hpp"
 #include "impctl/param_error.hpp"
 
+#include <string>
+#include <vector>
+
 namespace impctl::app {
 
 using namespace impctl::io;
@@ -18,5 +21,8 @@ int report_errors(const ParamErrors& errors);
 
 /// Prints "impctl: warning: <message>" for each warning to stderr (the run goes on).
 void report_warnings(const ParamErrors& warnings);
+
+/// "a,b,c" as numbers; each bad entry named `field`[i]
+std::vector<double> parse_list(const std::string& text, const std::string& field, ParamErrors& errors);
 
 }  // namespace impctl::app

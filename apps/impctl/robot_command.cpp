@@ -18,25 +18,6 @@ namespace impctl::app {
 
 namespace {
 
-/// "a,b,c" as numbers; each bad entry named `field`[i]
-std::vector<double> parse_list(const std::string& text, const std::string& field, ParamErrors& errors) {
-  std::vector<double> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    try {
-      std::size_t used = 0;
-      const double v = std::stod(item, &used);
-      if (used != item.size() || !std::isfinite(v)) throw std::invalid_argument(item);
-      out.push_back(v);
-    } catch (const std::exception&) {
-      errors.push_back({field + "[" + std::to_string(out.size()) + "]", item, "must be a finite number"});
-      out.push_back(0.0);
-    }
-  }
-  return out;
-}
-
 /// v, with what rounds to zero printed as 0 (not -0.0000)
 double display(double v, int decimals) { return std::abs(v) < 0.5 * std::pow(10.0, -decimals) ? 0.0 : v; }
 

@@ -166,6 +166,10 @@ int run_simulate(const SimulateOptions& o) {
     for (const auto& f : yaml::scenario_fields()) {
       std::cout << f.key << (f.unit.empty() ? "" : " [" + f.unit + "]") << ": " << f.description << "\n";
     }
+    std::cout << "\n# a scenario that gives task.axes: the contact task for any arm (configs/panda-wall.yaml)\n";
+    for (const auto& f : yaml::robot_scenario_fields()) {
+      std::cout << f.key << (f.unit.empty() ? "" : " [" + f.unit + "]") << ": " << f.description << "\n";
+    }
     return kExitOk;
   }
   ParamErrors errors;

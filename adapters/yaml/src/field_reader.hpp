@@ -158,4 +158,20 @@ struct FieldReader {
   }
 };
 
+/// [a, b, c]: a vector as a YAML flow list (format_number for each entry)
+inline std::string yaml_list(const Eigen::Ref<const Eigen::VectorXd>& v) {
+  std::string text = "[";
+  for (Eigen::Index i = 0; i < v.size(); ++i) text += (i ? ", " : "") + format_number(v(i));
+  return text + "]";
+}
+
+/// a matrix as the loaders read it: a diagonal one as its diagonal, any other as its rows
+inline std::string yaml_matrix(const Eigen::Ref<const Eigen::MatrixXd>& m) {
+  const Eigen::MatrixXd d = m;
+  if (d.isApprox(Eigen::MatrixXd(d.diagonal().asDiagonal()), 0.0)) return yaml_list(d.diagonal());
+  std::string text = "[";
+  for (Eigen::Index i = 0; i < d.rows(); ++i) text += (i ? ", " : "") + yaml_list(d.row(i).transpose());
+  return text + "]";
+}
+
 }  // namespace impctl::yaml::detail

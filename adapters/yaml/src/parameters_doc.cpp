@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "impctl/yaml/analysis_config.hpp"
+#include "impctl/yaml/robot_scenario_config.hpp"
 #include "impctl/yaml/scenario_config.hpp"
 
 namespace impctl::yaml {
@@ -64,6 +65,14 @@ std::string parameters_markdown() {
      << "Defaults: the paper's nominal scenario (configs/paper-2d-nominal.yaml); `controller_model.*` defaults to\n"
      << "the `robot.*` values. Per-joint values of `guard.*` are a number for both joints or [joint 1, joint 2].\n\n";
   table(os, scenario_fields(), YAML::Load(to_yaml(PlanarScenario::paper_nominal())));
+  os << "\n## The contact task for any arm (`impctl simulate`, configs/panda-wall*.yaml)\n\n"
+     << "A scenario file that gives `task.axes` is this kind. `robot.model` and `start.q` are required; the arm's n\n"
+     << "joints and the task's m coordinates size the rest. Defaults: M = B = K = I (m x m), the compliance frame\n"
+     << "the base frame, the wall of the planar scenario (K_e = 1e5 N/m), gains 0, no tool, no null-space posture,\n"
+     << "the guard off with the model's joint ranges and effort limits, `controller_model.*` and `controller_tool.*`\n"
+     << "as `robot.*` and `tool.*`. Its loader is tested in tests/test_robot_scenario.cpp (not yet by the schema\n"
+     << "test's value-by-value bounds).\n\n";
+  table(os, robot_scenario_fields(), YAML::Node());
   return os.str();
 }
 

@@ -344,18 +344,8 @@ RobotScenarioLoadResult load_robot_scenario(std::string_view yaml_text, const st
 
 std::string to_yaml(const RobotScenario& s) {
   const auto n = [](double v) { return format_number(v); };
-  const auto list = [&](const auto& v) {
-    std::string text = "[";
-    for (Eigen::Index i = 0; i < v.size(); ++i) text += (i ? ", " : "") + n(v(i));
-    return text + "]";
-  };
-  const auto matrix = [&](const auto& m) {
-    const Eigen::MatrixXd d = m;
-    if (d.isApprox(Eigen::MatrixXd(d.diagonal().asDiagonal()), 0.0)) return list(d.diagonal());
-    std::string text = "[";
-    for (Eigen::Index i = 0; i < d.rows(); ++i) text += (i ? ", " : "") + list(d.row(i));
-    return text + "]";
-  };
+  const auto list = [](const auto& v) { return detail::yaml_list(Eigen::VectorXd(v)); };
+  const auto matrix = [](const auto& m) { return detail::yaml_matrix(Eigen::MatrixXd(m)); };
   const auto file = [&](const char* section, const RobotFileName& f) {
     std::string text = std::string(section) + ":\n  model: " + f.model + "\n";
     if (!f.tip.empty()) text += "  tip: " + f.tip + "\n";

@@ -348,19 +348,9 @@ ScenarioLoadResult ScenarioSource::load(const std::vector<Override>& overrides) 
 std::string to_yaml(const PlanarScenario& s) {
   const auto n = [](double v) { return format_number(v); };
   const auto v2 = [&](const Eigen::Vector2d& v) { return "[" + n(v.x()) + ", " + n(v.y()) + "]"; };
-  const auto list = [&](const auto& v) {
-    std::string text = "[";
-    for (Eigen::Index i = 0; i < v.size(); ++i) text += (i ? ", " : "") + n(v(i));
-    return text + "]";
-  };
+  const auto list = [](const auto& v) { return detail::yaml_list(Eigen::VectorXd(v)); };
   // a diagonal matrix as its diagonal, any other as its rows
-  const auto m2 = [&](const auto& m) {
-    const Eigen::MatrixXd d = m;
-    if (d.isApprox(Eigen::MatrixXd(d.diagonal().asDiagonal()), 0.0)) return list(d.diagonal());
-    std::string text = "[";
-    for (Eigen::Index i = 0; i < d.rows(); ++i) text += (i ? ", " : "") + list(d.row(i));
-    return text + "]";
-  };
+  const auto m2 = [](const auto& m) { return detail::yaml_matrix(Eigen::MatrixXd(m)); };
   std::ostringstream os;
   const auto arm = [&](const char* name, const PlanarTwoLinkParams& p) {
     os << name << ":\n"
