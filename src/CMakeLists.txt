@@ -17,6 +17,7 @@ add_library(impctl_core
   control/guarded_controller.cpp
   control/impedance_model.cpp
   control/inner_loop.cpp
+  control/make_method.cpp
   control/joint_reference.cpp
   control/null_space.cpp
   control/reference_tracking.cpp

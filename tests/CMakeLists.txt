@@ -38,8 +38,12 @@ gtest_discover_tests(impctl_cli_tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME tools.ensure_deps_without_root COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_ensure_deps.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME docs.cited_files_exist COMMAND ${IMPCTL_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/check-doc-paths.py ${PROJECT_SOURCE_DIR})
-add_test(NAME docs.quoted_outputs_are_current
-         COMMAND bash ${PROJECT_SOURCE_DIR}/tools/doc-outputs.sh --check $<TARGET_FILE:impctl>)
+# the quoted outputs are the same in either build: checked once, in the release build (85 s of
+# the sanitizer build's tests; the CLI's own tests run under the sanitizers)
+if(NOT IMPCTL_SANITIZE)
+  add_test(NAME docs.quoted_outputs_are_current
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tools/doc-outputs.sh --check $<TARGET_FILE:impctl>)
+endif()
 
 # the robot models: closed forms, KDL and MuJoCo against each other and against calculus
 add_executable(impctl_robot_model_tests test_robot_models.cpp test_simulation_any_robot.cpp test_null_space.cpp

@@ -41,6 +41,7 @@ inline void note_allocation() noexcept {
 #include <vector>
 
 #include "impctl/control/db_ic.hpp"
+#include "impctl/robot/payload.hpp"
 #include "impctl/control/guarded_controller.hpp"
 #include "impctl/control/im_ic.hpp"
 #include "impctl/control/pb_ic.hpp"
@@ -283,12 +284,12 @@ void expect_methods_allocate_nothing(const RobotModel& robot, const TaskAxes& ax
   const int n = robot.joint_count(), m = axes.size();
   RobotData d = robot.make_data();
   robot.compute_kinematics(in.q, d);
-  const ConstantTrajectory hold(axes.select_position(d.X_WE.translation()));
+  const ConstantTrajectory hold(axes.coordinates(d.X_WE));
   ImpedanceParams z;
   z.mass = 10.0 * TaskMatrix::Identity(m, m);
   z.damping = 400.0 * TaskMatrix::Identity(m, m);
   z.stiffness = 4000.0 * TaskMatrix::Identity(m, m);
-  const ImpedanceModel model(z, dt, IntegrationScheme::kExact);
+  const ImpedanceModel model(z, dt, IntegrationScheme::kExact, axes);
   InnerLoopParams gains;
   gains.p_gain = 400.0 * JointMatrix::Identity(n, n);
   gains.d_gain = 40.0 * JointMatrix::Identity(n, n);
@@ -442,6 +443,18 @@ TEST(NoAllocation, ControllersOnThePanda) {
   };
   expect_methods_allocate_nothing(*kdl_panda.model, TaskAxes::translation(), in, 1e-3, sway);
   expect_methods_allocate_nothing(*mujoco_panda.model, TaskAxes::translation(), in, 1e-3, sway);
+  // in 6-D (the orientation on SO(3), a wrench), and with a tool on the flange (a payload
+  // around the KDL model: its compute() calls the base's)
+  ControllerInput in6(7, 6);
+  in6.q = home;
+  in6.F_int_W << 5.0, 0.0, -2.0, 0.3, -0.2, 0.1;
+  expect_methods_allocate_nothing(*mujoco_panda.model, TaskAxes::all(), in6, 1e-3, sway);
+  PayloadParams tool;
+  tool.mass = 1.0;
+  tool.com_E = Eigen::Vector3d(0.0, 0.0, 0.05);
+  tool.inertia_E = 0.002 * Eigen::Matrix3d::Identity();
+  const RobotWithPayload tooled(std::shared_ptr<const RobotModel>(kdl_panda.model.get(), [](const RobotModel*) {}), tool);
+  expect_methods_allocate_nothing(tooled, TaskAxes::all(), in6, 1e-3, sway);
 }
 
 }  // namespace

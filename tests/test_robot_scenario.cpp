@@ -155,6 +155,60 @@ TEST(PandaWall, DbIcsErrorUnderAHeavierToolIsItsClosedForm) {
   EXPECT_LT(s.axes.difference(rest.x0, rest.x).norm(), 0.05 * predicted.norm());
 }
 
+TEST(PandaWall, KdlAndMujocoGiveTheSameRun) {
+  // the same arm from its URDF (KDL) and its MJCF (MuJoCo): two implementations of every term
+  const RobotScenario urdf = load("configs/panda-wall.yaml", {set("simulation.duration", "0.6")});
+  const RobotScenario mjcf =
+      load("configs/panda-wall.yaml", {set("simulation.duration", "0.6"),
+                                       set("robot.model", std::string(IMPCTL_SOURCE_DIR) + "/models/panda.xml"),
+                                       set("robot.tip", ""), set("robot.site", "panda_link8")});
+  for (Method m : {Method::kDynamicsBased, Method::kInstantaneousModel}) {
+    const SimulationResult a = run_robot_scenario(urdf, m), b = run_robot_scenario(mjcf, m);
+    ASSERT_EQ(a.samples.size(), b.samples.size());
+    double worst = 0.0;
+    for (std::size_t k = 0; k < a.samples.size(); ++k) {
+      worst = std::max(worst, urdf.axes.difference(a.samples[k].x, b.samples[k].x).norm());
+    }
+    EXPECT_LT(worst, 1e-8) << method_name(m);  // [m, rad]: the models agree to ~1e-12 term by term
+    EXPECT_GT(a.metrics.peak_force, 10.0) << method_name(m);  // through the impact
+  }
+}
+
+TEST(PandaWall, TheWristSensorIsTaredAndReadsTheUnbelievedWeight) {
+  // At rest and free (no slide, the end of the first cycle), the sensor at E tared at the start.
+  // The tool as believed, with an offset: the compensated reading is zero. The tool twice as heavy:
+  // taring took the extra weight at the start pose for offset, so what remains is its change since,
+  // by hand in S = E:  env = dG(now) - dG(start),  dG = [R^T dm g; c x R^T dm g],  F_int = -[R f; R n]
+  const std::vector<yaml::Override> rest = {set("task.slide_length", "0"), set("simulation.duration", "2.09"),
+                                            set("sensor.wrist", "true"),
+                                            set("sensor.offset", "[3, -2, 1, 0.2, 0.1, -0.3]")};
+  const SimulationResult nominal = run_robot_scenario(load("configs/panda-wall.yaml", rest), Method::kPositionBased);
+  EXPECT_NEAR(nominal.samples.back().force_measured.norm(), 0.0, 1e-9);
+  const RobotScenario heavy = load("configs/panda-wall-heavy-tool.yaml", rest);
+  const SimulationResult r = run_robot_scenario(heavy, Method::kPositionBased);
+  const SimulationSample& last = r.samples.back();
+  const auto plant = scenario_plant(heavy);
+  RobotData now = plant->make_data(), start = plant->make_data();
+  plant->compute_kinematics(last.q, now);
+  plant->compute_kinematics(heavy.q_start, start);
+  const Eigen::Vector3d dmg = (heavy.tool.mass - heavy.controller_tool.mass) * plant->gravity_W();
+  const Eigen::Vector3d& c = heavy.tool.com_E;
+  const Eigen::Matrix3d& R = now.X_WE.linear();
+  const Eigen::Matrix3d& R0 = start.X_WE.linear();
+  const Eigen::Vector3d f = R.transpose() * dmg - R0.transpose() * dmg;
+  const Eigen::Vector3d n = c.cross(R.transpose() * dmg) - c.cross(R0.transpose() * dmg);
+  TaskVector want(6);
+  want << -(R * f), -(R * n);
+  EXPECT_NEAR((last.force_measured - want).norm(), 0.0, 1e-9) << last.force_measured.transpose() << "\n"
+                                                                << want.transpose();
+  EXPECT_GT(want.norm(), 1e-3);  // the wrist did turn under the extra weight: the test can see it
+  // and the contact, pressed: the sensor reads the wall's force through the tool
+  const SimulationResult pressing = run_robot_scenario(
+      load("configs/panda-wall.yaml", {set("simulation.duration", "1.1"), set("sensor.wrist", "true")}),
+      Method::kDynamicsBased);
+  EXPECT_NEAR((pressing.samples.back().force_measured - pressing.samples.back().force).norm(), 0.0, 1e-9);
+}
+
 // ---------------------------------------------------------------- Eq. 19's IK on the Panda
 
 struct PandaIk {

@@ -5,9 +5,7 @@
 #include "impctl/robot/planar_two_link_model.hpp"
 #include "impctl/sampling.hpp"
 
-#include "impctl/control/db_ic.hpp"
-#include "impctl/control/im_ic.hpp"
-#include "impctl/control/pb_ic.hpp"
+#include "impctl/control/make_method.hpp"
 
 namespace impctl {
 
@@ -147,19 +145,8 @@ struct PlanarController::Parts {
 
 PlanarController::PlanarController(const PlanarScenario& s, Method method) : parts_(std::make_unique<Parts>(s)) {
   const Parts& p = *parts_;
-  switch (method) {
-    case Method::kDynamicsBased:
-      method_ = std::make_unique<DynamicsBasedController>(*p.belief, p.axes, p.pb_model, p.trajectory, s.jacobian_damping);
-      break;
-    case Method::kPositionBased:
-      method_ = std::make_unique<PositionBasedController>(*p.belief, p.axes, p.pb_model, p.trajectory, p.pb_loop,
-                                                          s.jacobian_damping);
-      break;
-    case Method::kInstantaneousModel:
-      method_ = std::make_unique<InstantaneousModelController>(*p.belief, p.axes, p.im_model, p.trajectory, p.im_loop,
-                                                               s.jacobian_damping);
-      break;
-  }
+  method_ = make_method(method, {*p.belief, p.axes, p.pb_model, p.im_model, p.trajectory, p.pb_loop, p.im_loop,
+                                 s.jacobian_damping, {}, {}});
   if (s.guard_enabled) guard_ = std::make_unique<GuardedController>(*method_, planar_guard_params(s));
 }
 

@@ -2,9 +2,7 @@
 
 #include <stdexcept>
 
-#include "impctl/control/db_ic.hpp"
-#include "impctl/control/im_ic.hpp"
-#include "impctl/control/pb_ic.hpp"
+#include "impctl/control/make_method.hpp"
 
 namespace impctl {
 
@@ -106,20 +104,8 @@ struct RobotController::Parts {
 
 RobotController::RobotController(const RobotScenario& s, Method method) : parts_(std::make_unique<Parts>(s)) {
   const Parts& p = *parts_;
-  switch (method) {
-    case Method::kDynamicsBased:
-      method_ = std::make_unique<DynamicsBasedController>(*p.belief, p.axes, p.pb_model, p.trajectory,
-                                                          s.jacobian_damping, s.null_space);
-      break;
-    case Method::kPositionBased:
-      method_ = std::make_unique<PositionBasedController>(*p.belief, p.axes, p.pb_model, p.trajectory, p.pb_loop,
-                                                          s.jacobian_damping, p.ik);
-      break;
-    case Method::kInstantaneousModel:
-      method_ = std::make_unique<InstantaneousModelController>(*p.belief, p.axes, p.im_model, p.trajectory, p.im_loop,
-                                                               s.jacobian_damping, p.ik);
-      break;
-  }
+  method_ = make_method(method, {*p.belief, p.axes, p.pb_model, p.im_model, p.trajectory, p.pb_loop, p.im_loop,
+                                 s.jacobian_damping, s.null_space, p.ik});
   if (s.guard_enabled) {
     GuardParams g = s.guard;
     g.control_period = s.simulation.control_period;
@@ -134,7 +120,16 @@ SimulationResult run_robot_scenario(const RobotScenario& s, Method method) {
   const std::shared_ptr<const RobotModel> plant = scenario_plant(s);
   const WallSlideTrajectory trajectory = scenario_trajectory(s);
   const Wall wall(s.wall);
-  const Simulation sim(*plant, s.axes, wall, s.impedance, trajectory, s.sensor, s.simulation);
+  Simulation sim(*plant, s.axes, wall, s.impedance, trajectory, s.sensor, s.simulation);
+  if (s.wrist_sensor) {
+    Simulation::WristSensor wrist;  // mounted at E: S = E
+    wrist.belief.tool_mass = s.controller_tool.mass;
+    wrist.belief.tool_com_S = s.controller_tool.com_E;
+    wrist.tool_mass = s.tool.mass;
+    wrist.tool_com_S = s.tool.com_E;
+    wrist.offset_S = s.sensor_offset;
+    sim.set_wrist_sensor(wrist);
+  }
   return sim.run(c.controller(), s.q_start);
 }
 

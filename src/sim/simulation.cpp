@@ -138,6 +138,17 @@ SimulationResult Simulation::run(const ImpedanceController& controller, const Jo
   Run r{*this, plant_.make_data(), Eigen::Vector3d::Zero()};
   ControllerData data = controller.make_data();
   ForceSensor sensor(sensor_, s_.control_period);
+  // the wrist sensor's reading of the true wrench and tool, and the controller's compensation
+  std::optional<ForceTorqueSensor> wrist;
+  const auto wrist_reading = [&](const SpatialVector& wrench_W) {
+    return ForceTorqueSensor::reading_S(wrist_->belief, wrist_->tool_mass, wrist_->tool_com_S, wrench_W,
+                                        r.plant.X_WE, plant_.gravity_W(), wrist_->offset_S);
+  };
+  const auto measured_wrench = [&](const SpatialVector& wrench_W) {
+    return wrist ? TaskVector(axes_.select(wrist->contact_wrench_W(wrist_reading(wrench_W), r.plant.X_WE,
+                                                                   plant_.gravity_W())))
+                 : TaskVector(axes_.select(wrench_W));
+  };
   const int n = plant_.joint_count();
   JointVector q = q_start, qdot = JointVector::Zero(n);
   plant_.compute(q, qdot, r.plant);
@@ -152,7 +163,11 @@ SimulationResult Simulation::run(const ImpedanceController& controller, const Jo
   bool fault_started = false;
   in.q = q;
   in.qdot = qdot;
-  in.F_int_W = sensor.measure(axes_.select(r.contact_wrench_W(0.0)));
+  if (wrist_) {  // tared at the start: at rest (and out of contact, or the contact is taken for offset)
+    wrist.emplace(wrist_->belief);
+    wrist->tare(wrist_reading(r.contact_wrench_W(0.0)), r.plant.X_WE, plant_.gravity_W());
+  }
+  in.F_int_W = sensor.measure(measured_wrench(r.contact_wrench_W(0.0)));
   in.tau_measured = pending.front();  // the plant holds its weight at the start: a bumpless activation
   controller.reset(in, data);
 
@@ -167,7 +182,7 @@ SimulationResult Simulation::run(const ImpedanceController& controller, const Jo
     sample.x = axes_.coordinates(r.plant.X_WE);
     sample.xdot = axes_.select(r.plant.V_WE);
     sample.force = axes_.select(r.contact_wrench_W(t));
-    sample.force_measured = sensor.measure(sample.force);
+    sample.force_measured = sensor.measure(measured_wrench(r.contact_wrench_W(t)));
     in.q = q;
     in.qdot = qdot;
     in.F_int_W = sample.force_measured;

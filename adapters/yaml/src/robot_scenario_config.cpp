@@ -133,6 +133,20 @@ const std::vector<Field>& fields() {
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.sensor.noise_std); }});
     f.push_back({{"sensor.cutoff_hz", "Hz", "first-order low-pass of the force (0: none)", false, "number", ">= 0"},
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.sensor.cutoff_hz); }});
+    f.push_back({{"sensor.wrist", "", "a wrist force/torque sensor at E: it reads the true tool's weight and "
+                  "sensor.offset; the controllers tare it at the start and compensate controller_tool's weight "
+                  "(false: the contact wrench itself is read)", false, "boolean", ""},
+                 [](Ctx& c, const YAML::Node& n) { c.boolean(n, c.s.wrist_sensor); }});
+    f.push_back({{"sensor.offset", "N, N m", "the wrist sensor's offset [fx, fy, fz, nx, ny, nz] in E (taring removes it)",
+                  false, "[fx, fy, fz, nx, ny, nz]", "finite"},
+                 [](Ctx& c, const YAML::Node& n) {
+                   Eigen::VectorXd v;
+                   if (c.numbers(n, 6, v) && v.allFinite()) {
+                     c.s.sensor_offset = v;
+                   } else {
+                     c.fail(n, "must be six finite numbers [fx, fy, fz, nx, ny, nz]");
+                   }
+                 }});
     const auto sim = [&](const char* name, const char* unit, const char* what, const char* bounds,
                          double SimulationSettings::*member) {
       f.push_back({{std::string("simulation.") + name, unit, what, false, "number", bounds},
@@ -372,7 +386,8 @@ std::string to_yaml(const RobotScenario& s) {
      << ", " << n(yaw) << "]\n";
   os << "wall:\n  point: " << list(s.wall.point) << "\n  normal: " << list(s.wall.normal)
      << "\n  stiffness: " << n(s.wall.stiffness) << "\n  damping: " << n(s.wall.damping) << "\n";
-  os << "sensor:\n  noise_std: " << n(s.sensor.noise_std) << "\n  cutoff_hz: " << n(s.sensor.cutoff_hz) << "\n";
+  os << "sensor:\n  noise_std: " << n(s.sensor.noise_std) << "\n  cutoff_hz: " << n(s.sensor.cutoff_hz)
+     << "\n  wrist: " << (s.wrist_sensor ? "true" : "false") << "\n  offset: " << list(s.sensor_offset) << "\n";
   os << "simulation:\n  duration: " << n(s.simulation.duration) << "\n  plant_step: " << n(s.simulation.plant_step)
      << "\n  control_period: " << n(s.simulation.control_period)
      << "\n  computation_delay: " << s.simulation.computation_delay << "\n";

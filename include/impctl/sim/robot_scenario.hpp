@@ -33,6 +33,10 @@ struct RobotScenario {
   WallSlideTaskParams task;
   WallParams wall;
   ForceSensorParams sensor;
+  /// a wrist force/torque sensor at E (Simulation::WristSensor): it reads the true tool's weight
+  /// and an offset; the controllers tare it at the start and compensate the believed tool
+  bool wrist_sensor = false;
+  SpatialVector sensor_offset = SpatialVector::Zero();  ///< [N, N m], in E
   SimulationSettings simulation;
   InnerLoopParams pb_loop;  ///< n x n
   IntegrationScheme pb_scheme = IntegrationScheme::kExact;

@@ -15,10 +15,12 @@
 // replaced by the reference's (the other coordinates held).
 
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "impctl/control/controller.hpp"
+#include "impctl/control/force_torque_sensor.hpp"
 #include "impctl/control/impedance_model.hpp"
 #include "impctl/control/virtual_trajectory.hpp"
 #include "impctl/robot/robot_model.hpp"
@@ -80,6 +82,20 @@ class Simulation {
   /// nullptr: none.
   void set_force_profile(const ForceProfile* profile) noexcept { profile_ = profile; }
 
+  /// A wrist force/torque sensor (force_torque_sensor.hpp) instead of a reading of the contact
+  /// wrench itself: it reads the true tool's weight (mass `tool_mass` at `tool_com_S` in S) and
+  /// the contact, plus `offset_S`; the controller's side, `belief` (the mount, the sign and the
+  /// tool it believes in), tares it at the start, at rest and out of contact, and compensates the
+  /// believed tool's weight. The tool's own acceleration is not in the reading (quasi-static).
+  /// The force sensor's noise, filter and delay then act on the compensated wrench.
+  struct WristSensor {
+    ForceTorqueSensorParams belief;
+    double tool_mass = 0.0;                                ///< the true tool [kg]
+    Eigen::Vector3d tool_com_S = Eigen::Vector3d::Zero();  ///< [m]
+    SpatialVector offset_S = SpatialVector::Zero();        ///< the reading's offset [N, N m]
+  };
+  void set_wrist_sensor(const WristSensor& wrist) { wrist_ = wrist; }
+
   /// One closed-loop run from rest at q_start; the controller's data is made here.
   SimulationResult run(const ImpedanceController& controller, const JointVector& q_start) const;
 
@@ -94,6 +110,7 @@ class Simulation {
   SimulationSettings s_;
   SensorFaultParams fault_;
   const ForceProfile* profile_ = nullptr;
+  std::optional<WristSensor> wrist_;
 };
 
 }  // namespace impctl
