@@ -126,6 +126,28 @@ TEST_F(Cli, SimulateAnyArm) {
   EXPECT_NE(bad.err.find("impedance.mass = [1, 2]: must be a 6 x 6 matrix"), std::string::npos) << bad.err;
 }
 
+// A run beyond its bounds is refused before it starts, naming the field and the estimate, exit 2:
+// not std::bad_alloc after storing 1e8 samples, not hours of 4e9 plant steps
+TEST_F(Cli, SimulateRefusesARunBeyondItsBounds) {
+  const CliRun long_run = run("simulate configs/paper-2d-nominal.yaml --set simulation.duration=1e5");
+  EXPECT_EQ(long_run.status, 2) << long_run.err;
+  EXPECT_NE(long_run.err.find("simulation.duration = 1e+05: keeps 100000001 samples"), std::string::npos) << long_run.err;
+  EXPECT_NE(long_run.err.find("beyond simulation.max_memory_mb = 2048"), std::string::npos) << long_run.err;
+  const CliRun fine_step = run("simulate configs/paper-2d-nominal.yaml --set simulation.plant_step=1e-9 "
+                               "--set simulation.control_period=1e-3");
+  EXPECT_EQ(fine_step.status, 2) << fine_step.err;
+  EXPECT_NE(fine_step.err.find("simulation.plant_step = 1e-09: makes 4e+09 plant steps"), std::string::npos)
+      << fine_step.err;
+  EXPECT_TRUE(long_run.out.empty() && fine_step.out.empty());
+  // the bound is configurable: raised, the same step is accepted (the run is not made: --print-config)
+  const CliRun raised = run("simulate configs/paper-2d-nominal.yaml --set simulation.plant_step=1e-9 "
+                            "--set simulation.max_plant_steps=1e10 --print-config");
+  EXPECT_EQ(raised.status, 0) << raised.err;
+  const CliRun panda = run("simulate configs/panda-wall.yaml --set simulation.duration=1e5");
+  EXPECT_EQ(panda.status, 2) << panda.err;
+  EXPECT_NE(panda.err.find("simulation.duration = 1e+05: keeps"), std::string::npos) << panda.err;
+}
+
 TEST_F(Cli, DirectionInterval) {
   // along [1, 1, 0] DB-IC's damping coefficient is (1 + t) B_m/M_m - (B_p/M_p) t
   const CliRun r = run("analyze --json --set 'robustness.direction=[1, 1, 0]'");

@@ -130,6 +130,10 @@ SimulationResult Simulation::run(const ImpedanceController& controller, const Jo
                                 " joints on task " + controller.task_axes().to_string() + " for a plant of " +
                                 std::to_string(plant_.joint_count()) + " joints on task " + axes_.to_string());
   }
+  // the bounds of SimulationSettings, for a caller that did not validate
+  if (const ParamErrors e = s_.validate(); !e.empty()) {
+    throw std::invalid_argument("Simulation::run: " + e.front().message());
+  }
   SimulationResult result;
   const int substeps = static_cast<int>(std::lround(s_.control_period / s_.plant_step));
   const int samples = static_cast<int>(std::floor(s_.duration / s_.control_period + 1e-9)) + 1;

@@ -156,6 +156,10 @@ const std::vector<Field>& fields() {
     sim("plant_step", "s", "RK4 step of the arm and of the ideal reference", "> 0", &SimulationSettings::plant_step);
     sim("control_period", "s", "controller sample time dt, a multiple of plant_step", "> 0",
         &SimulationSettings::control_period);
+    sim("max_plant_steps", "", "bound on one run's plant steps (duration / plant_step), checked before it starts", "> 0",
+        &SimulationSettings::max_plant_steps);
+    sim("max_memory_mb", "MB", "bound on the memory of one run's samples, checked before it starts", "> 0",
+        &SimulationSettings::max_memory_mb);
     f.push_back({{"simulation.computation_delay", "", "whole control periods between measuring and applying", false,
                   "integer", "[0, 1000]"},
                  [](Ctx& c, const YAML::Node& n) { c.integer(n, c.s.simulation.computation_delay); }});
@@ -390,7 +394,9 @@ std::string to_yaml(const RobotScenario& s) {
      << "\n  wrist: " << (s.wrist_sensor ? "true" : "false") << "\n  offset: " << list(s.sensor_offset) << "\n";
   os << "simulation:\n  duration: " << n(s.simulation.duration) << "\n  plant_step: " << n(s.simulation.plant_step)
      << "\n  control_period: " << n(s.simulation.control_period)
-     << "\n  computation_delay: " << s.simulation.computation_delay << "\n";
+     << "\n  computation_delay: " << s.simulation.computation_delay
+     << "\n  max_plant_steps: " << n(s.simulation.max_plant_steps) << "\n  max_memory_mb: " << n(s.simulation.max_memory_mb)
+     << "\n";
   const auto loop = [&](const char* section, const InnerLoopParams& l) {
     os << section << ":\n  p_gain: " << matrix(l.p_gain) << "\n  d_gain: " << matrix(l.d_gain)
        << "\n  acceleration_feedforward: " << (l.acceleration_feedforward ? "true" : "false") << "\n";

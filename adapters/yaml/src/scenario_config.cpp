@@ -134,6 +134,10 @@ const std::vector<Field>& fields() {
                  [](Ctx& c, const YAML::Node& n) { c.integer(n, c.s.simulation.computation_delay); }});
     f.push_back({{"simulation.divergence_speed", "m/s", "end-effector speed that stops a run as diverged", false, "number", "> 0"},
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.simulation.divergence_speed); }});
+    f.push_back({{"simulation.max_plant_steps", "", "bound on one run's plant steps (duration / plant_step), checked before it starts", false, "number", "> 0"},
+                 [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.simulation.max_plant_steps); }});
+    f.push_back({{"simulation.max_memory_mb", "MB", "bound on the memory of one run's samples, checked before it starts", false, "number", "> 0"},
+                 [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.simulation.max_memory_mb); }});
     const auto loop = [&](const std::string& m, InnerLoopParams PlanarScenario::*l, const char* eq) {
       f.push_back({{m + ".p_gain", "1/s^2", std::string("inner-loop P, joint space (") + eq + ")", false, kJointMatrixType, kGainBounds},
                    [l](Ctx& c, const YAML::Node& n) { c.matrix(n, kJoints, (c.s.*l).p_gain); }});
@@ -390,7 +394,9 @@ std::string to_yaml(const PlanarScenario& s) {
   os << "simulation:\n  duration: " << n(s.simulation.duration) << "\n  plant_step: " << n(s.simulation.plant_step)
      << "\n  control_period: " << n(s.simulation.control_period)
      << "\n  computation_delay: " << s.simulation.computation_delay
-     << "\n  divergence_speed: " << n(s.simulation.divergence_speed) << "\n";
+     << "\n  divergence_speed: " << n(s.simulation.divergence_speed)
+     << "\n  max_plant_steps: " << n(s.simulation.max_plant_steps) << "\n  max_memory_mb: " << n(s.simulation.max_memory_mb)
+     << "\n";
   const auto loop = [&](const char* name, const InnerLoopParams& l) {
     os << name << ":\n  p_gain: " << m2(l.p_gain) << "\n  d_gain: " << m2(l.d_gain)
        << "\n  acceleration_feedforward: " << (l.acceleration_feedforward ? "true" : "false") << "\n";

@@ -40,10 +40,23 @@ struct SimulationSettings {
   double control_period = 1e-3;  ///< [s], a whole multiple of plant_step
   int computation_delay = 0;     ///< the torque computed at sample k is applied from sample k + delay
   double divergence_speed = 100.0;  ///< |xdot| [m/s] beyond which a run counts as diverged
+  /// Bounds on one run, checked before it starts (validate(), and Simulation::run): the plant
+  /// steps it will take (duration / plant_step) and the memory its samples will hold
+  /// ((duration / control_period + 1) samples of sizeof(SimulationSample) bytes).
+  double max_plant_steps = 1e8;   ///< the paper's 4 s at 1e-4 s is 4e4
+  double max_memory_mb = 2048.0;  ///< [MB] of samples kept
+
+  /// the bounds' estimates
+  double plant_steps() const noexcept { return duration / plant_step; }
+  double sample_memory_mb() const noexcept {
+    return (std::floor(duration / control_period) + 1.0) * static_cast<double>(sizeof(SimulationSample)) / 1e6;
+  }
 
   ParamErrors validate(const std::string& prefix = "simulation.") const {
     ParamErrors errors;
     ParamChecker check(errors);
+    check.positive(prefix + "max_plant_steps", max_plant_steps, "");
+    check.positive(prefix + "max_memory_mb", max_memory_mb, "MB");
     check.positive(prefix + "duration", duration, "s");
     const bool step_ok = check.positive(prefix + "plant_step", plant_step, "s");
     const bool period_ok = check.positive(prefix + "control_period", control_period, "s");
@@ -58,6 +71,22 @@ struct SimulationSettings {
       check.fail(prefix + "computation_delay", std::to_string(computation_delay), "must be an integer in [0, 1000]");
     }
     check.positive(prefix + "divergence_speed", divergence_speed, "m/s");
+    // the work and the memory, estimated before anything runs: the field that sets each is named
+    if (errors.empty()) {
+      const bool memory_ok = sample_memory_mb() <= max_memory_mb;
+      if (!memory_ok) {
+        check.fail(prefix + "duration", format_number(duration),
+                   "keeps " + format_number(std::floor(duration / control_period) + 1.0) + " samples, " +
+                       format_number(std::ceil(sample_memory_mb())) + " MB, beyond " + prefix +
+                       "max_memory_mb = " + format_number(max_memory_mb) + " (shorten the run, or raise the bound)");
+      }
+      if (memory_ok && !(plant_steps() <= max_plant_steps)) {
+        check.fail(prefix + "plant_step", format_number(plant_step),
+                   "makes " + format_number(std::round(plant_steps())) + " plant steps over " + prefix + "duration = " +
+                       format_number(duration) + " s, beyond " + prefix + "max_plant_steps = " +
+                       format_number(max_plant_steps) + " (a longer step, a shorter run, or a raised bound)");
+      }
+    }
     return errors;
   }
 };
