@@ -10,6 +10,8 @@
 robot:
   model: models/panda.urdf
   tip: panda_link8
+  mjcf: models/panda.xml   # the same arm for --plant mujoco (MuJoCo 2.2.2)
+  mjcf_site: panda_link8
 tool:
   mass: 2.0               # kg: twice the nominal tool
   com: [0.0, 0.0, 0.05]   # m, in E (the flange)

@@ -7,6 +7,8 @@
 robot:
   model: models/panda.urdf
   tip: panda_link8
+  mjcf: models/panda.xml   # the same arm for --plant mujoco (MuJoCo 2.2.2)
+  mjcf_site: panda_link8
 tool:
   mass: 1.0               # kg: a gripper (Franka Hand: 0.73 kg)
   com: [0.0, 0.0, 0.05]   # m, in E (the flange)

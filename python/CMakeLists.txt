@@ -10,7 +10,7 @@ find_package(pybind11 2.10 CONFIG REQUIRED)
 # NO_EXTRAS: no link-time optimisation (its serial LTO link cost the build a minute; the module is
 # glue, its work is in the core)
 pybind11_add_module(_impctl NO_EXTRAS bindings.cpp)
-target_link_libraries(_impctl PRIVATE impctl::core impctl::yaml impctl::json impctl::robot_files)
+target_link_libraries(_impctl PRIVATE impctl::core impctl::yaml impctl::json impctl::robot_files impctl::mujoco)
 target_compile_options(_impctl PRIVATE -Wall -Wextra -Werror)
 set(IMPCTL_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/impctl)
 set_target_properties(_impctl PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${IMPCTL_PYTHON_DIR})

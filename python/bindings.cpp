@@ -14,11 +14,13 @@
 #include "impctl/json/paper_json.hpp"
 #include "impctl/json/robot_json.hpp"
 #include "impctl/json/scene_json.hpp"
+#include "impctl/mujoco/scenario_plant.hpp"
 #include "impctl/robot_files/robot_query.hpp"
 #include "impctl/version.hpp"
 #include "impctl/yaml/analysis_config.hpp"
 #include "impctl/yaml/robot_scenario_config.hpp"
 #include "impctl/yaml/scenario_config.hpp"
+#include "impctl/yaml/scenario_sweep.hpp"
 
 namespace py = pybind11;
 using namespace impctl;
@@ -273,6 +275,72 @@ std::string robot_json(const std::string& model, const std::string& tip, const s
 
 }  // namespace
 
+
+// a scenario sweep (impctl sweep's engine): the signature, the header, the points, and the rows of
+// points [first, last) computed on `jobs` threads
+std::unique_ptr<yaml::ScenarioSweep> scenario_sweep(const std::string& scenario, const std::vector<std::string>& sets,
+                                                    const std::vector<std::string>& grid, const std::string& controller,
+                                                    const std::string& plant) {
+  ParamErrors errors;
+  yaml::ScenarioSweepSpec spec;
+  spec.scenario_path = scenario;
+  spec.sets = overrides_of(sets, errors);
+  for (const auto& g : grid) {
+    if (auto a = yaml::parse_sweep(g, errors, "grid")) spec.grid.push_back(*a);
+  }
+  if (controller == "all") {
+    spec.methods.assign(kAllMethods.begin(), kAllMethods.end());
+  } else if (auto m = method_from_key(controller)) {
+    spec.methods.push_back(*m);
+  } else {
+    errors.push_back({"controller", "'" + controller + "'", "must be one of db, pb, im, all"});
+  }
+  spec.plant = plant;
+  if (plant == "mujoco") {
+    spec.plant_maker = [](const PlanarScenario* p, const RobotScenario* r) {
+      ParamErrors e;
+      std::unique_ptr<Plant> made = mujoco::make_mujoco_plant(p, r, e);
+      if (!made) throw std::invalid_argument(e.empty() ? "the MuJoCo plant" : e.front().message());
+      return made;
+    };
+  } else if (plant != "builtin") {
+    errors.push_back({"plant", "'" + plant + "'", "must be builtin or mujoco"});
+  }
+  if (!errors.empty()) fail(errors);
+  auto sweep = yaml::ScenarioSweep::make(spec, errors);
+  if (!sweep) fail(errors);
+  return sweep;
+}
+
+py::dict sweep_info(const std::string& scenario, const std::vector<std::string>& sets,
+                    const std::vector<std::string>& grid, const std::string& controller, const std::string& plant) {
+  const auto sweep = scenario_sweep(scenario, sets, grid, controller, plant);
+  py::dict d;
+  d["points"] = sweep->points();
+  d["runs"] = sweep->runs();
+  d["signature"] = sweep->signature();
+  d["header"] = sweep->header();
+  return d;
+}
+
+std::vector<std::string> sweep_rows(const std::string& scenario, const std::vector<std::string>& sets,
+                                    const std::vector<std::string>& grid, const std::string& controller,
+                                    const std::string& plant, long first, long last, int jobs) {
+  const auto sweep = scenario_sweep(scenario, sets, grid, controller, plant);
+  if (first < 0 || last > sweep->points() || first > last) {
+    fail({{"points", "[" + std::to_string(first) + ", " + std::to_string(last) + ")",
+           "must lie within [0, " + std::to_string(sweep->points()) + ")"}});
+  }
+  std::vector<std::string> rows;
+  {
+    py::gil_scoped_release release;  // the runs are C++ only
+    yaml::run_sweep(*sweep, first, last, jobs, [&](long, const std::vector<std::string>& r) {
+      rows.insert(rows.end(), r.begin(), r.end());
+    });
+  }
+  return rows;
+}
+
 PYBIND11_MODULE(_impctl, m) {
   m.doc() = "impctl's C++ core; use the impctl package, not this module";
   py::register_exception<ConfigError>(m, "ConfigError", PyExc_ValueError);
@@ -282,6 +350,10 @@ PYBIND11_MODULE(_impctl, m) {
   m.def("paper_json", [] { return io::paper_json().dump(); });
   m.def("sweep", &sweep, py::arg("config"), py::arg("sets"), py::arg("name"), py::arg("start"), py::arg("stop"),
         py::arg("count"));
+  m.def("sweep_info", &sweep_info, py::arg("scenario"), py::arg("sets"), py::arg("grid"), py::arg("controller"),
+        py::arg("plant"));
+  m.def("sweep_rows", &sweep_rows, py::arg("scenario"), py::arg("sets"), py::arg("grid"), py::arg("controller"),
+        py::arg("plant"), py::arg("first"), py::arg("last"), py::arg("jobs"));
   m.def("closed_loop", &closed_loop, py::arg("config"), py::arg("sets"), py::arg("method"));
   m.def("simulate", &simulate, py::arg("scenario"), py::arg("is_text"), py::arg("sets"), py::arg("controller"));
   m.def("scenario_yaml", &scenario_yaml, py::arg("scenario"), py::arg("is_text"), py::arg("sets"));

@@ -27,6 +27,7 @@ add_library(impctl_core
   robot/planar_two_link_model.cpp
   robot/task_axes.cpp
   robot/task_space_inertia.cpp
+  sim/builtin_plant.cpp
   sim/planar_scenario.cpp
   sim/run_metrics.cpp
   sim/simulation.cpp

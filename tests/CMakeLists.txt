@@ -52,6 +52,13 @@ target_link_libraries(impctl_robot_model_tests PRIVATE impctl::core impctl::kdl 
 target_compile_definitions(impctl_robot_model_tests PRIVATE IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(impctl_robot_model_tests DISCOVERY_TIMEOUT 60)
 
+# the plants: MuJoCo's wall and sensor, the built-in and MuJoCo plants against each other
+add_executable(impctl_plant_tests test_plants.cpp)
+target_link_libraries(impctl_plant_tests PRIVATE impctl::core impctl::yaml impctl::mujoco GTest::gtest_main impctl_warnings)
+target_compile_definitions(impctl_plant_tests PRIVATE IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                      $<$<BOOL:${IMPCTL_SANITIZE}>:IMPCTL_SANITIZED_BUILD>)
+gtest_discover_tests(impctl_plant_tests DISCOVERY_TIMEOUT 60)
+
 add_executable(impctl_no_allocation_tests test_no_allocation.cpp)
 target_link_libraries(impctl_no_allocation_tests PRIVATE impctl::core impctl::kdl impctl::mujoco GTest::gtest_main impctl_warnings)
 target_compile_definitions(impctl_no_allocation_tests PRIVATE IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

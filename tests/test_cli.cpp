@@ -127,12 +127,13 @@ TEST_F(Cli, SimulateAnyArm) {
 }
 
 // A run beyond its bounds is refused before it starts, naming the field and the estimate, exit 2:
-// not std::bad_alloc after storing 1e8 samples, not hours of 4e9 plant steps
+// not std::bad_alloc after storing 1e8 samples, not hours of 4e9 plant steps (a run that keeps
+// its samples is bounded by their memory too: SimulationRun.KeptSamplesAreBoundedByMemory)
 TEST_F(Cli, SimulateRefusesARunBeyondItsBounds) {
   const CliRun long_run = run("simulate configs/paper-2d-nominal.yaml --set simulation.duration=1e5");
   EXPECT_EQ(long_run.status, 2) << long_run.err;
-  EXPECT_NE(long_run.err.find("simulation.duration = 1e+05: keeps 100000001 samples"), std::string::npos) << long_run.err;
-  EXPECT_NE(long_run.err.find("beyond simulation.max_memory_mb = 2048"), std::string::npos) << long_run.err;
+  EXPECT_NE(long_run.err.find("simulation.duration = 1e+05: makes 1e+09 plant steps"), std::string::npos) << long_run.err;
+  EXPECT_NE(long_run.err.find("beyond simulation.max_plant_steps = 1e+08"), std::string::npos) << long_run.err;
   const CliRun fine_step = run("simulate configs/paper-2d-nominal.yaml --set simulation.plant_step=1e-9 "
                                "--set simulation.control_period=1e-3");
   EXPECT_EQ(fine_step.status, 2) << fine_step.err;
@@ -145,7 +146,7 @@ TEST_F(Cli, SimulateRefusesARunBeyondItsBounds) {
   EXPECT_EQ(raised.status, 0) << raised.err;
   const CliRun panda = run("simulate configs/panda-wall.yaml --set simulation.duration=1e5");
   EXPECT_EQ(panda.status, 2) << panda.err;
-  EXPECT_NE(panda.err.find("simulation.duration = 1e+05: keeps"), std::string::npos) << panda.err;
+  EXPECT_NE(panda.err.find("simulation.duration = 1e+05: makes"), std::string::npos) << panda.err;
 }
 
 TEST_F(Cli, DirectionInterval) {

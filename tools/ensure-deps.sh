@@ -9,12 +9,13 @@ packages=(
   libeigen3-dev          # core
   libyaml-cpp-dev        # adapters/yaml
   liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev  # adapters/kdl (URDF robots)
-  libmujoco-dev          # adapters/mujoco (MJCF robots; Debian 12: MuJoCo 2.2.2)
+  libmujoco-dev libtinyxml2-dev  # adapters/mujoco (MJCF robots and the MuJoCo plant; Debian 12: MuJoCo 2.2.2)
   libcli11-dev nlohmann-json3-dev  # apps/impctl
   libgtest-dev           # tests
   libbenchmark-dev       # bench
   pybind11-dev python3-dev python3-numpy   # python/
   python3-matplotlib python3-pytest        # the report, the Python tests
+  python3-distributed                      # impctl.sweep_scenarios on a Dask cluster (tested on a LocalCluster)
   chromium               # the report's headless-browser screenshot test (never skipped: tests/allowed-skips.txt)
 )
 

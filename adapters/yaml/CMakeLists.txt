@@ -7,7 +7,9 @@ add_library(impctl_yaml
   src/scenario_config.cpp
   src/robot_scenario_config.cpp
   src/parameters_doc.cpp
+  src/scenario_sweep.cpp
 )
+find_package(Threads REQUIRED)
 add_library(impctl::yaml ALIAS impctl_yaml)
 target_include_directories(impctl_yaml PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(impctl_yaml PUBLIC impctl::core PRIVATE impctl::robot_files yaml-cpp impctl_warnings)
+target_link_libraries(impctl_yaml PUBLIC impctl::core Threads::Threads PRIVATE impctl::robot_files yaml-cpp impctl_warnings)

@@ -7,5 +7,8 @@ add_executable(impctl
   simulate_command.cpp
   robot_command.cpp
   output.cpp
+  plants.cpp
+  run_control.cpp
+  sweep_command.cpp
 )
-target_link_libraries(impctl PRIVATE impctl::core impctl::yaml impctl::json impctl::robot_files CLI11::CLI11 impctl_warnings)
+target_link_libraries(impctl PRIVATE impctl::core impctl::yaml impctl::json impctl::robot_files impctl::mujoco CLI11::CLI11 impctl_warnings)

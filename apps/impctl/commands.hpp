@@ -40,6 +40,7 @@ struct SimulateOptions {
   bool json = false;
   bool print_config = false;
   bool list_keys = false;
+  std::string plant = "builtin";   ///< builtin or mujoco
 };
 
 int run_simulate(const SimulateOptions& options);
@@ -61,5 +62,21 @@ struct RobotOptions {
 };
 
 int run_robot(const RobotOptions& options);
+
+}  // namespace impctl::app
+
+namespace impctl::app {
+
+struct SweepOptions {
+  std::string scenario_path;
+  std::vector<std::string> grid;   ///< KEY=START:STOP:COUNT, each an axis
+  std::vector<std::string> sets;
+  std::string controller = "all";
+  std::string csv_path;
+  int jobs = 0;                    ///< 0: every core
+  std::string plant = "builtin";
+};
+
+int run_sweep_command(const SweepOptions& options);
 
 }  // namespace impctl::app

@@ -55,6 +55,22 @@ int main(int argc, char** argv) {
                   "ref_x,ref_y,in_contact (docs/simulation.md)");
   sim->add_flag("--json", simulate.json, "Print the metrics as JSON (schema impctl.simulate/1)");
   sim->add_flag("--print-config", simulate.print_config, "Print the resolved scenario as YAML and exit");
+  sim->add_option("--plant", simulate.plant,
+                  "builtin (RK4, default) or mujoco (MuJoCo 2.2.2's split step, a wall of stated stiffness; "
+                  "docs/plants.md)");
+
+  SweepOptions sweep;
+  CLI::App* sw = app.add_subcommand("sweep", "A contact scenario over a grid of its keys, every method, on a thread "
+                                             "pool, into a CSV that the same command resumes (docs/sweeps.md)");
+  sw->add_option("scenario", sweep.scenario_path, "Scenario YAML (configs/paper-2d-*.yaml, configs/panda-wall*.yaml)");
+  sw->add_option("--grid", sweep.grid,
+                 "An axis of the grid, KEY=START:STOP:COUNT (repeatable; any numeric scenario key), e.g. "
+                 "--grid controller_model.end_mass=2:6:50 --grid wall.stiffness=5e4:2e5:50");
+  sw->add_option("--set", sweep.sets, "Override one scenario value for every point, KEY=VALUE (repeatable)");
+  sw->add_option("--controller", sweep.controller, "db, pb, im or all (default: all)");
+  sw->add_option("--csv", sweep.csv_path, "The rows' file (required); a rerun of the same command resumes it");
+  sw->add_option("--jobs", sweep.jobs, "Threads (default: every core)");
+  sw->add_option("--plant", sweep.plant, "builtin (default) or mujoco");
 
   PaperOptions paper;
   CLI::App* p = app.add_subcommand("paper", "The paper's printed 1-D numbers (Eqs. 11-15, 24, Table 1) beside impctl's");
@@ -78,8 +94,10 @@ int main(int argc, char** argv) {
 
   // an unknown command gets a message that names it (CLI11 would only say one is required)
   if (argc > 1 && argv[1][0] != '-' && std::string(argv[1]) != "analyze" && std::string(argv[1]) != "paper" &&
-      std::string(argv[1]) != "simulate" && std::string(argv[1]) != "parameters" && std::string(argv[1]) != "robot") {
-    std::cerr << "impctl: error: unknown command '" << argv[1] << "': expected analyze, simulate, paper, robot or parameters\n";
+      std::string(argv[1]) != "simulate" && std::string(argv[1]) != "parameters" && std::string(argv[1]) != "robot" &&
+      std::string(argv[1]) != "sweep") {
+    std::cerr << "impctl: error: unknown command '" << argv[1]
+              << "': expected analyze, simulate, sweep, paper, robot or parameters\n";
     return kExitBadInput;
   }
   try {
@@ -100,6 +118,7 @@ int main(int argc, char** argv) {
     if (a->parsed()) return run_analyze(analyze);
     if (p->parsed()) return run_paper(paper);
     if (sim->parsed()) return run_simulate(simulate);
+    if (sw->parsed()) return run_sweep_command(sweep);
     if (r->parsed()) return run_robot(robot);
     if (params->parsed()) {
       std::cout << impctl::yaml::parameters_markdown();

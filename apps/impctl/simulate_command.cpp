@@ -6,7 +6,15 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdio>
+#include <fstream>
+
 #include "commands.hpp"
+#include "plants.hpp"
+#include "run_control.hpp"
 #include "impctl/json/scene_json.hpp"
 #include "impctl/version.hpp"
 #include "impctl/yaml/robot_scenario_config.hpp"
@@ -39,28 +47,91 @@ std::string csv_header(const std::vector<std::string>& joints, const std::vector
   return h + ",holding,fault\n";
 }
 
-// the rows in csv_header's order; the vectors' sizes are the arm's and the task's
-void csv_rows(std::ostringstream& os, Method m, const SimulationResult& r) {
+// one row in csv_header's order; the vectors' sizes are the arm's and the task's
+void csv_row(std::ostream& os, Method m, const SimulationSample& s) {
   const auto n = [](double v) { return format_number(v); };
   const auto each = [&](const auto& v) {
     for (Eigen::Index i = 0; i < v.size(); ++i) os << "," << n(v(i));
   };
-  for (const auto& s : r.samples) {
-    os << method_name(m) << "," << n(s.t);
-    each(s.q);
-    each(s.qdot);
-    each(s.x);
-    each(s.xdot);
-    each(s.x_model);
-    each(s.x0);
-    each(s.force);
-    each(s.tau);
-    each(s.reference);
-    os << "," << (s.in_contact ? 1 : 0);
-    each(s.force_measured);
-    os << "," << (s.guard.holding ? 1 : 0) << "," << fault_name(s.guard.fault) << "\n";
-  }
+  os << method_name(m) << "," << n(s.t);
+  each(s.q);
+  each(s.qdot);
+  each(s.x);
+  each(s.xdot);
+  each(s.x_model);
+  each(s.x0);
+  each(s.force);
+  each(s.tau);
+  each(s.reference);
+  os << "," << (s.in_contact ? 1 : 0);
+  each(s.force_measured);
+  os << "," << (s.guard.holding ? 1 : 0) << "," << fault_name(s.guard.fault) << "\n";
 }
+
+// The time series written as the runs go (constant memory), into a temporary file beside the
+// requested one that is renamed over it only when every run is complete and every byte written.
+class CsvSeries final : public SampleObserver {
+ public:
+  CsvSeries(std::string path, const std::string& header) : path_(std::move(path)) {
+    if (path_.empty()) return;
+    temp_ = path_ + ".part-" + std::to_string(::getpid());
+    out_.open(temp_, std::ios::binary | std::ios::trunc);
+    out_ << header;
+  }
+  ~CsvSeries() override {
+    if (!temp_.empty() && !committed_) std::remove(temp_.c_str());
+  }
+  CsvSeries(const CsvSeries&) = delete;
+  CsvSeries& operator=(const CsvSeries&) = delete;
+  SampleObserver* observer() { return path_.empty() ? nullptr : this; }
+  void set_method(Method m) { method_ = m; }
+  void on_sample(const SimulationSample& sample) override { csv_row(out_, method_, sample); }
+  /// "" or why the file could not be written
+  std::string commit() {
+    if (path_.empty()) return "";
+    out_.flush();
+    const bool ok = out_.good();
+    out_.close();
+    if (!ok || out_.fail()) return "could not be written (" + temp_ + ": disk full or not writable)";
+    if (std::rename(temp_.c_str(), path_.c_str()) != 0) return "could not be written (renaming " + temp_ + " failed)";
+    committed_ = true;
+    return "";
+  }
+
+ private:
+  std::string path_, temp_;
+  std::ofstream out_;
+  Method method_ = Method::kDynamicsBased;
+  bool committed_ = false;
+};
+
+// The runs of one command: streamed (no samples kept), shown by a progress bar beyond 2 s, and
+// stopped by Ctrl-C; false when interrupted (the message printed, nothing written).
+template <typename RunOne>
+bool run_methods(const std::vector<Method>& methods, double steps_per_run, CsvSeries& csv, RunOne run_one,
+                 std::vector<std::pair<Method, SimulationResult>>& runs) {
+  std::atomic<std::int64_t> steps{0};
+  RunOptions options;
+  options.keep_samples = false;
+  options.observer = csv.observer();
+  options.stop = &stop_requested();
+  options.plant_steps_done = &steps;
+  const ProgressBar bar("simulate", steps_per_run * static_cast<double>(methods.size()),
+                        [&] { return static_cast<double>(steps.load()); });
+  for (Method m : methods) {
+    csv.set_method(m);
+    SimulationResult r = run_one(m, options);
+    if (r.stopped) {
+      std::cerr << "impctl: interrupted: " << method_name(m) << " " << r.metrics.status << "; "
+                << runs.size() << " of " << methods.size() << " runs were complete; nothing was written\n";
+      return false;
+    }
+    runs.emplace_back(m, std::move(r));
+  }
+  return true;
+}
+
+int interrupted_status() { return 128 + (stop_signal() != 0 ? stop_signal() : 2); }
 
 // the planar run's scene names the joints and the axes
 std::string csv_header(const nlohmann::json& scene) {
@@ -89,25 +160,24 @@ int run_simulate_robot(const SimulateOptions& o, const std::string& text, const 
     std::cout << yaml::to_yaml(s);
     return kExitOk;
   }
+  ParamErrors errors;
+  std::unique_ptr<Plant> plant;
+  if (o.plant == "mujoco" && !(plant = make_mujoco_plant(nullptr, &s, errors))) return report_errors(errors);
+  std::vector<std::string> joints, axes;
+  for (const auto& j : s.robot_model->joints()) joints.push_back(j.name);
+  for (int i = 0; i < s.axes.size(); ++i) axes.emplace_back(task_axis_name(s.axes.axis(i)));
+  CsvSeries csv(o.csv_path, csv_header(joints, axes));
   std::vector<std::pair<Method, SimulationResult>> runs;
-  for (Method m : methods) runs.emplace_back(m, run_robot_scenario(s, m));
-  if (!o.csv_path.empty()) {
-    std::vector<std::string> joints, axes;
-    for (const auto& j : s.robot_model->joints()) joints.push_back(j.name);
-    for (int i = 0; i < s.axes.size(); ++i) axes.emplace_back(task_axis_name(s.axes.axis(i)));
-    std::ostringstream csv;
-    csv << csv_header(joints, axes);
-    for (const auto& [m, r] : runs) csv_rows(csv, m, r);
-    if (const std::string why = write_file_atomically(o.csv_path, csv.str()); !why.empty()) {
-      return report_errors({{"--csv", "'" + o.csv_path + "'", why}});
-    }
-  }
+  const auto one = [&](Method m, const RunOptions& options) { return run_robot_scenario(s, m, options, plant.get()); };
+  if (!run_methods(methods, s.simulation.plant_steps(), csv, one, runs)) return interrupted_status();
+  if (const std::string why = csv.commit(); !why.empty()) return report_errors({{"--csv", "'" + o.csv_path + "'", why}});
   if (o.json) {
     nlohmann::json out_runs = nlohmann::json::array();
     for (const auto& [m, r] : runs) {
       out_runs.push_back({{"method", std::string(method_name(m))},
                           {"key", std::string(method_key(m))},
-                          {"samples", r.samples.size()},
+                          {"samples", r.sample_count},
+                          {"plant", o.plant},
                           {"metrics", to_json(r.metrics)}});
     }
     std::cout << nlohmann::json{{"impctl", version_json()},
@@ -125,7 +195,9 @@ int run_simulate_robot(const SimulateOptions& o, const std::string& text, const 
      << " (" << s.robot_model->joint_count() << " joints), task " << s.axes.to_string() << "\n";
   os << "scenario: " << o.scenario_path << "   wall K_e = " << format_number(s.wall.stiffness) << " N/m   tool "
      << format_number(s.tool.mass) << " kg (controllers believe " << format_number(s.controller_tool.mass)
-     << " kg)   dt = " << format_number(s.simulation.control_period) << " s\n\n";
+     << " kg)   dt = " << format_number(s.simulation.control_period) << " s\n";
+  if (plant) os << "plant: " << plant->description() << "\n";
+  os << "\n";
   os << "method  rms err [mm]  peak err [mm]  rms rot [mrad] losses  peak F [N] steady F [N] status\n";
   if (!runs.empty()) {
     const RunMetrics& first = runs.front().second.metrics;
@@ -189,6 +261,7 @@ int run_simulate(const SimulateOptions& o) {
   } else {
     errors.push_back({"--controller", "'" + o.controller + "'", "must be one of db, pb, im, all"});
   }
+  if (!plant_engine_known(o.plant)) errors.push_back({"--plant", "'" + o.plant + "'", "must be builtin or mujoco"});
   if (errors.empty()) {
     // a file that gives task.axes is a contact task for any arm
     ParamErrors read_errors;
@@ -206,24 +279,21 @@ int run_simulate(const SimulateOptions& o) {
     return kExitOk;
   }
 
+  std::unique_ptr<Plant> plant;
+  if (o.plant == "mujoco" && !(plant = make_mujoco_plant(&s, nullptr, errors))) return report_errors(errors);
+  CsvSeries csv(o.csv_path, csv_header(scene_json(s)));
   std::vector<std::pair<Method, SimulationResult>> runs;
-  for (Method m : methods) runs.emplace_back(m, run_planar(s, m));
-
-  if (!o.csv_path.empty()) {
-    std::ostringstream csv;
-    csv << csv_header(scene_json(s));
-    for (const auto& [m, r] : runs) csv_rows(csv, m, r);
-    if (const std::string why = write_file_atomically(o.csv_path, csv.str()); !why.empty()) {
-      return report_errors({{"--csv", "'" + o.csv_path + "'", why}});
-    }
-  }
+  const auto one = [&](Method m, const RunOptions& options) { return run_planar(s, m, options, plant.get()); };
+  if (!run_methods(methods, s.simulation.plant_steps(), csv, one, runs)) return interrupted_status();
+  if (const std::string why = csv.commit(); !why.empty()) return report_errors({{"--csv", "'" + o.csv_path + "'", why}});
 
   if (o.json) {
     nlohmann::json out_runs = nlohmann::json::array();
     for (std::size_t i = 0; i < runs.size(); ++i) {
       out_runs.push_back({{"method", std::string(method_name(runs[i].first))},
                           {"key", std::string(method_key(runs[i].first))},
-                          {"samples", runs[i].second.samples.size()},
+                          {"samples", runs[i].second.sample_count},
+                          {"plant", o.plant},
                           {"metrics", to_json(runs[i].second.metrics)}});
     }
     std::cout << nlohmann::json{{"impctl", version_json()},
@@ -247,7 +317,9 @@ int run_simulate(const SimulateOptions& o) {
   os << "scenario: " << o.scenario_path << "   wall K_e = " << format_number(s.wall.stiffness) << " N/m   " << label
      << arm(s.robot, s.robot_file) << " (controllers believe " << arm(s.controller_model, s.controller_file)
      << ")   dt = " << format_number(s.simulation.control_period) << " s   delay " << s.simulation.computation_delay
-     << "\n\n";
+     << "\n";
+  if (plant) os << "plant: " << plant->description() << "\n";
+  os << "\n";
   os << "method  rms err [mm]  peak err [mm]  losses   time out [s] peak F [N] steady F [N] status\n";
   if (!runs.empty()) {
     const RunMetrics& first = runs.front().second.metrics;

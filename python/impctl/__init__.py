@@ -229,4 +229,7 @@ def robot(model: str, tip: str = None, site: str = None, base: str = None, at=No
 
 
 __all__ = ["ConfigError", "SimulationResult", "analyze", "closed_loop", "paper", "robot", "scenario_yaml", "scene", "simulate",
-           "sweep", "__version__", "git_commit"]
+           "sweep", "sweep_scenarios", "SweepTable", "__version__", "git_commit"]
+
+
+from .sweeps import SweepTable, sweep_scenarios  # noqa: E402  (after _sets, which it uses)

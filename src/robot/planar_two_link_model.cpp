@@ -26,25 +26,48 @@ PlanarTwoLinkModel::PlanarTwoLinkModel(const PlanarTwoLinkParams& params)
                  Eigen::Vector3d(params.gravity.x(), params.gravity.y(), 0.0), "analytic planar two-link (Eq. 25)"),
       arm_(params) {}
 
-void PlanarTwoLinkModel::do_compute_kinematics(RobotData& d) const noexcept {
-  const Eigen::Vector2d q = d.q.head<2>();
-  const Eigen::Vector2d x = arm_.forward_kinematics(q);
+// The closed forms of PlanarTwoLink (planar_two_link.cpp), with the sines and cosines of q1 and
+// q1 + q2 taken once per call for the pose, J and Jdot qdot (the same expressions, so the same
+// numbers bit for bit; a third of the trigonometric calls).
+namespace {
+struct Angles {
+  explicit Angles(const JointVector& q)
+      : s1(std::sin(q(0))), c1(std::cos(q(0))), s12(std::sin(q(0) + q(1))), c12(std::cos(q(0) + q(1))) {}
+  double s1, c1, s12, c12;
+};
+
+void kinematics(const PlanarTwoLinkParams& p, const Angles& a, RobotData& d) {
+  const double l1 = p.link1_length, l2 = p.link2_length;
   d.X_WE.setIdentity();
-  d.X_WE.translation() << x.x(), x.y(), 0.0;
-  d.X_WE.linear() = Eigen::AngleAxisd(q(0) + q(1), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  // x = l1 [cos q1, sin q1] + l2 [cos(q1+q2), sin(q1+q2)]
+  d.X_WE.translation() << l1 * a.c1 + l2 * a.c12, l1 * a.s1 + l2 * a.s12, 0.0;
+  d.X_WE.linear() << a.c12, -a.s12, 0.0, a.s12, a.c12, 0.0, 0.0, 0.0, 1.0;  // about z by q1 + q2
   // rows vx, vy from the planar Jacobian; vz, wx, wy are 0; wz = q1dot + q2dot
   d.J_WE.setZero();
-  d.J_WE.topRows<2>() = arm_.jacobian(q);
+  d.J_WE(0, 0) = -l1 * a.s1 - l2 * a.s12;
+  d.J_WE(0, 1) = -l2 * a.s12;
+  d.J_WE(1, 0) = l1 * a.c1 + l2 * a.c12;
+  d.J_WE(1, 1) = l2 * a.c12;
   d.J_WE.row(5).setOnes();
+}
+}  // namespace
+
+void PlanarTwoLinkModel::do_compute_kinematics(RobotData& d) const noexcept {
+  kinematics(arm_.params(), Angles(d.q), d);
 }
 
 void PlanarTwoLinkModel::do_compute(RobotData& d) const noexcept {
-  do_compute_kinematics(d);
+  const Angles a(d.q);
+  kinematics(arm_.params(), a, d);
   const Eigen::Vector2d q = d.q.head<2>();
   const Eigen::Vector2d qdot = d.qdot.head<2>();
   d.V_WE = d.J_WE * d.qdot;
   d.Jdot_qdot_WE.setZero();
-  d.Jdot_qdot_WE.head<2>() = arm_.jacobian_dot_qdot(q, qdot);
+  // d/dt J times qdot: the centripetal accelerations of the two links
+  const double l1 = arm_.params().link1_length, l2 = arm_.params().link2_length;
+  const double w1 = qdot(0), w12 = qdot(0) + qdot(1);
+  d.Jdot_qdot_WE(0) = -l1 * a.c1 * w1 * w1 - l2 * a.c12 * w12 * w12;
+  d.Jdot_qdot_WE(1) = -l1 * a.s1 * w1 * w1 - l2 * a.s12 * w12 * w12;
   d.H = arm_.inertia(q);
   d.h = arm_.bias(q, qdot);
 }

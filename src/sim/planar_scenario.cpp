@@ -158,18 +158,20 @@ GuardParams planar_guard_params(const PlanarScenario& s) {
   return g;
 }
 
-SimulationResult run_planar(const PlanarScenario& s, const ImpedanceController& controller) {
-  const std::shared_ptr<const RobotModel> plant = planar_arm(s);
+SimulationResult run_planar(const PlanarScenario& s, const ImpedanceController& controller, const RunOptions& options,
+                            const Plant* plant) {
+  const std::shared_ptr<const RobotModel> arm = planar_arm(s);
   const ContactTaskTrajectory trajectory(s.task);
   const Wall wall(s.wall);
-  const Simulation sim(*plant, PlanarScenario::task_axes(), wall, s.impedance, trajectory, s.sensor, s.simulation,
-                       s.fault);
-  return sim.run(controller, planar_start(s).q);
+  const BuiltinPlant builtin(*arm, s.wall, s.simulation.plant_step);
+  const Simulation sim(plant != nullptr ? *plant : builtin, PlanarScenario::task_axes(), wall, s.impedance, trajectory,
+                       s.sensor, s.simulation, s.fault);
+  return sim.run(controller, planar_start(s).q, options);
 }
 
-SimulationResult run_planar(const PlanarScenario& s, Method method) {
+SimulationResult run_planar(const PlanarScenario& s, Method method, const RunOptions& options, const Plant* plant) {
   const PlanarController c(s, method);
-  return run_planar(s, c.controller());
+  return run_planar(s, c.controller(), options, plant);
 }
 
 }  // namespace impctl

@@ -115,12 +115,14 @@ RobotController::RobotController(const RobotScenario& s, Method method) : parts_
 
 RobotController::~RobotController() = default;
 
-SimulationResult run_robot_scenario(const RobotScenario& s, Method method) {
+SimulationResult run_robot_scenario(const RobotScenario& s, Method method, const RunOptions& options,
+                                    const Plant* plant) {
   const RobotController c(s, method);
-  const std::shared_ptr<const RobotModel> plant = scenario_plant(s);
+  const std::shared_ptr<const RobotModel> arm = scenario_plant(s);
   const WallSlideTrajectory trajectory = scenario_trajectory(s);
   const Wall wall(s.wall);
-  Simulation sim(*plant, s.axes, wall, s.impedance, trajectory, s.sensor, s.simulation);
+  const BuiltinPlant builtin(*arm, s.wall, s.simulation.plant_step);
+  Simulation sim(plant != nullptr ? *plant : builtin, s.axes, wall, s.impedance, trajectory, s.sensor, s.simulation);
   if (s.wrist_sensor) {
     Simulation::WristSensor wrist;  // mounted at E: S = E
     wrist.belief.tool_mass = s.controller_tool.mass;
@@ -130,7 +132,7 @@ SimulationResult run_robot_scenario(const RobotScenario& s, Method method) {
     wrist.offset_S = s.sensor_offset;
     sim.set_wrist_sensor(wrist);
   }
-  return sim.run(c.controller(), s.q_start);
+  return sim.run(c.controller(), s.q_start, options);
 }
 
 }  // namespace impctl

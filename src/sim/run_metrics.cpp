@@ -5,86 +5,120 @@
 
 namespace impctl {
 
-RunMetrics run_metrics(const std::vector<SimulationSample>& samples, double control_period, RunMetrics m,
-                       const TaskAxes* axes) {
-  if (samples.empty()) return m;
-  double sum_sq = 0.0, sum_sq_rotation = 0.0, ik_sum = 0.0;
-  // contact bookkeeping per inside phase (x_0 inside the wall)
-  bool robot_touched = false, model_touched = false;
-  bool prev_robot = false, prev_model = false;
-  std::vector<std::size_t> phase_ends;  // the first sample after each completed inside phase
-  bool sigma_seen = false;
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    const auto& s = samples[i];
-    double e = 0.0;
-    if (axes != nullptr && axes->has_orientation()) {
-      // x (-) x_model: translation [m] and rotation [rad] apart
-      const TaskVector d = axes->difference(s.x, s.x_model);
-      double translation = 0.0, rotation = 0.0;
-      for (int a = 0; a < axes->size(); ++a) (axes->row(a) < 3 ? translation : rotation) += d(a) * d(a);
-      e = std::sqrt(translation);
-      sum_sq_rotation += rotation;
-      m.peak_orientation_error = std::max(m.peak_orientation_error, std::sqrt(rotation));
-    } else {
-      e = (s.x - s.x_model).norm();
-    }
-    sum_sq += e * e;
-    m.peak_impedance_error = std::max(m.peak_impedance_error, e);
-    m.peak_force = std::max(m.peak_force, s.force.norm());
-    m.model_peak_force = std::max(m.model_peak_force, s.force_model.norm());
-    if (!s.x0_inside) {
-      robot_touched = model_touched = false;
-      if (i > 0 && samples[i - 1].x0_inside) phase_ends.push_back(i);
-    } else {
-      if (prev_robot && !s.in_contact && robot_touched) ++m.contact_losses;
-      if (prev_model && !s.model_in_contact && model_touched) ++m.model_contact_losses;
-      robot_touched |= s.in_contact;
-      model_touched |= s.model_in_contact;
-      if (robot_touched && !s.in_contact) m.time_out_of_contact += control_period;
-    }
-    prev_robot = s.in_contact;
-    prev_model = s.model_in_contact;
-    if (s.guard.fault != Fault::kNone && m.fault == "none") {
-      m.fault = fault_name(s.guard.fault);
-      m.fault_at = s.t;
-    }
-    m.held_cycles += s.guard.holding ? 1 : 0;
-    m.near_singular_cycles += s.jacobian.status == JacobianStatus::kNearSingular ? 1 : 0;
-    if (std::isfinite(s.jacobian.sigma_min) && (!sigma_seen || s.jacobian.sigma_min < m.min_jacobian_sigma)) {
-      m.min_jacobian_sigma = s.jacobian.sigma_min;
-      sigma_seen = true;
-    }
-    ik_sum += s.ik_iterations;
-    m.max_ik_iterations = std::max(m.max_ik_iterations, s.ik_iterations);
-    m.ik_failed_cycles += s.ik_status != IkStatus::kOk ? 1 : 0;
-    m.torque_limited_cycles += s.guard.torque_limited != 0 ? 1 : 0;
-    m.rate_limited_cycles += s.guard.rate_limited != 0 ? 1 : 0;
-    m.peak_torque = std::max(m.peak_torque, s.tau.cwiseAbs().maxCoeff());
-    if (i > 0) {
-      const double rate = (s.tau - samples[i - 1].tau).cwiseAbs().maxCoeff() / control_period;
-      m.peak_torque_rate = std::max(m.peak_torque_rate, rate);
+RunMetricsAccumulator::RunMetricsAccumulator(double control_period, const TaskAxes* axes,
+                                             std::vector<InsidePhase> phases)
+    : dt_(control_period), axes_(axes), phases_(std::move(phases)) {}
+
+void RunMetricsAccumulator::add(const SimulationSample& s) {
+  const long i = count_++;
+  RunMetrics& m = m_;
+  double e = 0.0;
+  if (axes_ != nullptr && axes_->has_orientation()) {
+    // x (-) x_model: translation [m] and rotation [rad] apart
+    const TaskVector d = axes_->difference(s.x, s.x_model);
+    double translation = 0.0, rotation = 0.0;
+    for (int a = 0; a < axes_->size(); ++a) (axes_->row(a) < 3 ? translation : rotation) += d(a) * d(a);
+    e = std::sqrt(translation);
+    sum_sq_rotation_ += rotation;
+    m.peak_orientation_error = std::max(m.peak_orientation_error, std::sqrt(rotation));
+  } else {
+    e = (s.x - s.x_model).norm();
+  }
+  sum_sq_ += e * e;
+  m.peak_impedance_error = std::max(m.peak_impedance_error, e);
+  m.peak_force = std::max(m.peak_force, s.force.norm());
+  m.model_peak_force = std::max(m.model_peak_force, s.force_model.norm());
+  if (!s.x0_inside) {
+    robot_touched_ = model_touched_ = false;
+  } else {
+    if (prev_robot_ && !s.in_contact && robot_touched_) ++m.contact_losses;
+    if (prev_model_ && !s.model_in_contact && model_touched_) ++m.model_contact_losses;
+    robot_touched_ |= s.in_contact;
+    model_touched_ |= s.model_in_contact;
+    if (robot_touched_ && !s.in_contact) m.time_out_of_contact += dt_;
+  }
+  prev_robot_ = s.in_contact;
+  prev_model_ = s.model_in_contact;
+  if (s.guard.fault != Fault::kNone && m.fault == "none") {
+    m.fault = fault_name(s.guard.fault);
+    m.fault_at = s.t;
+  }
+  m.held_cycles += s.guard.holding ? 1 : 0;
+  m.near_singular_cycles += s.jacobian.status == JacobianStatus::kNearSingular ? 1 : 0;
+  if (std::isfinite(s.jacobian.sigma_min) && (!sigma_seen_ || s.jacobian.sigma_min < m.min_jacobian_sigma)) {
+    m.min_jacobian_sigma = s.jacobian.sigma_min;
+    sigma_seen_ = true;
+  }
+  ik_sum_ += s.ik_iterations;
+  m.max_ik_iterations = std::max(m.max_ik_iterations, s.ik_iterations);
+  m.ik_failed_cycles += s.ik_status != IkStatus::kOk ? 1 : 0;
+  m.torque_limited_cycles += s.guard.torque_limited != 0 ? 1 : 0;
+  m.rate_limited_cycles += s.guard.rate_limited != 0 ? 1 : 0;
+  m.peak_torque = std::max(m.peak_torque, s.tau.cwiseAbs().maxCoeff());
+  if (i > 0) {
+    const double rate = (s.tau - prev_tau_).cwiseAbs().maxCoeff() / dt_;
+    m.peak_torque_rate = std::max(m.peak_torque_rate, rate);
+  }
+  prev_tau_ = s.tau;
+  // the steady force: the last floor(n/4) samples of each phase, counted when the phase completes
+  if (phase_ < phases_.size()) {
+    const InsidePhase& p = phases_[phase_];
+    if (i == p.end) {
+      if (pending_) {
+        force_sum_ = pending_force_;
+        model_sum_ = pending_model_;
+        force_count_ = pending_count_;
+      }
+      pending_ = false;
+      ++phase_;
+    } else if (i >= p.end - (p.end - p.begin) / 4 && i < p.end) {
+      if (!pending_) {
+        pending_force_ = force_sum_;
+        pending_model_ = model_sum_;
+        pending_count_ = force_count_;
+        pending_ = true;
+      }
+      pending_force_ += s.force.norm();
+      pending_model_ += s.force_model.norm();
+      ++pending_count_;
     }
   }
-  m.rms_impedance_error = std::sqrt(sum_sq / static_cast<double>(samples.size()));
-  m.rms_orientation_error = std::sqrt(sum_sq_rotation / static_cast<double>(samples.size()));
-  m.mean_ik_iterations = ik_sum / static_cast<double>(samples.size());
-  // steady force: the last quarter of each completed inside phase
-  double force_sum = 0.0, model_sum = 0.0;
-  int count = 0;
-  for (std::size_t end : phase_ends) {
-    std::size_t start = end;
-    while (start > 0 && samples[start - 1].x0_inside) --start;
-    for (std::size_t i = end - (end - start) / 4; i < end; ++i) {
-      force_sum += samples[i].force.norm();
-      model_sum += samples[i].force_model.norm();
-      ++count;
-    }
-  }
-  if (count > 0) {
-    m.steady_force = force_sum / count;
-    m.model_steady_force = model_sum / count;
+}
+
+RunMetrics RunMetricsAccumulator::finish(RunMetrics known) const {
+  if (count_ == 0) return known;
+  RunMetrics m = m_;
+  m.diverged = known.diverged;
+  m.diverged_at = known.diverged_at;
+  m.status = known.status;
+  const double n = static_cast<double>(count_);
+  m.rms_impedance_error = std::sqrt(sum_sq_ / n);
+  m.rms_orientation_error = std::sqrt(sum_sq_rotation_ / n);
+  m.mean_ik_iterations = ik_sum_ / n;
+  if (force_count_ > 0) {
+    m.steady_force = force_sum_ / static_cast<double>(force_count_);
+    m.model_steady_force = model_sum_ / static_cast<double>(force_count_);
   }
   return m;
+}
+
+std::vector<InsidePhase> inside_phases(const std::vector<SimulationSample>& samples) {
+  std::vector<InsidePhase> phases;
+  for (std::size_t i = 1; i < samples.size(); ++i) {
+    if (!samples[i].x0_inside && samples[i - 1].x0_inside) {
+      long begin = static_cast<long>(i);
+      while (begin > 0 && samples[static_cast<std::size_t>(begin) - 1].x0_inside) --begin;
+      phases.push_back({begin, static_cast<long>(i)});
+    }
+  }
+  return phases;
+}
+
+RunMetrics run_metrics(const std::vector<SimulationSample>& samples, double control_period, RunMetrics m,
+                       const TaskAxes* axes) {
+  RunMetricsAccumulator acc(control_period, axes, inside_phases(samples));
+  for (const auto& s : samples) acc.add(s);
+  return acc.finish(m);
 }
 
 }  // namespace impctl

@@ -9,16 +9,28 @@ namespace impctl {
 Simulation::Simulation(const RobotModel& plant, const TaskAxes& axes, const Wall& wall, const ImpedanceParams& impedance,
                        const VirtualTrajectory& trajectory, const ForceSensorParams& sensor, const SimulationSettings& s,
                        const SensorFaultParams& fault)
+    : own_plant_(std::make_unique<BuiltinPlant>(plant, wall.params(), s.plant_step)), plant_(*own_plant_), axes_(axes),
+      wall_(wall), impedance_(impedance, s.plant_step, IntegrationScheme::kExact, axes), trajectory_(trajectory),
+      sensor_(sensor), s_(s), fault_(fault) {
+  check_task_sizes(axes_, {{"the impedance", impedance.size()}, {"the virtual trajectory", trajectory.size()}});
+}
+
+Simulation::Simulation(const Plant& plant, const TaskAxes& axes, const Wall& wall, const ImpedanceParams& impedance,
+                       const VirtualTrajectory& trajectory, const ForceSensorParams& sensor, const SimulationSettings& s,
+                       const SensorFaultParams& fault)
     : plant_(plant), axes_(axes), wall_(wall), impedance_(impedance, s.plant_step, IntegrationScheme::kExact, axes),
       trajectory_(trajectory), sensor_(sensor), s_(s), fault_(fault) {
   check_task_sizes(axes_, {{"the impedance", impedance.size()}, {"the virtual trajectory", trajectory.size()}});
+  if (std::abs(plant.step() - s.plant_step) > 1e-12 * s.plant_step) {
+    throw std::invalid_argument("Simulation: the plant's step " + format_number(plant.step()) +
+                                " s is not simulation.plant_step = " + format_number(s.plant_step) + " s");
+  }
 }
 
 // One run's state and the physics that acts on it; everything a run changes is here, so that
 // Simulation::run is const.
 struct Simulation::Run {
   const Simulation& sim;
-  RobotData plant;            // the plant's terms at the state last computed
   Eigen::Vector3d p_rest_WE;  // the end effector's start position: the reference's other coordinates
 
   TaskVector external(double t) const {
@@ -35,36 +47,6 @@ struct Simulation::Run {
     SpatialVector w = SpatialVector::Zero();
     for (int i = 0; i < sim.axes_.size(); ++i) w(sim.axes_.row(i)) = f(i);
     return w;
-  }
-
-  // F_int_W = [force; moment] at E, at the state in `plant` and time t [N, N m]: the wall's
-  // (a force at E's origin: no moment there), plus the force profile's
-  SpatialVector contact_wrench_W(double t) const {
-    const Eigen::Vector3d v_WE = plant.V_WE.head<3>();
-    SpatialVector w = spatial(external(t));
-    w.head<3>() += sim.wall_.force(plant.X_WE.translation(), v_WE);
-    return w;
-  }
-
-  // qddot = H^-1 [tau - h - J_WE^T F_int_W(p, v, t)]          (Eq. 1, F_int on the environment)
-  JointVector forward_dynamics(const JointVector& q, const JointVector& qdot, const JointVector& tau, double t) {
-    sim.plant_.compute(q, qdot, plant);
-    const SpatialVector f = contact_wrench_W(t);
-    return plant.H.ldlt().solve(tau - plant.h - plant.J_WE.transpose() * f);
-  }
-
-  // one RK4 step of the true robot, torque and external force held
-  void rk4_plant(JointVector& q, JointVector& qdot, const JointVector& tau, double t) {
-    const double h = sim.s_.plant_step;
-    const JointVector a1 = forward_dynamics(q, qdot, tau, t);
-    const JointVector q2 = q + 0.5 * h * qdot, v2 = qdot + 0.5 * h * a1;
-    const JointVector a2 = forward_dynamics(q2, v2, tau, t);
-    const JointVector q3 = q + 0.5 * h * v2, v3 = qdot + 0.5 * h * a2;
-    const JointVector a3 = forward_dynamics(q3, v3, tau, t);
-    const JointVector q4 = q + h * v3, v4 = qdot + h * a3;
-    const JointVector a4 = forward_dynamics(q4, v4, tau, t);
-    q += h / 6.0 * (qdot + 2.0 * v2 + 2.0 * v3 + v4);
-    qdot += h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
   }
 
   // the wall's force on the reference, in task coordinates
@@ -124,71 +106,110 @@ struct Simulation::Run {
   }
 };
 
-SimulationResult Simulation::run(const ImpedanceController& controller, const JointVector& q_start) const {
+SimulationResult Simulation::run(const ImpedanceController& controller, const JointVector& q_start,
+                                 const RunOptions& options) const {
   if (controller.joint_count() != plant_.joint_count() || !(controller.task_axes() == axes_)) {
     throw std::invalid_argument("Simulation::run: a controller of " + std::to_string(controller.joint_count()) +
                                 " joints on task " + controller.task_axes().to_string() + " for a plant of " +
                                 std::to_string(plant_.joint_count()) + " joints on task " + axes_.to_string());
   }
   // the bounds of SimulationSettings, for a caller that did not validate
-  if (const ParamErrors e = s_.validate(); !e.empty()) {
-    throw std::invalid_argument("Simulation::run: " + e.front().message());
-  }
+  ParamErrors bounds = s_.validate();
+  if (bounds.empty() && options.keep_samples) bounds = s_.validate_memory();
+  if (!bounds.empty()) throw std::invalid_argument("Simulation::run: " + bounds.front().message());
   SimulationResult result;
+  RunMetrics known;  // what the run itself finds out (divergence, a stop)
   const int substeps = static_cast<int>(std::lround(s_.control_period / s_.plant_step));
   const int samples = static_cast<int>(std::floor(s_.duration / s_.control_period + 1e-9)) + 1;
-  result.samples.reserve(static_cast<std::size_t>(samples));
+  if (options.keep_samples) result.samples.reserve(static_cast<std::size_t>(samples));
 
-  Run r{*this, plant_.make_data(), Eigen::Vector3d::Zero()};
+  Run r{*this, Eigen::Vector3d::Zero()};
+  const int n = plant_.joint_count();
+  const std::unique_ptr<PlantData> plant_data = plant_.make_data();
+  PlantState state(n);
   ControllerData data = controller.make_data();
   ForceSensor sensor(sensor_, s_.control_period);
-  // the wrist sensor's reading of the true wrench and tool, and the controller's compensation
+  const Eigen::Vector3d g_W = plant_.gravity_W();
+  // the wrist sensor's reading: the plant's own (MuJoCo's sensors: the tool's load on the flange,
+  // whose opposite is what a massless tool would pass on), or the true tool's and the contact's
+  // at rest; then the controller's compensation with the tool it believes in
   std::optional<ForceTorqueSensor> wrist;
   const auto wrist_reading = [&](const SpatialVector& wrench_W) {
-    return ForceTorqueSensor::reading_S(wrist_->belief, wrist_->tool_mass, wrist_->tool_com_S, wrench_W,
-                                        r.plant.X_WE, plant_.gravity_W(), wrist_->offset_S);
+    if (state.has_wrist_load) {
+      return ForceTorqueSensor::reading_S(wrist_->belief, 0.0, Eigen::Vector3d::Zero(),
+                                          SpatialVector(-state.wrist_load_W), state.X_WE, g_W, wrist_->offset_S);
+    }
+    return ForceTorqueSensor::reading_S(wrist_->belief, wrist_->tool_mass, wrist_->tool_com_S, wrench_W, state.X_WE,
+                                        g_W, wrist_->offset_S);
   };
   const auto measured_wrench = [&](const SpatialVector& wrench_W) {
-    return wrist ? TaskVector(axes_.select(wrist->contact_wrench_W(wrist_reading(wrench_W), r.plant.X_WE,
-                                                                   plant_.gravity_W())))
+    return wrist ? TaskVector(axes_.select(wrist->contact_wrench_W(wrist_reading(wrench_W), state.X_WE, g_W)))
                  : TaskVector(axes_.select(wrench_W));
   };
-  const int n = plant_.joint_count();
-  JointVector q = q_start, qdot = JointVector::Zero(n);
-  plant_.compute(q, qdot, r.plant);
-  r.p_rest_WE = r.plant.X_WE.translation();
-  TaskVector xm = axes_.coordinates(r.plant.X_WE), xdm = TaskVector::Zero(axes_.size());  // the ideal reference
+  // F_int_W at time t: the plant's surfaces, plus the force profile's
+  const auto contact_wrench_W = [&](double t) { return SpatialVector(r.spatial(r.external(t)) + state.contact_W); };
+  plant_.reset(q_start, JointVector::Zero(n), *plant_data);
+  plant_.sense(*plant_data, state);
+  r.p_rest_WE = state.X_WE.translation();
+  TaskVector xm = axes_.coordinates(state.X_WE), xdm = TaskVector::Zero(axes_.size());  // the ideal reference
   std::vector<JointVector> pending(static_cast<std::size_t>(s_.computation_delay) + 1,
-                                   r.plant.h);  // torque queue; starts holding gravity
+                                   state.bias);  // torque queue; starts holding gravity
+
+  // x_0 depends on time alone: its inside phases are known before the run (the steady force's windows)
+  std::vector<InsidePhase> phases;
+  {
+    TaskVector x0, xd0;
+    bool inside_before = false;
+    long begin = 0;
+    for (int k = 0; k < samples; ++k) {
+      trajectory_.sample(k * s_.control_period, x0, xd0);
+      const bool inside = wall_.in_contact(r.in_world(x0, r.p_rest_WE));
+      if (inside && !inside_before) begin = k;
+      if (!inside && inside_before) phases.push_back({begin, k});
+      inside_before = inside;
+    }
+  }
+  RunMetricsAccumulator metrics(s_.control_period, &axes_, std::move(phases));
 
   ControllerInput in = controller.make_input();
   ControllerOutput out = controller.make_output();
   ControllerInput frozen = in;  // the measurement at the fault's onset
   bool fault_started = false;
-  in.q = q;
-  in.qdot = qdot;
+  in.q = state.q;
+  in.qdot = state.qdot;
   if (wrist_) {  // tared at the start: at rest (and out of contact, or the contact is taken for offset)
     wrist.emplace(wrist_->belief);
-    wrist->tare(wrist_reading(r.contact_wrench_W(0.0)), r.plant.X_WE, plant_.gravity_W());
+    wrist->tare(wrist_reading(contact_wrench_W(0.0)), state.X_WE, g_W);
   }
-  in.F_int_W = sensor.measure(measured_wrench(r.contact_wrench_W(0.0)));
+  in.F_int_W = sensor.measure(measured_wrench(contact_wrench_W(0.0)));
   in.tau_measured = pending.front();  // the plant holds its weight at the start: a bumpless activation
   controller.reset(in, data);
 
+  SimulationSample sample;
+  const auto keep = [&] {
+    metrics.add(sample);
+    if (options.observer != nullptr) options.observer->on_sample(sample);
+    if (options.keep_samples) result.samples.push_back(sample);
+  };
   for (int k = 0; k < samples; ++k) {
     const double t = k * s_.control_period;
-    // sample: measure and compute
-    plant_.compute(q, qdot, r.plant);
-    SimulationSample sample;
+    if (options.stop != nullptr && options.stop->load(std::memory_order_relaxed)) {
+      result.stopped = true;
+      known.status = "stopped at t = " + format_number(t) + " s";
+      break;
+    }
+    // sample: measure (the first half of the plant's step) and compute
+    if (k > 0) plant_.sense(*plant_data, state);
     sample.t = t;
-    sample.q = q;
-    sample.qdot = qdot;
-    sample.x = axes_.coordinates(r.plant.X_WE);
-    sample.xdot = axes_.select(r.plant.V_WE);
-    sample.force = axes_.select(r.contact_wrench_W(t));
-    sample.force_measured = sensor.measure(measured_wrench(r.contact_wrench_W(t)));
-    in.q = q;
-    in.qdot = qdot;
+    sample.q = state.q;
+    sample.qdot = state.qdot;
+    sample.x = axes_.coordinates(state.X_WE);
+    sample.xdot = axes_.select(state.V_WE);
+    const SpatialVector wrench_W = contact_wrench_W(t);
+    sample.force = axes_.select(wrench_W);
+    sample.force_measured = sensor.measure(measured_wrench(wrench_W));
+    in.q = state.q;
+    in.qdot = state.qdot;
     in.F_int_W = sample.force_measured;
     in.t = t;
     in.measurement_age = 0.0;
@@ -211,31 +232,38 @@ SimulationResult Simulation::run(const ImpedanceController& controller, const Jo
     sample.x0 = x0;
     sample.tau = tau;
     sample.reference = out.x_d;
-    sample.q_d = out.has_reference ? out.q_d : JointVector(JointVector::Constant(n, ControllerOutput::kNaN));
+    if (out.has_reference) {
+      sample.q_d = out.q_d;
+    } else {
+      sample.q_d.setConstant(n, ControllerOutput::kNaN);
+    }
     sample.x_model = xm;
     sample.xdot_model = xdm;
     sample.force_model = r.wall_force(xm, xdm) + r.external(t);
-    sample.in_contact = wall_.in_contact(r.plant.X_WE.translation());
+    sample.in_contact = state.in_contact;
     sample.model_in_contact = wall_.in_contact(r.in_world(xm, r.p_rest_WE));
     sample.x0_inside = wall_.in_contact(r.in_world(x0, r.p_rest_WE));
-    const bool finite = q.allFinite() && qdot.allFinite() && tau.allFinite();
+    const bool finite = state.q.allFinite() && state.qdot.allFinite() && tau.allFinite();
     if (!finite || !(sample.xdot.norm() < s_.divergence_speed)) {
-      result.metrics.diverged = true;
-      result.metrics.diverged_at = t;
-      result.metrics.status = finite ? "diverged: end-effector speed above simulation.divergence_speed"
-                                     : "diverged: non-finite state or torque";
-      if (finite) result.samples.push_back(sample);
+      known.diverged = true;
+      known.diverged_at = t;
+      known.status = finite ? "diverged: end-effector speed above simulation.divergence_speed"
+                            : "diverged: non-finite state or torque";
+      if (finite) keep();
       break;
     }
-    result.samples.push_back(sample);
-    // advance the plant and the reference to the next sample, torque held (zero-order hold)
+    keep();
+    // advance the plant and the reference to the next sample, torque held (zero-order hold); the
+    // force profile is held over each plant step
     for (int i = 0; i < substeps; ++i) {
       const double ti = t + i * s_.plant_step;
-      r.rk4_plant(q, qdot, tau, ti);
+      plant_.advance(tau, r.spatial(r.external(ti)), *plant_data);
       r.reference_step(xm, xdm, ti);
     }
+    if (options.plant_steps_done != nullptr) options.plant_steps_done->fetch_add(substeps, std::memory_order_relaxed);
   }
-  result.metrics = run_metrics(result.samples, s_.control_period, result.metrics, &axes_);
+  result.metrics = metrics.finish(known);
+  result.sample_count = metrics.samples();
   return result;
 }
 

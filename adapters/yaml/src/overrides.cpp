@@ -29,12 +29,12 @@ std::optional<Override> parse_override(std::string_view text, std::string_view f
   return Override{std::string(text.substr(0, eq)), std::string(text.substr(eq + 1))};
 }
 
-std::optional<SweepSpec> parse_sweep(std::string_view text, ParamErrors& errors) {
+std::optional<SweepSpec> parse_sweep(std::string_view text, ParamErrors& errors, std::string_view flag) {
   const std::string shown = "'" + std::string(text) + "'";
   const char* expected = "expected NAME=START:STOP:COUNT with finite START, STOP and an integer COUNT in [1, 1000000], e.g. eps_B=-0.8:0.8:161";
   const auto eq = text.find('=');
   if (eq == std::string_view::npos || eq == 0) {
-    errors.push_back({"--sweep", shown, expected});
+    errors.push_back({std::string(flag), shown, expected});
     return std::nullopt;
   }
   SweepSpec spec;
@@ -46,7 +46,7 @@ std::optional<SweepSpec> parse_sweep(std::string_view text, ParamErrors& errors)
       !parse_double(rest.substr(0, c1), spec.start) || !parse_double(rest.substr(c1 + 1, c2 - c1 - 1), spec.stop) ||
       !parse_int(rest.substr(c2 + 1), spec.count) || !std::isfinite(spec.start) || !std::isfinite(spec.stop) ||
       spec.count < 1 || spec.count > 1000000) {
-    errors.push_back({"--sweep", shown, expected});
+    errors.push_back({std::string(flag), shown, expected});
     return std::nullopt;
   }
   if (spec.name == "eps_M" || spec.name == "eps_B" || spec.name == "eps_K") {

@@ -82,6 +82,12 @@ const std::vector<Field>& fields() {
     std::vector<Field> f;
     add_file_fields(f, "robot", &RobotScenario::robot_file, "true arm: ");
     add_file_fields(f, "controller_model", &RobotScenario::controller_file, "controllers' arm (default: robot): ");
+    f.push_back({{"robot.mjcf", "", "the true arm as an MJCF, for --plant mujoco (default: robot.model if it is an MJCF), "
+                  "its path relative to the working directory", false, "path", "an MJCF (.xml) of the same arm"},
+                 [](Ctx& c, const YAML::Node& n) { c.text(n, c.s.mujoco_file.model); }, true});
+    f.push_back({{"robot.mjcf_site", "", "robot.mjcf's end-effector site (default: robot.site, or robot.tip)", false, "name",
+                  "a site of robot.mjcf"},
+                 [](Ctx& c, const YAML::Node& n) { c.text(n, c.s.mujoco_file.site); }, true});
     f.push_back({{"task.axes", "", "the end effector's coordinates under impedance control: x,y,z (translation) or "
                   "x,y,z,rx,ry,rz (the full pose on SE(3))", true, "axes", "translation, or all three rotations with it"},
                  [](Ctx& c, const YAML::Node& n) {
@@ -129,6 +135,10 @@ const std::vector<Field>& fields() {
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.wall.stiffness); }});
     f.push_back({{"wall.damping", "N s/m", "wall damping", false, "number", ">= 0"},
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.wall.damping); }});
+    f.push_back({{"wall.friction", "", "Coulomb friction coefficient mu along the wall (0: none)", false, "number", ">= 0"},
+                 [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.wall.friction); }});
+    f.push_back({{"wall.friction_speed", "m/s", "the friction's regularisation speed v_s (wall.hpp)", false, "number", "> 0"},
+                 [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.wall.friction_speed); }});
     f.push_back({{"sensor.noise_std", "N", "force noise, per task coordinate (seeded)", false, "number", ">= 0"},
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.sensor.noise_std); }});
     f.push_back({{"sensor.cutoff_hz", "Hz", "first-order low-pass of the force (0: none)", false, "number", ">= 0"},
@@ -379,7 +389,10 @@ std::string to_yaml(const RobotScenario& s) {
   const double pitch = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
   const double roll = std::atan2(r(2, 1), r(2, 2)), yaw = std::atan2(r(1, 0), r(0, 0));
   std::ostringstream os;
-  os << file("robot", s.robot_file) << file("controller_model", s.controller_file) << tool("tool", s.tool)
+  os << file("robot", s.robot_file);
+  if (!s.mujoco_file.model.empty()) os << "  mjcf: " << s.mujoco_file.model << "\n";
+  if (!s.mujoco_file.site.empty()) os << "  mjcf_site: " << s.mujoco_file.site << "\n";
+  os << file("controller_model", s.controller_file) << tool("tool", s.tool)
      << tool("controller_tool", s.controller_tool);
   os << "task:\n  axes: " << s.axes.to_string() << "\n  slide_direction: " << list(s.task.slide_direction)
      << "\n  slide_length: " << n(s.task.slide_length) << "\n  depth: " << n(s.task.depth) << "\n  period: "
@@ -389,7 +402,8 @@ std::string to_yaml(const RobotScenario& s) {
      << "\n  stiffness: " << matrix(s.impedance.stiffness) << "\n  compliance_frame: [" << n(roll) << ", " << n(pitch)
      << ", " << n(yaw) << "]\n";
   os << "wall:\n  point: " << list(s.wall.point) << "\n  normal: " << list(s.wall.normal)
-     << "\n  stiffness: " << n(s.wall.stiffness) << "\n  damping: " << n(s.wall.damping) << "\n";
+     << "\n  stiffness: " << n(s.wall.stiffness) << "\n  damping: " << n(s.wall.damping)
+     << "\n  friction: " << n(s.wall.friction) << "\n  friction_speed: " << n(s.wall.friction_speed) << "\n";
   os << "sensor:\n  noise_std: " << n(s.sensor.noise_std) << "\n  cutoff_hz: " << n(s.sensor.cutoff_hz)
      << "\n  wrist: " << (s.wrist_sensor ? "true" : "false") << "\n  offset: " << list(s.sensor_offset) << "\n";
   os << "simulation:\n  duration: " << n(s.simulation.duration) << "\n  plant_step: " << n(s.simulation.plant_step)

@@ -109,6 +109,10 @@ const std::vector<Field>& fields() {
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.wall.stiffness); }});
     f.push_back({{"wall.damping", "N s/m", "wall damping", false, "number", ">= 0"},
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.wall.damping); }});
+    f.push_back({{"wall.friction", "", "Coulomb friction coefficient mu along the wall (0: none)", false, "number", ">= 0"},
+                 [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.wall.friction); }});
+    f.push_back({{"wall.friction_speed", "m/s", "the friction's regularisation speed v_s (wall.hpp)", false, "number", "> 0"},
+                 [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.wall.friction_speed); }});
     f.push_back({{"sensor.noise_std", "N", "force noise, per axis (seeded)", false, "number", ">= 0"},
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.sensor.noise_std); }});
     f.push_back({{"sensor.cutoff_hz", "Hz", "first-order low-pass of the force (0: none)", false, "number", ">= 0"},
@@ -388,7 +392,8 @@ std::string to_yaml(const PlanarScenario& s) {
      << "\n  y_low: " << n(s.task.y_low) << "\n  y_high: " << n(s.task.y_high) << "\n  period: " << n(s.task.period)
      << "\n  start_time: " << n(s.task.start_time) << "\n";
   os << "wall:\n  point: " << list(s.wall.point) << "\n  normal: " << list(s.wall.normal)
-     << "\n  stiffness: " << n(s.wall.stiffness) << "\n  damping: " << n(s.wall.damping) << "\n";
+     << "\n  stiffness: " << n(s.wall.stiffness) << "\n  damping: " << n(s.wall.damping)
+     << "\n  friction: " << n(s.wall.friction) << "\n  friction_speed: " << n(s.wall.friction_speed) << "\n";
   os << "sensor:\n  noise_std: " << n(s.sensor.noise_std) << "\n  cutoff_hz: " << n(s.sensor.cutoff_hz)
      << "\n  delay_samples: " << s.sensor.delay_samples << "\n  seed: " << s.sensor.seed << "\n";
   os << "simulation:\n  duration: " << n(s.simulation.duration) << "\n  plant_step: " << n(s.simulation.plant_step)

@@ -100,12 +100,16 @@ class PlanarController {
 /// The guard's parameters as run: scenario.guard with the simulation's control period.
 GuardParams planar_guard_params(const PlanarScenario& scenario);
 
-/// Runs one method on the scenario. Precondition: validate() is empty.
-SimulationResult run_planar(const PlanarScenario& scenario, Method method);
+/// Runs one method on the scenario. Precondition: validate() is empty. `plant`: the true arm and
+/// wall as a plant of the scenario's plant step (MuJoCo's, adapters/mujoco); null: the built-in
+/// plant on planar_arm(scenario) and the scenario's wall.
+SimulationResult run_planar(const PlanarScenario& scenario, Method method, const RunOptions& options = {},
+                            const Plant* plant = nullptr);
 
 /// Runs any controller on the scenario's arm, wall, task, sensor and fault (a test wraps the
 /// method in its own probes this way). Precondition: validate() is empty.
-SimulationResult run_planar(const PlanarScenario& scenario, const ImpedanceController& controller);
+SimulationResult run_planar(const PlanarScenario& scenario, const ImpedanceController& controller,
+                            const RunOptions& options = {}, const Plant* plant = nullptr);
 
 /// The start configuration: the arm at rest at x_0(0) on scenario.start_elbow, by damped least
 /// squares from q = (0, -1) rad for up, (0, 1) for down, and the sign of q2 checked (up: q2 <= 0).

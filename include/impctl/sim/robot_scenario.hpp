@@ -26,6 +26,8 @@ struct RobotScenario {
   std::shared_ptr<const RobotModel> robot_model;
   std::shared_ptr<const RobotModel> controller_robot_model;
   RobotFileName robot_file, controller_file;
+  /// the true arm as an MJCF for the MuJoCo plant (robot.mjcf, robot.mjcf_site); empty: robot_file's
+  RobotFileName mujoco_file;
   PayloadParams tool;             ///< the true tool on E
   PayloadParams controller_tool;  ///< the tool the controllers believe in
   TaskAxes axes = TaskAxes::translation();
@@ -82,6 +84,9 @@ class RobotController {
 };
 
 /// Runs one method on the scenario (its plant, wall, task and sensor).
-SimulationResult run_robot_scenario(const RobotScenario& s, Method method);
+/// `plant`: the true arm, tool and wall as a plant of the scenario's plant step (MuJoCo's,
+/// adapters/mujoco); null: the built-in plant on scenario_plant(s) and the scenario's wall.
+SimulationResult run_robot_scenario(const RobotScenario& s, Method method, const RunOptions& options = {},
+                                    const Plant* plant = nullptr);
 
 }  // namespace impctl

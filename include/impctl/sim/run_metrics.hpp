@@ -61,6 +61,46 @@ struct RunMetrics {
   int ik_failed_cycles = 0;           ///< samples whose IK status was not ok
 };
 
+/// An inside phase: samples [begin, end) with x_0 inside the wall, `end` the first sample after.
+struct InsidePhase {
+  long begin = 0, end = 0;
+};
+
+/// The metrics computed sample by sample, in constant memory (a run's observer): add() each
+/// sample in order, then finish(). The inside phases must be known beforehand (the simulation
+/// samples x_0 ahead of the run: x_0 depends on time alone), because the steady force is over the
+/// last quarter of each; a phase counts once the sample at its `end` has been added. The numbers
+/// are those of run_metrics() on the same samples, bit for bit (the same sums in the same order).
+class RunMetricsAccumulator {
+ public:
+  RunMetricsAccumulator(double control_period, const TaskAxes* axes, std::vector<InsidePhase> phases);
+  void add(const SimulationSample& s);
+  long samples() const noexcept { return count_; }
+  /// `m` carries what the run knows (diverged, diverged_at, status)
+  RunMetrics finish(RunMetrics m) const;
+
+ private:
+  double dt_;
+  const TaskAxes* axes_;
+  std::vector<InsidePhase> phases_;
+  std::size_t phase_ = 0;  // the phase whose end is next
+  RunMetrics m_;
+  long count_ = 0;
+  double sum_sq_ = 0.0, sum_sq_rotation_ = 0.0, ik_sum_ = 0.0;
+  bool robot_touched_ = false, model_touched_ = false, prev_robot_ = false, prev_model_ = false;
+  bool sigma_seen_ = false;
+  JointVector prev_tau_;
+  // the steady force: committed sums, and the current phase's window being summed
+  double force_sum_ = 0.0, model_sum_ = 0.0;
+  long force_count_ = 0;
+  double pending_force_ = 0.0, pending_model_ = 0.0;
+  long pending_count_ = 0;
+  bool pending_ = false;
+};
+
+/// The inside phases of stored samples (completed ones: followed by a sample outside).
+std::vector<InsidePhase> inside_phases(const std::vector<SimulationSample>& samples);
+
 /// The metrics of `samples`, taken every `control_period` [s]. `m` carries what the run itself
 /// knows (diverged, diverged_at, status); the rest is computed here. `axes`: the task, whose
 /// rotational coordinates are errors on SO(3); nullptr: Euclidean coordinates.

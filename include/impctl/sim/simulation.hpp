@@ -26,8 +26,11 @@
 #include "impctl/robot/robot_model.hpp"
 #include "impctl/robot/task_axes.hpp"
 #include "impctl/sim/force_profile.hpp"
+#include "impctl/sim/builtin_plant.hpp"
 #include "impctl/sim/force_sensor.hpp"
+#include "impctl/sim/plant.hpp"
 #include "impctl/sim/run_metrics.hpp"
+#include "impctl/sim/sample_observer.hpp"
 #include "impctl/sim/sensor_fault.hpp"
 #include "impctl/sim/simulation_sample.hpp"
 #include "impctl/sim/wall.hpp"
@@ -41,12 +44,12 @@ struct SimulationSettings {
   int computation_delay = 0;     ///< the torque computed at sample k is applied from sample k + delay
   double divergence_speed = 100.0;  ///< |xdot| [m/s] beyond which a run counts as diverged
   /// Bounds on one run, checked before it starts (validate(), and Simulation::run): the plant
-  /// steps it will take (duration / plant_step) and the memory its samples will hold
-  /// ((duration / control_period + 1) samples of sizeof(SimulationSample) bytes).
+  /// steps it will take (duration / plant_step) and, for a run that keeps its samples
+  /// (validate_memory()), the memory they hold ((duration / control_period + 1) samples).
   double max_plant_steps = 1e8;   ///< the paper's 4 s at 1e-4 s is 4e4
   double max_memory_mb = 2048.0;  ///< [MB] of samples kept
 
-  /// the bounds' estimates
+  /// the bounds' estimates (a sample's vectors are inline: sizeof is all its memory)
   double plant_steps() const noexcept { return duration / plant_step; }
   double sample_memory_mb() const noexcept {
     return (std::floor(duration / control_period) + 1.0) * static_cast<double>(sizeof(SimulationSample)) / 1e6;
@@ -71,40 +74,57 @@ struct SimulationSettings {
       check.fail(prefix + "computation_delay", std::to_string(computation_delay), "must be an integer in [0, 1000]");
     }
     check.positive(prefix + "divergence_speed", divergence_speed, "m/s");
-    // the work and the memory, estimated before anything runs: the field that sets each is named
-    if (errors.empty()) {
-      const bool memory_ok = sample_memory_mb() <= max_memory_mb;
-      if (!memory_ok) {
-        check.fail(prefix + "duration", format_number(duration),
-                   "keeps " + format_number(std::floor(duration / control_period) + 1.0) + " samples, " +
-                       format_number(std::ceil(sample_memory_mb())) + " MB, beyond " + prefix +
-                       "max_memory_mb = " + format_number(max_memory_mb) + " (shorten the run, or raise the bound)");
-      }
-      if (memory_ok && !(plant_steps() <= max_plant_steps)) {
-        check.fail(prefix + "plant_step", format_number(plant_step),
-                   "makes " + format_number(std::round(plant_steps())) + " plant steps over " + prefix + "duration = " +
-                       format_number(duration) + " s, beyond " + prefix + "max_plant_steps = " +
-                       format_number(max_plant_steps) + " (a longer step, a shorter run, or a raised bound)");
-      }
+    // the work, estimated before anything runs: the field named is the factor out of its usual
+    // range (more than 1000 plant steps per control period: the step; otherwise the duration)
+    if (errors.empty() && !(plant_steps() <= max_plant_steps)) {
+      const bool step_named = control_period / plant_step > 1000.0;
+      check.fail(prefix + (step_named ? "plant_step" : "duration"), format_number(step_named ? plant_step : duration),
+                 "makes " + format_number(std::round(plant_steps())) + " plant steps (" + prefix + "duration = " +
+                     format_number(duration) + " s at " + prefix + "plant_step = " + format_number(plant_step) +
+                     " s), beyond " + prefix + "max_plant_steps = " + format_number(max_plant_steps) +
+                     " (a shorter run, a longer step, or a raised bound)");
+    }
+    return errors;
+  }
+
+  /// A run that keeps its samples (RunOptions::keep_samples): their memory within max_memory_mb,
+  /// or an error naming the duration. Precondition: validate() is empty.
+  ParamErrors validate_memory(const std::string& prefix = "simulation.") const {
+    ParamErrors errors;
+    if (!(sample_memory_mb() <= max_memory_mb)) {
+      ParamChecker(errors).fail(prefix + "duration", format_number(duration),
+                                "keeps " + format_number(std::floor(duration / control_period) + 1.0) + " samples, " +
+                                    format_number(std::ceil(sample_memory_mb())) + " MB, beyond " + prefix +
+                                    "max_memory_mb = " + format_number(max_memory_mb) +
+                                    " (a shorter run, a raised bound, or a run that streams its samples)");
     }
     return errors;
   }
 };
 
 struct SimulationResult {
-  std::vector<SimulationSample> samples;
+  std::vector<SimulationSample> samples;  ///< empty unless RunOptions::keep_samples
   RunMetrics metrics;
+  long sample_count = 0;  ///< the samples the run took (kept or not)
+  bool stopped = false;   ///< RunOptions::stop ended the run early
 };
 
 class Simulation {
  public:
-  /// `plant` is the true robot; the controller holds its own (estimated) model. `axes` is the
-  /// task (translational), of impedance's and trajectory's size. All references must outlive the
-  /// simulation; one Simulation may run on many threads at once (run() is const and keeps its
-  /// state local).
+  /// `plant` is the true robot (a BuiltinPlant on it and `wall` is made here); the controller
+  /// holds its own (estimated) model. `axes` is the task, of impedance's and trajectory's size.
+  /// All references must outlive the simulation; one Simulation may run on many threads at once
+  /// (run() is const and keeps its state local).
   Simulation(const RobotModel& plant, const TaskAxes& axes, const Wall& wall, const ImpedanceParams& impedance,
              const VirtualTrajectory& trajectory, const ForceSensorParams& sensor, const SimulationSettings& s,
              const SensorFaultParams& fault = {});
+  /// Any plant (plant.hpp: built-in, MuJoCo) whose step is s.plant_step; `wall` is the plane the
+  /// plant's surface is at rest, against which the ideal reference runs and x_0's phases are told.
+  Simulation(const Plant& plant, const TaskAxes& axes, const Wall& wall, const ImpedanceParams& impedance,
+             const VirtualTrajectory& trajectory, const ForceSensorParams& sensor, const SimulationSettings& s,
+             const SensorFaultParams& fault = {});
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
 
   /// Adds a state-independent F_int(t) (task coordinates) to the wall's force, for the robot and
   /// the reference alike (held over each plant step). `profile` must outlive the simulation;
@@ -125,12 +145,17 @@ class Simulation {
   };
   void set_wrist_sensor(const WristSensor& wrist) { wrist_ = wrist; }
 
-  /// One closed-loop run from rest at q_start; the controller's data is made here.
-  SimulationResult run(const ImpedanceController& controller, const JointVector& q_start) const;
+  /// One closed-loop run from rest at q_start; the controller's data is made here. By default
+  /// the samples are kept (within max_memory_mb); `options` may stream them instead.
+  SimulationResult run(const ImpedanceController& controller, const JointVector& q_start,
+                       const RunOptions& options = {}) const;
+
+  const Plant& plant() const noexcept { return plant_; }
 
  private:
   struct Run;
-  const RobotModel& plant_;
+  std::unique_ptr<BuiltinPlant> own_plant_;  // when made from a RobotModel
+  const Plant& plant_;
   TaskAxes axes_;
   const Wall& wall_;
   ImpedanceModel impedance_;

@@ -1,9 +1,16 @@
 #pragma once
 // The environment of Sec. 5.1: a plane in W modelled as an ideal spring (optionally with
-// damping) along its normal, acting only when penetrated.
+// damping) along its normal, acting only when penetrated, and optionally Coulomb friction along
+// the surface (not in the paper: mu = 0 by default).
 //
 //   d = (p - p_w) . n                penetration, n the unit normal pointing into the wall
-//   F_int = max(0, K_e d + B_e ddot) n   if d > 0, else 0        (on the environment)
+//   F_n = max(0, K_e d + B_e ddot)   if d > 0, else 0
+//   v_t = v - (v . n) n              the sliding velocity along the surface
+//   F_int = F_n n + mu F_n v_t / sqrt(|v_t|^2 + v_s^2)          (on the environment)
+//
+// The friction is Coulomb's, regularised below the speed v_s (friction_speed) so that the
+// integrator sees a continuous force: at |v_t| = v_s it is mu F_n / sqrt(2), at 10 v_s 99.5 %.
+// The end effector drags the wall along its motion; the wall holds it back by the opposite.
 //
 // p is the end effector's origin p_WE [m]; F_int is a force at it, in W [N].
 
@@ -20,6 +27,8 @@ struct WallParams {
   Eigen::Vector3d normal = Eigen::Vector3d::UnitX();  ///< unit normal into the wall, in W
   double stiffness = 1e5;                             ///< K_e [N/m]
   double damping = 0.0;                               ///< B_e [N s/m]
+  double friction = 0.0;                              ///< mu, Coulomb's coefficient along the surface
+  double friction_speed = 1e-3;                       ///< v_s [m/s], the regularisation
 
   ParamErrors validate(const std::string& prefix = "wall.") const {
     ParamErrors errors;
@@ -30,6 +39,8 @@ struct WallParams {
     }
     check.positive(prefix + "stiffness", stiffness, "N/m");
     check.nonnegative(prefix + "damping", damping, "N s/m");
+    check.nonnegative(prefix + "friction", friction, "");
+    check.positive(prefix + "friction_speed", friction_speed, "m/s");
     return errors;
   }
 };
@@ -47,8 +58,15 @@ class Wall {
   Eigen::Vector3d force(const Eigen::Vector3d& p_WE, const Eigen::Vector3d& v_WE) const noexcept {
     const double d = penetration(p_WE);
     if (!(d > 0.0)) return Eigen::Vector3d::Zero();
-    const double magnitude = p_.stiffness * d + p_.damping * v_WE.dot(p_.normal);
-    return magnitude > 0.0 ? Eigen::Vector3d(magnitude * p_.normal) : Eigen::Vector3d::Zero();  // a wall only pushes
+    const double normal_speed = v_WE.dot(p_.normal);
+    const double magnitude = p_.stiffness * d + p_.damping * normal_speed;
+    if (!(magnitude > 0.0)) return Eigen::Vector3d::Zero();  // a wall only pushes
+    Eigen::Vector3d f = magnitude * p_.normal;
+    if (p_.friction > 0.0) {
+      const Eigen::Vector3d v_t = v_WE - normal_speed * p_.normal;
+      f += (p_.friction * magnitude / std::sqrt(v_t.squaredNorm() + p_.friction_speed * p_.friction_speed)) * v_t;
+    }
+    return f;
   }
 
  private:

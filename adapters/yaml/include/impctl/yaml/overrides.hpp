@@ -28,7 +28,8 @@ struct SweepSpec {
   int count = 0;
 };
 
-std::optional<SweepSpec> parse_sweep(std::string_view text, ParamErrors& errors);
+/// `flag` names the option in an error (--sweep, --grid).
+std::optional<SweepSpec> parse_sweep(std::string_view text, ParamErrors& errors, std::string_view flag = "--sweep");
 
 /// Levenshtein distance, for "did you mean" suggestions.
 std::size_t edit_distance(std::string_view a, std::string_view b);

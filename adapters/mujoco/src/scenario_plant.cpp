@@ -1,0 +1,62 @@
+#include "impctl/mujoco/scenario_plant.hpp"
+
+#include "impctl/mujoco/mujoco_plant.hpp"
+
+namespace impctl::mujoco {
+
+namespace {
+bool is_mjcf(const std::string& path) { return path.size() > 4 && path.compare(path.size() - 4, 4, ".xml") == 0; }
+}  // namespace
+
+std::unique_ptr<Plant> make_mujoco_plant(const PlanarScenario* planar, const RobotScenario* robot, ParamErrors& errors) {
+  MujocoPlantSpec spec;
+  if (planar != nullptr) {
+    const PlanarScenario& s = *planar;
+    spec.wall = s.wall;
+    spec.step = s.simulation.plant_step;
+    if (s.robot_file.model.empty()) {
+      const PlanarTwoLinkParams& p = s.robot;
+      const auto inertia = [](double m, double l, double ratio) { return m * (ratio * l) * (ratio * l); };
+      spec.mjcf_text = planar_two_link_mjcf(
+          p.link1_length, p.link2_length, p.link1_mass, p.link2_mass, p.end_mass, p.link1_com_ratio, p.link2_com_ratio,
+          inertia(p.link1_mass, p.link1_length, p.link1_gyration_ratio),
+          inertia(p.link2_mass, p.link2_length, p.link2_gyration_ratio), p.gravity);
+      spec.site = "tip";
+    } else if (is_mjcf(s.robot_file.model)) {
+      spec.mjcf_path = s.robot_file.model;
+      spec.site = s.robot_file.site;
+    } else {
+      errors.push_back({"robot.model", "'" + s.robot_file.model + "'",
+                        "the MuJoCo plant needs an MJCF (.xml) of the arm, or the closed forms (no robot.model)"});
+      return nullptr;
+    }
+  } else {
+    const RobotScenario& s = *robot;
+    spec.wall = s.wall;
+    spec.step = s.simulation.plant_step;
+    spec.tool = s.tool;
+    spec.mjcf_path = !s.mujoco_file.model.empty() ? s.mujoco_file.model
+                     : is_mjcf(s.robot_file.model) ? s.robot_file.model
+                                                   : std::string();
+    if (spec.mjcf_path.empty()) {
+      errors.push_back({"robot.mjcf", "(missing)",
+                        "the MuJoCo plant needs the arm as an MJCF: robot.model is '" + s.robot_file.model +
+                            "'; give robot.mjcf (e.g. models/panda.xml)"});
+      return nullptr;
+    }
+    spec.site = !s.mujoco_file.site.empty() ? s.mujoco_file.site
+                : !s.robot_file.site.empty() ? s.robot_file.site
+                                             : s.robot_file.tip;
+  }
+  std::unique_ptr<MujocoPlant> plant = MujocoPlant::make(spec, errors, "robot.");
+  const int joints = planar != nullptr ? PlanarScenario::kJoints : robot->robot_model->joint_count();
+  if (plant && plant->joint_count() != joints) {
+    errors.push_back({"robot.mjcf", "'" + spec.mjcf_path + "'",
+                      "has " + std::to_string(plant->joint_count()) + " joints; the scenario's arm has " +
+                          std::to_string(joints)});
+    return nullptr;
+  }
+  return plant;
+}
+
+}  // namespace impctl::mujoco

@@ -1,0 +1,233 @@
+#include "impctl/yaml/scenario_sweep.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <condition_variable>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include "impctl/yaml/robot_scenario_config.hpp"
+#include "impctl/yaml/scenario_config.hpp"
+
+namespace impctl::yaml {
+
+namespace {
+
+// the shortest text that reads back as the same double
+std::string exact(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buffer[32];
+  const auto r = std::to_chars(buffer, buffer + sizeof(buffer), v);
+  return std::string(buffer, r.ptr);
+}
+
+double axis_value(const SweepSpec& a, long i) {
+  if (a.count == 1) return a.start;
+  if (i == a.count - 1) return a.stop;  // the end exactly
+  return a.start + (a.stop - a.start) * static_cast<double>(i) / static_cast<double>(a.count - 1);
+}
+
+// a CSV field: quoted when it holds a comma or a quote
+std::string field(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string q = "\"";
+  for (char c : text) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+// the metrics' columns, in order
+const char* const kMetricColumns =
+    "status,diverged,diverged_at,rms_impedance_error,peak_impedance_error,rms_orientation_error,"
+    "peak_orientation_error,contact_losses,time_out_of_contact,peak_force,steady_force,model_peak_force,"
+    "model_steady_force,model_contact_losses,fault,fault_at,held_cycles,torque_limited_cycles,rate_limited_cycles,"
+    "peak_torque,peak_torque_rate,near_singular_cycles,min_jacobian_sigma,mean_ik_iterations,max_ik_iterations,"
+    "ik_failed_cycles";
+
+std::string metric_fields(const RunMetrics& m) {
+  std::string r = field(m.status) + "," + (m.diverged ? "1" : "0") + "," + exact(m.diverged_at);
+  for (double v : {m.rms_impedance_error, m.peak_impedance_error, m.rms_orientation_error, m.peak_orientation_error}) {
+    r += "," + exact(v);
+  }
+  r += "," + std::to_string(m.contact_losses) + "," + exact(m.time_out_of_contact);
+  for (double v : {m.peak_force, m.steady_force, m.model_peak_force, m.model_steady_force}) r += "," + exact(v);
+  r += "," + std::to_string(m.model_contact_losses) + "," + field(m.fault) + "," + exact(m.fault_at);
+  r += "," + std::to_string(m.held_cycles) + "," + std::to_string(m.torque_limited_cycles) + "," +
+       std::to_string(m.rate_limited_cycles) + "," + exact(m.peak_torque) + "," + exact(m.peak_torque_rate) + "," +
+       std::to_string(m.near_singular_cycles) + "," + exact(m.min_jacobian_sigma) + "," +
+       exact(m.mean_ik_iterations) + "," + std::to_string(m.max_ik_iterations) + "," +
+       std::to_string(m.ik_failed_cycles);
+  return r;
+}
+
+// a point's scenario, loaded: the planar task or a robot's
+struct LoadedPoint {
+  std::optional<PlanarScenario> planar;
+  std::optional<RobotScenario> robot;
+  ParamErrors errors;
+};
+
+LoadedPoint load_point(const std::string& text, const std::string& origin, bool robot,
+                       const std::vector<Override>& overrides) {
+  LoadedPoint p;
+  if (robot) {
+    RobotScenarioLoadResult r = load_robot_scenario(text, origin, overrides);
+    p.errors = std::move(r.errors);
+    if (p.errors.empty()) p.robot = std::move(r.scenario);
+  } else {
+    ScenarioLoadResult r = ScenarioSource::from_string(text, origin).load(overrides);
+    p.errors = std::move(r.errors);
+    if (p.errors.empty()) p.planar = std::move(r.scenario);
+  }
+  return p;
+}
+
+}  // namespace
+
+std::vector<double> ScenarioSweep::values(long index) const {
+  std::vector<double> v(spec_.grid.size());
+  for (std::size_t a = spec_.grid.size(); a-- > 0;) {
+    const long count = spec_.grid[a].count;
+    v[a] = axis_value(spec_.grid[a], index % count);
+    index /= count;
+  }
+  return v;
+}
+
+std::vector<Override> ScenarioSweep::overrides(long index) const {
+  std::vector<Override> o = spec_.sets;
+  const std::vector<double> v = values(index);
+  for (std::size_t a = 0; a < v.size(); ++a) o.push_back({spec_.grid[a].key, exact(v[a])});
+  return o;
+}
+
+std::unique_ptr<ScenarioSweep> ScenarioSweep::make(const ScenarioSweepSpec& spec, ParamErrors& errors) {
+  const std::size_t before = errors.size();
+  std::unique_ptr<ScenarioSweep> s(new ScenarioSweep());
+  s->spec_ = spec;
+  if (spec.grid.empty()) errors.push_back({"--grid", "(none)", "required: one or more KEY=START:STOP:COUNT"});
+  if (spec.methods.empty()) errors.push_back({"--controller", "(none)", "must name one or more methods"});
+  const std::optional<std::string> text = read_scenario_text(spec.scenario_path, errors);
+  if (!text || errors.size() > before) return nullptr;
+  s->text_ = *text;
+  s->robot_ = is_robot_scenario(*text);
+  double points = 1.0;
+  for (const SweepSpec& a : spec.grid) points *= a.count;
+  const double runs = points * static_cast<double>(spec.methods.size());
+  if (!(runs <= spec.max_runs)) {
+    errors.push_back({"--grid", format_number(points) + " points",
+                      "make " + format_number(runs) + " runs, beyond the bound of " + format_number(spec.max_runs) +
+                          " (fewer points per axis)"});
+    return nullptr;
+  }
+  s->points_ = static_cast<long>(points);
+  // each axis' values, the others at their first: an error names the axis and its value
+  for (std::size_t a = 0; a < spec.grid.size(); ++a) {
+    for (long i = 0; i < spec.grid[a].count; ++i) {
+      std::vector<Override> o = spec.sets;
+      for (std::size_t b = 0; b < spec.grid.size(); ++b) {
+        o.push_back({spec.grid[b].key, exact(axis_value(spec.grid[b], b == a ? i : 0))});
+      }
+      const LoadedPoint p = load_point(s->text_, spec.scenario_path, s->robot_, o);
+      for (const ParamError& e : p.errors) {
+        errors.push_back({"--grid", spec.grid[a].name + "=" + exact(axis_value(spec.grid[a], i)), e.message()});
+      }
+      if (!p.errors.empty()) return nullptr;
+      if (a == 0 && i == 0) {
+        s->steps_per_run_ = p.planar ? p.planar->simulation.plant_steps() : p.robot->simulation.plant_steps();
+      }
+    }
+  }
+  return s;
+}
+
+std::string ScenarioSweep::signature() const {
+  std::string sig = "# impctl sweep: scenario " + spec_.scenario_path;
+  for (const Override& o : spec_.sets) sig += "; --set " + o.key + "=" + o.value;
+  for (const SweepSpec& a : spec_.grid) {
+    sig += "; --grid " + a.key + "=" + exact(a.start) + ":" + exact(a.stop) + ":" + std::to_string(a.count);
+  }
+  sig += "; --controller";
+  for (Method m : spec_.methods) sig += " " + std::string(method_key(m));
+  return sig + "; --plant " + spec_.plant + "\n";
+}
+
+std::string ScenarioSweep::header() const {
+  std::string h = "point,method";
+  for (const SweepSpec& a : spec_.grid) h += "," + field(a.key);
+  return h + "," + kMetricColumns + "\n";
+}
+
+std::vector<std::string> ScenarioSweep::point_rows(long index, const std::atomic<bool>* stop,
+                                                   std::atomic<std::int64_t>* plant_steps_done) const {
+  std::string prefix_values;
+  for (double v : values(index)) prefix_values += "," + exact(v);
+  std::vector<std::string> rows;
+  const LoadedPoint p = load_point(text_, spec_.scenario_path, robot_, overrides(index));
+  std::unique_ptr<Plant> plant;
+  std::string invalid;
+  if (!p.errors.empty()) {
+    invalid = "invalid: " + p.errors.front().message();
+  } else if (spec_.plant_maker) {
+    try {
+      plant = spec_.plant_maker(p.planar ? &*p.planar : nullptr, p.robot ? &*p.robot : nullptr);
+    } catch (const std::exception& e) {
+      invalid = std::string("invalid: the plant: ") + e.what();
+    }
+  }
+  RunOptions options;
+  options.keep_samples = false;
+  options.stop = stop;
+  options.plant_steps_done = plant_steps_done;
+  for (Method m : spec_.methods) {
+    std::string row = std::to_string(index) + "," + std::string(method_key(m)) + prefix_values + ",";
+    if (!invalid.empty()) {
+      RunMetrics none;
+      none.status = invalid;
+      row += metric_fields(none);
+    } else {
+      const SimulationResult r = p.planar ? run_planar(*p.planar, m, options, plant.get())
+                                          : run_robot_scenario(*p.robot, m, options, plant.get());
+      if (r.stopped) return {};
+      row += metric_fields(r.metrics);
+    }
+    rows.push_back(row + "\n");
+  }
+  return rows;
+}
+
+long run_sweep(const ScenarioSweep& sweep, long first, long last, int jobs,
+               const std::function<void(long, const std::vector<std::string>&)>& sink, const std::atomic<bool>* stop,
+               SweepProgress* progress) {
+  std::atomic<long> next{first};
+  std::mutex lock;
+  std::map<long, std::vector<std::string>> done;  // finished, waiting for those before them
+  long written = first;
+  const auto worker = [&] {
+    for (;;) {
+      if (stop != nullptr && stop->load()) return;
+      const long i = next.fetch_add(1);
+      if (i >= last) return;
+      std::vector<std::string> rows =
+          sweep.point_rows(i, stop, progress != nullptr ? &progress->plant_steps_done : nullptr);
+      if (rows.empty()) return;  // stopped midway: the point is not kept
+      const std::lock_guard<std::mutex> guard(lock);
+      done.emplace(i, std::move(rows));
+      while (!done.empty() && done.begin()->first == written) {
+        sink(written, done.begin()->second);
+        done.erase(done.begin());
+        ++written;
+      }
+      if (progress != nullptr) progress->points_done.fetch_add(1);
+    }
+  };
+  const int threads = static_cast<int>(std::max<long>(1, std::min<long>(jobs, last - first)));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  return written;
+}
+
+}  // namespace impctl::yaml

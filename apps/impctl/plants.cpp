@@ -1,0 +1,25 @@
+#include "plants.hpp"
+
+#include <stdexcept>
+
+#include "impctl/mujoco/scenario_plant.hpp"
+
+namespace impctl::app {
+
+bool plant_engine_known(const std::string& engine) { return engine == "builtin" || engine == "mujoco"; }
+
+std::unique_ptr<Plant> make_mujoco_plant(const PlanarScenario* planar, const RobotScenario* robot, ParamErrors& errors) {
+  return mujoco::make_mujoco_plant(planar, robot, errors);
+}
+
+yaml::PlantMaker plant_maker(const std::string& engine) {
+  if (engine != "mujoco") return nullptr;
+  return [](const PlanarScenario* planar, const RobotScenario* robot) {
+    ParamErrors errors;
+    std::unique_ptr<Plant> plant = mujoco::make_mujoco_plant(planar, robot, errors);
+    if (!plant) throw std::invalid_argument(errors.empty() ? "the MuJoCo plant" : errors.front().message());
+    return plant;
+  };
+}
+
+}  // namespace impctl::app

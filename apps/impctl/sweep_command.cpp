@@ -1,0 +1,146 @@
+// impctl sweep: a contact scenario over a grid of its keys, on a thread pool, into a CSV that a
+// rerun of the same command resumes.
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "commands.hpp"
+#include "impctl/yaml/scenario_sweep.hpp"
+#include "output.hpp"
+#include "plants.hpp"
+#include "run_control.hpp"
+
+namespace impctl::app {
+
+namespace {
+
+// The rows already in `path` from an earlier run of the same sweep: their count of whole points,
+// and the file cut after them (a row cut short by a kill is dropped). nullopt with an error when
+// the file holds something else.
+std::optional<long> resume_point(const std::string& path, const yaml::ScenarioSweep& sweep, ParamErrors& errors) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return 0;  // a new file
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  if (text.empty()) return 0;
+  const std::string head = sweep.signature() + sweep.header();
+  if (text.compare(0, head.size(), head) != 0) {
+    errors.push_back({"--csv", "'" + path + "'",
+                      "holds another sweep or another file (its first lines are not this sweep's signature and "
+                      "header); remove it or choose another file"});
+    return std::nullopt;
+  }
+  const long methods = static_cast<long>(sweep.spec().methods.size());
+  long rows = 0, whole_rows = 0;
+  std::size_t end = head.size(), kept_end = head.size();
+  for (;;) {
+    const std::size_t nl = text.find('\n', end);
+    if (nl == std::string::npos) break;  // a row cut short
+    const std::string row = text.substr(end, nl - end);
+    const long point = rows / methods;
+    const std::string expected = std::to_string(point) + "," +
+                                 std::string(method_key(sweep.spec().methods[static_cast<std::size_t>(rows % methods)])) + ",";
+    if (row.compare(0, expected.size(), expected) != 0) break;
+    ++rows;
+    end = nl + 1;
+    if (rows % methods == 0) {
+      kept_end = end;
+      whole_rows = rows;
+    }
+  }
+  if (kept_end != text.size()) {  // cut after the last whole point
+    if (truncate(path.c_str(), static_cast<off_t>(kept_end)) != 0) {
+      errors.push_back({"--csv", "'" + path + "'", "cannot be cut after its last whole point to resume"});
+      return std::nullopt;
+    }
+  }
+  return whole_rows / methods;
+
+}
+
+}  // namespace
+
+int run_sweep_command(const SweepOptions& o) {
+  ParamErrors errors;
+  yaml::ScenarioSweepSpec spec;
+  spec.scenario_path = o.scenario_path;
+  if (o.scenario_path.empty()) errors.push_back({"scenario", "(missing)", "required: a scenario YAML file"});
+  for (const auto& text : o.sets) {
+    if (auto parsed = yaml::parse_override(text, "--set", errors)) spec.sets.push_back(*parsed);
+  }
+  for (const auto& text : o.grid) {
+    if (auto parsed = yaml::parse_sweep(text, errors, "--grid")) spec.grid.push_back(*parsed);
+  }
+  if (o.controller == "all") {
+    spec.methods.assign(kAllMethods.begin(), kAllMethods.end());
+  } else if (auto m = method_from_key(o.controller)) {
+    spec.methods.push_back(*m);
+  } else {
+    errors.push_back({"--controller", "'" + o.controller + "'", "must be one of db, pb, im, all"});
+  }
+  if (o.csv_path.empty()) errors.push_back({"--csv", "(missing)", "required: the file the rows go to (and resume from)"});
+  if (o.jobs < 0 || o.jobs > 1024) {
+    errors.push_back({"--jobs", std::to_string(o.jobs), "must be 0 (all cores) to 1024"});
+  }
+  spec.plant = o.plant;
+  if (!plant_engine_known(o.plant)) errors.push_back({"--plant", "'" + o.plant + "'", "must be builtin or mujoco"});
+  spec.plant_maker = plant_maker(o.plant);
+  if (!errors.empty()) return report_errors(errors);
+  const std::unique_ptr<yaml::ScenarioSweep> sweep = yaml::ScenarioSweep::make(spec, errors);
+  if (!sweep) return report_errors(errors);
+
+  const std::optional<long> first = resume_point(o.csv_path, *sweep, errors);
+  if (!first) return report_errors(errors);
+  std::FILE* out = std::fopen(o.csv_path.c_str(), *first == 0 ? "wb" : "ab");
+  if (out == nullptr) return report_errors({{"--csv", "'" + o.csv_path + "'", "cannot be opened for writing"}});
+  bool write_failed = false;
+  const auto put = [&](const std::string& text) {
+    if (std::fwrite(text.data(), 1, text.size(), out) != text.size()) write_failed = true;
+  };
+  if (*first == 0) put(sweep->signature() + sweep->header());
+  const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+
+  std::atomic<bool>& stop = stop_requested();
+  yaml::SweepProgress progress;
+  const auto start = std::chrono::steady_clock::now();
+  long next = *first;
+  {
+    const double steps = sweep->plant_steps_per_run() * static_cast<double>(sweep->runs() - *first * static_cast<long>(spec.methods.size()));
+    ProgressBar bar("sweep", steps, [&] { return static_cast<double>(progress.plant_steps_done.load()); });
+    next = yaml::run_sweep(
+        *sweep, *first, sweep->points(), jobs,
+        [&](long, const std::vector<std::string>& rows) {
+          for (const auto& r : rows) put(r);
+          if (std::fflush(out) != 0) write_failed = true;
+        },
+        &stop, &progress);
+  }
+  if (std::fclose(out) != 0) write_failed = true;
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (write_failed) {
+    return report_errors({{"--csv", "'" + o.csv_path + "'", "could not be written completely (disk full?)"}});
+  }
+  const long methods = static_cast<long>(spec.methods.size());
+  if (next < sweep->points()) {
+    std::cerr << "impctl: interrupted: " << next << " of " << sweep->points() << " points (" << next * methods
+              << " rows) are in " << o.csv_path << "; the same command resumes from point " << next << "\n";
+    return 128 + (stop_signal() != 0 ? stop_signal() : 2);
+  }
+  char line[256];
+  std::snprintf(line, sizeof(line), "impctl sweep: %ld points x %ld methods = %ld runs", sweep->points(), methods,
+                sweep->runs());
+  std::cout << line;
+  if (*first > 0) std::cout << " (" << *first << " points resumed from the file)";
+  std::snprintf(line, sizeof(line), "; %.1f s on %d threads (plant %s); rows in ", seconds, jobs, o.plant.c_str());
+  std::cout << line << o.csv_path << "\n";
+  return kExitOk;
+}
+
+}  // namespace impctl::app
