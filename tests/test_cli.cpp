@@ -578,3 +578,48 @@ TEST_F(Cli, SimulateCsvNamesTheArmsJoints) {
   EXPECT_EQ(header, "method,t,q_shoulder,q_elbow,qdot_shoulder,qdot_elbow,x,y,xdot,ydot,x_model,y_model,x0,y0,Fx,Fy,"
                     "tau_shoulder,tau_elbow,ref_x,ref_y,in_contact,Fx_measured,Fy_measured,holding,fault");
 }
+
+namespace {
+// a sweep's CSV, written and read back
+std::string sweep_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+}  // namespace
+
+// impctl sweep: the same rows byte for byte on 1 and 2 threads; a file cut mid-row (a kill) is
+// resumed to the same bytes; another sweep's file is refused, naming --csv; a bad axis is named.
+TEST_F(Cli, SweepIsTheSameOnAnyThreadsAndResumes) {
+  const std::string base = "sweep configs/paper-2d-nominal.yaml --grid controller_model.end_mass=2:6:3 "
+                           "--grid wall.stiffness=5e4:2e5:2 --set simulation.duration=1 --csv ";
+  const std::string one = (dir_ / "one.csv").string(), two = (dir_ / "two.csv").string();
+  const CliRun a = run(base + "'" + one + "' --jobs 1");
+  ASSERT_EQ(a.status, 0) << a.err;
+  EXPECT_NE(a.out.find("6 points x 3 methods = 18 runs"), std::string::npos) << a.out;
+  const CliRun b = run(base + "'" + two + "' --jobs 2");
+  ASSERT_EQ(b.status, 0) << b.err;
+  const std::string full = sweep_file(one);
+  EXPECT_EQ(full, sweep_file(two));
+  EXPECT_EQ(std::count(full.begin(), full.end(), '\n'), 2 + 18);
+  // cut after 2 whole points and half a row, then resumed
+  std::size_t cut = 0;
+  for (int lines = 0; lines < 2 + 6; ++lines) cut = full.find('\n', cut) + 1;
+  {
+    std::ofstream out(two, std::ios::binary | std::ios::trunc);
+    out << full.substr(0, cut + 20);
+  }
+  const CliRun c = run(base + "'" + two + "' --jobs 2");
+  ASSERT_EQ(c.status, 0) << c.err;
+  EXPECT_NE(c.out.find("(2 points resumed from the file)"), std::string::npos) << c.out;
+  EXPECT_EQ(full, sweep_file(two));
+  // another sweep into the same file is refused
+  const CliRun d = run("sweep configs/paper-2d-nominal.yaml --grid wall.stiffness=5e4:2e5:2 --csv '" + two + "'");
+  EXPECT_EQ(d.status, 2);
+  EXPECT_NE(d.err.find("--csv = '" + two + "': holds another sweep"), std::string::npos) << d.err;
+  EXPECT_EQ(full, sweep_file(two));
+  const CliRun e = run("sweep configs/paper-2d-nominal.yaml --grid wall.stiffnes=5e4:2e5:2 --csv '" + one + "x'");
+  EXPECT_EQ(e.status, 2);
+  EXPECT_NE(e.err.find("wall.stiffnes"), std::string::npos) << e.err;
+}
