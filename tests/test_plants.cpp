@@ -47,13 +47,12 @@ std::unique_ptr<Plant> mujoco_plant(const PlanarScenario* p, const RobotScenario
 // The planar arm presses the wall with a force F along its normal (tau = J^T F, a PD along the
 // wall and joint damping to settle): at rest the contact force is F and the penetration of E's
 // origin beyond the wall's plane is F / K_e, within 2 % (the plate's spring, the contact's own
-// compliance in series), both as means over the last second.
+// compliance in series, measured 1e-7 m at 150 N), both as means over the last second.
 TEST(MujocoPlant, AStaticPressGivesTheWallsStiffness) {
-  // The Panda's wall (2e4 N/m). At the paper's 1e5 and 2e5 N/m the contact's own compliance (about
-  // 1.6e6 N/m with the 2 g plate, not the 1e8 estimated) is not negligible: measured 9.4e4 and
-  // 1.76e5 N/m, 6 % and 12 % soft; open in issue 12 (a calibrated plate spring or a heavier plate).
-  for (const double stiffness : {2e4}) {
-    PlanarScenario s = planar({{"wall.stiffness", std::to_string(stiffness)}, {"wall.damping", "2000"}});
+  // The Panda's wall and the paper's, and a damped wall (B_e acts explicitly: with MuJoCo's implicit
+  // joint damping the contact kept a bias, 6 % of K_e at B_e = 2000; docs/plants.md).
+  for (const auto& [stiffness, damping] : std::vector<std::pair<double, double>>{{2e4, 0}, {1e5, 0}, {2e5, 0}, {1e5, 2000}}) {
+    PlanarScenario s = planar({{"wall.stiffness", std::to_string(stiffness)}, {"wall.damping", std::to_string(damping)}});
     const std::unique_ptr<Plant> plant = mujoco_plant(&s, nullptr);
     const PlanarTwoLinkModel arm(s.robot);
     RobotData terms = arm.make_data();
@@ -63,9 +62,7 @@ TEST(MujocoPlant, AStaticPressGivesTheWallsStiffness) {
     plant->reset(q0, JointVector::Zero(2), *data);
     plant->sense(*data, state);
     const double y0 = state.X_WE.translation().y(), push = 150.0;  // [N] along +x, into the wall
-    // the means over the last second: the arm against the hard contact keeps a small ~100 Hz
-    // oscillation (a few N about the mean) that the joint damping does not remove in MuJoCo's
-    // Euler step (docs/plants.md); about its mean the force is the push and the spring's
+    // means over the last second (the arm is at rest by then: checked below)
     double force = 0.0, penetration = 0.0, plate = 0.0;
     const int steps = 40000, averaged = 10000;  // 4 s, the last 1 s
     for (int k = 0; k < steps; ++k) {
@@ -83,6 +80,8 @@ TEST(MujocoPlant, AStaticPressGivesTheWallsStiffness) {
       const JointVector tau = terms.J_WE.transpose() * F - 100.0 * state.qdot;
       plant->advance(tau, SpatialVector::Zero(), *data);
     }
+    plant->sense(*data, state);
+    EXPECT_LT(state.qdot.norm(), 1e-6) << "K_e = " << stiffness << ": not at rest";
     EXPECT_NEAR(force, push, 0.01 * push) << "K_e = " << stiffness;  // on average the push is the contact's
     EXPECT_NEAR(force / penetration, stiffness, 0.02 * stiffness) << "K_e = " << stiffness;
     // the compliance is the plate's spring: the contact itself is hard
@@ -159,6 +158,20 @@ TEST(PlantCrossCheck, ThePapersPlanarTaskOnBothPlants) {
   }
 }
 
+// A damped wall (B_e = 1000 N s/m, not in the shipped scenarios): DB-IC on both plants, within the
+// same tolerances; without MuJoCo's wall damping its peak force would be 10 % high. (PB-IC's and
+// IM-IC's impact peaks differ up to 8 % with a damped wall: the damping's jump at the impact is
+// felt one plant step later; docs/plants.md.)
+TEST(PlantCrossCheck, ADampedWallOnBothPlants) {
+  const PlanarScenario s = planar({{"wall.damping", "1000"}});
+  const std::unique_ptr<Plant> plant = mujoco_plant(&s, nullptr);
+  RunOptions stream;
+  stream.keep_samples = false;
+  expect_same_metrics(run_planar(s, Method::kDynamicsBased, stream).metrics,
+                      run_planar(s, Method::kDynamicsBased, stream, plant.get()).metrics, "DB-IC, B_e 1000");
+}
+
+#ifndef IMPCTL_SANITIZED_BUILD  // the Panda in the release build only (18 s there, minutes under ASan)
 void panda_cross_check(const std::string& config) {
   const RobotScenario s = robot(config);
   const std::unique_ptr<Plant> plant = mujoco_plant(nullptr, &s);
@@ -170,7 +183,6 @@ void panda_cross_check(const std::string& config) {
   }
 }
 
-#ifndef IMPCTL_SANITIZED_BUILD  // the Panda in the release build only (18 s there, minutes under ASan)
 TEST(PlantCrossCheck, ThePandaWallTaskOnBothPlants) { panda_cross_check("panda-wall.yaml"); }
 TEST(PlantCrossCheck, ThePandaWallVariantsOnBothPlants) {
   panda_cross_check("panda-wall-heavy-tool.yaml");

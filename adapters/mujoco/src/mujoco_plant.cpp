@@ -4,6 +4,7 @@
 #include <tinyxml2.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -49,6 +50,8 @@ struct MujocoPlant::Impl {
   std::vector<int> qpos, dof, actuators;  // the robot's joints' addresses, their motors
   int site = -1, ft_site = -1, tool_body = -1, tip_geom = -1, plate_geom = -1, plate_qpos = -1;
   int force_adr = -1, torque_adr = -1;
+  double wall_damping = 0.0;  // B_e [N s/m], applied to the end effector in contact
+  Eigen::Vector3d wall_normal = Eigen::Vector3d::UnitX();
   ~Impl() {
     if (m != nullptr) mj_deleteModel(m);
   }
@@ -65,6 +68,7 @@ struct MujocoPlant::Data final : PlantData {
   bool sensed = false;
   // of the last mj_step2: the contact wrench F_int_W at E, its being, the wrist load
   SpatialVector contact_W = SpatialVector::Zero();
+  SpatialVector damping_W = SpatialVector::Zero();  // the wall's damping, applied this step
   bool in_contact = false;
   SpatialVector wrist_W = SpatialVector::Zero();
   bool wrist_valid = false;
@@ -193,7 +197,7 @@ std::unique_ptr<MujocoPlant> MujocoPlant::make(const MujocoPlantSpec& spec, Para
   tip->SetAttribute("condim", friction ? 3 : 1);
   tip->SetAttribute("friction", (text_of(spec.wall.friction) + " 0 0").c_str());
   tip->SetAttribute("solref", solref.c_str());
-  tip->SetAttribute("solimp", "0.999 0.999 0.001");
+  tip->SetAttribute("solimp", "0.9999 0.9999 0.001");
   tip->SetAttribute("margin", 0);
   // the wall: a plate on a spring along the normal, its face tip_radius beyond the plane
   const Eigen::Vector3d n = spec.wall.normal.normalized();
@@ -208,7 +212,8 @@ std::unique_ptr<MujocoPlant> MujocoPlant::make(const MujocoPlantSpec& spec, Para
   slide->SetAttribute("axis", "1 0 0");
   slide->SetAttribute("limited", "false");
   slide->SetAttribute("stiffness", text_of(spec.wall.stiffness).c_str());
-  slide->SetAttribute("damping", text_of(spec.wall.damping).c_str());
+  // B_e acts on the end effector in contact (advance(); the header says why), not on the plate
+  slide->SetAttribute("damping", 0);
   const double thickness = 0.01, half = 1.0;  // [m] half-extents: 1 cm thick, 2 m square
   tinyxml2::XMLElement* plate_inertial = child(doc, wall, "inertial");
   plate_inertial->SetAttribute("pos", (text_of(thickness) + " 0 0").c_str());
@@ -225,7 +230,7 @@ std::unique_ptr<MujocoPlant> MujocoPlant::make(const MujocoPlantSpec& spec, Para
   plate->SetAttribute("condim", friction ? 3 : 1);
   plate->SetAttribute("friction", (text_of(spec.wall.friction) + " 0 0").c_str());
   plate->SetAttribute("solref", solref.c_str());
-  plate->SetAttribute("solimp", "0.999 0.999 0.001");
+  plate->SetAttribute("solimp", "0.9999 0.9999 0.001");
   plate->SetAttribute("margin", 0);
   plate->SetAttribute("rgba", "0.6 0.7 0.9 0.4");
   // torque motors on the robot's joints; the wrist sensor; the step
@@ -296,6 +301,8 @@ std::unique_ptr<MujocoPlant> MujocoPlant::make(const MujocoPlantSpec& spec, Para
   impl->tip_geom = mj_name2id(m, mjOBJ_GEOM, "impctl_tip");
   impl->plate_geom = mj_name2id(m, mjOBJ_GEOM, "impctl_plate");
   impl->plate_qpos = m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "impctl_wall_slide")];
+  impl->wall_damping = spec.wall.damping;
+  impl->wall_normal = n;
   impl->force_adr = m->sensor_adr[mj_name2id(m, mjOBJ_SENSOR, "impctl_force")];
   impl->torque_adr = m->sensor_adr[mj_name2id(m, mjOBJ_SENSOR, "impctl_torque")];
   return std::unique_ptr<MujocoPlant>(new MujocoPlant(std::move(impl)));
@@ -323,6 +330,7 @@ void MujocoPlant::reset(const JointVector& q, const JointVector& qdot, PlantData
   }
   w.sensed = false;
   w.contact_W.setZero();
+  w.damping_W.setZero();
   w.in_contact = false;
   w.wrist_valid = false;
 }
@@ -366,13 +374,27 @@ void MujocoPlant::advance(const JointVector& tau, const SpatialVector& F_ext_W, 
   mjData* d = w.d;
   if (!w.sensed) mj_step1(m, d);
   for (std::size_t i = 0; i < impl_->actuators.size(); ++i) d->ctrl[impl_->actuators[i]] = tau(static_cast<Eigen::Index>(i));
-  // the end effector exerts F_ext on the environment: the tool receives -F_ext at E (a Cartesian
-  // force on the tool's body, at its centre of mass, so that the wrist sensor sees it)
+  // the wall's damping while the end effector touches it: B_e (v_E . n) n on the environment at E,
+  // never making the wall's normal force pull (the built-in wall's max(0, K_e d + B_e ddot)); the
+  // plate's push is the last step's
+  w.damping_W.setZero();
+  if (impl_->wall_damping > 0.0 && w.in_contact) {
+    mjtNum v[6];
+    mj_objectVelocity(m, d, mjOBJ_SITE, impl_->site, v, 0);
+    const Eigen::Vector3d& normal = impl_->wall_normal;
+    const double push = w.contact_W.head<3>().dot(normal);
+    const double damping = std::max(-push, impl_->wall_damping * Eigen::Vector3d(v[3], v[4], v[5]).dot(normal));
+    w.damping_W.head<3>() = damping * normal;
+  }
+  // the end effector exerts F_ext (and the damping) on the environment: the tool receives their
+  // opposite at E (a Cartesian force on the tool's body, at its centre of mass, so that the
+  // wrist sensor sees it)
+  const SpatialVector on_environment = F_ext_W + w.damping_W;
   const int b = impl_->tool_body;
-  const Eigen::Vector3d f = -F_ext_W.head<3>();
+  const Eigen::Vector3d f = -on_environment.head<3>();
   const Eigen::Vector3d arm = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * impl_->site) -
                               Eigen::Map<const Eigen::Vector3d>(d->xipos + 3 * b);
-  const Eigen::Vector3d n = -F_ext_W.tail<3>() + arm.cross(f);
+  const Eigen::Vector3d n = -on_environment.tail<3>() + arm.cross(f);
   for (int i = 0; i < 3; ++i) {
     d->xfrc_applied[6 * b + i] = f(i);
     d->xfrc_applied[6 * b + 3 + i] = n(i);
@@ -380,6 +402,7 @@ void MujocoPlant::advance(const JointVector& tau, const SpatialVector& F_ext_W, 
   mj_step2(m, d);  // actuation, acceleration, constraints, acceleration sensors; then Euler
   w.sensed = false;
   record(w);
+  w.contact_W += w.damping_W;  // F_int: the plate's push and the wall's damping
 }
 
 std::string planar_two_link_mjcf(double l1, double l2, double m1, double m2, double end_mass, double c1, double c2,

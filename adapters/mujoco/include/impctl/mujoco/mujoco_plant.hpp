@@ -18,11 +18,14 @@
 //     (PayloadParams), the site "impctl_ft" at E with a force and a torque sensor, and a sphere of
 //     radius tip_radius centred at E, the only geom that touches the wall;
 //   - the wall: a plate (a box, mass plate_mass) on a slide joint along the wall's normal whose
-//     joint stiffness is K_e and damping B_e; its face is tip_radius beyond the wall's plane, so the
-//     sphere touches it when E reaches the plane. The sphere-plate contact is made hard (solref
-//     time constant 2 h, solimp 0.999): its own compliance, d k m_eff / (1 - d) ~ 1e8 N/m for the
-//     default plate, is in series with K_e and costs K_e / k_c < 0.2 % of the stiffness. Proven by a
-//     static press (tests: force over penetration equals K_e within 2 %). Friction: condim 3 with
+//     joint stiffness is K_e. B_e acts on the end effector while it touches the plate, as
+//     B_e (v_E . n) n (never making the wall pull), not as the plate's joint damping: 2.2.2's
+//     Euler integrates joint damping implicitly (M + h D), which its constraint solver does not
+//     see, and a damped 2 g plate kept a contact bias of 6 % of K_e at B_e = 2000 N s/m. Its face is tip_radius beyond the wall's plane, so
+//     the sphere touches it when E reaches the plane. The sphere-plate contact is hard (solref time
+//     constant 2 h, solimp 0.9999): a static press (tests/test_plants.cpp) gives force over
+//     penetration equal to K_e to 1e-4 at 2e4, 1e5 and 2e5 N/m, the contact's own penetration
+//     1e-7 m at 150 N. Friction: condim 3 with
 //     the wall's mu (MuJoCo's pyramidal cone), or frictionless (condim 1) when mu = 0.
 //
 // Measurements: the contact force (mj_contactForce on the sphere-plate contacts, as the force the
