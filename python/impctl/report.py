@@ -477,6 +477,66 @@ class Report:
                     "torque goes, within the torque-rate limit, to the damping hold; unguarded, the NaN reaches "
                     f"the torque and the run stops ({bare.metrics['status']} at {bare.metrics['diverged_at']:.3f} s).")
 
+
+    # the robustness/accuracy map by simulation ------------------------------------------------
+    def maps(self) -> None:
+        self.heading("6. The robustness/accuracy map by simulation (impctl sweep)")
+        self.para("What the paper argues for and never draws: every method over a grid of model error and wall "
+                  "stiffness, each point a full contact run (impctl.sweep_scenarios, the engine of impctl sweep, "
+                  "on every core). The controllers believe a 4 kg end load; the true load varies. Left: contact "
+                  "losses (robustness); right: the RMS impedance error (accuracy).")
+        n = 8 if self.quick else 50
+        quick = {"simulation.duration": 2.1} if self.quick else {}
+        self.progress(f"the planar map ({n} x {n} x 3 runs)")
+        table = impctl.sweep_scenarios(
+            self.config("paper-2d-nominal.yaml"),
+            {"robot.end_mass": (2.0, 8.0, n), "wall.stiffness": (2e4, 2e5, n)},
+            set={**quick, "controller_model.end_mass": 4.0})
+        self._map_figure(table, "robot.end_mass", "true end load [kg] (believed: 4 kg)", "map-planar",
+                         "The paper's planar task (paper-2d-nominal.yaml) over the true end load and the wall "
+                         f"stiffness, {n} x {n} points per method. Contact losses count contact-to-free transitions "
+                         "while x_0 is inside the wall; the error is |x - x_model| against the ideal impedance.")
+        m = 2 if self.quick else 6
+        self.progress(f"the Panda map ({m} x {m} x 3 runs)")
+        panda = impctl.sweep_scenarios(
+            self.config("panda-wall.yaml"),
+            {"tool.mass": (0.5, 2.0, m), "wall.stiffness": (1e4, 4e4, m)},
+            set={**({"simulation.duration": 1.2} if self.quick else {}), "controller_tool.mass": 1.0})
+        self._map_figure(panda, "tool.mass", "true tool mass [kg] (believed: 1 kg)", "map-panda",
+                         f"The Panda wall task (panda-wall.yaml, 6-D) over the true tool mass and the wall stiffness, "
+                         f"{m} x {m} points per method.")
+
+    def _map_figure(self, table, load_key: str, load_label: str, name: str, caption: str) -> None:
+        method = table.column("method")
+        load, stiff = table.column(load_key), table.column("wall.stiffness")
+        losses, rms = table.column("contact_losses"), table.column("rms_impedance_error")
+        loads, stiffs = np.unique(load), np.unique(stiff)
+        self.data[name] = {"csv": table.csv()}
+        fig, axes = plt.subplots(2, 3, figsize=(13, 7.5), constrained_layout=True)
+        extent = [stiffs[0] / 1e3, stiffs[-1] / 1e3, loads[0], loads[-1]]
+        top = max(1.0, float(np.nanmax(losses)))
+        finite = rms[np.isfinite(rms) & (rms > 0)]
+        low, high = (1e3 * finite.min(), 1e3 * finite.max()) if finite.size else (1e-3, 1.0)
+        for col, (key, label) in enumerate((("db", "DB-IC"), ("pb", "PB-IC"), ("im", "IM-IC"))):
+            sel = method == key
+            grid_l = np.full((len(loads), len(stiffs)), np.nan)
+            grid_e = np.full((len(loads), len(stiffs)), np.nan)
+            for a, b, l, e in zip(load[sel], stiff[sel], losses[sel], rms[sel]):
+                i, j = np.searchsorted(loads, a), np.searchsorted(stiffs, b)
+                grid_l[i, j], grid_e[i, j] = l, 1e3 * e
+            im0 = axes[0, col].imshow(grid_l, origin="lower", aspect="auto", extent=extent, cmap="magma_r",
+                                      vmin=0, vmax=top)
+            im1 = axes[1, col].imshow(grid_e, origin="lower", aspect="auto", extent=extent, cmap="viridis",
+                                      norm=matplotlib.colors.LogNorm(vmin=low, vmax=high))
+            axes[0, col].set_title(f"{label}: contact losses")
+            axes[1, col].set_title(f"{label}: RMS impedance error [mm]")
+            for a in (axes[0, col], axes[1, col]):
+                a.set_xlabel("wall stiffness K_e [kN/m]")
+                a.set_ylabel(load_label)
+        fig.colorbar(im0, ax=axes[0, :], shrink=0.8)
+        fig.colorbar(im1, ax=axes[1, :], shrink=0.8)
+        self.figure(fig, name, caption)
+
     # ---------------------------------------------------------------------------------------
     def write(self) -> str:
         os.makedirs(self.out, exist_ok=True)
@@ -485,6 +545,7 @@ class Report:
         self.trade_off()
         self.guard()
         self.any_arm()
+        self.maps()
         seconds = time.monotonic() - self.started
         self.data["impctl"] = {"version": impctl.__version__, "commit": impctl.git_commit}
         self.data["seconds"] = seconds
@@ -508,7 +569,7 @@ pre {{ font-size: 0.75em; background: #f8f8f8; padding: 0.5em; }}
 (commit {html.escape(impctl.git_commit)}), written {stamp} in {seconds:.1f} s{' (quick configuration)' if self.quick else ''}.
 Every number on this page comes from this run.</p>
 {''.join(self.sections)}
-<h2>6. Parameters of each scenario</h2>
+<h2>7. Parameters of each scenario</h2>
 {params}
 <p>The 1-D example is configs/paper-1d.yaml (the built-in default). The notation and signs are in docs/notation.md.</p>
 </body></html>

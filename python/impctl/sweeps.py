@@ -84,6 +84,9 @@ def sweep_scenarios(scenario: str, grid: Grid, controller: str = "all", set: Opt
     info = _call(_impctl.sweep_info, str(scenario), sets, texts, controller, plant)
     points = int(info["points"])
     if client is None:
+        if not jobs:
+            import os
+            jobs = os.cpu_count() or 1
         rows = [r.rstrip("\n") for r in _call(_impctl.sweep_rows, str(scenario), sets, texts, controller, plant, 0,
                                                    points, int(jobs))]
     else:

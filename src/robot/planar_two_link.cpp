@@ -65,8 +65,11 @@ PlanarTwoLink::TaskVector PlanarTwoLink::jacobian_dot_qdot(const JointVector& q,
 }
 
 PlanarTwoLink::JointMatrix PlanarTwoLink::inertia(const JointVector& q) const noexcept {
+  return inertia_from(std::cos(q(1)));
+}
+
+PlanarTwoLink::JointMatrix PlanarTwoLink::inertia_from(double cq2) const noexcept {
   const double l1 = params_.link1_length;
-  const double cq2 = std::cos(q(1));
   const double h22 = i2p_ + m2p_ * c2p_ * c2p_;
   const double h12 = h22 + m2p_ * l1 * c2p_ * cq2;
   const double h11 = i1_ + params_.link1_mass * c1_ * c1_ + h22 + m2p_ * (l1 * l1 + 2.0 * l1 * c2p_ * cq2);
@@ -76,8 +79,13 @@ PlanarTwoLink::JointMatrix PlanarTwoLink::inertia(const JointVector& q) const no
 }
 
 PlanarTwoLink::JointVector PlanarTwoLink::bias(const JointVector& q, const JointVector& qdot) const noexcept {
+  return bias_from(q, qdot, std::sin(q(1)));
+}
+
+PlanarTwoLink::JointVector PlanarTwoLink::bias_from(const JointVector& q, const JointVector& qdot,
+                                                    double sq2) const noexcept {
   const double l1 = params_.link1_length;
-  const double b = m2p_ * l1 * c2p_ * std::sin(q(1));
+  const double b = m2p_ * l1 * c2p_ * sq2;
   // Coriolis and centrifugal
   JointVector h{-b * (2.0 * qdot(0) * qdot(1) + qdot(1) * qdot(1)), b * qdot(0) * qdot(0)};
   // gravity: -sum_i m_i J_ci^T g

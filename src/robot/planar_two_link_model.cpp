@@ -68,8 +68,9 @@ void PlanarTwoLinkModel::do_compute(RobotData& d) const noexcept {
   const double w1 = qdot(0), w12 = qdot(0) + qdot(1);
   d.Jdot_qdot_WE(0) = -l1 * a.c1 * w1 * w1 - l2 * a.c12 * w12 * w12;
   d.Jdot_qdot_WE(1) = -l1 * a.s1 * w1 * w1 - l2 * a.s12 * w12 * w12;
-  d.H = arm_.inertia(q);
-  d.h = arm_.bias(q, qdot);
+  const double s2 = std::sin(q(1)), c2 = std::cos(q(1));  // one sincos
+  d.H = arm_.inertia_from(c2);
+  d.h = arm_.bias_from(q, qdot, s2);
 }
 
 }  // namespace impctl

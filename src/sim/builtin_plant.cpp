@@ -7,9 +7,10 @@ namespace impctl {
 
 struct BuiltinPlant::Data final : PlantData {
   explicit Data(const RobotModel& robot)
-      : robot(robot.make_data()), q(JointVector::Zero(robot.joint_count())),
+      : robot(robot.make_data()), ldlt(robot.joint_count()), q(JointVector::Zero(robot.joint_count())),
         qdot(JointVector::Zero(robot.joint_count())) {}
   RobotData robot;  // the terms at the state last computed
+  Eigen::LDLT<JointMatrix> ldlt;  // H's factors, reused (no copy of a fresh one per stage)
   JointVector q, qdot;
   bool sensed = false;  // robot holds the terms at (q, qdot)
 };
@@ -51,7 +52,8 @@ void BuiltinPlant::advance(const JointVector& tau, const SpatialVector& F_ext_W,
     if (!computed) robot_.compute(q, qdot, d.robot);
     SpatialVector f = F_ext_W;
     f.head<3>() += wall_.force(d.robot.X_WE.translation(), d.robot.V_WE.head<3>());
-    return JointVector(d.robot.H.ldlt().solve(tau - d.robot.h - d.robot.J_WE.transpose() * f));
+    d.ldlt.compute(d.robot.H);
+    return JointVector(d.ldlt.solve(tau - d.robot.h - d.robot.J_WE.transpose() * f));
   };
   // classical RK4, torque and external wrench held
   const double h = step_;

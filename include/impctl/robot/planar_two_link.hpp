@@ -61,6 +61,9 @@ class PlanarTwoLink final {
   TaskVector jacobian_dot_qdot(const JointVector& q, const JointVector& qdot) const noexcept;
   JointMatrix inertia(const JointVector& q) const noexcept;
   JointVector bias(const JointVector& q, const JointVector& qdot) const noexcept;
+  /// the same, given cos q2 and sin q2 (a caller that has them: PlanarTwoLinkModel)
+  JointMatrix inertia_from(double cos_q2) const noexcept;
+  JointVector bias_from(const JointVector& q, const JointVector& qdot, double sin_q2) const noexcept;
 
   /// Analytic inverse kinematics on the given elbow branch. Out of reach: status kOutOfReach and
   /// q the configuration pointing at x, fully stretched or folded. Real-time safe: yes.
