@@ -623,3 +623,44 @@ TEST_F(Cli, SweepIsTheSameOnAnyThreadsAndResumes) {
   EXPECT_EQ(e.status, 2);
   EXPECT_NE(e.err.find("wall.stiffnes"), std::string::npos) << e.err;
 }
+
+// Ctrl-C: a sweep stops keeping its whole points (exit 130, the message says where it resumes)
+// and the same command completes it to the bytes of an uninterrupted sweep; a simulate stopped
+// midway writes nothing and leaves no temporary file.
+TEST_F(Cli, CtrlCStopsCleanly) {
+  const std::string args = "sweep configs/paper-2d-nominal.yaml --grid controller_model.end_mass=2:8:20 --jobs 1 --csv ";
+  const std::string whole = (dir_ / "whole.csv").string(), cut = (dir_ / "cut.csv").string();
+  ASSERT_EQ(run(args + "'" + whole + "'").status, 0);
+  // `until`: a shell condition to wait for before the signal (a first whole point written)
+  const auto interrupted = [&](const std::string& command, const std::string& until) {
+    const fs::path status = dir_ / "status", err = dir_ / "err", script = dir_ / "stop.sh";
+    {
+      std::ofstream sh(script);
+      sh << "cd '" IMPCTL_SOURCE_DIR "'\n'" IMPCTL_CLI "' " << command << " >/dev/null 2>'" << err.string()
+         << "' &\npid=$!\nfor i in $(seq 600); do " << until << " && break; sleep 0.05; done\nkill -INT $pid\nwait $pid\necho $? >'" << status.string() << "'\n";
+    }
+    EXPECT_EQ(std::system(("bash '" + script.string() + "'").c_str()), 0);
+    return std::make_pair(std::stoi(slurp(status)), slurp(err));
+  };
+  const auto [code, message] = interrupted(args + "'" + cut + "'", "[ $(cat '" + cut + "' 2>/dev/null | wc -l) -ge 5 ]");
+  EXPECT_EQ(code, 130) << message;
+  EXPECT_NE(message.find("impctl: interrupted: "), std::string::npos) << message;
+  EXPECT_NE(message.find("the same command resumes from point"), std::string::npos) << message;
+  const std::string kept = slurp(cut);
+  const long lines = std::count(kept.begin(), kept.end(), '\n');
+  EXPECT_EQ((lines - 2) % 3, 0) << kept;  // whole points only
+  EXPECT_GT(lines, 2);
+  EXPECT_LT(lines, 2 + 60);
+  EXPECT_EQ(slurp(whole).compare(0, kept.size(), kept), 0);
+  ASSERT_EQ(run(args + "'" + cut + "'").status, 0);
+  EXPECT_EQ(slurp(cut), slurp(whole));
+  // simulate: nothing under the name, no .part file
+  const std::string series = (dir_ / "series.csv").string();
+  const auto [sim_code, sim_message] =
+      interrupted("simulate configs/panda-wall.yaml --csv '" + series + "'", "sleep 0.3");
+  EXPECT_EQ(sim_code, 130) << sim_message;
+  EXPECT_NE(sim_message.find("nothing was written"), std::string::npos) << sim_message;
+  for (const auto& f : fs::directory_iterator(dir_)) {
+    EXPECT_EQ(f.path().filename().string().find("series.csv"), std::string::npos) << f.path();  // nor .part
+  }
+}
