@@ -628,7 +628,10 @@ TEST_F(Cli, SweepIsTheSameOnAnyThreadsAndResumes) {
 // and the same command completes it to the bytes of an uninterrupted sweep; a simulate stopped
 // midway writes nothing and leaves no temporary file.
 TEST_F(Cli, CtrlCStopsCleanly) {
-  const std::string args = "sweep configs/paper-2d-nominal.yaml --grid controller_model.end_mass=2:8:20 --jobs 1 --csv ";
+  // 12 points of 1 s runs: long enough to be stopped after its first point (polled every 50 ms),
+  // short under the sanitizers (whose build runs this too)
+  const std::string args = "sweep configs/paper-2d-nominal.yaml --grid controller_model.end_mass=2:8:12 "
+                           "--set simulation.duration=1 --jobs 1 --csv ";
   const std::string whole = (dir_ / "whole.csv").string(), cut = (dir_ / "cut.csv").string();
   ASSERT_EQ(run(args + "'" + whole + "'").status, 0);
   // `until`: a shell condition to wait for before the signal (a first whole point written)
@@ -650,7 +653,7 @@ TEST_F(Cli, CtrlCStopsCleanly) {
   const long lines = std::count(kept.begin(), kept.end(), '\n');
   EXPECT_EQ((lines - 2) % 3, 0) << kept;  // whole points only
   EXPECT_GT(lines, 2);
-  EXPECT_LT(lines, 2 + 60);
+  EXPECT_LT(lines, 2 + 36);
   EXPECT_EQ(slurp(whole).compare(0, kept.size(), kept), 0);
   ASSERT_EQ(run(args + "'" + cut + "'").status, 0);
   EXPECT_EQ(slurp(cut), slurp(whole));
