@@ -603,9 +603,10 @@ TEST_F(Cli, SweepIsTheSameOnAnyThreadsAndResumes) {
   const std::string full = sweep_file(one);
   EXPECT_EQ(full, sweep_file(two));
   EXPECT_EQ(std::count(full.begin(), full.end(), '\n'), 2 + 18);
-  // cut after 2 whole points and half a row, then resumed
+  // cut after 2 whole points, one row of the third and half its next (a kill), then resumed: the
+  // third point's row is dropped with it, and the point computed again
   std::size_t cut = 0;
-  for (int lines = 0; lines < 2 + 6; ++lines) cut = full.find('\n', cut) + 1;
+  for (int lines = 0; lines < 2 + 6 + 1; ++lines) cut = full.find('\n', cut) + 1;
   {
     std::ofstream out(two, std::ios::binary | std::ios::trunc);
     out << full.substr(0, cut + 20);
