@@ -188,17 +188,21 @@ std::unique_ptr<MujocoPlant> MujocoPlant::make(const MujocoPlantSpec& spec, Para
   ft->SetAttribute("name", "impctl_ft");
   const std::string solref = text_of(2.0 * spec.step) + " 1";
   const bool friction = spec.wall.friction > 0.0;
+  // the sphere and the plate: the only pair that collides (contype 2), hard, with the wall's mu
+  const auto touching = [&](tinyxml2::XMLElement* g) {
+    g->SetAttribute("contype", 2);
+    g->SetAttribute("conaffinity", 2);
+    g->SetAttribute("condim", friction ? 3 : 1);
+    g->SetAttribute("friction", (text_of(spec.wall.friction) + " 0 0").c_str());
+    g->SetAttribute("solref", solref.c_str());
+    g->SetAttribute("solimp", "0.9999 0.9999 0.001");
+    g->SetAttribute("margin", 0);
+  };
   tinyxml2::XMLElement* tip = child(doc, tool, "geom");
   tip->SetAttribute("name", "impctl_tip");
   tip->SetAttribute("type", "sphere");
   tip->SetAttribute("size", text_of(spec.tip_radius).c_str());
-  tip->SetAttribute("contype", 2);
-  tip->SetAttribute("conaffinity", 2);
-  tip->SetAttribute("condim", friction ? 3 : 1);
-  tip->SetAttribute("friction", (text_of(spec.wall.friction) + " 0 0").c_str());
-  tip->SetAttribute("solref", solref.c_str());
-  tip->SetAttribute("solimp", "0.9999 0.9999 0.001");
-  tip->SetAttribute("margin", 0);
+  touching(tip);
   // the wall: a plate on a spring along the normal, its face tip_radius beyond the plane
   const Eigen::Vector3d n = spec.wall.normal.normalized();
   const Eigen::Quaterniond R = x_to(n);
@@ -225,13 +229,7 @@ std::unique_ptr<MujocoPlant> MujocoPlant::make(const MujocoPlantSpec& spec, Para
   plate->SetAttribute("type", "box");
   plate->SetAttribute("pos", (text_of(thickness) + " 0 0").c_str());
   plate->SetAttribute("size", (text_of(thickness) + " " + text_of(half) + " " + text_of(half)).c_str());
-  plate->SetAttribute("contype", 2);
-  plate->SetAttribute("conaffinity", 2);
-  plate->SetAttribute("condim", friction ? 3 : 1);
-  plate->SetAttribute("friction", (text_of(spec.wall.friction) + " 0 0").c_str());
-  plate->SetAttribute("solref", solref.c_str());
-  plate->SetAttribute("solimp", "0.9999 0.9999 0.001");
-  plate->SetAttribute("margin", 0);
+  touching(plate);
   plate->SetAttribute("rgba", "0.6 0.7 0.9 0.4");
   // torque motors on the robot's joints; the wrist sensor; the step
   tinyxml2::XMLElement* actuator = child(doc, root, "actuator");

@@ -1,6 +1,5 @@
 #include "impctl/yaml/scenario_sweep.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <condition_variable>
 #include <map>
@@ -14,14 +13,8 @@ namespace impctl::yaml {
 
 namespace {
 
-// the shortest text that reads back as the same double
-std::string exact(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buffer[32];
-  const auto r = std::to_chars(buffer, buffer + sizeof(buffer), v);
-  return std::string(buffer, r.ptr);
-}
+// the shortest text that reads back as the same double (format_number's)
+std::string exact(double v) { return format_number(v); }
 
 double axis_value(const SweepSpec& a, long i) {
   if (a.count == 1) return a.start;
