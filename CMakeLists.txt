@@ -25,6 +25,20 @@ else()
 endif()
 option(IMPCTL_BUILD_PYTHON "Build the Python package (pybind11)" ${_python_default})
 
+# Unity build: eight sources per translation unit. The build's time is in the front end (a test
+# file spends 9 of its 15 s at -O3 parsing and instantiating Eigen and GoogleTest), which a
+# batch pays once (docs/performance.md: the build's time, measured).
+option(IMPCTL_UNITY_BUILD "Compile the sources in batches (CMake's unity build)" ON)
+if(IMPCTL_UNITY_BUILD AND NOT DEFINED CMAKE_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
+# ccache, where installed, for rebuilds on a developer's machine (a fresh clone gains nothing)
+find_program(IMPCTL_CCACHE ccache)
+if(IMPCTL_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${IMPCTL_CCACHE})
+endif()
+
 # Warnings for project code only (imported targets such as Eigen are system includes).
 add_library(impctl_warnings INTERFACE)
 target_compile_options(impctl_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror

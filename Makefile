@@ -1,6 +1,7 @@
 # impctl: the two commands a user needs.
 #   make reproduce   installs missing Debian packages, builds (Release) and runs the paper's analysis into out/
-#   make test        installs missing Debian packages, builds (Release and ASan+UBSan) and runs every test
+#   make test        installs missing Debian packages, builds (Release, and ASan+UBSan with Clang), runs every
+#                    test and prints how long each stage took
 #   make bench       (optional) the cost of a control cycle, guarded against bare (Google Benchmark)
 #   make fuzz        (optional) builds the libFuzzer targets with Clang and runs each FUZZ_SECONDS (default 60);
 #                    FUZZ_ONLY="config im" runs only those
@@ -17,26 +18,32 @@ FUZZ_TARGETS := impctl_fuzz_config impctl_fuzz_db impctl_fuzz_pb impctl_fuzz_im
 
 .PHONY: mutants all deps build build-app build-sanitize test test-release test-sanitize reproduce fuzz fuzz-build fuzz-merge bench clean
 
+STAGES  := build/stages.tsv
+STAGE   := tools/stage.sh $(STAGES)
+# Ninja (its log times every translation unit: tools/build-times.sh); a tree configured with
+# another generator is reconfigured rather than failing on the mismatch
+CONFIGURE = tools/configure.sh
+
 all: build
 
 deps:
 	@tools/ensure-deps.sh
 
 build: deps
-	@cmake -S . -B $(RELEASE) -DCMAKE_BUILD_TYPE=Release >/dev/null
+	@$(CONFIGURE) $(RELEASE) -DCMAKE_BUILD_TYPE=Release
 	@cmake --build $(RELEASE) -j $(JOBS)
 
 # what make reproduce needs: the app and the Python package, not the tests
 build-app: deps
-	@cmake -S . -B $(RELEASE) -DCMAKE_BUILD_TYPE=Release >/dev/null
+	@$(CONFIGURE) $(RELEASE) -DCMAKE_BUILD_TYPE=Release
 	@cmake --build $(RELEASE) -j $(JOBS) --target impctl _impctl
 
-# -O1 -g1: the level AddressSanitizer's documentation suggests, and quicker to compile than -O2 -g
-# on the Eigen-heavy tests (make test must stay within CI's 30 minutes on 2 cores); line tables
-# are enough for the sanitizers' stack traces.
+# Clang's AddressSanitizer and UndefinedBehaviorSanitizer (GCC's take a third longer to compile
+# here: docs/performance.md), at -O1 -g1: the level AddressSanitizer's documentation suggests,
+# with line tables enough for the sanitizers' stack traces.
 build-sanitize: deps
-	@cmake -S . -B $(SANITIZE) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
-	  -DIMPCTL_SANITIZE=ON >/dev/null
+	@CC=clang CXX=clang++ $(CONFIGURE) $(SANITIZE) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DIMPCTL_SANITIZE=ON
 	@cmake --build $(SANITIZE) -j $(JOBS)
 
 # a skipped test fails unless tests/allowed-skips.txt allows it (tools/run-ctest.sh)
@@ -47,13 +54,21 @@ test-sanitize: build-sanitize
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  tools/run-ctest.sh $(SANITIZE) sanitize -j $(JOBS)
 
-test: test-release test-sanitize
+# every stage timed; the table is printed at the end, whether the stages passed or not
+test:
+	@rm -f $(STAGES)
+	@status=0; \
+	$(STAGE) dependencies tools/ensure-deps.sh && \
+	$(STAGE) "release build" $(MAKE) --no-print-directory build && \
+	$(STAGE) "release tests" $(MAKE) --no-print-directory test-release && \
+	$(STAGE) "sanitizer build" $(MAKE) --no-print-directory build-sanitize && \
+	$(STAGE) "sanitizer tests" $(MAKE) --no-print-directory test-sanitize || status=$$?; \
+	tools/stage.sh --report $(STAGES); exit $$status
 
-# libFuzzer is Clang's: Debian's clang and libclang-rt-14-dev (tools/ensure-deps.sh --fuzz)
-fuzz-build:
-	@tools/ensure-deps.sh --fuzz
-	@CC=clang CXX=clang++ cmake -S . -B $(FUZZ) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DIMPCTL_SANITIZE=ON \
-	  -DIMPCTL_FUZZ=ON -DIMPCTL_BUILD_PYTHON=OFF >/dev/null
+# libFuzzer is Clang's: Debian's clang and libclang-rt-14-dev (installed for the sanitizer build)
+fuzz-build: deps
+	@CC=clang CXX=clang++ $(CONFIGURE) $(FUZZ) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DIMPCTL_SANITIZE=ON \
+	  -DIMPCTL_FUZZ=ON -DIMPCTL_BUILD_PYTHON=OFF
 	@cmake --build $(FUZZ) -j $(JOBS) --target $(FUZZ_TARGETS)
 
 fuzz: fuzz-build

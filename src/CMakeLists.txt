@@ -11,6 +11,7 @@ add_library(impctl_core
   analysis1d/sweep.cpp
   analysis1d/analysis.cpp
   param_error.cpp
+  numeric/discretize.cpp
   control/damped_inverse.cpp
   control/db_ic.cpp
   control/force_torque_sensor.cpp

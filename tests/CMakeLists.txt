@@ -1,6 +1,8 @@
 find_package(GTest REQUIRED)
 find_program(IMPCTL_PYTHON3 NAMES python3 REQUIRED)  # the doc checks (not the module)
 include(GoogleTest)
+# the sanitizer build's tests know it (build_kind.hpp)
+add_compile_definitions($<$<BOOL:${IMPCTL_SANITIZE}>:IMPCTL_SANITIZED_BUILD>)
 
 add_executable(impctl_tests
   test_discretize.cpp
@@ -34,6 +36,7 @@ target_link_libraries(impctl_cli_tests PRIVATE GTest::gtest_main nlohmann_json::
 target_compile_definitions(impctl_cli_tests PRIVATE IMPCTL_CLI="$<TARGET_FILE:impctl>"
                                                     IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(impctl_cli_tests impctl)
+set_target_properties(impctl_cli_tests PROPERTIES UNITY_BUILD OFF)  # one file: nothing to merge
 gtest_discover_tests(impctl_cli_tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME tools.ensure_deps_without_root COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_ensure_deps.sh ${PROJECT_SOURCE_DIR})
@@ -55,8 +58,7 @@ gtest_discover_tests(impctl_robot_model_tests DISCOVERY_TIMEOUT 60)
 # the plants: MuJoCo's wall and sensor, the built-in and MuJoCo plants against each other
 add_executable(impctl_plant_tests test_plants.cpp)
 target_link_libraries(impctl_plant_tests PRIVATE impctl::core impctl::yaml impctl::mujoco GTest::gtest_main impctl_warnings)
-target_compile_definitions(impctl_plant_tests PRIVATE IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                                      $<$<BOOL:${IMPCTL_SANITIZE}>:IMPCTL_SANITIZED_BUILD>)
+target_compile_definitions(impctl_plant_tests PRIVATE IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(impctl_plant_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(impctl_no_allocation_tests test_no_allocation.cpp)

@@ -186,8 +186,8 @@ TEST(ImpedanceModel, StepSchemesAgreeWithTheExponential) {
 }
 
 TEST(ImpedanceModel, EverySizeFromOneToSixStepsAsTheDecoupledAxes) {
-  // a diagonal impedance is m independent 1-D models: the map of each size (a different
-  // compile-time instantiation, impedance_model.cpp) must give the 1-D model's step on each axis
+  // a diagonal impedance is m independent 1-D models: the map of each size (one run-time-sized
+  // discretisation, numeric/discretize.cpp) must give the 1-D model's step on each axis
   const PlanarScenario s = PlanarScenario::paper_nominal();
   const double mass = s.impedance.mass(0, 0), damping = s.impedance.damping(0, 0), stiffness = s.impedance.stiffness(0, 0);
   ImpedanceParams one;

@@ -9,7 +9,7 @@ namespace {
 
 // reference: [Phi Gamma] from 40 terms of the exponential series of the augmented matrix
 template <int N, int M>
-DiscreteStep<N, M> series_reference(const Eigen::Matrix<double, N, N>& kx, const Eigen::Matrix<double, N, N>& kv,
+DiscreteStep series_reference(const Eigen::Matrix<double, N, N>& kx, const Eigen::Matrix<double, N, N>& kv,
                                     const Eigen::Matrix<double, N, M>& ku, double h) {
   constexpr int K = 2 * N + M;
   Eigen::Matrix<double, K, K> z = Eigen::Matrix<double, K, K>::Zero();
@@ -42,7 +42,7 @@ Model2d coupled_model() {
 TEST(Discretize, ExactMatchesSeries) {
   const Model2d m = coupled_model();
   for (double h : {1e-4, 1e-3, 1e-2}) {
-    const auto exact = discretize_second_order<2, 3>(m.kx, m.kv, m.ku, h, IntegrationScheme::kExact);
+    const auto exact = discretize_second_order(m.kx, m.kv, m.ku, h, IntegrationScheme::kExact);
     const auto ref = series_reference<2, 3>(m.kx, m.kv, m.ku, h);
     EXPECT_LT((exact.phi - ref.phi).norm(), test::kRoundoffTol * ref.phi.norm()) << "h=" << h;
     EXPECT_LT((exact.gamma - ref.gamma).norm(), test::kRoundoffTol * ref.gamma.norm()) << "h=" << h;
@@ -58,7 +58,7 @@ TEST(Discretize, LocalErrorOrders) {
   } cases[] = {{IntegrationScheme::kEuler, 4.0}, {IntegrationScheme::kSemiImplicitEuler, 4.0}, {IntegrationScheme::kRk4, 32.0}};
   for (const auto& c : cases) {
     auto error = [&](double h) {
-      const auto s = discretize_second_order<2, 3>(m.kx, m.kv, m.ku, h, c.scheme);
+      const auto s = discretize_second_order(m.kx, m.kv, m.ku, h, c.scheme);
       const auto ref = series_reference<2, 3>(m.kx, m.kv, m.ku, h);
       return (s.phi - ref.phi).norm();
     };
@@ -71,14 +71,14 @@ TEST(Discretize, SchemesByHand) {
   // 1-D: xddot = -4 x - 1 xdot + 2 u, h = 0.1
   const Eigen::Matrix<double, 1, 1> kx{-4.0}, kv{-1.0};
   const Eigen::Matrix<double, 1, 1> ku{2.0};
-  const auto euler = discretize_second_order<1, 1>(kx, kv, ku, 0.1, IntegrationScheme::kEuler);
+  const auto euler = discretize_second_order(kx, kv, ku, 0.1, IntegrationScheme::kEuler);
   EXPECT_DOUBLE_EQ(euler.phi(0, 0), 1.0);
   EXPECT_DOUBLE_EQ(euler.phi(0, 1), 0.1);
   EXPECT_DOUBLE_EQ(euler.phi(1, 0), -0.4);
   EXPECT_DOUBLE_EQ(euler.phi(1, 1), 0.9);
   EXPECT_DOUBLE_EQ(euler.gamma(1, 0), 0.2);
   EXPECT_DOUBLE_EQ(euler.gamma(0, 0), 0.0);
-  const auto semi = discretize_second_order<1, 1>(kx, kv, ku, 0.1, IntegrationScheme::kSemiImplicitEuler);
+  const auto semi = discretize_second_order(kx, kv, ku, 0.1, IntegrationScheme::kSemiImplicitEuler);
   // v' = -0.4 x + 0.9 v + 0.2 u;  x' = x + 0.1 v' = 0.96 x + 0.09 v + 0.02 u
   EXPECT_DOUBLE_EQ(semi.phi(0, 0), 0.96);
   EXPECT_DOUBLE_EQ(semi.phi(0, 1), 0.09);

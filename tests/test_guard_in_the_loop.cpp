@@ -12,7 +12,7 @@
 namespace impctl {
 namespace {
 
-constexpr double kDt = 1e-3;
+constexpr double kLoopDt = 1e-3;
 
 PlanarScenario guarded(const std::vector<yaml::Override>& overrides = {}) {
   const auto r = yaml::ScenarioSource::from_file(std::string(IMPCTL_SOURCE_DIR) + "/configs/guarded-nominal.yaml")
@@ -56,8 +56,8 @@ struct Case {
 
 double first_sample_older_than(double onset, double age) {
   int k = 0;
-  while (!(k * kDt - onset > age)) ++k;
-  return k * kDt;
+  while (!(k * kLoopDt - onset > age)) ++k;
+  return k * kLoopDt;
 }
 
 std::string yaml_text(double v) {
@@ -76,13 +76,13 @@ TEST_P(GuardInTheLoop, EveryInjectedFaultLatchesHoldsAndNeverReachesTheMethod) {
       {"nan_force", {}, Fault::kNonFiniteForce, 1.0},
       {"force_spike", {}, Fault::kForceOutOfRange, 1.0},
       // the 100th identical non-zero reading after the first
-      {"stuck_force", {}, Fault::kStuckForceSensor, 1.0 + 100 * kDt},
+      {"stuck_force", {}, Fault::kStuckForceSensor, 1.0 + 100 * kLoopDt},
       // the first sample whose age t - 1 s exceeds max_measurement_age (5 ms; at t = 1.005 the
       // age is 5 ms plus a rounding of t = 1005 * dt, so that sample, by a hair)
       {"stale", {}, Fault::kStaleMeasurement, first_sample_older_than(1.0, 5e-3)},
       {"nan_velocity", {}, Fault::kNonFiniteJointVelocity, 1.0},
       // 5 ms without the controller: the next cycle sees 5 missed periods (> 2)
-      {"dropped_cycles", {{"fault.duration", "0.005"}}, Fault::kMissedCycles, 1.0 + 5 * kDt},
+      {"dropped_cycles", {{"fault.duration", "0.005"}}, Fault::kMissedCycles, 1.0 + 5 * kLoopDt},
       {"time_jump", {{"fault.spike", "[0.5, 0]"}}, Fault::kMissedCycles, 1.0},
   };
   // Three sets of limits: the task's own (guarded-nominal: 250 N m, 1e5 N m/s, which the task
@@ -114,7 +114,7 @@ TEST_P(GuardInTheLoop, EveryInjectedFaultLatchesHoldsAndNeverReachesTheMethod) {
       EXPECT_EQ(run.metrics.fault, fault_name(c.expected)) << what;
       EXPECT_NEAR(run.metrics.fault_at, c.latched_at, test::kTimeTol) << what;
       EXPECT_EQ(probe.bad_inputs, 0) << what << ": the method saw a bad measurement";
-      EXPECT_LT(probe.last_t, c.latched_at - 0.5 * kDt) << what << ": the method ran after the fault";
+      EXPECT_LT(probe.last_t, c.latched_at - 0.5 * kLoopDt) << what << ": the method ran after the fault";
 
       bool seen_fault = false;
       int unlimited_hold_cycles = 0;

@@ -13,6 +13,7 @@
 #include "impctl/robot/planar_two_link_model.hpp"
 #include "impctl/sim/planar_scenario.hpp"
 #include "controller_session.hpp"
+#include "build_kind.hpp"
 #include "tolerances.hpp"
 
 namespace impctl {
@@ -319,7 +320,8 @@ TEST(Guard, PropertyAMillionUpdatesPerMethod) {
                              -1e300,
                              std::numeric_limits<double>::denorm_min(),
                              std::numeric_limits<double>::max()};
-  constexpr int kUpdates = 1000000;
+  // a million in the release build, a tenth under the sanitizers (build_kind.hpp)
+  constexpr long kUpdates = test::cases_for_this_build(1000000);
   // the fault a special value in one field must latch, where that is determined by the value
   // alone: kNone for a value that must pass, nullopt where it depends on the state (a huge but
   // finite q reaches the method, whose command may or may not be finite)
@@ -352,9 +354,9 @@ TEST(Guard, PropertyAMillionUpdatesPerMethod) {
     long unlatched = 0, wrong_reason = 0, spurious = 0, missed = 0, checked_reasons = 0, injected = 0;
     bool first_after_reset = true, time_off_grid = false;
     Out out;
-    for (int k = 0; k < kUpdates; ++k) {
+    for (long k = 0; k < kUpdates; ++k) {
       t += kDt;
-      In in = valid_input(k % 100000);
+      In in = valid_input(static_cast<int>(k % 100000));
       in.t = t;
       Expected expected;
       const double r = u(rng);
@@ -405,7 +407,7 @@ TEST(Guard, PropertyAMillionUpdatesPerMethod) {
       last_tau = out.tau;
       if (out.has_reference) last_q_d = out.q_d;
       if (out.guard.fault != Fault::kNone && u(rng) < 0.05) {  // recover now and then, at a valid state
-        In good = valid_input(k % 100000);
+        In good = valid_input(static_cast<int>(k % 100000));
         good.t = t;
         guard.reset(good);
         last_tau.setZero();
@@ -419,11 +421,11 @@ TEST(Guard, PropertyAMillionUpdatesPerMethod) {
     EXPECT_EQ(wrong_reason, 0) << method_name(m) << ": a fault latched with another reason than the one injected";
     EXPECT_EQ(missed, 0) << method_name(m) << ": an injected fault did not latch in its cycle";
     EXPECT_EQ(spurious, 0) << method_name(m) << ": a fault latched on an input that must pass";
-    EXPECT_GT(checked_reasons, 700000) << method_name(m);
-    EXPECT_GT(injected, 5000) << method_name(m) << ": injections whose reason was checked";
+    EXPECT_GT(checked_reasons, kUpdates * 7 / 10) << method_name(m);
+    EXPECT_GT(injected, kUpdates / 200) << method_name(m) << ": injections whose reason was checked";
     EXPECT_EQ(violations, 0) << method_name(m);
-    EXPECT_GT(faults, 1000) << method_name(m);
-    EXPECT_GT(resets, 100) << method_name(m);
+    EXPECT_GT(faults, kUpdates / 1000) << method_name(m);
+    EXPECT_GT(resets, kUpdates / 10000) << method_name(m);
     RecordProperty(std::string(method_key(m)) + "_fault_cycles", std::to_string(faults));
   }
 }

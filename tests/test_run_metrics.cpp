@@ -13,7 +13,7 @@ namespace {
 
 using Sample = SimulationSample;
 using Vec1 = Eigen::Matrix<double, 1, 1>;
-constexpr double kDt = 0.01;
+constexpr double kMetricsDt = 0.01;
 
 // A run written as strings, one character a sample:
 //   x0:      'i' x_0 inside the wall, '.' outside
@@ -23,7 +23,7 @@ std::vector<Sample> run(const std::string& x0, const std::string& contact) {
   std::vector<Sample> v;
   for (std::size_t k = 0; k < x0.size(); ++k) {
     Sample s;
-    s.t = kDt * static_cast<double>(k);
+    s.t = kMetricsDt * static_cast<double>(k);
     s.q = s.qdot = s.tau = s.q_d = Vec1::Zero();
     s.x = s.xdot = s.x_model = s.xdot_model = s.x0 = s.reference = Vec1::Zero();
     s.force = s.force_model = s.force_measured = Vec1::Zero();
@@ -35,14 +35,14 @@ std::vector<Sample> run(const std::string& x0, const std::string& contact) {
   return v;
 }
 
-RunMetrics metrics(const std::vector<Sample>& v) { return run_metrics(v, kDt); }
+RunMetrics metrics(const std::vector<Sample>& v) { return run_metrics(v, kMetricsDt); }
 
 TEST(RunMetrics, ALossInsideAPhaseCountsWithItsTimeOut) {
   //                          0123456789012
   const auto m = metrics(run("..iiiiiiii...", "...cccccc...."));
   // contact from sample 3; sample 9 (x_0 still inside) is out: one loss, one period out
   EXPECT_EQ(m.contact_losses, 1);
-  EXPECT_DOUBLE_EQ(m.time_out_of_contact, kDt);
+  EXPECT_DOUBLE_EQ(m.time_out_of_contact, kMetricsDt);
 }
 
 TEST(RunMetrics, ALossExactlyAtThePhaseBoundaryIsNoLoss) {
@@ -55,11 +55,11 @@ TEST(RunMetrics, ALossExactlyAtThePhaseBoundaryIsNoLoss) {
 TEST(RunMetrics, ALossOfOneSampleIsOneLossOfOnePeriod) {
   const auto m = metrics(run("..iiiiiiii...", "...ccc.ccc..."));
   EXPECT_EQ(m.contact_losses, 1);
-  EXPECT_DOUBLE_EQ(m.time_out_of_contact, kDt);
+  EXPECT_DOUBLE_EQ(m.time_out_of_contact, kMetricsDt);
   // two short losses in one phase
   const auto two = metrics(run("..iiiiiiii...", "...c.c.ccc..."));
   EXPECT_EQ(two.contact_losses, 2);
-  EXPECT_DOUBLE_EQ(two.time_out_of_contact, 2 * kDt);
+  EXPECT_DOUBLE_EQ(two.time_out_of_contact, 2 * kMetricsDt);
 }
 
 TEST(RunMetrics, ContactNeverMadeIsNoLossAndNoTimeOut) {
@@ -88,7 +88,7 @@ TEST(RunMetrics, EachPhaseStartsAfresh) {
   //                          012345678901234567890123
   const auto m = metrics(run("..iiiiiiii...iiiiiiii...", "...ccccccc.....ccc.cc..."));
   EXPECT_EQ(m.contact_losses, 1);
-  EXPECT_DOUBLE_EQ(m.time_out_of_contact, kDt);
+  EXPECT_DOUBLE_EQ(m.time_out_of_contact, kMetricsDt);
 }
 
 TEST(RunMetrics, TheModelsLossesUseTheModelsContact) {
@@ -130,10 +130,10 @@ TEST(RunMetrics, ARunThatDivergesMidwayCountsOnlyItsCompletedPhases) {
   known.diverged = true;
   known.diverged_at = 0.17;
   known.status = "diverged: end-effector speed above simulation.divergence_speed";
-  const auto m = run_metrics(v, kDt, known);
+  const auto m = run_metrics(v, kMetricsDt, known);
   EXPECT_DOUBLE_EQ(m.steady_force, 100.0);  // phase 1 only (samples 8, 9)
   EXPECT_EQ(m.contact_losses, 1);           // the loss at 15 happened before the end
-  EXPECT_DOUBLE_EQ(m.time_out_of_contact, kDt);
+  EXPECT_DOUBLE_EQ(m.time_out_of_contact, kMetricsDt);
   EXPECT_DOUBLE_EQ(m.peak_force, 1e6);
   EXPECT_TRUE(m.diverged);
   EXPECT_DOUBLE_EQ(m.diverged_at, 0.17);
@@ -166,7 +166,7 @@ TEST(RunMetrics, TorqueAndGuardBookkeeping) {
   v[2].jacobian.status = JacobianStatus::kNearSingular;
   const auto m = metrics(v);
   EXPECT_DOUBLE_EQ(m.peak_torque, 2.0);
-  EXPECT_DOUBLE_EQ(m.peak_torque_rate, 3.0 / kDt);  // 2 -> -1
+  EXPECT_DOUBLE_EQ(m.peak_torque_rate, 3.0 / kMetricsDt);  // 2 -> -1
   EXPECT_EQ(m.fault, "non_finite_force");
   EXPECT_DOUBLE_EQ(m.fault_at, 0.02);
   EXPECT_EQ(m.held_cycles, 2);
@@ -179,7 +179,7 @@ TEST(RunMetrics, TorqueAndGuardBookkeeping) {
 TEST(RunMetrics, NoSamplesGiveWhatTheRunKnew) {
   RunMetrics known;
   known.status = "diverged: non-finite state or torque";
-  const auto m = run_metrics(std::vector<Sample>{}, kDt, known);
+  const auto m = run_metrics(std::vector<Sample>{}, kMetricsDt, known);
   EXPECT_EQ(m.status, known.status);
   EXPECT_EQ(m.contact_losses, 0);
 }

@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Installs the Debian packages impctl needs to build and test, if any are missing.
 # As root it runs apt-get; as any other user it prints the one command to run and stops.
-# --fuzz: also what make fuzz needs (clang, libclang-rt-14-dev); --mutants: what make mutants needs (ccache).
+# --fuzz: also what make fuzz needs (libFuzzer is in libclang-rt-14-dev, which the sanitizer build
+# already needs); --mutants: what make mutants needs (ccache).
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config ninja-build
+  clang libclang-rt-14-dev   # the sanitizer build (Clang's ASan and UBSan: a third quicker to compile than GCC's here)
   libeigen3-dev          # core
   libyaml-cpp-dev        # adapters/yaml
   liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev  # adapters/kdl (URDF robots)
@@ -19,10 +21,8 @@ packages=(
   chromium               # the report's headless-browser screenshot test (never skipped: tests/allowed-skips.txt)
 )
 
-# make fuzz also needs Clang's libFuzzer; make mutants, ccache
-if [[ ${1:-} == --fuzz ]]; then
-  packages+=(clang libclang-rt-14-dev)
-elif [[ ${1:-} == --mutants ]]; then
+# make mutants also needs ccache (make fuzz needs nothing more than make test)
+if [[ ${1:-} == --mutants ]]; then
   packages+=(ccache)
 fi
 

@@ -146,9 +146,11 @@ def main():
     # -O1: each mutant is a rebuild, and -O1 compiles Eigen-heavy code about twice as fast as -O2;
     # the tests and their verdicts are the same
     # ccache: restoring a mutated file brings back the baseline's objects from the cache, so each
-    # mutant costs one rebuild of what depends on its file, not two
+    # mutant costs one rebuild of what depends on its file, not two; no unity build, so that a
+    # mutant recompiles its own file and not the seven batched with it
     configure = ["cmake", "-S", src, "-B", build, "-DCMAKE_BUILD_TYPE=Release", "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG",
-                 "-DIMPCTL_BUILD_PYTHON=OFF", "-DIMPCTL_BUILD_BENCH=OFF", "-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"]
+                 "-DIMPCTL_BUILD_PYTHON=OFF", "-DIMPCTL_BUILD_BENCH=OFF", "-DCMAKE_CXX_COMPILER_LAUNCHER=ccache",
+                 "-DIMPCTL_UNITY_BUILD=OFF"]
     if run(configure, src, os.path.join(logs, "configure.log")) != 0:
         fail(f"configure failed: {os.path.join(logs, 'configure.log')}")
     print("mutants: building and testing the unmutated tree", file=sys.stderr)

@@ -46,8 +46,8 @@ CharPoly2 table1_poly(const Params& p, Method method) {
           const Eigen::Matrix<double, 1, 1> kx{-w2};
           const Eigen::Matrix<double, 1, 1> kv{-tzw};
           const Eigen::Matrix<double, 1, 3> ku = Eigen::Matrix<double, 1, 3>::Zero();
-          const auto step = discretize_second_order<1, 3>(kx, kv, ku, dt, p.im_predictor);
-          const Eigen::Matrix2d& phi = step.phi;
+          const auto step = discretize_second_order(kx, kv, ku, dt, p.im_predictor);
+          const Eigen::Matrix2d phi = step.phi;
           const double k_x = -w2 * phi(0, 0) - tzw * phi(1, 0) + D * phi(1, 0) + P * (phi(0, 0) - 1.0);
           const double k_v = -w2 * phi(0, 1) - tzw * phi(1, 1) + D * (phi(1, 1) - 1.0) + P * phi(0, 1);
           return CharPoly2{-k_v, -k_x};

@@ -17,7 +17,7 @@ Eigen::Matrix<double, 2, 7> instantaneous_model_prediction(const Params& p) {
   const Eigen::Matrix<double, 1, 1> kx{-m.stiffness / m.mass};
   const Eigen::Matrix<double, 1, 1> kv{-m.damping / m.mass};
   const Eigen::Matrix<double, 1, 3> ku{m.stiffness / m.mass, m.damping / m.mass, -1.0 / m.mass};
-  const DiscreteStep<1, 3> step = discretize_second_order<1, 3>(kx, kv, ku, p.im_step, p.im_predictor);
+  const DiscreteStep step = discretize_second_order(kx, kv, ku, p.im_step, p.im_predictor);
 
   // initial state: the measured plant (x_im(t) = x_p, xdot_im(t) = xdot_p); input: V
   Eigen::Matrix<double, 2, 7> start = Eigen::Matrix<double, 2, 7>::Zero();

@@ -63,19 +63,6 @@ TaskMatrix to_world(const TaskAxes& axes, const Eigen::Matrix3d& r_wc, const Tas
   return t * x_c * t.transpose();
 }
 
-// The map at the task's size fixed at compile time (discretize.hpp): the matrix exponential of
-// a fixed-size matrix, once, at construction.
-template <int N>
-void discretize_at(const TaskMatrix& kx_d, const TaskMatrix& kv_d, const TaskMatrix& minv_d, const TaskMatrix& k,
-                   const TaskMatrix& b, double step, IntegrationScheme scheme, auto& phi, auto& gamma) {
-  const Eigen::Matrix<double, N, N> kx = kx_d, kv = kv_d, minv = minv_d;
-  Eigen::Matrix<double, N, 3 * N> ku;
-  ku << minv * Eigen::Matrix<double, N, N>(k), minv * Eigen::Matrix<double, N, N>(b), -minv;
-  const DiscreteStep<N, 3 * N> map = discretize_second_order<N, 3 * N>(kx, kv, ku, step, scheme);
-  phi = map.phi;
-  gamma = map.gamma;
-}
-
 }  // namespace
 
 ImpedanceModel::ImpedanceModel(const ImpedanceParams& params, double step, IntegrationScheme scheme,
@@ -109,15 +96,15 @@ ImpedanceModel::ImpedanceModel(const ImpedanceParams& params, double step, Integ
   const TaskMatrix kv = -mass_inverse_ * damping_W_;
   const TaskMatrix& k = stiffness_W_;
   const TaskMatrix& b = damping_W_;
-  switch (m) {
-    case 1: discretize_at<1>(kx, kv, mass_inverse_, k, b, step, scheme, phi_, gamma_); break;
-    case 2: discretize_at<2>(kx, kv, mass_inverse_, k, b, step, scheme, phi_, gamma_); break;
-    case 3: discretize_at<3>(kx, kv, mass_inverse_, k, b, step, scheme, phi_, gamma_); break;
-    case 4: discretize_at<4>(kx, kv, mass_inverse_, k, b, step, scheme, phi_, gamma_); break;
-    case 5: discretize_at<5>(kx, kv, mass_inverse_, k, b, step, scheme, phi_, gamma_); break;
-    case 6: discretize_at<6>(kx, kv, mass_inverse_, k, b, step, scheme, phi_, gamma_); break;
-    default: throw std::invalid_argument("ImpedanceModel: a task of " + std::to_string(m) + " coordinates; 1 to 6");
+  if (m < 1 || m > 6) {
+    throw std::invalid_argument("ImpedanceModel: a task of " + std::to_string(m) + " coordinates; 1 to 6");
   }
+  // u = [x_0; xdot_0; F_int]:  xddot = kx x + kv xdot + M^-1 [K, B, -I] u
+  Eigen::MatrixXd ku(m, 3 * m);
+  ku << mass_inverse_ * k, mass_inverse_ * b, -mass_inverse_;
+  const DiscreteStep map = discretize_second_order(kx, kv, ku, step, scheme);
+  phi_ = map.phi;
+  gamma_ = map.gamma;
 }
 
 void ImpedanceModel::step(TaskVector& x, TaskVector& xdot, const TaskVector& x0, const TaskVector& xdot0,
