@@ -12,13 +12,17 @@ endif()
 option(IMPCTL_BUILD_TESTS "Build the tests" ON)
 option(IMPCTL_BUILD_BENCH "Build the benchmarks (bench/, Google Benchmark)" ON)
 option(IMPCTL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(IMPCTL_TSAN "Build with ThreadSanitizer (make test-tsan: the threaded code and its tests)" OFF)
+if(IMPCTL_TSAN AND IMPCTL_SANITIZE)
+  message(FATAL_ERROR "IMPCTL_TSAN and IMPCTL_SANITIZE: ThreadSanitizer cannot be combined with AddressSanitizer")
+endif()
 option(IMPCTL_FUZZ "Build the libFuzzer targets of tests/fuzz (Clang; make fuzz)" OFF)
 if(IMPCTL_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "IMPCTL_FUZZ needs Clang (CXX=clang++): libFuzzer is part of Clang")
 endif()
 # The Python package is a shared module loaded by the system Python; under the sanitizers it
 # would need the ASan runtime preloaded into python3, so the sanitizer build leaves it out.
-if(IMPCTL_SANITIZE)
+if(IMPCTL_SANITIZE OR IMPCTL_TSAN)
   set(_python_default OFF)
 else()
   set(_python_default ON)
@@ -55,6 +59,11 @@ if(IMPCTL_SANITIZE)
   add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 
+if(IMPCTL_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
+
 if(IMPCTL_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)  # coverage for libFuzzer in every library
 endif()
@@ -85,6 +94,6 @@ if(IMPCTL_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-if(IMPCTL_BUILD_BENCH AND NOT IMPCTL_SANITIZE AND NOT IMPCTL_FUZZ)
+if(IMPCTL_BUILD_BENCH AND NOT IMPCTL_SANITIZE AND NOT IMPCTL_TSAN AND NOT IMPCTL_FUZZ)
   add_subdirectory(bench)    # Google Benchmark: make bench
 endif()

@@ -2,6 +2,7 @@
 #   make reproduce   installs missing Debian packages, builds (Release) and runs the paper's analysis into out/
 #   make test        installs missing Debian packages, builds (Release, and ASan+UBSan with Clang), runs every
 #                    test and prints how long each stage took
+#   make test-tsan   (part of make test) the threaded code under ThreadSanitizer
 #   make bench       (optional) the cost of a control cycle, guarded against bare (Google Benchmark)
 #   make fuzz        (optional) builds the libFuzzer targets with Clang and runs each FUZZ_SECONDS (default 60);
 #                    FUZZ_ONLY="config im" runs only those
@@ -10,13 +11,14 @@
 JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 RELEASE := build/release
 SANITIZE := build/sanitize
+TSAN    := build/tsan
 OUT     := out
 IMPCTL  := $(RELEASE)/apps/impctl/impctl
 FUZZ    := build/fuzz
 FUZZ_SECONDS ?= 60
 FUZZ_TARGETS := impctl_fuzz_config impctl_fuzz_db impctl_fuzz_pb impctl_fuzz_im
 
-.PHONY: mutants all deps build build-app build-sanitize test test-release test-sanitize reproduce fuzz fuzz-build fuzz-merge bench clean
+.PHONY: mutants all deps build build-app build-sanitize build-tsan test test-release test-sanitize test-tsan reproduce fuzz fuzz-build fuzz-merge bench clean
 
 STAGES  := build/stages.tsv
 STAGE   := tools/stage.sh $(STAGES)
@@ -54,6 +56,18 @@ test-sanitize: build-sanitize
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  tools/run-ctest.sh $(SANITIZE) sanitize -j $(JOBS)
 
+# ThreadSanitizer (Clang) on the code that runs on threads: the sweep's pool (in process, both
+# plants) and impctl sweep --jobs through the command line, TSan halting on the first report
+TSAN_TESTS := ^(Threads\.|Cli\.Sweep|Cli\.CtrlC)
+build-tsan: deps
+	@CC=clang CXX=clang++ $(CONFIGURE) $(TSAN) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DIMPCTL_TSAN=ON
+	@cmake --build $(TSAN) -j $(JOBS) --target impctl impctl_thread_tests impctl_cli_tests
+
+test-tsan: build-tsan
+	@TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
+	  ctest --test-dir $(TSAN) -j $(JOBS) --output-on-failure --no-tests=error -R '$(TSAN_TESTS)'
+
 # every stage timed; the table is printed at the end, whether the stages passed or not
 test:
 	@rm -f $(STAGES)
@@ -62,7 +76,8 @@ test:
 	$(STAGE) "release build" $(MAKE) --no-print-directory build && \
 	$(STAGE) "release tests" $(MAKE) --no-print-directory test-release && \
 	$(STAGE) "sanitizer build" $(MAKE) --no-print-directory build-sanitize && \
-	$(STAGE) "sanitizer tests" $(MAKE) --no-print-directory test-sanitize || status=$$?; \
+	$(STAGE) "sanitizer tests" $(MAKE) --no-print-directory test-sanitize && \
+	$(STAGE) "thread sanitizer" $(MAKE) --no-print-directory test-tsan || status=$$?; \
 	tools/stage.sh --report $(STAGES); exit $$status
 
 # libFuzzer is Clang's: Debian's clang and libclang-rt-14-dev (installed for the sanitizer build)

@@ -61,6 +61,12 @@ target_link_libraries(impctl_plant_tests PRIVATE impctl::core impctl::yaml impct
 target_compile_definitions(impctl_plant_tests PRIVATE IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(impctl_plant_tests DISCOVERY_TIMEOUT 60)
 
+# threads: the sweep's pool on both plants (make test-tsan runs it under ThreadSanitizer)
+add_executable(impctl_thread_tests test_threads.cpp)
+target_link_libraries(impctl_thread_tests PRIVATE impctl::core impctl::yaml impctl::mujoco GTest::gtest_main impctl_warnings)
+target_compile_definitions(impctl_thread_tests PRIVATE IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(impctl_thread_tests DISCOVERY_TIMEOUT 60)
+
 add_executable(impctl_no_allocation_tests test_no_allocation.cpp)
 target_link_libraries(impctl_no_allocation_tests PRIVATE impctl::core impctl::kdl impctl::mujoco GTest::gtest_main impctl_warnings)
 target_compile_definitions(impctl_no_allocation_tests PRIVATE IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

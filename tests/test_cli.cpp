@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -290,12 +291,13 @@ TEST_F(Cli, BadInputLeavesOutputFilesAlone) {
   }
   EXPECT_EQ(slurp(existing), "precious\n");
   EXPECT_FALSE(fs::exists(fresh));
-  // an unwritable destination is reported, with nothing left behind
+  // an unwritable destination is reported (exit 3: an output could not be written), with
+  // nothing left behind
   const CliRun r = run("analyze --sweep eps_B=0:0.1:3 --csv '" + (dir_ / "no" / "such" / "dir.csv").string() + "'");
-  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.status, 3);
   EXPECT_NE(r.err.find("--csv"), std::string::npos);
   int leftovers = 0;
-  for (const auto& e : fs::directory_iterator(dir_)) leftovers += e.path().string().find(".tmp.") != std::string::npos;
+  for (const auto& e : fs::directory_iterator(dir_)) leftovers += e.path().string().find(".part-") != std::string::npos;
   EXPECT_EQ(leftovers, 0);
 }
 
@@ -636,12 +638,12 @@ TEST_F(Cli, CtrlCStopsCleanly) {
   const std::string whole = (dir_ / "whole.csv").string(), cut = (dir_ / "cut.csv").string();
   ASSERT_EQ(run(args + "'" + whole + "'").status, 0);
   // `until`: a shell condition to wait for before the signal (a first whole point written)
-  const auto interrupted = [&](const std::string& command, const std::string& until) {
+  const auto interrupted = [&](const std::string& command, const std::string& until, const std::string& signal = "INT") {
     const fs::path status = dir_ / "status", err = dir_ / "err", script = dir_ / "stop.sh";
     {
       std::ofstream sh(script);
       sh << "cd '" IMPCTL_SOURCE_DIR "'\n'" IMPCTL_CLI "' " << command << " >/dev/null 2>'" << err.string()
-         << "' &\npid=$!\nfor i in $(seq 600); do " << until << " && break; sleep 0.05; done\nkill -INT $pid\nwait $pid\necho $? >'" << status.string() << "'\n";
+         << "' &\npid=$!\nfor i in $(seq 600); do " << until << " && break; sleep 0.05; done\nkill -" << signal << " $pid\nwait $pid\necho $? >'" << status.string() << "'\n";
     }
     EXPECT_EQ(std::system(("bash '" + script.string() + "'").c_str()), 0);
     return std::make_pair(std::stoi(slurp(status)), slurp(err));
@@ -658,13 +660,146 @@ TEST_F(Cli, CtrlCStopsCleanly) {
   EXPECT_EQ(slurp(whole).compare(0, kept.size(), kept), 0);
   ASSERT_EQ(run(args + "'" + cut + "'").status, 0);
   EXPECT_EQ(slurp(cut), slurp(whole));
-  // simulate: nothing under the name, no .part file
+  // simulate, stopped by SIGTERM (as a service manager stops it): nothing under the name, no
+  // .part file, exit 128 + 15
   const std::string series = (dir_ / "series.csv").string();
   const auto [sim_code, sim_message] =
-      interrupted("simulate configs/panda-wall.yaml --csv '" + series + "'", "sleep 0.3");
-  EXPECT_EQ(sim_code, 130) << sim_message;
+      interrupted("simulate configs/panda-wall.yaml --csv '" + series + "'", "sleep 0.3", "TERM");
+  EXPECT_EQ(sim_code, 143) << sim_message;
   EXPECT_NE(sim_message.find("nothing was written"), std::string::npos) << sim_message;
   for (const auto& f : fs::directory_iterator(dir_)) {
     EXPECT_EQ(f.path().filename().string().find("series.csv"), std::string::npos) << f.path();  // nor .part
+  }
+}
+
+// --- hostile input and failing outputs (issue 13): every write checked, every config bounded
+
+namespace {
+
+// a shell command line with IMPCTL for the CLI, run from the source tree; its exit status
+// (128 + N for a child killed by signal N, as the shell reports it) and stderr
+struct ShellRun {
+  int status = -1;
+  std::string err;
+};
+ShellRun shell(const fs::path& dir, const std::string& script_text) {
+  const fs::path script = dir / "run.sh", err = dir / "shell.err", status = dir / "shell.status";
+  {
+    std::ofstream sh(script);
+    sh << "cd '" IMPCTL_SOURCE_DIR "'\nIMPCTL='" IMPCTL_CLI "'\n" << script_text << " 2>'" << err.string()
+       << "'\necho $? >'" << status.string() << "'\n";
+  }
+  EXPECT_EQ(std::system(("bash '" + script.string() + "'").c_str()), 0);
+  ShellRun r;
+  r.status = std::stoi(slurp(status));
+  r.err = slurp(err);
+  fs::remove(script);
+  fs::remove(err);
+  fs::remove(status);
+  return r;
+}
+
+// the files of `dir` (the tests' scratch files aside)
+std::vector<std::string> files_in(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& f : fs::directory_iterator(dir)) {
+    const std::string n = f.path().filename().string();
+    if (n != "stdout" && n != "stderr") names.push_back(n);
+  }
+  return names;
+}
+
+}  // namespace
+
+TEST_F(Cli, AFailedWriteIsAnErrorAndLeavesNoPartialFile) {
+  // a full device: the CSV streamed into it, the failure named with its reason, exit 3, and
+  // /dev/full still the device (never renamed over)
+  const CliRun full = run("simulate configs/paper-2d-nominal.yaml --controller db --csv /dev/full");
+  EXPECT_EQ(full.status, 3) << full.err;
+  EXPECT_NE(full.err.find("--csv = '/dev/full': could not be written: No space left on device"), std::string::npos)
+      << full.err;
+  EXPECT_TRUE(fs::is_character_file("/dev/full"));
+  // stdout on a full device
+  const ShellRun json = shell(dir_, "\"$IMPCTL\" analyze --json >/dev/full");
+  EXPECT_EQ(json.status, 3) << json.err;
+  EXPECT_NE(json.err.find("impctl: error: stdout could not be written: No space left on device"), std::string::npos)
+      << json.err;
+  // a regular file on a "disk" that fills up (a file-size limit of 64 KiB; SIGXFSZ ignored, so
+  // the write fails with EFBIG as on a full disk): an error, and nothing under the name, no
+  // temporary file beside it
+  const fs::path series = dir_ / "series.csv";
+  const ShellRun big = shell(dir_, "(trap '' XFSZ; ulimit -f 64; \"$IMPCTL\" simulate configs/paper-2d-nominal.yaml "
+                                   "--controller db --csv '" + series.string() + "' >/dev/null)");
+  EXPECT_EQ(big.status, 3) << big.err;
+  EXPECT_NE(big.err.find("could not be written: File too large"), std::string::npos) << big.err;
+  EXPECT_TRUE(files_in(dir_).empty()) << files_in(dir_).front();
+  // the same limit on the 1-D sweep's CSV (written whole at the end)
+  const fs::path sweep = dir_ / "sweep.csv";
+  const ShellRun sweep_run = shell(dir_, "(trap '' XFSZ; ulimit -f 16; \"$IMPCTL\" analyze --sweep eps_B=-0.8:0.8:2001 "
+                                         "--csv '" + sweep.string() + "')");
+  EXPECT_EQ(sweep_run.status, 3) << sweep_run.err;
+  EXPECT_TRUE(files_in(dir_).empty()) << files_in(dir_).front();
+  // a folder that does not exist: named, exit 3, before any run
+  const CliRun missing = run("simulate configs/paper-2d-nominal.yaml --csv /nonexistent-folder/x.csv");
+  EXPECT_EQ(missing.status, 3) << missing.err;
+  EXPECT_NE(missing.err.find("--csv = '/nonexistent-folder/x.csv': cannot be created"), std::string::npos) << missing.err;
+  // a sweep resumes from its file: a device is refused (bad input), and /dev/full is untouched
+  const CliRun device = run("sweep configs/paper-2d-nominal.yaml --grid wall.stiffness=1e5:2e5:2 --csv /dev/full");
+  EXPECT_EQ(device.status, 2) << device.err;
+  EXPECT_NE(device.err.find("--csv = '/dev/full': must be a regular file"), std::string::npos) << device.err;
+}
+
+TEST_F(Cli, AClosedPipeEndsQuietly) {
+  // a 1-D sweep's CSV of about 0.5 MB to stdout, its reader gone after 100 bytes: the writer ends
+  // by SIGPIPE (exit 141 as the shell reports it), with nothing on stderr; and the same when
+  // SIGPIPE is ignored (a parent that ignores it passes that on): EPIPE, then a quiet 141
+  const std::string command = "\"$IMPCTL\" analyze --sweep eps_B=-0.8:0.8:4001 | head -c 100 >/dev/null; "
+                              "exit ${PIPESTATUS[0]}";
+  const ShellRun killed = shell(dir_, "(" + command + ")");
+  EXPECT_EQ(killed.status, 141) << killed.err;
+  EXPECT_EQ(killed.err, "");
+  const ShellRun ignored = shell(dir_, "(trap '' PIPE; " + command + ")");
+  EXPECT_EQ(ignored.status, 141) << ignored.err;
+  EXPECT_EQ(ignored.err, "");
+}
+
+TEST_F(Cli, AHostileConfigIsRefusedAtOnce) {
+  // the "billion laughs": nine aliases of nine, eight deep (9^9 numbers once expanded) in 400 bytes
+  std::string bomb = "a: &a [1, 1, 1, 1, 1, 1, 1, 1, 1]\n";
+  std::string previous = "a";
+  for (int level = 1; level <= 8; ++level) {
+    const std::string name = "b" + std::to_string(level);
+    bomb += name + ": &" + name + " [";
+    for (int i = 0; i < 9; ++i) bomb += (i ? ", *" : "*") + previous;
+    bomb += "]\n";
+    previous = name;
+  }
+  bomb += "plant: {mass: *b8}\n";
+  const fs::path bomb_file = dir_ / "bomb.yaml";
+  std::ofstream(bomb_file) << bomb;
+  const fs::path deep_file = dir_ / "deep.yaml";
+  std::ofstream(deep_file) << "plant: {mass: " << std::string(40, '[') << "1" << std::string(40, ']') << "}\n";
+  const fs::path big_file = dir_ / "big.yaml";
+  std::ofstream(big_file) << std::string(2 << 20, '#') << "\n";
+  const struct {
+    std::string args, message;
+  } cases[] = {
+      {"analyze --config '" + bomb_file.string() + "'", "must have at most 100000 nodes once its aliases are expanded"},
+      {"simulate '" + bomb_file.string() + "'", "must have at most 100000 nodes once its aliases are expanded"},
+      {"analyze --config '" + deep_file.string() + "'", "must nest at most 32 levels"},
+      {"analyze --config '" + big_file.string() + "'", "must be at most 1048576 bytes"},
+      {"analyze --config /dev/zero", "--config = '/dev/zero': must be at most 1048576 bytes"},
+      {"analyze --set 'plant.mass=" + std::string(40, '[') + "1" + std::string(40, ']') + "'",
+       "plant.mass = (--set value): must nest at most 32 levels"},
+  };
+  for (const auto& c : cases) {
+    const auto start = std::chrono::steady_clock::now();
+    const CliRun r = run(c.args);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
+    // a bound, not a benchmark: refused at once rather than expanded (the bomb ran until killed)
+    EXPECT_LT(seconds, 5.0) << c.args;
   }
 }

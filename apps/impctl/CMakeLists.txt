@@ -7,6 +7,7 @@ add_executable(impctl
   simulate_command.cpp
   robot_command.cpp
   output.cpp
+  output_file.cpp
   plants.cpp
   run_control.cpp
   sweep_command.cpp

@@ -9,6 +9,7 @@
 #include "impctl/version.hpp"
 #include "impctl/yaml/analysis_config.hpp"
 #include "output.hpp"
+#include "output_file.hpp"
 
 namespace impctl::app {
 
@@ -191,8 +192,8 @@ int run_analyze(const AnalyzeOptions& o) {
       std::cout << csv;
       return kExitOk;
     }
-    if (const std::string why = write_file_atomically(o.csv_path, csv); !why.empty()) {
-      return report_errors({{"--csv", "'" + o.csv_path + "'", why}});
+    if (const std::string why = write_whole_file(o.csv_path, csv); !why.empty()) {
+      return report_write_failure("--csv", o.csv_path, why);
     }
     std::cerr << "impctl: wrote " << o.csv_path << " (" << points.size() * kAllMethods.size() << " rows)\n";
   }

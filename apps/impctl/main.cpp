@@ -1,6 +1,9 @@
 // impctl: the command-line front end of the impctl library.
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <iostream>
 #include <string>
 
@@ -8,13 +11,20 @@
 #include "impctl/version.hpp"
 #include "impctl/yaml/parameters_doc.hpp"
 #include "output.hpp"
+#include "output_file.hpp"
 
 int main(int argc, char** argv) {
   using namespace impctl::app;
+  // stdout to a file or a device: one large buffer, so that a failing write (a full disk) is
+  // usually met at the final flush, where finish_stdout() can name its reason
+  // (glibc ignores the size unless given the buffer itself)
+  static char stdout_buffer[1 << 20];
+  if (::isatty(STDOUT_FILENO) == 0) std::setvbuf(stdout, stdout_buffer, _IOFBF, sizeof stdout_buffer);
   CLI::App app{"impctl: impedance control of robot manipulators (DB-IC, PB-IC, IM-IC after Valency & Zacksenhouse 2003)"};
   app.set_version_flag("--version", std::string(impctl::kVersion) + " (" + impctl::kGitCommit + ")");
   app.require_subcommand(1);
-  app.footer("Exit status: 0 success, 2 bad input (every problem is printed, one per line), 1 internal error.\n"
+  app.footer("Exit status: 0 success, 2 bad input (every problem is printed, one per line), 3 an output could not be "
+             "written (nothing partial is left under its name), 1 internal error.\n"
              "Docs: docs/analysis-1d.md, docs/notation.md, docs/paper-errata.md.");
 
   AnalyzeOptions analyze;
@@ -114,19 +124,22 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   }
 
+  // every command's printed output is checked at the end: a full disk or a failed write is an
+  // error (kExitWriteFailed), a reader that has gone is a quiet end (output_file.hpp)
+  int status = kExitBadInput;
   try {
-    if (a->parsed()) return run_analyze(analyze);
-    if (p->parsed()) return run_paper(paper);
-    if (sim->parsed()) return run_simulate(simulate);
-    if (sw->parsed()) return run_sweep_command(sweep);
-    if (r->parsed()) return run_robot(robot);
+    if (a->parsed()) status = run_analyze(analyze);
+    if (p->parsed()) status = run_paper(paper);
+    if (sim->parsed()) status = run_simulate(simulate);
+    if (sw->parsed()) status = run_sweep_command(sweep);
+    if (r->parsed()) status = run_robot(robot);
     if (params->parsed()) {
       std::cout << impctl::yaml::parameters_markdown();
-      return kExitOk;
+      status = kExitOk;
     }
   } catch (const std::exception& e) {
     std::cerr << "impctl: internal error: " << e.what() << "\n";
     return 1;
   }
-  return kExitBadInput;
+  return finish_stdout(status);
 }

@@ -12,6 +12,11 @@ int report_errors(const ParamErrors& errors) {
   return kExitBadInput;
 }
 
+int report_write_failure(const std::string& field, const std::string& path, const std::string& why) {
+  std::cerr << "impctl: error: " << field << " = '" << path << "': " << why << "\n";
+  return kExitWriteFailed;
+}
+
 void report_warnings(const ParamErrors& warnings) {
   for (const auto& w : warnings) std::cerr << "impctl: warning: " << w.message() << "\n";
 }

@@ -6,11 +6,8 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
 #include <atomic>
 #include <cstdio>
-#include <fstream>
 
 #include "commands.hpp"
 #include "plants.hpp"
@@ -20,6 +17,7 @@
 #include "impctl/yaml/robot_scenario_config.hpp"
 #include "impctl/yaml/scenario_config.hpp"
 #include "output.hpp"
+#include "output_file.hpp"
 
 namespace impctl::app {
 
@@ -68,41 +66,34 @@ void csv_row(std::ostream& os, Method m, const SimulationSample& s) {
   os << "," << (s.guard.holding ? 1 : 0) << "," << fault_name(s.guard.fault) << "\n";
 }
 
-// The time series written as the runs go (constant memory), into a temporary file beside the
-// requested one that is renamed over it only when every run is complete and every byte written.
+// The time series written as the runs go (constant memory), through an OutputFile: into a
+// temporary file beside the requested one that is renamed over it only when every run is
+// complete and every byte written (output_file.hpp).
 class CsvSeries final : public SampleObserver {
  public:
-  CsvSeries(std::string path, const std::string& header) : path_(std::move(path)) {
-    if (path_.empty()) return;
-    temp_ = path_ + ".part-" + std::to_string(::getpid());
-    out_.open(temp_, std::ios::binary | std::ios::trunc);
-    out_ << header;
-  }
-  ~CsvSeries() override {
-    if (!temp_.empty() && !committed_) std::remove(temp_.c_str());
+  CsvSeries(const std::string& path, const std::string& header) {
+    if (path.empty()) return;
+    out_.emplace(path);
+    out_->write(header);
   }
   CsvSeries(const CsvSeries&) = delete;
   CsvSeries& operator=(const CsvSeries&) = delete;
-  SampleObserver* observer() { return path_.empty() ? nullptr : this; }
+  SampleObserver* observer() { return out_ ? this : nullptr; }
+  /// "" or why the file cannot be written (known before any run: it could not be created)
+  std::string open_error() const { return out_ ? out_->error() : std::string(); }
   void set_method(Method m) { method_ = m; }
-  void on_sample(const SimulationSample& sample) override { csv_row(out_, method_, sample); }
-  /// "" or why the file could not be written
-  std::string commit() {
-    if (path_.empty()) return "";
-    out_.flush();
-    const bool ok = out_.good();
-    out_.close();
-    if (!ok || out_.fail()) return "could not be written (" + temp_ + ": disk full or not writable)";
-    if (std::rename(temp_.c_str(), path_.c_str()) != 0) return "could not be written (renaming " + temp_ + " failed)";
-    committed_ = true;
-    return "";
+  void on_sample(const SimulationSample& sample) override {
+    row_.str(std::string());
+    csv_row(row_, method_, sample);
+    out_->write(row_.view());
   }
+  /// "" or why the file could not be written
+  std::string commit() { return out_ ? out_->commit() : std::string(); }
 
  private:
-  std::string path_, temp_;
-  std::ofstream out_;
+  std::optional<OutputFile> out_;
+  std::ostringstream row_;
   Method method_ = Method::kDynamicsBased;
-  bool committed_ = false;
 };
 
 // The runs of one command: streamed (no samples kept), shown by a progress bar beyond 2 s, and
@@ -167,10 +158,11 @@ int run_simulate_robot(const SimulateOptions& o, const std::string& text, const 
   for (const auto& j : s.robot_model->joints()) joints.push_back(j.name);
   for (int i = 0; i < s.axes.size(); ++i) axes.emplace_back(task_axis_name(s.axes.axis(i)));
   CsvSeries csv(o.csv_path, csv_header(joints, axes));
+  if (const std::string why = csv.open_error(); !why.empty()) return report_write_failure("--csv", o.csv_path, why);
   std::vector<std::pair<Method, SimulationResult>> runs;
   const auto one = [&](Method m, const RunOptions& options) { return run_robot_scenario(s, m, options, plant.get()); };
   if (!run_methods(methods, s.simulation.plant_steps(), csv, one, runs)) return interrupted_status();
-  if (const std::string why = csv.commit(); !why.empty()) return report_errors({{"--csv", "'" + o.csv_path + "'", why}});
+  if (const std::string why = csv.commit(); !why.empty()) return report_write_failure("--csv", o.csv_path, why);
   if (o.json) {
     nlohmann::json out_runs = nlohmann::json::array();
     for (const auto& [m, r] : runs) {
@@ -282,10 +274,11 @@ int run_simulate(const SimulateOptions& o) {
   std::unique_ptr<Plant> plant;
   if (o.plant == "mujoco" && !(plant = make_mujoco_plant(&s, nullptr, errors))) return report_errors(errors);
   CsvSeries csv(o.csv_path, csv_header(scene_json(s)));
+  if (const std::string why = csv.open_error(); !why.empty()) return report_write_failure("--csv", o.csv_path, why);
   std::vector<std::pair<Method, SimulationResult>> runs;
   const auto one = [&](Method m, const RunOptions& options) { return run_planar(s, m, options, plant.get()); };
   if (!run_methods(methods, s.simulation.plant_steps(), csv, one, runs)) return interrupted_status();
-  if (const std::string why = csv.commit(); !why.empty()) return report_errors({{"--csv", "'" + o.csv_path + "'", why}});
+  if (const std::string why = csv.commit(); !why.empty()) return report_write_failure("--csv", o.csv_path, why);
 
   if (o.json) {
     nlohmann::json out_runs = nlohmann::json::array();

@@ -1,8 +1,11 @@
 // impctl sweep: a contact scenario over a grid of its keys, on a thread pool, into a CSV that a
 // rerun of the same command resumes.
 
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -24,6 +27,14 @@ namespace {
 // and the file cut after them (a row cut short by a kill is dropped). nullopt with an error when
 // the file holds something else.
 std::optional<long> resume_point(const std::string& path, const yaml::ScenarioSweep& sweep, ParamErrors& errors) {
+  // a sweep resumes from its file, so the file is a regular one: a device (/dev/full reads
+  // zeros for ever) or a pipe has nothing to resume from and cannot be cut
+  struct stat st{};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    errors.push_back({"--csv", "'" + path + "'",
+                      "must be a regular file (a sweep resumes from its own file), not a device, a pipe or a folder"});
+    return std::nullopt;
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) return 0;  // a new file
   std::stringstream buffer;
@@ -98,11 +109,17 @@ int run_sweep_command(const SweepOptions& o) {
 
   const std::optional<long> first = resume_point(o.csv_path, *sweep, errors);
   if (!first) return report_errors(errors);
+  // written in place, point by point, and flushed after each: the file is what a rerun resumes
+  // from (its last point cut short is dropped then), so there is no temporary file
   std::FILE* out = std::fopen(o.csv_path.c_str(), *first == 0 ? "wb" : "ab");
-  if (out == nullptr) return report_errors({{"--csv", "'" + o.csv_path + "'", "cannot be opened for writing"}});
-  bool write_failed = false;
+  if (out == nullptr) {
+    return report_write_failure("--csv", o.csv_path, std::string("cannot be opened for writing: ") + std::strerror(errno));
+  }
+  std::string write_error;
   const auto put = [&](const std::string& text) {
-    if (std::fwrite(text.data(), 1, text.size(), out) != text.size()) write_failed = true;
+    if (write_error.empty() && std::fwrite(text.data(), 1, text.size(), out) != text.size()) {
+      write_error = std::strerror(errno);
+    }
   };
   if (*first == 0) put(sweep->signature() + sweep->header());
   const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -118,14 +135,16 @@ int run_sweep_command(const SweepOptions& o) {
         *sweep, *first, sweep->points(), jobs,
         [&](long, const std::vector<std::string>& rows) {
           for (const auto& r : rows) put(r);
-          if (std::fflush(out) != 0) write_failed = true;
+          if (write_error.empty() && std::fflush(out) != 0) write_error = std::strerror(errno);
         },
         &stop, &progress);
   }
-  if (std::fclose(out) != 0) write_failed = true;
+  if (std::fclose(out) != 0 && write_error.empty()) write_error = std::strerror(errno);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (write_failed) {
-    return report_errors({{"--csv", "'" + o.csv_path + "'", "could not be written completely (disk full?)"}});
+  if (!write_error.empty()) {
+    return report_write_failure("--csv", o.csv_path,
+                                "could not be written completely: " + write_error +
+                                    " (the whole points before the failure stay in it; the same command resumes)");
   }
   const long methods = static_cast<long>(spec.methods.size());
   if (next < sweep->points()) {

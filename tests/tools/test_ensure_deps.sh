@@ -20,12 +20,13 @@ grep -q "apt-get update && apt-get install -y --no-install-recommends .*libeigen
   || { echo "FAIL: no apt-get line naming the packages"; exit 1; }
 [[ $(grep -c "apt-get install" <<<"$output") -eq 1 ]] || { echo "FAIL: not exactly one apt-get line"; exit 1; }
 
-# --fuzz also asks for Clang's libFuzzer; without it, not
-grep -q "clang" <<<"$output" && { echo "FAIL: clang asked for without --fuzz"; exit 1; }
+# the sanitizer build's Clang is always asked for; ccache only with --mutants
+grep -q "apt-get install .* clang libclang-rt-14-dev" <<<"$output" || { echo "FAIL: clang not asked for: $output"; exit 1; }
+grep -q "ccache" <<<"$output" && { echo "FAIL: ccache asked for without --mutants"; exit 1; }
 set +e
-output=$(PATH="$shim:$PATH" bash "$script" --fuzz 2>&1)
+output=$(PATH="$shim:$PATH" bash "$script" --mutants 2>&1)
 set -e
-grep -q "apt-get install .* clang libclang-rt-14-dev" <<<"$output" || { echo "FAIL: --fuzz does not ask for clang: $output"; exit 1; }
+grep -q "apt-get install .* ccache" <<<"$output" || { echo "FAIL: --mutants does not ask for ccache: $output"; exit 1; }
 
 # with everything installed it says nothing and succeeds
 printf '#!/bin/sh\necho "install ok installed"\n' > "$shim/dpkg-query"

@@ -1,12 +1,7 @@
 #include "impctl/json/analysis_json.hpp"
 
-#include <sys/stat.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <iostream>
 
 #include "impctl/version.hpp"
@@ -155,37 +150,6 @@ nlohmann::json to_json(const RunMetrics& m) {
             {"rate_limited_cycles", m.rate_limited_cycles},
             {"peak_torque", m.peak_torque},
             {"peak_torque_rate", m.peak_torque_rate}}}};
-}
-
-std::string write_file_atomically(const std::string& path, const std::string& content) {
-  std::string tmp = path + ".tmp.XXXXXX";
-  const int fd = ::mkstemp(tmp.data());
-  if (fd < 0) return "cannot create a file next to '" + path + "': " + std::strerror(errno);
-  ::fchmod(fd, 0644);  // mkstemp creates 0600; an output file is for everyone to read
-  const char* data = content.data();
-  std::size_t left = content.size();
-  while (left > 0) {
-    const ssize_t n = ::write(fd, data, left);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const std::string why = std::strerror(errno);
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      return "cannot write '" + path + "': " + why;
-    }
-    data += n;
-    left -= static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    ::unlink(tmp.c_str());
-    return "cannot write '" + path + "': " + std::strerror(errno);
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    ::unlink(tmp.c_str());
-    return "cannot write '" + path + "': " + why;
-  }
-  return "";
 }
 
 }  // namespace impctl::io

@@ -40,15 +40,56 @@ bool scalar_to_double(const std::string& text, double& value) {
   return ec == std::errc() && ptr == s.data() + s.size();
 }
 
+namespace {
+
+// depth-first over the node graph, following aliases (an alias is the same node object, met
+// again): `budget` falls by one per node met, and the walk stops when it runs out
+bool within_limits(const YAML::Node& node, int depth, long& budget, int& deepest) {
+  if (--budget < 0) return false;
+  deepest = std::max(deepest, depth);
+  if (depth > kMaxConfigDepth) return false;
+  if (node.IsSequence()) {
+    for (const auto& item : node) {
+      if (!within_limits(item, depth + 1, budget, deepest)) return false;
+    }
+  } else if (node.IsMap()) {
+    for (const auto& item : node) {
+      if (!within_limits(item.first, depth + 1, budget, deepest)) return false;
+      if (!within_limits(item.second, depth + 1, budget, deepest)) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string check_config_size(const YAML::Node& root) {
+  long budget = kMaxConfigNodes;
+  int deepest = 0;
+  if (within_limits(root, 0, budget, deepest)) return "";
+  if (deepest > kMaxConfigDepth) {
+    return "must nest at most " + std::to_string(kMaxConfigDepth) + " levels of sequences and mappings (a config's limit)";
+  }
+  return "must have at most " + std::to_string(kMaxConfigNodes) +
+         " nodes once its aliases are expanded (a config's limit: aliases that nest aliases multiply)";
+}
+
 std::optional<std::string> read_text_file(const std::string& path, const std::string& field, ParamErrors& errors) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     errors.push_back({field, "'" + path + "'", "must be a readable YAML file"});
     return std::nullopt;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  // one byte past the limit is enough to know (a device such as /dev/zero never ends)
+  std::string text(kMaxConfigBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxConfigBytes) {
+    errors.push_back({field, "'" + path + "'",
+                      "must be at most " + std::to_string(kMaxConfigBytes) + " bytes (a config's size limit)"});
+    return std::nullopt;
+  }
+  return text;
 }
 
 std::string unknown_key_message(const std::string& key, const std::vector<std::string>& keys) {
@@ -68,11 +109,20 @@ YAML::Node parse_with_overrides(const std::string& text, const std::string& orig
                                 ParamErrors& errors, bool& parsed) {
   YAML::Node root;
   parsed = false;
+  if (text.size() > kMaxConfigBytes) {
+    errors.push_back({origin, std::to_string(text.size()) + " bytes",
+                      "must be at most " + std::to_string(kMaxConfigBytes) + " bytes (a config's size limit)"});
+    return root;
+  }
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     errors.push_back({origin, "(file)", syntax_error(e)});
     return root;
+  }
+  if (const std::string why = check_config_size(root); !why.empty()) {
+    errors.push_back({origin, "(file)", why});
+    return YAML::Node();
   }
   parsed = true;
   if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
@@ -87,6 +137,10 @@ YAML::Node parse_with_overrides(const std::string& text, const std::string& orig
       value = YAML::Load(o.value);
     } catch (const YAML::Exception& e) {
       errors.push_back({o.key, "'" + o.value + "'", syntax_error(e)});
+      continue;
+    }
+    if (const std::string why = check_config_size(value); !why.empty()) {
+      errors.push_back({o.key, "(--set value)", why});
       continue;
     }
     const auto dot = o.key.find('.');

@@ -32,7 +32,19 @@ std::string unknown_key_message(const std::string& key, const std::vector<std::s
 /// "must be valid YAML (line L, column C: ...)"
 std::string syntax_error(const YAML::Exception& e);
 
-/// The whole file, or nullopt after appending an error naming `field` and the path.
+/// A config is untrusted input: its text, its nesting and its size once its aliases are
+/// expanded are bounded, so that no file (a YAML "billion laughs" of nested aliases, say) can
+/// make a loader run for long or exhaust memory. Real configs have a few hundred nodes, four levels deep.
+inline constexpr std::size_t kMaxConfigBytes = 1 << 20;  ///< 1 MiB of text
+inline constexpr int kMaxConfigDepth = 32;               ///< nested sequences and mappings
+inline constexpr long kMaxConfigNodes = 100000;          ///< nodes, each alias counted at every use
+
+/// "" when `root` is within kMaxConfigDepth and kMaxConfigNodes (aliases expanded), else what
+/// was exceeded. Stops counting at the limit: bounded time whatever the document.
+std::string check_config_size(const YAML::Node& root);
+
+/// The whole file, or nullopt after appending an error naming `field` and the path. A file
+/// larger than kMaxConfigBytes is an error (read no further than that).
 std::optional<std::string> read_text_file(const std::string& path, const std::string& field, ParamErrors& errors);
 
 /// Parses `text` (an empty document is an empty mapping) and applies `overrides`, each of whose

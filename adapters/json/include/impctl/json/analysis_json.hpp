@@ -31,8 +31,4 @@ nlohmann::json to_json(const RunMetrics& metrics);
 /// {"version", "commit"} of this build
 nlohmann::json version_json();
 
-/// Writes `content` to `path` through a temporary file in the same directory and a rename, so
-/// that the file is either complete or untouched. Returns an error message, or "" on success.
-std::string write_file_atomically(const std::string& path, const std::string& content);
-
 }  // namespace impctl::io
