@@ -3,6 +3,7 @@
 #   make test        installs missing Debian packages, builds (Release, and ASan+UBSan with Clang), runs every
 #                    test and prints how long each stage took
 #   make test-tsan   (part of make test) the threaded code under ThreadSanitizer
+#   make soak        (optional) an hour of each method, guarded, on both arms: memory flat, outputs in limits
 #   make bench       (optional) the cost of a control cycle, guarded against bare (Google Benchmark)
 #   make fuzz        (optional) builds the libFuzzer targets with Clang and runs each FUZZ_SECONDS (default 60);
 #                    FUZZ_ONLY="config im" runs only those
@@ -16,9 +17,9 @@ OUT     := out
 IMPCTL  := $(RELEASE)/apps/impctl/impctl
 FUZZ    := build/fuzz
 FUZZ_SECONDS ?= 60
-FUZZ_TARGETS := impctl_fuzz_config impctl_fuzz_db impctl_fuzz_pb impctl_fuzz_im
+FUZZ_TARGETS := impctl_fuzz_config impctl_fuzz_db impctl_fuzz_pb impctl_fuzz_im impctl_fuzz_urdf impctl_fuzz_mjcf impctl_fuzz_cli
 
-.PHONY: mutants all deps build build-app build-sanitize build-tsan test test-release test-sanitize test-tsan reproduce fuzz fuzz-build fuzz-merge bench clean
+.PHONY: mutants all deps build build-app build-sanitize build-tsan test test-release test-sanitize test-tsan soak reproduce fuzz fuzz-build fuzz-merge bench clean
 
 STAGES  := build/stages.tsv
 STAGE   := tools/stage.sh $(STAGES)
@@ -54,6 +55,7 @@ test-release: build
 
 test-sanitize: build-sanitize
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
 	  tools/run-ctest.sh $(SANITIZE) sanitize -j $(JOBS)
 
 # ThreadSanitizer (Clang) on the code that runs on threads: the sweep's pool (in process, both
@@ -91,10 +93,15 @@ fuzz: fuzz-build
 
 # minimise what make fuzz found into the committed corpus (tests/fuzz/corpus), which make test replays
 fuzz-merge: fuzz-build
-	@for t in config db pb im; do \
+	@for t in config db pb im urdf mjcf cli; do \
 	  mkdir -p $(FUZZ)/corpus/$$t && \
 	  $(FUZZ)/tests/fuzz/impctl_fuzz_$$t -merge=1 tests/fuzz/corpus/$$t $(FUZZ)/corpus/$$t 2>&1 | tail -1; \
 	done
+
+# the soak: one simulated hour per method, guarded, on the planar arm and the Panda; every output
+# checked and the memory flat (tests/soak/soak.cpp; about 20 minutes on 2 cores)
+soak: build
+	@$(RELEASE)/tests/impctl_soak --seconds $(or $(SOAK_SECONDS),3600)
 
 # the cost of a control cycle, as ratios against baselines of the same run (tools/bench.sh)
 bench: build

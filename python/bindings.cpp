@@ -297,12 +297,7 @@ std::unique_ptr<yaml::ScenarioSweep> scenario_sweep(const std::string& scenario,
   }
   spec.plant = plant;
   if (plant == "mujoco") {
-    spec.plant_maker = [](const PlanarScenario* p, const RobotScenario* r) {
-      ParamErrors e;
-      std::unique_ptr<Plant> made = mujoco::make_mujoco_plant(p, r, e);
-      if (!made) throw std::invalid_argument(e.empty() ? "the MuJoCo plant" : e.front().message());
-      return made;
-    };
+    spec.plant_maker = mujoco::make_mujoco_plant_or_throw;
   } else if (plant != "builtin") {
     errors.push_back({"plant", "'" + plant + "'", "must be builtin or mujoco"});
   }

@@ -23,6 +23,7 @@ add_library(impctl_core
   control/null_space.cpp
   control/reference_tracking.cpp
   robot/inverse_kinematics.cpp
+  robot/model_file.cpp
   robot/payload.cpp
   robot/planar_two_link.cpp
   robot/planar_two_link_model.cpp

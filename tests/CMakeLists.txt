@@ -50,7 +50,7 @@ endif()
 
 # the robot models: closed forms, KDL and MuJoCo against each other and against calculus
 add_executable(impctl_robot_model_tests test_robot_models.cpp test_simulation_any_robot.cpp test_null_space.cpp
-  test_orientation.cpp test_wrench.cpp)
+  test_orientation.cpp test_wrench.cpp test_hostile_models.cpp)
 target_link_libraries(impctl_robot_model_tests PRIVATE impctl::core impctl::kdl impctl::mujoco GTest::gtest_main impctl_warnings)
 target_compile_definitions(impctl_robot_model_tests PRIVATE IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(impctl_robot_model_tests DISCOVERY_TIMEOUT 60)
@@ -100,3 +100,12 @@ add_test(NAME tools.mutants_apply COMMAND ${IMPCTL_PYTHON3} ${PROJECT_SOURCE_DIR
 # the skip policy itself: an unlisted skip fails, a listed one passes
 add_test(NAME tools.check_skips COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_check_skips.sh ${PROJECT_SOURCE_DIR})
 add_subdirectory(fuzz)
+
+# the soak (make soak: an hour per method, opt-in); make test runs it for one simulated second,
+# in the release build, to keep it building and working
+if(NOT IMPCTL_SANITIZE AND NOT IMPCTL_TSAN)
+  add_executable(impctl_soak soak/soak.cpp)
+  target_link_libraries(impctl_soak PRIVATE impctl::core impctl::yaml impctl_warnings)
+  target_compile_definitions(impctl_soak PRIVATE IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME soak.one_second COMMAND impctl_soak --seconds 1)
+endif()

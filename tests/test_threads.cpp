@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <mutex>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -44,12 +43,7 @@ std::unique_ptr<yaml::ScenarioSweep> paper_sweep(const std::string& plant) {
   spec.methods = {Method::kDynamicsBased, Method::kPositionBased, Method::kInstantaneousModel};
   spec.plant = plant;
   if (plant == "mujoco") {
-    spec.plant_maker = [](const PlanarScenario* planar, const RobotScenario* robot) {
-      ParamErrors e;
-      std::unique_ptr<Plant> p = mujoco::make_mujoco_plant(planar, robot, e);
-      if (!p) throw std::invalid_argument(e.empty() ? "the MuJoCo plant" : e.front().message());
-      return p;
-    };
+    spec.plant_maker = mujoco::make_mujoco_plant_or_throw;
   }
   EXPECT_TRUE(errors.empty()) << errors.front().message();
   auto sweep = yaml::ScenarioSweep::make(spec, errors);

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs every libFuzzer target of tests/fuzz for a set time, starting from the committed corpus.
-#   tools/fuzz.sh BUILD_DIR SECONDS [TARGET ...]     (targets: config db pb im; default all)
+#   tools/fuzz.sh BUILD_DIR SECONDS [TARGET ...]     (targets: config db pb im urdf mjcf cli; default all)
 # New inputs go to BUILD_DIR/corpus/<target> (tests/fuzz/corpus is not touched: `make fuzz-merge`
 # minimises them into it). A crash or a violated invariant leaves BUILD_DIR/crash-<target>-*
 # and fails the run. The summary (cases run per target) is printed and kept in
@@ -10,7 +10,7 @@ build=$1
 seconds=$2
 shift 2
 targets=("$@")
-[[ ${#targets[@]} -gt 0 ]] || targets=(config db pb im)
+[[ ${#targets[@]} -gt 0 ]] || targets=(config db pb im urdf mjcf cli)
 cd "$(dirname "$0")/.."
 status=0
 summary="$build/summary.txt"
@@ -22,6 +22,7 @@ for t in "${targets[@]}"; do
   echo "impctl fuzz: $t for ${seconds} s (log: $log)"
   result=ok
   if ! ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+      LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp:print_suppressions=0 \
       "$build/tests/fuzz/impctl_fuzz_$t" -max_total_time="$seconds" -print_final_stats=1 -max_len=16384 \
       -artifact_prefix="$build/crash-$t-" "$work" "tests/fuzz/corpus/$t" > "$log" 2>&1; then
     result=FAILED

@@ -6,9 +6,11 @@ find_library(KDL_PARSER_LIBRARY kdl_parser REQUIRED)
 find_path(URDFDOM_INCLUDE_DIR urdf_parser/urdf_parser.h REQUIRED)
 find_library(URDFDOM_MODEL_LIBRARY urdfdom_model REQUIRED)
 
+find_library(TINYXML2_LIBRARY tinyxml2 REQUIRED)  # the inertials urdfdom drops (kdl_robot_model.cpp)
+
 add_library(impctl_kdl src/kdl_robot_model.cpp)
 add_library(impctl::kdl ALIAS impctl_kdl)
 target_include_directories(impctl_kdl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(impctl_kdl SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${KDL_PARSER_INCLUDE_DIR} ${URDFDOM_INCLUDE_DIR})
 target_link_libraries(impctl_kdl PUBLIC impctl::core PRIVATE ${orocos_kdl_LIBRARIES} ${KDL_PARSER_LIBRARY}
-                      ${URDFDOM_MODEL_LIBRARY} impctl_warnings)
+                      ${URDFDOM_MODEL_LIBRARY} ${TINYXML2_LIBRARY} impctl_warnings)

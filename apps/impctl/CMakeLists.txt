@@ -1,7 +1,8 @@
 find_package(CLI11 REQUIRED)
 
-add_executable(impctl
-  main.cpp
+# the command line as a library (run_cli, cli.hpp): the program and the command-line fuzz target
+add_library(impctl_app STATIC
+  cli.cpp
   analyze_command.cpp
   paper_command.cpp
   simulate_command.cpp
@@ -12,4 +13,8 @@ add_executable(impctl
   run_control.cpp
   sweep_command.cpp
 )
-target_link_libraries(impctl PRIVATE impctl::core impctl::yaml impctl::json impctl::robot_files impctl::mujoco CLI11::CLI11 impctl_warnings)
+target_include_directories(impctl_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(impctl_app PUBLIC impctl::core impctl::yaml impctl::json impctl::robot_files impctl::mujoco CLI11::CLI11
+                      PRIVATE impctl_warnings)
+add_executable(impctl main.cpp)
+target_link_libraries(impctl PRIVATE impctl_app impctl_warnings)

@@ -2,144 +2,15 @@
 
 #include <unistd.h>
 
-#include <CLI/CLI.hpp>
 #include <cstdio>
-#include <iostream>
-#include <string>
 
-#include "commands.hpp"
-#include "impctl/version.hpp"
-#include "impctl/yaml/parameters_doc.hpp"
-#include "output.hpp"
-#include "output_file.hpp"
+#include "cli.hpp"
 
 int main(int argc, char** argv) {
-  using namespace impctl::app;
   // stdout to a file or a device: one large buffer, so that a failing write (a full disk) is
-  // usually met at the final flush, where finish_stdout() can name its reason
-  // (glibc ignores the size unless given the buffer itself)
+  // usually met at the final flush, where finish_stdout() can name its reason (glibc ignores
+  // setvbuf's size unless it is given the buffer itself)
   static char stdout_buffer[1 << 20];
   if (::isatty(STDOUT_FILENO) == 0) std::setvbuf(stdout, stdout_buffer, _IOFBF, sizeof stdout_buffer);
-  CLI::App app{"impctl: impedance control of robot manipulators (DB-IC, PB-IC, IM-IC after Valency & Zacksenhouse 2003)"};
-  app.set_version_flag("--version", std::string(impctl::kVersion) + " (" + impctl::kGitCommit + ")");
-  app.require_subcommand(1);
-  app.footer("Exit status: 0 success, 2 bad input (every problem is printed, one per line), 3 an output could not be "
-             "written (nothing partial is left under its name), 1 internal error.\n"
-             "Docs: docs/analysis-1d.md, docs/notation.md, docs/paper-errata.md.");
-
-  AnalyzeOptions analyze;
-  CLI::App* a = app.add_subcommand("analyze", "The paper's 1-D accuracy/robustness analysis (Sec. 3, 4.3)");
-  a->add_option("--config", analyze.config_path,
-                "YAML configuration (layout: configs/paper-1d.yaml); default: the paper's example of Sec. 3.5");
-  a->add_option("--set", analyze.sets,
-                "Override one config value, KEY=VALUE (repeatable), e.g. --set impedance.damping=400 "
-                "--set robustness.range=[-2,2]")
-      ->allow_extra_args(false);
-  a->add_flag("--json", analyze.json, "Print the analysis as JSON (schema impctl.analyze/1, docs/analysis-1d.md)");
-  a->add_option("--sweep", analyze.sweep,
-                "Eigenvalues of all three methods over a range of one value, NAME=START:STOP:COUNT; NAME is eps_M, "
-                "eps_B, eps_K or a numeric config key (e.g. im.integration_step). Fig. 2: eps_B=-0.8:0.8:161");
-  a->add_option("--csv", analyze.csv_path, "Write the --sweep CSV to this file (default: stdout)");
-  a->add_flag("--print-config", analyze.print_config, "Print the resolved configuration as YAML and exit");
-  a->add_option("--robot", analyze.robot,
-                "A real arm as the plant: a URDF (.urdf) or an MJCF (.xml); plant.mass becomes its apparent mass "
-                "along --axis at --at, 1 / (u^T J H^-1 J^T u)");
-  a->add_option("--tip", analyze.tip, "--robot's URDF end-effector link (e.g. panda_link8)");
-  a->add_option("--site", analyze.site, "--robot's MJCF end-effector site");
-  a->add_option("--at", analyze.at, "--robot's configuration q1,...,qn [rad or m] (default: mid-range)");
-  a->add_option("--axis", analyze.axis, "--robot's task axis: x, y, z, rx, ry or rz (default: x)");
-  a->footer("Config keys (all in configs/paper-1d.yaml): plant.{mass,damping,stiffness} or plant.{zeta,omega,gain}; "
-            "impedance.{...} likewise; pb.{p_gain,d_gain}; im.{p_gain,d_gain,integration_step,predictor}; "
-            "errors.{eps_M,eps_B,eps_K}; robustness.{range,tolerance,scan_points}; "
-            "accuracy.{force_step,x0_step,offset,duration,samples}.");
-
-  SimulateOptions simulate;
-  CLI::App* sim = app.add_subcommand("simulate", "The planar contact task of Sec. 5 (Figs. 4-9) under DB-IC, PB-IC, IM-IC");
-  sim->add_option("scenario", simulate.scenario_path, "Scenario YAML (configs/paper-2d-*.yaml)");
-  sim->add_flag("--list-keys", simulate.list_keys, "List every scenario key with its unit and meaning, and exit");
-  sim->add_option("--controller", simulate.controller, "db, pb, im or all (default: all)");
-  sim->add_option("--set", simulate.sets, "Override one scenario value, KEY=VALUE (repeatable), e.g. --set wall.stiffness=2e5");
-  sim->add_option("--csv", simulate.csv_path,
-                  "Write the time series: method,t,q_joint1,q_joint2,qdot_joint1,qdot_joint2,x,y,xdot,ydot,x_model,y_model,x0,y0,Fx,Fy,"
-                  "tau_joint1,tau_joint2,"
-                  "ref_x,ref_y,in_contact (docs/simulation.md)");
-  sim->add_flag("--json", simulate.json, "Print the metrics as JSON (schema impctl.simulate/1)");
-  sim->add_flag("--print-config", simulate.print_config, "Print the resolved scenario as YAML and exit");
-  sim->add_option("--plant", simulate.plant,
-                  "builtin (RK4, default) or mujoco (MuJoCo 2.2.2's split step, a wall of stated stiffness; "
-                  "docs/plants.md)");
-
-  SweepOptions sweep;
-  CLI::App* sw = app.add_subcommand("sweep", "A contact scenario over a grid of its keys, every method, on a thread "
-                                             "pool, into a CSV that the same command resumes (docs/sweeps.md)");
-  sw->add_option("scenario", sweep.scenario_path, "Scenario YAML (configs/paper-2d-*.yaml, configs/panda-wall*.yaml)");
-  sw->add_option("--grid", sweep.grid,
-                 "An axis of the grid, KEY=START:STOP:COUNT (repeatable; any numeric scenario key), e.g. "
-                 "--grid controller_model.end_mass=2:6:50 --grid wall.stiffness=5e4:2e5:50");
-  sw->add_option("--set", sweep.sets, "Override one scenario value for every point, KEY=VALUE (repeatable)");
-  sw->add_option("--controller", sweep.controller, "db, pb, im or all (default: all)");
-  sw->add_option("--csv", sweep.csv_path, "The rows' file (required); a rerun of the same command resumes it");
-  sw->add_option("--jobs", sweep.jobs, "Threads (default: every core)");
-  sw->add_option("--plant", sweep.plant, "builtin (default) or mujoco");
-
-  PaperOptions paper;
-  CLI::App* p = app.add_subcommand("paper", "The paper's printed 1-D numbers (Eqs. 11-15, 24, Table 1) beside impctl's");
-  p->add_flag("--json", paper.json, "Print as JSON (schema impctl.paper/1)");
-
-  RobotOptions robot;
-  CLI::App* r = app.add_subcommand("robot", "A robot model (URDF, MJCF) as impctl reads it: joints, limits, masses, "
-                                            "and the pose, J, H and task-space inertia at a configuration");
-  r->add_option("model", robot.model, "A URDF (.urdf, through KDL), an MJCF (.xml, through MuJoCo) or paper-two-link")
-      ->required();
-  r->add_option("--tip", robot.tip, "URDF: the end-effector link (e.g. panda_link8)");
-  r->add_option("--site", robot.site, "MJCF: the end-effector site (e.g. panda_link8)");
-  r->add_option("--base", robot.base, "URDF: the base link (default: the root link)");
-  r->add_option("--at", robot.at, "The configuration q1,...,qn [rad or m] (default: the middle of each joint's range)");
-  r->add_option("--task", robot.task, "Task axes for Lambda, from x,y,z,rx,ry,rz (default: x,y,z; x,y for 2 joints)");
-  r->add_option("--gravity", robot.gravity, "gx,gy,gz [m/s^2] in the base frame (default: the MJCF's, or 0,0,-9.81)");
-  r->add_option("--armature", robot.armature, "URDF: rotor inertia per joint a1,...,an [kg m^2], added to H (a URDF has no field for it)");
-  r->add_flag("--json", robot.json, "Print as JSON (schema impctl.robot/1)");
-
-  CLI::App* params = app.add_subcommand("parameters", "Every configurable value as Markdown: docs/parameters.md");
-
-  // an unknown command gets a message that names it (CLI11 would only say one is required)
-  if (argc > 1 && argv[1][0] != '-' && std::string(argv[1]) != "analyze" && std::string(argv[1]) != "paper" &&
-      std::string(argv[1]) != "simulate" && std::string(argv[1]) != "parameters" && std::string(argv[1]) != "robot" &&
-      std::string(argv[1]) != "sweep") {
-    std::cerr << "impctl: error: unknown command '" << argv[1]
-              << "': expected analyze, simulate, sweep, paper, robot or parameters\n";
-    return kExitBadInput;
-  }
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "impctl: error: " << e.what() << "\n";
-    std::cerr << "impctl: run 'impctl --help' or 'impctl analyze --help' for the options\n";
-    return kExitBadInput;
-  }
-
-  // every command's printed output is checked at the end: a full disk or a failed write is an
-  // error (kExitWriteFailed), a reader that has gone is a quiet end (output_file.hpp)
-  int status = kExitBadInput;
-  try {
-    if (a->parsed()) status = run_analyze(analyze);
-    if (p->parsed()) status = run_paper(paper);
-    if (sim->parsed()) status = run_simulate(simulate);
-    if (sw->parsed()) status = run_sweep_command(sweep);
-    if (r->parsed()) status = run_robot(robot);
-    if (params->parsed()) {
-      std::cout << impctl::yaml::parameters_markdown();
-      status = kExitOk;
-    }
-  } catch (const std::exception& e) {
-    std::cerr << "impctl: internal error: " << e.what() << "\n";
-    return 1;
-  }
-  return finish_stdout(status);
+  return impctl::app::run_cli(argc, argv);
 }

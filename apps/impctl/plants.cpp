@@ -14,12 +14,7 @@ std::unique_ptr<Plant> make_mujoco_plant(const PlanarScenario* planar, const Rob
 
 yaml::PlantMaker plant_maker(const std::string& engine) {
   if (engine != "mujoco") return nullptr;
-  return [](const PlanarScenario* planar, const RobotScenario* robot) {
-    ParamErrors errors;
-    std::unique_ptr<Plant> plant = mujoco::make_mujoco_plant(planar, robot, errors);
-    if (!plant) throw std::invalid_argument(errors.empty() ? "the MuJoCo plant" : errors.front().message());
-    return plant;
-  };
+  return mujoco::make_mujoco_plant_or_throw;
 }
 
 }  // namespace impctl::app

@@ -59,7 +59,8 @@ class Report:
 
     def figure(self, fig, name: str, caption: str) -> None:
         for ext in ("png", "svg"):
-            fig.savefig(os.path.join(self.out, f"{name}.{ext}"), dpi=120, bbox_inches="tight")
+            _write_whole(os.path.join(self.out, f"{name}.{ext}"),
+                         lambda f, ext=ext: fig.savefig(f, format=ext, dpi=120, bbox_inches="tight"), binary=True)
         plt.close(fig)
         self.figures += [f"{name}.png", f"{name}.svg"]
         self.sections.append(
@@ -575,13 +576,25 @@ Every number on this page comes from this run.</p>
 </body></html>
 """
         index = os.path.join(self.out, "index.html")
-        tmp = index + ".tmp"
-        with open(tmp, "w", encoding="utf-8") as f:
-            f.write(page)
-        os.replace(tmp, index)
-        with open(os.path.join(self.out, "report.json"), "w", encoding="utf-8") as f:
-            json.dump(self.data, f, indent=1, default=_jsonable)
+        _write_whole(index, lambda f: f.write(page))
+        _write_whole(os.path.join(self.out, "report.json"), lambda f: json.dump(self.data, f, indent=1, default=_jsonable))
         return index
+
+
+def _write_whole(path: str, write, binary: bool = False) -> None:
+    """Writes a file whole or not at all: into PATH.part-PID beside it, flushed and synced, then
+    renamed over PATH; on any failure the temporary file is removed and the OSError raised."""
+    tmp = f"{path}.part-{os.getpid()}"
+    try:
+        with open(tmp, "wb" if binary else "w", **({} if binary else {"encoding": "utf-8"})) as f:
+            write(f)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+        raise
 
 
 def _rotation_angle(phi_a: np.ndarray, phi_b: np.ndarray) -> np.ndarray:
@@ -618,7 +631,11 @@ def main(argv=None) -> int:
     parser.add_argument("--out", default="out/report", help="output folder (default out/report)")
     parser.add_argument("--quick", action="store_true", help="a shortened configuration (fewer points, shorter runs)")
     args = parser.parse_args(argv)
-    index = Report(args.out, args.quick).write()
+    try:
+        index = Report(args.out, args.quick).write()
+    except OSError as e:  # a full disk, a folder that cannot be written: named, exit 3 as the CLI's
+        print(f"impctl report: error: {e.filename or args.out}: could not be written: {e.strerror}", file=sys.stderr)
+        return 3
     print(f"impctl report: {index}")
     return 0
 

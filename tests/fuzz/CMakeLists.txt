@@ -1,15 +1,21 @@
 # Fuzz targets (libFuzzer) and their corpus replay.
 #   Always: impctl_fuzz_replay_<target>, the target's code with a plain main() that runs every
 #   file of tests/fuzz/corpus/<target>/ (in the sanitizer build too): ctest fuzz.replay.<target>.
+#   urdf and mjcf: the robot-model loaders (fuzz_model.cpp) on arbitrary text; cli: the command
+#   line through run_cli (fuzz_cli.cpp), run from the source tree.
 #   The controller targets also replay on the Panda (models/panda.xml through MuJoCo), in the
 #   release build: ctest fuzz.replay.<target>.panda, the robot given by IMPCTL_FUZZ_ROBOT
 #   (fuzz_controller.cpp).
 #   With IMPCTL_FUZZ=ON (Clang only; `make fuzz`): impctl_fuzz_<target>, the libFuzzer binaries.
-set(_fuzz_targets config db pb im)
+set(_fuzz_targets config db pb im urdf mjcf cli)
 
 function(impctl_fuzz_sources target out)
   if(target STREQUAL "config")
     set(${out} fuzz_config.cpp PARENT_SCOPE)
+  elseif(target STREQUAL "urdf" OR target STREQUAL "mjcf")
+    set(${out} fuzz_model.cpp PARENT_SCOPE)
+  elseif(target STREQUAL "cli")
+    set(${out} fuzz_cli.cpp PARENT_SCOPE)
   else()
     set(${out} fuzz_controller.cpp PARENT_SCOPE)
   endif()
@@ -24,6 +30,14 @@ function(impctl_fuzz_setup exe target)
     target_compile_definitions(${exe} PRIVATE IMPCTL_FUZZ_METHOD=1)
   elseif(target STREQUAL "im")
     target_compile_definitions(${exe} PRIVATE IMPCTL_FUZZ_METHOD=2)
+  elseif(target STREQUAL "urdf")
+    target_compile_definitions(${exe} PRIVATE IMPCTL_FUZZ_FORMAT=0)
+    target_link_libraries(${exe} PRIVATE impctl::kdl)
+  elseif(target STREQUAL "mjcf")
+    target_compile_definitions(${exe} PRIVATE IMPCTL_FUZZ_FORMAT=1)
+    target_link_libraries(${exe} PRIVATE impctl::mujoco)
+  elseif(target STREQUAL "cli")
+    target_link_libraries(${exe} PRIVATE impctl_app)
   endif()
 endfunction()
 
@@ -32,10 +46,11 @@ foreach(t IN LISTS _fuzz_targets)
   add_executable(impctl_fuzz_replay_${t} ${_src} replay_main.cpp)
   impctl_fuzz_setup(impctl_fuzz_replay_${t} ${t})
   add_test(NAME fuzz.replay.${t}
-           COMMAND impctl_fuzz_replay_${t} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t})
+           COMMAND impctl_fuzz_replay_${t} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   # on the Panda in the release build only: under the sanitizers these three took 49 s of
   # make test (2026-12-13), and the 7-joint path is under them in test_no_allocation already
-  if(NOT t STREQUAL "config" AND NOT IMPCTL_SANITIZE)
+  if(t MATCHES "^(db|pb|im)$" AND NOT IMPCTL_SANITIZE)
     add_test(NAME fuzz.replay.${t}.panda
              COMMAND impctl_fuzz_replay_${t} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t})
     set_tests_properties(fuzz.replay.${t}.panda PROPERTIES

@@ -7,11 +7,17 @@
 #include <kdl/chainjnttojacsolver.hpp>
 #include <kdl/tree.hpp>
 #include <kdl_parser/kdl_parser.hpp>
+#include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <optional>
+#include <set>
+#include <vector>
+
+#include "impctl/robot/model_file.hpp"
 
 namespace impctl::kdl {
 
@@ -103,6 +109,40 @@ class KdlRobotModel final : public RobotModel {
   std::vector<double> armature_;
 };
 
+// What a URDF says of a link on the chain, checked: a finite, non-negative mass, a finite,
+// symmetric positive semi-definite rotational inertia (a negative or NaN one would make H
+// indefinite or NaN), a finite frame and joint axis.
+void check_segment(const KDL::Segment& segment, const std::string& origin, const std::string& prefix,
+                   ParamChecker& check) {
+  const std::string where = "link '" + segment.getName() + "' of " + origin;
+  const KDL::RigidBodyInertia& inertia = segment.getInertia();
+  const double mass = inertia.getMass();
+  if (!std::isfinite(mass) || mass < 0.0) {
+    check.fail(prefix + "model", where, "its mass " + format_number(mass) + " must be a finite number >= 0 [kg]");
+  }
+  const KDL::RotationalInertia rot = inertia.getRotationalInertia();
+  Eigen::Matrix3d i;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) i(r, c) = rot.data[3 * r + c];
+  }
+  if (!i.allFinite()) {
+    check.fail(prefix + "model", where, "its inertia must be finite");
+  } else {
+    const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(i, Eigen::EigenvaluesOnly).eigenvalues()(0);
+    if (smallest < -1e-12 * std::max(1.0, i.trace())) {
+      check.fail(prefix + "model", where,
+                 "its inertia must be positive semi-definite (its smallest eigenvalue is " + format_number(smallest) +
+                     " kg m^2)");
+    }
+  }
+  const KDL::Frame f = segment.getFrameToTip();
+  const KDL::Vector axis = segment.getJoint().JointAxis();
+  bool finite = std::isfinite(axis.x()) && std::isfinite(axis.y()) && std::isfinite(axis.z()) &&
+                std::isfinite(f.p.x()) && std::isfinite(f.p.y()) && std::isfinite(f.p.z());
+  for (int k = 0; k < 9; ++k) finite = finite && std::isfinite(f.M.data[k]);
+  if (!finite) check.fail(prefix + "model", where, "its joint's origin and axis must be finite");
+}
+
 KdlLoadResult load(const urdf::ModelInterfaceSharedPtr& urdf_model, const std::string& origin,
                    const KdlLoadOptions& options, const std::string& prefix) {
   KdlLoadResult r;
@@ -110,6 +150,29 @@ KdlLoadResult load(const urdf::ModelInterfaceSharedPtr& urdf_model, const std::s
   if (!urdf_model) {
     check.fail(prefix + "model", origin, "must be a readable URDF (urdfdom could not parse it; its message is above)");
     return r;
+  }
+  // urdfdom accepts a link that is a child twice, making a cycle (a -> b -> a), which
+  // kdl_parser's recursion would follow until the stack ran out: walked first, without
+  // recursion, every link met once
+  {
+    std::set<std::string> seen;
+    std::vector<urdf::LinkConstSharedPtr> todo{urdf_model->getRoot()};
+    while (!todo.empty()) {
+      const urdf::LinkConstSharedPtr link = todo.back();
+      todo.pop_back();
+      if (!link) continue;
+      if (!seen.insert(link->name).second) {
+        check.fail(prefix + "model", origin,
+                   "must be a tree of links: link '" + link->name + "' is reached twice (a cycle, or two parents)");
+        // a cycle of child links is a cycle of shared pointers: broken here, or the model leaks
+        for (auto& entry : urdf_model->links_) {
+          entry.second->child_links.clear();
+          entry.second->child_joints.clear();
+        }
+        return r;
+      }
+      for (const auto& child : link->child_links) todo.push_back(child);
+    }
   }
   KDL::Tree tree;
   if (!kdl_parser::treeFromUrdfModel(*urdf_model, tree)) {
@@ -166,6 +229,7 @@ KdlLoadResult load(const urdf::ModelInterfaceSharedPtr& urdf_model, const std::s
     }
     const KDL::RigidBodyInertia& inertia = segment.getInertia();
     const KDL::Vector com = inertia.getCOG();
+    check_segment(segment, origin, prefix, check);
     bodies.push_back(BodyInfo{segment.getName(), inertia.getMass(), Eigen::Vector3d(com.x(), com.y(), com.z())});
   }
   const int n = static_cast<int>(joints.size());
@@ -193,21 +257,68 @@ KdlLoadResult load(const urdf::ModelInterfaceSharedPtr& urdf_model, const std::s
 
 }  // namespace
 
-KdlLoadResult load_urdf(const std::string& path, const KdlLoadOptions& options, const std::string& prefix) {
-  std::ifstream in(path);
-  if (!in) {
-    KdlLoadResult r;
-    ParamChecker(r.errors).fail(prefix + "model", path, "must be a readable file");
+namespace {
+
+// the text bounded before urdfdom parses it (model_file.hpp); urdfdom's own failures (it throws
+// on some malformed numbers) become an error naming the file
+KdlLoadResult parse_and_load(const std::string& text, const std::string& origin, const KdlLoadOptions& options,
+                             const std::string& prefix) {
+  KdlLoadResult r;
+  if (const int links = count_xml_elements(text, "link"); links > kMaxModelBodies) {
+    ParamChecker(r.errors).fail(prefix + "model", origin,
+                                "has " + std::to_string(links) + " links; impctl reads at most " +
+                                    std::to_string(kMaxModelBodies) + " (kMaxModelBodies, impctl/robot/model_file.hpp)");
     return r;
   }
-  std::stringstream text;
-  text << in.rdbuf();
-  return load(urdf::parseURDF(text.str()), path, options, prefix);
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(text);
+  } catch (const std::exception& e) {
+    ParamChecker(r.errors).fail(prefix + "model", origin, std::string("must be a readable URDF: ") + e.what());
+    return r;
+  }
+  // urdfdom 3.1 keeps a link whose <inertial> it cannot read ("nan"), with a default one: a
+  // massless link, the error only logged. Each link's mass as written must be the one read.
+  tinyxml2::XMLDocument doc;
+  if (model && doc.Parse(text.data(), text.size()) == tinyxml2::XML_SUCCESS && doc.RootElement() != nullptr) {
+    for (const tinyxml2::XMLElement* l = doc.RootElement()->FirstChildElement("link"); l != nullptr;
+         l = l->NextSiblingElement("link")) {
+      const char* name = l->Attribute("name");
+      const tinyxml2::XMLElement* inertial = l->FirstChildElement("inertial");
+      if (name == nullptr || inertial == nullptr) continue;
+      const urdf::LinkConstSharedPtr link = model->getLink(name);
+      const tinyxml2::XMLElement* mass = inertial->FirstChildElement("mass");
+      double written = 0.0;
+      const bool read = mass != nullptr && mass->QueryDoubleAttribute("value", &written) == tinyxml2::XML_SUCCESS;
+      if (link && (!link->inertial || (read && !(written == link->inertial->mass)))) {
+        ParamChecker(r.errors).fail(prefix + "model", "link '" + std::string(name) + "' of " + origin,
+                                    "its <inertial> must be readable (mass and inertia finite numbers; urdfdom's "
+                                    "message is above)");
+      }
+    }
+    if (!r.errors.empty()) return r;
+  }
+  return load(model, origin, options, prefix);
+}
+
+}  // namespace
+
+KdlLoadResult load_urdf(const std::string& path, const KdlLoadOptions& options, const std::string& prefix) {
+  KdlLoadResult r;
+  const std::optional<std::string> text = read_model_file(path, prefix + "model", r.errors);
+  if (!text) return r;
+  return parse_and_load(*text, path, options, prefix);
 }
 
 KdlLoadResult load_urdf_string(const std::string& urdf_xml, const KdlLoadOptions& options, const std::string& prefix,
                                const std::string& origin) {
-  return load(urdf::parseURDF(urdf_xml), origin, options, prefix);
+  if (urdf_xml.size() > kMaxModelFileBytes) {
+    KdlLoadResult r;
+    ParamChecker(r.errors).fail(prefix + "model", origin,
+                                "must be at most " + std::to_string(kMaxModelFileBytes) + " bytes (a model file's size limit)");
+    return r;
+  }
+  return parse_and_load(urdf_xml, origin, options, prefix);
 }
 
 }  // namespace impctl::kdl

@@ -3,6 +3,10 @@
 #include <mujoco/mujoco.h>
 #include <tinyxml2.h>
 
+#include <optional>
+
+#include "impctl/robot/model_file.hpp"
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -119,9 +123,20 @@ std::unique_ptr<MujocoPlant> MujocoPlant::make(const MujocoPlantSpec& spec, Para
   for (const ParamError& e : spec.tool.validate("tool.")) errors.push_back(e);
   if (errors.size() > before) return nullptr;
   const std::string origin = spec.mjcf_path.empty() ? std::string("(generated)") : spec.mjcf_path;
+  // the file bounded as every model file is (model_file.hpp) before it is parsed
+  std::string text = spec.mjcf_text;
+  if (!spec.mjcf_path.empty()) {
+    std::optional<std::string> read = read_model_file(spec.mjcf_path, prefix + "model", errors);
+    if (!read) return nullptr;
+    text = std::move(*read);
+  }
+  if (const int bodies = count_xml_elements(text, "body"); bodies > kMaxModelBodies) {
+    errors.push_back({prefix + "model", "'" + origin + "'",
+                      "has " + std::to_string(bodies) + " bodies; impctl reads at most " + std::to_string(kMaxModelBodies)});
+    return nullptr;
+  }
   tinyxml2::XMLDocument doc;
-  const tinyxml2::XMLError parsed =
-      spec.mjcf_path.empty() ? doc.Parse(spec.mjcf_text.c_str()) : doc.LoadFile(spec.mjcf_path.c_str());
+  const tinyxml2::XMLError parsed = doc.Parse(text.data(), text.size());
   tinyxml2::XMLElement* root = doc.RootElement();
   if (parsed != tinyxml2::XML_SUCCESS || root == nullptr || std::strcmp(root->Name(), "mujoco") != 0) {
     errors.push_back({prefix + "model", "'" + origin + "'", "must be an MJCF file (a <mujoco> XML document)"});

@@ -1,9 +1,16 @@
 #include "impctl/mujoco/mujoco_robot_model.hpp"
 
 #include <mujoco/mujoco.h>
+#include <tinyxml2.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <optional>
+#include <string_view>
 #include <vector>
+
+#include "impctl/robot/model_file.hpp"
 
 namespace impctl::mujoco {
 
@@ -138,9 +145,103 @@ std::string name_of(const mjModel* m, int type, int id, const char* fallback) {
 
 }  // namespace
 
+namespace {
+
+// The MJCF and every file it includes, bounded before MuJoCo reads them (model_file.hpp): each
+// file within kMaxModelFileBytes, the bodies of all of them within kMaxModelBodies, includes at
+// most kMaxIncludeDepth deep and none of them including itself (directly or through others),
+// which MuJoCo 2.2.2 would follow until its stack ran out. An include's file is relative to the
+// main file's folder, as MuJoCo resolves it.
+constexpr int kMaxIncludeDepth = 8;
+
+bool check_mjcf_files(const std::string& path, const std::string& folder, std::vector<std::string>& stack, int& bodies,
+                      const std::string& field, ParamErrors& errors) {
+  ParamChecker check(errors);
+  const std::optional<std::string> text = read_model_file(path, field, errors);
+  if (!text) return false;
+  bodies += count_xml_elements(*text, "body");
+  if (bodies > kMaxModelBodies) {
+    check.fail(field, stack.front(),
+               "has more than " + std::to_string(kMaxModelBodies) + " bodies (with its includes); impctl reads at most " +
+                   std::to_string(kMaxModelBodies) + " (kMaxModelBodies, impctl/robot/model_file.hpp)");
+    return false;
+  }
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(text->data(), text->size()) != tinyxml2::XML_SUCCESS) {
+    check.fail(field, path, std::string("must be well-formed XML: ") + doc.ErrorStr());
+    return false;
+  }
+  // every <include file="..."/>, at any depth of the document (a stack, not recursion)
+  std::vector<const tinyxml2::XMLElement*> todo{doc.RootElement()};
+  while (!todo.empty()) {
+    const tinyxml2::XMLElement* e = todo.back();
+    todo.pop_back();
+    if (e == nullptr) continue;
+    for (const tinyxml2::XMLElement* c = e->FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) todo.push_back(c);
+    if (std::string_view(e->Name()) != "include") continue;
+    const char* file = e->Attribute("file");
+    if (file == nullptr) continue;  // MuJoCo reports it
+    const std::string included = (!folder.empty() && file[0] != '/') ? folder + "/" + file : std::string(file);
+    std::error_code ec;
+    const std::string canonical = std::filesystem::weakly_canonical(included, ec).string();
+    if (std::find(stack.begin(), stack.end(), canonical) != stack.end()) {
+      check.fail(field, stack.front(), "includes itself ('" + std::string(file) + "' in " + path + ")");
+      return false;
+    }
+    if (static_cast<int>(stack.size()) >= kMaxIncludeDepth) {
+      check.fail(field, stack.front(), "nests its includes more than " + std::to_string(kMaxIncludeDepth) + " deep");
+      return false;
+    }
+    stack.push_back(canonical);
+    const bool ok = check_mjcf_files(included, folder, stack, bodies, field, errors);
+    stack.pop_back();
+    if (!ok) return false;
+  }
+  return true;
+}
+
+// What the compiled model says, checked: finite, non-negative masses and inertias, finite
+// frames and joint axes (MuJoCo 2.2.2 reads "nan" as a number).
+void check_compiled(const mjModel* m, const std::string& path, const std::string& field, ParamChecker& check) {
+  for (int b = 1; b < m->nbody; ++b) {
+    const std::string where = "body '" + name_of(m, mjOBJ_BODY, b, "body") + "' of " + path;
+    const double mass = m->body_mass[b];
+    if (!std::isfinite(mass) || mass < 0.0) {
+      check.fail(field, where, "its mass " + format_number(mass) + " must be a finite number >= 0 [kg]");
+    }
+    bool finite = true;
+    for (int k = 0; k < 3; ++k) {
+      finite = finite && std::isfinite(m->body_inertia[3 * b + k]) && std::isfinite(m->body_pos[3 * b + k]) &&
+               std::isfinite(m->body_ipos[3 * b + k]);
+      if (m->body_inertia[3 * b + k] < 0.0) {
+        check.fail(field, where, "its inertia must be positive semi-definite (a principal moment is negative)");
+      }
+    }
+    for (int k = 0; k < 4; ++k) finite = finite && std::isfinite(m->body_quat[4 * b + k]);
+    if (!finite) check.fail(field, where, "its inertia and frame must be finite");
+  }
+  for (int j = 0; j < m->njnt; ++j) {
+    for (int k = 0; k < 3; ++k) {
+      if (!std::isfinite(m->jnt_axis[3 * j + k]) || !std::isfinite(m->jnt_pos[3 * j + k])) {
+        check.fail(field, "joint '" + name_of(m, mjOBJ_JOINT, j, "joint") + "' of " + path, "its axis must be finite");
+        break;
+      }
+    }
+  }
+}
+
+}  // namespace
+
 MujocoLoadResult load_mjcf(const std::string& path, const MujocoLoadOptions& options, const std::string& prefix) {
   MujocoLoadResult r;
   ParamChecker check(r.errors);
+  {
+    std::error_code ec;
+    std::vector<std::string> stack{std::filesystem::weakly_canonical(path, ec).string()};
+    int bodies = 0;
+    const std::string folder = std::filesystem::path(path).parent_path().string();
+    if (!check_mjcf_files(path, folder, stack, bodies, prefix + "model", r.errors)) return r;
+  }
   char error[1000] = "";
   std::unique_ptr<mjModel, ModelDeleter> m(mj_loadXML(path.c_str(), nullptr, error, sizeof error));
   if (!m) {
@@ -195,6 +296,8 @@ MujocoLoadResult load_mjcf(const std::string& path, const MujocoLoadOptions& opt
       if (check.finite(prefix + "gravity", (*options.gravity_W)(i), "m/s^2")) m->opt.gravity[i] = (*options.gravity_W)(i);
     }
   }
+  if (!r.errors.empty()) return r;
+  check_compiled(m.get(), path, prefix + "model", check);
   if (!r.errors.empty()) return r;
   std::vector<BodyInfo> bodies;
   for (int b = 1; b < m->nbody; ++b) {  // body 0 is the world

@@ -1,5 +1,7 @@
 #include "impctl/mujoco/scenario_plant.hpp"
 
+#include <stdexcept>
+
 #include "impctl/mujoco/mujoco_plant.hpp"
 
 namespace impctl::mujoco {
@@ -56,6 +58,13 @@ std::unique_ptr<Plant> make_mujoco_plant(const PlanarScenario* planar, const Rob
                           std::to_string(joints)});
     return nullptr;
   }
+  return plant;
+}
+
+std::unique_ptr<Plant> make_mujoco_plant_or_throw(const PlanarScenario* planar, const RobotScenario* robot) {
+  ParamErrors errors;
+  std::unique_ptr<Plant> plant = make_mujoco_plant(planar, robot, errors);
+  if (!plant) throw std::invalid_argument(errors.empty() ? "the MuJoCo plant" : errors.front().message());
   return plant;
 }
 

@@ -16,4 +16,8 @@ namespace impctl::mujoco {
 /// robot.mjcf, robot.site).
 std::unique_ptr<Plant> make_mujoco_plant(const PlanarScenario* planar, const RobotScenario* robot, ParamErrors& errors);
 
+/// The same, for a sweep's plant maker (yaml::PlantMaker): the first error thrown as
+/// std::invalid_argument (the sweep records it as the point's status).
+std::unique_ptr<Plant> make_mujoco_plant_or_throw(const PlanarScenario* planar, const RobotScenario* robot);
+
 }  // namespace impctl::mujoco
