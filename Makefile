@@ -99,7 +99,7 @@ fuzz-merge: fuzz-build
 	done
 
 # the soak: one simulated hour per method, guarded, on the planar arm and the Panda; every output
-# checked and the memory flat (tests/soak/soak.cpp; about 20 minutes on 2 cores)
+# checked and the memory flat (tests/soak/soak.cpp; about 90 minutes; SOAK_SECONDS=600 for 15)
 soak: build
 	@$(RELEASE)/tests/impctl_soak --seconds $(or $(SOAK_SECONDS),3600)
 

@@ -4,7 +4,8 @@
 //   - every torque finite, within the guard's torque limit and its rate limit;
 //   - the resident memory (/proc/self/statm) flat: after the first simulated minute it grows by
 //     no more than 1 MiB to the end (a run streams its samples; nothing may accumulate).
-// Opt-in (make soak; about 20 minutes on 2 cores), not part of make test. Prints one line per
+// Opt-in (make soak; about 90 minutes of one core: 600 simulated seconds took 14), not part of
+// make test. Prints one line per
 // run and exits 1 if any check failed. --seconds S runs S simulated seconds instead of 3600.
 #include <unistd.h>
 
