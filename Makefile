@@ -42,11 +42,12 @@ build-app: deps
 	@cmake --build $(RELEASE) -j $(JOBS) --target impctl _impctl
 
 # Clang's AddressSanitizer and UndefinedBehaviorSanitizer (GCC's take a third longer to compile
-# here: docs/performance.md), at -O1 -g1: the level AddressSanitizer's documentation suggests,
-# with line tables enough for the sanitizers' stack traces.
+# here: docs/performance.md), at -O2 -g1 (AddressSanitizer's documentation asks for -O1 or
+# higher; -O2 compiles in the same time here and runs the tests a tenth faster), with line
+# tables enough for the sanitizers' stack traces.
 build-sanitize: deps
 	@CC=clang CXX=clang++ $(CONFIGURE) $(SANITIZE) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DIMPCTL_SANITIZE=ON
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DIMPCTL_SANITIZE=ON
 	@cmake --build $(SANITIZE) -j $(JOBS)
 
 # a skipped test fails unless tests/allowed-skips.txt allows it (tools/run-ctest.sh)

@@ -1,40 +1,41 @@
-// The cost of one control cycle: each method bare, and behind the guard (the guard's overhead is
-// the ratio of the two, measured in the same run), on the paper's arm (closed forms) and on the
-// 7-joint Panda (models/panda.xml through MuJoCo, task x, y, z); and the damped inverse against
-// a plain LDLT solve of the same Jacobian. tools/bench.sh prints the ratios.
+// The cost of one control cycle against the limit (issue 14): each method's update, bare and
+// behind the guard, against the robot-model terms it needs alone (one RobotModel::compute at the
+// same measured state), on the paper's planar arm (closed forms) and on the 7-joint Panda wall
+// task through each adapter (KDL, MuJoCo). Every input is recorded from a closed-loop run of the
+// same task and method. On the planar arm also the floor: DB-IC hand-written for that arm
+// (planar_db_ic_floor.hpp) against impctl's DB-IC on the same law (x_0 held); and the damped
+// inverse against a plain LDLT solve. tools/bench.sh prints the ratios.
 #include <benchmark/benchmark.h>
 
+#include <map>
+#include <memory>
 #include <vector>
 
+#include "bench_scenarios.hpp"
 #include "impctl/control/db_ic.hpp"
-#include "impctl/control/im_ic.hpp"
-#include "impctl/control/pb_ic.hpp"
 #include "impctl/robot/planar_two_link_model.hpp"
-#include "impctl/robot_files/load_robot.hpp"
-#include "impctl/sim/planar_scenario.hpp"
+#include "planar_db_ic_floor.hpp"
 
 namespace {
 
 using namespace impctl;
+using bench::PandaModel;
 
-// measured states along the paper's nominal run: what a real loop is fed
-const std::vector<ControllerInput>& planar_inputs() {
-  static const std::vector<ControllerInput> v = [] {
-    PlanarScenario s = PlanarScenario::paper_nominal();
-    s.simulation.duration = 2.0;
-    const auto run = run_planar(s, Method::kDynamicsBased);
-    std::vector<ControllerInput> in;
-    for (const auto& x : run.samples) {
-      ControllerInput i(2, 2);
-      i.q = x.q;
-      i.qdot = x.qdot;
-      i.F_int_W = x.force_measured;
-      i.t = x.t;
-      in.push_back(i);
-    }
-    return in;
-  }();
-  return v;
+// the recorded inputs of each task and method, made once (the first benchmark that needs them)
+const std::vector<ControllerInput>& planar_inputs(Method method) {
+  static std::map<Method, std::vector<ControllerInput>> cache;
+  auto it = cache.find(method);
+  if (it == cache.end()) it = cache.emplace(method, bench::recorded_inputs(bench::paper_task(), method)).first;
+  return it->second;
+}
+
+const std::vector<ControllerInput>& panda_inputs(PandaModel model, Method method) {
+  static std::map<std::pair<PandaModel, Method>, std::vector<ControllerInput>> cache;
+  auto it = cache.find({model, method});
+  if (it == cache.end()) {
+    it = cache.emplace(std::pair{model, method}, bench::recorded_inputs(bench::panda_wall_task(model), method)).first;
+  }
+  return it->second;
 }
 
 void run_cycles(benchmark::State& state, const ImpedanceController& controller, const std::vector<ControllerInput>& in) {
@@ -44,11 +45,22 @@ void run_cycles(benchmark::State& state, const ImpedanceController& controller, 
   std::size_t k = 0;
   for (auto _ : state) {
     controller.update(in[k], data, out);
-    benchmark::DoNotOptimize(out.tau);
+    benchmark::DoNotOptimize(out.tau.data());
     if (++k == in.size()) {  // start over: a new activation
       k = 0;
       controller.reset(in.front(), data);
     }
+  }
+}
+
+// the terms alone: one compute (pose, J, Jdot qdot, H, h) at each recorded state
+void run_computes(benchmark::State& state, const RobotModel& model, const std::vector<ControllerInput>& in) {
+  RobotData d = model.make_data();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    model.compute(in[k].q, in[k].qdot, d);
+    benchmark::DoNotOptimize(d.H.data());
+    if (++k == in.size()) k = 0;
   }
 }
 
@@ -61,78 +73,85 @@ GuardParams inactive_limits(int joints) {
   return g;
 }
 
+// ---- the planar arm: the paper's task, its controllers as the scenario makes them
+
 void BM_Cycle(benchmark::State& state) {
   const auto method = static_cast<Method>(state.range(0));
-  PlanarScenario s = PlanarScenario::paper_nominal();
+  PlanarScenario s = bench::paper_task();
   s.guard_enabled = state.range(1) != 0;
   s.guard = inactive_limits(2);
   const PlanarController c(s, method);
-  run_cycles(state, c.controller(), planar_inputs());
+  run_cycles(state, c.controller(), planar_inputs(method));
   state.SetLabel(std::string(method_key(method)) + (state.range(1) ? " guarded" : " bare"));
 }
 BENCHMARK(BM_Cycle)->ArgsProduct({{0, 1, 2}, {0, 1}});
 
-// The Panda holding a point with a stiff task-space impedance, fed states near its home pose
+void BM_PlanarCompute(benchmark::State& state) {
+  const PlanarScenario s = bench::paper_task();
+  const PlanarTwoLinkModel arm(s.controller_model);
+  run_computes(state, arm, planar_inputs(Method::kDynamicsBased));
+}
+BENCHMARK(BM_PlanarCompute);
+
+// impctl's DB-IC on the floor's law (x_0 held) against the floor, on the same inputs
+struct HeldTask {
+  PlanarScenario s = bench::paper_task();
+  PlanarTwoLinkModel arm{s.controller_model};
+  TaskAxes axes = TaskAxes::planar_xy();
+  Eigen::Vector2d x0{0.55, 0.1};  // [m], beyond the wall at x = 0.5 m
+  ImpedanceModel impedance{s.impedance, s.simulation.control_period, IntegrationScheme::kExact};
+  ConstantTrajectory hold{TaskVector(x0)};
+};
+
+void BM_PlanarDbHeld(benchmark::State& state) {
+  const HeldTask t;
+  const DynamicsBasedController db(t.arm, t.axes, t.impedance, t.hold);
+  run_cycles(state, db, planar_inputs(Method::kDynamicsBased));
+}
+BENCHMARK(BM_PlanarDbHeld);
+
+void BM_PlanarDbFloor(benchmark::State& state) {
+  const HeldTask t;
+  const bench::PlanarDbIcFloor floor(t.s.controller_model, t.s.impedance.mass, t.s.impedance.damping,
+                                     t.s.impedance.stiffness, t.x0);
+  const auto& in = planar_inputs(Method::kDynamicsBased);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const Eigen::Vector2d tau = floor.torque(in[k].q.head<2>(), in[k].qdot.head<2>(), in[k].F_int_W.head<2>());
+    benchmark::DoNotOptimize(tau.data());
+    if (++k == in.size()) k = 0;
+  }
+}
+BENCHMARK(BM_PlanarDbFloor);
+
+// ---- the Panda wall task (6-D pose, DB-IC's posture in the null space, PB-IC's and IM-IC's IK)
+
 void BM_CyclePanda(benchmark::State& state) {
   const auto method = static_cast<Method>(state.range(0));
-  robot_files::RobotSource source;
-  source.model = IMPCTL_SOURCE_DIR "/models/panda.xml";
-  source.site = "panda_link8";
-  const auto loaded = robot_files::load_robot(source);
-  if (!loaded.ok()) {
-    state.SkipWithError(loaded.errors.front().message().c_str());
-    return;
-  }
-  const RobotModel& panda = *loaded.model;
-  const TaskAxes axes = TaskAxes::translation();
-  JointVector home(7);
-  home << 0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785;  // franka_ros's ready pose [rad]
-  RobotData d = panda.make_data();
-  panda.compute_kinematics(home, d);
-  const ConstantTrajectory hold(axes.select_position(d.X_WE.translation()));
-  ImpedanceParams z;
-  z.mass = 10.0 * TaskMatrix::Identity(3, 3);
-  z.damping = 400.0 * TaskMatrix::Identity(3, 3);
-  z.stiffness = 4000.0 * TaskMatrix::Identity(3, 3);
-  const ImpedanceModel impedance(z, 1e-3, IntegrationScheme::kExact);
-  InnerLoopParams gains;
-  gains.p_gain = 400.0 * JointMatrix::Identity(7, 7);
-  gains.d_gain = 40.0 * JointMatrix::Identity(7, 7);
-  const PdInverseDynamicsLoop loop(gains);
-  std::unique_ptr<ImpedanceController> c;
-  switch (method) {
-    case Method::kDynamicsBased: c = std::make_unique<DynamicsBasedController>(panda, axes, impedance, hold); break;
-    case Method::kPositionBased: c = std::make_unique<PositionBasedController>(panda, axes, impedance, hold, loop); break;
-    case Method::kInstantaneousModel:
-      c = std::make_unique<InstantaneousModelController>(panda, axes, impedance, hold, loop);
-      break;
-  }
-  std::vector<ControllerInput> in;
-  for (int k = 0; k < 1000; ++k) {  // a slow sway about home, a small push along x
-    ControllerInput i(7, 3);
-    for (int j = 0; j < 7; ++j) {
-      i.q(j) = home(j) + 0.05 * std::sin(1e-3 * k * (j + 1));
-      i.qdot(j) = 0.05 * (j + 1) * std::cos(1e-3 * k * (j + 1));
-    }
-    i.F_int_W(0) = 5.0 + 0.1 * std::sin(1e-2 * k);  // a live sensor: never the same reading twice (the guard's stuck check)
-    i.t = 1e-3 * k;
-    in.push_back(i);
-  }
-  if (state.range(1) != 0) {
-    const GuardedController guarded(*c, inactive_limits(7));
-    run_cycles(state, guarded, in);
-  } else {
-    run_cycles(state, *c, in);
-  }
-  state.SetLabel(std::string(method_key(method)) + (state.range(1) ? " guarded" : " bare") + ", Panda (MuJoCo)");
+  const auto model = static_cast<PandaModel>(state.range(2));
+  RobotScenario s = bench::panda_wall_task(model);
+  s.guard_enabled = state.range(1) != 0;
+  s.guard = inactive_limits(s.joint_count());
+  const RobotController c(s, method);
+  run_cycles(state, c.controller(), panda_inputs(model, method));
+  state.SetLabel(std::string(method_key(method)) + (state.range(1) ? " guarded" : " bare") + ", Panda (" +
+                 bench::panda_model_name(model) + ")");
 }
-BENCHMARK(BM_CyclePanda)->ArgsProduct({{0, 1, 2}, {0, 1}});
+BENCHMARK(BM_CyclePanda)->ArgsProduct({{0, 1, 2}, {0, 1}, {0, 1}});
+
+void BM_PandaCompute(benchmark::State& state) {
+  const auto model = static_cast<PandaModel>(state.range(0));
+  const RobotScenario s = bench::panda_wall_task(model);
+  run_computes(state, *scenario_belief(s), panda_inputs(model, Method::kDynamicsBased));
+  state.SetLabel(bench::panda_model_name(model));
+}
+BENCHMARK(BM_PandaCompute)->Arg(0)->Arg(1);
 
 void BM_Inverse(benchmark::State& state) {
-  const PlanarTwoLinkModel arm(PlanarScenario::paper_nominal().robot);
+  const PlanarTwoLinkModel arm(bench::paper_task().robot);
   RobotData d = arm.make_data();
   const TaskAxes axes = TaskAxes::planar_xy();
-  const auto& in = planar_inputs();
+  const auto& in = planar_inputs(Method::kDynamicsBased);
   const JacobianDamping rule;
   const TaskVector v = Eigen::Vector2d(0.1, 0.2);
   std::size_t k = 0;
@@ -155,4 +174,13 @@ BENCHMARK(BM_Inverse)->Arg(0)->Arg(1);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// the run's context in the JSON (tools/bench.sh prints it): the compiler and the build type
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::AddCustomContext("compiler", IMPCTL_COMPILER);
+  benchmark::AddCustomContext("build_type", IMPCTL_BUILD_TYPE);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

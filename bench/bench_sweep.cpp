@@ -29,6 +29,7 @@ void BM_Sweep(benchmark::State& state) {
   }
   benchmark::DoNotOptimize(rows);
   state.counters["runs"] = static_cast<double>(sweep->runs());
+  state.counters["runs_per_s"] = benchmark::Counter(static_cast<double>(sweep->runs()), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_Sweep)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 

@@ -41,3 +41,10 @@ target_include_directories(impctl_core PUBLIC
   ${PROJECT_SOURCE_DIR}/include
   ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(impctl_core PUBLIC Eigen3::Eigen PRIVATE impctl_warnings)
+# Eigen evaluates a product coefficient by coefficient when every size of it is below this, and by
+# its cache-blocked GEMM/GEMV kernels otherwise. Its default, 8, sends every product with a joint
+# matrix (capacity kMaxJoints = 12, joint_space.hpp) to the kernels, which for the few joints of
+# an arm cost more than they save. 13: no product of impctl's types uses them (measured,
+# docs/performance.md: the sanitizer build's longest tests a quarter faster). PUBLIC, so that
+# every translation unit that instantiates a product of these types makes the same choice.
+target_compile_definitions(impctl_core PUBLIC EIGEN_CACHEFRIENDLY_PRODUCT_THRESHOLD=13)

@@ -24,6 +24,7 @@ add_executable(impctl_tests
   test_sensor_and_wall.cpp
   test_scenario_robot_files.cpp
   test_robot_scenario.cpp
+  test_bench_floor.cpp
 )
 find_package(nlohmann_json 3.10 REQUIRED)
 target_link_libraries(impctl_tests PRIVATE impctl::core impctl::yaml GTest::gtest_main nlohmann_json::nlohmann_json impctl_warnings)

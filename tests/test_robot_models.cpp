@@ -24,6 +24,7 @@
 #include "impctl/kdl/kdl_robot_model.hpp"
 #include "impctl/mujoco/mujoco_robot_model.hpp"
 #include "impctl/robot/planar_two_link_model.hpp"
+#include "impctl/robot/payload.hpp"
 #include "impctl/robot/task_axes.hpp"
 #include "impctl/robot/task_space_inertia.hpp"
 #include "model_text.hpp"
@@ -301,6 +302,30 @@ TEST(RobotModels, JdotQdotIsTheJacobiansRateAlongQdot) {
       const SpatialVector fd = (plus.J_WE - minus.J_WE) / (2.0 * step) * s.qdot;
       EXPECT_LE((fd - d.Jdot_qdot_WE).cwiseAbs().maxCoeff(), kFiniteDifferenceTol) << m.name;
       EXPECT_GT(d.Jdot_qdot_WE.norm(), 1e-3) << m.name << ": a moving arm has a velocity-dependent acceleration";
+    }
+  }
+}
+
+// compute_motion (pose, J, V, Jdot qdot without H and h: a joint reference's feed-forward) gives
+// compute's numbers for those terms, for every backend and with a tool on the flange
+TEST(RobotModels, ComputeMotionIsComputeWithoutTheDynamics) {
+  std::vector<NamedModel> models = all_models();
+  PayloadParams tool;
+  tool.mass = 1.5;
+  tool.com_E = Eigen::Vector3d(0.01, -0.02, 0.05);
+  tool.inertia_E = 0.003 * Eigen::Matrix3d::Identity();
+  models.push_back({"KDL Panda with a tool", std::make_shared<RobotWithPayload>(models[3].model, tool)});
+  for (const NamedModel& m : models) {
+    ASSERT_TRUE(m.model) << m.name;
+    RobotData full = m.model->make_data(), motion = m.model->make_data();
+    for (const State& s : random_states(*m.model, 5, 13)) {
+      m.model->compute(s.q, s.qdot, full);
+      m.model->compute_motion(s.q, s.qdot, motion);
+      EXPECT_EQ(motion.X_WE.matrix(), full.X_WE.matrix()) << m.name;
+      EXPECT_EQ(motion.J_WE, full.J_WE) << m.name;
+      EXPECT_EQ(motion.V_WE, full.V_WE) << m.name;
+      EXPECT_EQ(motion.Jdot_qdot_WE, full.Jdot_qdot_WE) << m.name;
+      EXPECT_FALSE(motion.dynamics_valid) << m.name;
     }
   }
 }

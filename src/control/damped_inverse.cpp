@@ -1,13 +1,45 @@
 #include "impctl/control/damped_inverse.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 
 namespace impctl {
 
+namespace {
+
+// The smallest eigenvalue of a symmetric positive semi-definite m x m matrix A (m <= 6): in closed
+// form for m <= 3, the sizes of a planar or translational task (an iterative QR on a 6-capacity
+// matrix cost half of a planar DB-IC update: perf, docs/performance.md), by Eigen's iterative
+// solver otherwise. For m = 2, lambda_min = det(A) / lambda_max with lambda_max the larger root
+// of the characteristic polynomial (no cancellation in it), absolute error ~ eps lambda_max as
+// the QR's.
+double smallest_eigenvalue(const TaskMatrix& a) noexcept {
+  switch (a.rows()) {
+    case 1: return a(0, 0);
+    case 2: {
+      const double mean = 0.5 * (a(0, 0) + a(1, 1));
+      const double half_gap = 0.5 * (a(0, 0) - a(1, 1));
+      const double largest = mean + std::sqrt(half_gap * half_gap + a(0, 1) * a(1, 0));
+      const double det = a(0, 0) * a(1, 1) - a(0, 1) * a(1, 0);
+      return largest > 0.0 ? det / largest : 0.0;
+    }
+    case 3: {
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+      eig.computeDirect(Eigen::Matrix3d(a), Eigen::EigenvaluesOnly);
+      return eig.eigenvalues()(0);  // ascending
+    }
+    default: {
+      const Eigen::SelfAdjointEigenSolver<TaskMatrix> eig(a, Eigen::EigenvaluesOnly);
+      return eig.eigenvalues()(0);
+    }
+  }
+}
+
+}  // namespace
+
 DampedInverse::DampedInverse(const TaskJacobian& j, const JacobianDamping& rule) noexcept : j_(j) {
   const TaskMatrix jjt = j * j.transpose();
-  const Eigen::SelfAdjointEigenSolver<TaskMatrix> eig(jjt, Eigen::EigenvaluesOnly);
-  const double smallest = eig.eigenvalues()(0);  // ascending
+  const double smallest = smallest_eigenvalue(jjt);
   // fewer joints than task coordinates: J J^T is singular, sigma_min = 0
   c_.sigma_min = j.cols() < j.rows() ? 0.0 : std::sqrt(std::max(0.0, smallest));
   double lambda2 = 0.0;
@@ -17,7 +49,7 @@ DampedInverse::DampedInverse(const TaskJacobian& j, const JacobianDamping& rule)
     c_.status = JacobianStatus::kNearSingular;
   }
   c_.damping = std::sqrt(lambda2);
-  ldlt_.compute(jjt + lambda2 * TaskMatrix::Identity(j.rows(), j.rows()));
+  factorize(jjt + lambda2 * TaskMatrix::Identity(j.rows(), j.rows()));
 }
 
 DampedInverse::DampedInverse(const TaskJacobian& j, const JacobianDamping& rule, const TaskAxes& axes) noexcept
@@ -36,8 +68,7 @@ DampedInverse::DampedInverse(const TaskJacobian& j, const JacobianDamping& rule,
   // J~ = diag(1/epsilon) J
   const TaskJacobian scaled = inverse_region.asDiagonal() * j;
   const TaskMatrix scaled_jjt = scaled * scaled.transpose();
-  const Eigen::SelfAdjointEigenSolver<TaskMatrix> eig(scaled_jjt, Eigen::EigenvaluesOnly);
-  const double sigma = j.cols() < j.rows() ? 0.0 : std::sqrt(std::max(0.0, eig.eigenvalues()(0)));
+  const double sigma = j.cols() < j.rows() ? 0.0 : std::sqrt(std::max(0.0, smallest_eigenvalue(scaled_jjt)));
   c_.sigma_min = rule.singular_region * sigma;
   double s = 0.0;
   if (!(sigma >= 1.0)) {
@@ -46,7 +77,17 @@ DampedInverse::DampedInverse(const TaskJacobian& j, const JacobianDamping& rule,
   }
   c_.damping = std::sqrt(s) * rule.max_damping;
   const TaskMatrix jjt = j * j.transpose();
-  ldlt_.compute(jjt + TaskMatrix((s * lambda2).asDiagonal()));
+  factorize(jjt + TaskMatrix((s * lambda2).asDiagonal()));
+}
+
+void DampedInverse::factorize(const TaskMatrix& a) noexcept {
+  small_ = a.rows() <= 3;
+  switch (a.rows()) {
+    case 1: inverse_ = TaskMatrix::Constant(1, 1, 1.0 / a(0, 0)); break;
+    case 2: inverse_ = Eigen::Matrix2d(a).inverse(); break;
+    case 3: inverse_ = Eigen::Matrix3d(a).inverse(); break;
+    default: ldlt_.compute(a);
+  }
 }
 
 }  // namespace impctl

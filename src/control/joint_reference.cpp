@@ -14,8 +14,8 @@ void joint_reference(const RobotModel& model, const TaskAxes& axes, const TaskVe
   out.jacobian = j_inv.conditioning();
   // qdot_d = J(q_d)^-1 xdot_d
   out.qdot_d = j_inv.solve(xdot_d);
-  // qddot_d = J(q_d)^-1 [xddot_d - Jdot(q_d, qdot_d) qdot_d]
-  model.compute(out.q_d, out.qdot_d, d);
+  // qddot_d = J(q_d)^-1 [xddot_d - Jdot(q_d, qdot_d) qdot_d]  (H and h at q_d are not needed)
+  model.compute_motion(out.q_d, out.qdot_d, d);
   out.qddot_d = j_inv.solve(xddot_d - axes.select(d.Jdot_qdot_WE));
   out.x_d = x_d;
   out.xdot_d = xdot_d;

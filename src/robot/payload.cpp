@@ -58,13 +58,26 @@ void RobotWithPayload::do_compute_kinematics(RobotData& data) const noexcept {
   data.J_WE = b.J_WE;
 }
 
+namespace {
+// the tool changes no kinematics: E's pose, J, V and Jdot qdot are the base's
+void copy_motion(const RobotData& base, RobotData& data) noexcept {
+  data.X_WE = base.X_WE;
+  data.J_WE = base.J_WE;
+  data.V_WE = base.V_WE;
+  data.Jdot_qdot_WE = base.Jdot_qdot_WE;
+}
+}  // namespace
+
+void RobotWithPayload::do_compute_motion(RobotData& data) const noexcept {
+  RobotData& b = static_cast<Workspace&>(*data.workspace).base;
+  base_->compute_motion(data.q, data.qdot, b);
+  copy_motion(b, data);
+}
+
 void RobotWithPayload::do_compute(RobotData& data) const noexcept {
   RobotData& b = static_cast<Workspace&>(*data.workspace).base;
   base_->compute(data.q, data.qdot, b);
-  data.X_WE = b.X_WE;
-  data.J_WE = b.J_WE;
-  data.V_WE = b.V_WE;
-  data.Jdot_qdot_WE = b.Jdot_qdot_WE;
+  copy_motion(b, data);
   const double m = payload_.mass;
   const Eigen::Matrix3d& R = b.X_WE.linear();
   const Eigen::Vector3d r = R * payload_.com_E;

@@ -26,14 +26,15 @@ PlanarTwoLinkModel::PlanarTwoLinkModel(const PlanarTwoLinkParams& params)
                  Eigen::Vector3d(params.gravity.x(), params.gravity.y(), 0.0), "analytic planar two-link (Eq. 25)"),
       arm_(params) {}
 
-// The closed forms of PlanarTwoLink (planar_two_link.cpp), with the sines and cosines of q1 and
-// q1 + q2 taken once per call for the pose, J and Jdot qdot (the same expressions, so the same
-// numbers bit for bit; a third of the trigonometric calls).
+// The closed forms of PlanarTwoLink (planar_two_link.cpp), with one sine and cosine per joint
+// angle and call: those of q1 + q2 from the sum formulas (equal to the closed forms' to rounding;
+// three sincos calls were a sixth of a planar DB-IC update: perf, docs/performance.md).
 namespace {
 struct Angles {
   explicit Angles(const JointVector& q)
-      : s1(std::sin(q(0))), c1(std::cos(q(0))), s12(std::sin(q(0) + q(1))), c12(std::cos(q(0) + q(1))) {}
-  double s1, c1, s12, c12;
+      : s1(std::sin(q(0))), c1(std::cos(q(0))), s2(std::sin(q(1))), c2(std::cos(q(1))),
+        s12(s1 * c2 + c1 * s2), c12(c1 * c2 - s1 * s2) {}
+  double s1, c1, s2, c2, s12, c12;
 };
 
 void kinematics(const PlanarTwoLinkParams& p, const Angles& a, RobotData& d) {
@@ -50,27 +51,35 @@ void kinematics(const PlanarTwoLinkParams& p, const Angles& a, RobotData& d) {
   d.J_WE(1, 1) = l2 * a.c12;
   d.J_WE.row(5).setOnes();
 }
+
+// the pose, J, V and Jdot qdot
+void motion(const PlanarTwoLinkParams& p, const Angles& a, RobotData& d) {
+  kinematics(p, a, d);
+  const Eigen::Vector2d qdot = d.qdot.head<2>();
+  // V = J qdot: vx, vy and wz (the rows that are not zero)
+  d.V_WE << d.J_WE(0, 0) * qdot(0) + d.J_WE(0, 1) * qdot(1), d.J_WE(1, 0) * qdot(0) + d.J_WE(1, 1) * qdot(1), 0.0,
+      0.0, 0.0, qdot(0) + qdot(1);
+  d.Jdot_qdot_WE.setZero();
+  // d/dt J times qdot: the centripetal accelerations of the two links
+  const double l1 = p.link1_length, l2 = p.link2_length;
+  const double w1 = qdot(0), w12 = qdot(0) + qdot(1);
+  d.Jdot_qdot_WE(0) = -l1 * a.c1 * w1 * w1 - l2 * a.c12 * w12 * w12;
+  d.Jdot_qdot_WE(1) = -l1 * a.s1 * w1 * w1 - l2 * a.s12 * w12 * w12;
+}
+
 }  // namespace
 
 void PlanarTwoLinkModel::do_compute_kinematics(RobotData& d) const noexcept {
   kinematics(arm_.params(), Angles(d.q), d);
 }
 
+void PlanarTwoLinkModel::do_compute_motion(RobotData& d) const noexcept { motion(arm_.params(), Angles(d.q), d); }
+
 void PlanarTwoLinkModel::do_compute(RobotData& d) const noexcept {
   const Angles a(d.q);
-  kinematics(arm_.params(), a, d);
-  const Eigen::Vector2d q = d.q.head<2>();
-  const Eigen::Vector2d qdot = d.qdot.head<2>();
-  d.V_WE = d.J_WE * d.qdot;
-  d.Jdot_qdot_WE.setZero();
-  // d/dt J times qdot: the centripetal accelerations of the two links
-  const double l1 = arm_.params().link1_length, l2 = arm_.params().link2_length;
-  const double w1 = qdot(0), w12 = qdot(0) + qdot(1);
-  d.Jdot_qdot_WE(0) = -l1 * a.c1 * w1 * w1 - l2 * a.c12 * w12 * w12;
-  d.Jdot_qdot_WE(1) = -l1 * a.s1 * w1 * w1 - l2 * a.s12 * w12 * w12;
-  const double s2 = std::sin(q(1)), c2 = std::cos(q(1));  // one sincos
-  d.H = arm_.inertia_from(c2);
-  d.h = arm_.bias_from(q, qdot, s2);
+  motion(arm_.params(), a, d);
+  d.H = arm_.inertia_from(a.c2);
+  d.h = arm_.bias_from(d.q.head<2>(), d.qdot.head<2>(), a.s2);
 }
 
 }  // namespace impctl

@@ -1,6 +1,8 @@
 # Fuzz targets (libFuzzer) and their corpus replay.
 #   Always: impctl_fuzz_replay_<target>, the target's code with a plain main() that runs every
 #   file of tests/fuzz/corpus/<target>/ (in the sanitizer build too): ctest fuzz.replay.<target>.
+#   The three controller targets share one replay program, impctl_fuzz_replay_controller, the
+#   method named by the environment's IMPCTL_FUZZ_METHOD (one compile, not three).
 #   urdf and mjcf: the robot-model loaders (fuzz_model.cpp) on arbitrary text; cli: the command
 #   line through run_cli (fuzz_cli.cpp), run from the source tree.
 #   The controller targets also replay on the Panda (models/panda.xml through MuJoCo), in the
@@ -41,20 +43,32 @@ function(impctl_fuzz_setup exe target)
   endif()
 endfunction()
 
+add_executable(impctl_fuzz_replay_controller fuzz_controller.cpp replay_main.cpp)
+impctl_fuzz_setup(impctl_fuzz_replay_controller controller)
 foreach(t IN LISTS _fuzz_targets)
-  impctl_fuzz_sources(${t} _src)
-  add_executable(impctl_fuzz_replay_${t} ${_src} replay_main.cpp)
-  impctl_fuzz_setup(impctl_fuzz_replay_${t} ${t})
+  if(t MATCHES "^(db|pb|im)$")
+    set(_replay impctl_fuzz_replay_controller)
+    set(_method "IMPCTL_FUZZ_METHOD=${t}")
+  else()
+    impctl_fuzz_sources(${t} _src)
+    add_executable(impctl_fuzz_replay_${t} ${_src} replay_main.cpp)
+    impctl_fuzz_setup(impctl_fuzz_replay_${t} ${t})
+    set(_replay impctl_fuzz_replay_${t})
+    set(_method "")
+  endif()
   add_test(NAME fuzz.replay.${t}
-           COMMAND impctl_fuzz_replay_${t} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t}
+           COMMAND ${_replay} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  if(_method)
+    set_tests_properties(fuzz.replay.${t} PROPERTIES ENVIRONMENT "${_method}")
+  endif()
   # on the Panda in the release build only: under the sanitizers these three took 49 s of
   # make test (2026-12-13), and the 7-joint path is under them in test_no_allocation already
   if(t MATCHES "^(db|pb|im)$" AND NOT IMPCTL_SANITIZE)
     add_test(NAME fuzz.replay.${t}.panda
-             COMMAND impctl_fuzz_replay_${t} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t})
+             COMMAND ${_replay} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t})
     set_tests_properties(fuzz.replay.${t}.panda PROPERTIES
-      ENVIRONMENT "IMPCTL_FUZZ_ROBOT=${PROJECT_SOURCE_DIR}/models/panda.xml;IMPCTL_FUZZ_SITE=panda_link8")
+      ENVIRONMENT "${_method};IMPCTL_FUZZ_ROBOT=${PROJECT_SOURCE_DIR}/models/panda.xml;IMPCTL_FUZZ_SITE=panda_link8")
   endif()
   if(IMPCTL_FUZZ)
     add_executable(impctl_fuzz_${t} ${_src})

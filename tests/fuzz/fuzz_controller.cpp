@@ -1,4 +1,6 @@
-// libFuzzer target: one guarded controller (IMPCTL_FUZZ_METHOD 0 DB-IC, 1 PB-IC, 2 IM-IC) fed
+// libFuzzer target: one guarded controller (IMPCTL_FUZZ_METHOD 0 DB-IC, 1 PB-IC, 2 IM-IC, fixed
+// when compiled, or for the one replay program of the three, the environment's IMPCTL_FUZZ_METHOD,
+// db, pb or im: make test's build compiles this file once, not three times) fed
 // an arbitrary sequence of measurements, times and resets, on a robot given as a parameter:
 // the environment's IMPCTL_FUZZ_ROBOT (a URDF with IMPCTL_FUZZ_TIP, or an MJCF with
 // IMPCTL_FUZZ_SITE; its task x, y, z) or, unset, the paper's arm in closed form (the planar
@@ -21,13 +23,24 @@
 #include "impctl/robot_files/load_robot.hpp"
 #include "impctl/sim/planar_scenario.hpp"
 
-#ifndef IMPCTL_FUZZ_METHOD
-#error "IMPCTL_FUZZ_METHOD must be 0 (DB-IC), 1 (PB-IC) or 2 (IM-IC)"
-#endif
-
 namespace {
 
 using namespace impctl;
+
+std::string environment(const char* name);
+
+Method fuzzed_method() {
+#ifdef IMPCTL_FUZZ_METHOD
+  return fuzzed_method();
+#else
+  const std::string key = environment("IMPCTL_FUZZ_METHOD");
+  for (const Method m : kAllMethods) {
+    if (key == method_key(m)) return m;
+  }
+  std::fprintf(stderr, "impctl fuzz: IMPCTL_FUZZ_METHOD = '%s': expected db, pb or im\n", key.c_str());
+  std::exit(2);
+#endif
+}
 
 const ControllerInput* g_in = nullptr;  // the cycle being checked, for the report
 const ControllerOutput* g_out = nullptr;
@@ -79,7 +92,7 @@ struct Fixture {
   Fixture() {
     const std::string model = environment("IMPCTL_FUZZ_ROBOT");
     if (model.empty()) {
-      planar = std::make_unique<PlanarController>(scenario, static_cast<Method>(IMPCTL_FUZZ_METHOD));
+      planar = std::make_unique<PlanarController>(scenario, fuzzed_method());
       robot = planar_belief(scenario);
       limits = planar_guard_params(scenario);
       start = planar_start(scenario).q;
@@ -116,7 +129,7 @@ struct Fixture {
     gains.p_gain = 400.0 * JointMatrix::Identity(n, n);
     gains.d_gain = 40.0 * JointMatrix::Identity(n, n);
     loop = std::make_unique<PdInverseDynamicsLoop>(gains);
-    switch (static_cast<Method>(IMPCTL_FUZZ_METHOD)) {
+    switch (fuzzed_method()) {
       case Method::kDynamicsBased:
         method = std::make_unique<DynamicsBasedController>(*robot, axes, *impedance, *hold_task);
         break;

@@ -2,6 +2,7 @@
 
 #include <kdl/chain.hpp>
 #include <kdl/chaindynparam.hpp>
+#include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacdotsolver.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
@@ -31,11 +32,13 @@ struct KdlWorkspace final : RobotWorkspace {
         jac(chain),
         jac_dot(chain),
         dyn(chain, gravity),
+        rne(chain, gravity),
         q(chain.getNrOfJoints()),
         qdot(chain.getNrOfJoints()),
+        no_qddot(chain.getNrOfJoints()),
         q_vel(chain.getNrOfJoints()),
-        coriolis(chain.getNrOfJoints()),
-        gravity_torque(chain.getNrOfJoints()),
+        bias(chain.getNrOfJoints()),
+        no_wrenches(chain.getNrOfSegments(), KDL::Wrench::Zero()),
         mass(chain.getNrOfJoints()),
         jacobian(chain.getNrOfJoints()) {
     jac_dot.setHybridRepresentation();  // reference point E's origin, expressed in W: as J_WE
@@ -43,10 +46,12 @@ struct KdlWorkspace final : RobotWorkspace {
   KDL::ChainFkSolverPos_recursive fk;
   KDL::ChainJntToJacSolver jac;
   KDL::ChainJntToJacDotSolver jac_dot;
-  KDL::ChainDynParam dyn;
-  KDL::JntArray q, qdot;
+  KDL::ChainDynParam dyn;        // H
+  KDL::ChainIdSolver_RNE rne;    // h = C(q, qdot) qdot + g(q): one recursion at qddot = 0
+  KDL::JntArray q, qdot, no_qddot;
   KDL::JntArrayVel q_vel;
-  KDL::JntArray coriolis, gravity_torque;
+  KDL::JntArray bias;
+  KDL::Wrenches no_wrenches;
   KDL::JntSpaceInertiaMatrix mass;
   KDL::Jacobian jacobian;
   KDL::Frame frame;
@@ -73,8 +78,25 @@ class KdlRobotModel final : public RobotModel {
     pose_and_jacobian(w, d);
   }
 
+  void do_compute_motion(RobotData& d) const noexcept override {
+    auto& w = static_cast<KdlWorkspace&>(*d.workspace);
+    motion(w, d);
+  }
+
   void do_compute(RobotData& d) const noexcept override {
     auto& w = static_cast<KdlWorkspace&>(*d.workspace);
+    motion(w, d);
+    w.dyn.JntToMass(w.q, w.mass);
+    // h in one Newton-Euler pass (ChainDynParam's JntToCoriolis and JntToGravity are one each)
+    w.rne.CartToJnt(w.q, w.qdot, w.no_qddot, w.no_wrenches, w.bias);
+    d.H = w.mass.data;
+    for (std::size_t i = 0; i < armature_.size(); ++i) d.H(static_cast<int>(i), static_cast<int>(i)) += armature_[i];
+    d.h = w.bias.data;
+  }
+
+ private:
+  // the pose, J, V and Jdot qdot
+  void motion(KdlWorkspace& w, RobotData& d) const noexcept {
     w.q.data = d.q;
     w.qdot.data = d.qdot;
     pose_and_jacobian(w, d);
@@ -86,15 +108,8 @@ class KdlRobotModel final : public RobotModel {
       d.Jdot_qdot_WE(i) = w.jdot_qdot.vel(i);
       d.Jdot_qdot_WE(3 + i) = w.jdot_qdot.rot(i);
     }
-    w.dyn.JntToMass(w.q, w.mass);
-    w.dyn.JntToCoriolis(w.q, w.qdot, w.coriolis);
-    w.dyn.JntToGravity(w.q, w.gravity_torque);
-    d.H = w.mass.data;
-    for (std::size_t i = 0; i < armature_.size(); ++i) d.H(static_cast<int>(i), static_cast<int>(i)) += armature_[i];
-    d.h = w.coriolis.data + w.gravity_torque.data;
   }
 
- private:
   void pose_and_jacobian(KdlWorkspace& w, RobotData& d) const noexcept {
     w.fk.JntToCart(w.q, w.frame);  // segment -1: the tip
     for (int r = 0; r < 3; ++r) {

@@ -57,6 +57,16 @@ class MujocoRobotModel final : public RobotModel {
     pose_and_jacobian(w, d);
   }
 
+  void do_compute_motion(RobotData& d) const noexcept override {
+    auto& w = static_cast<MujocoWorkspace&>(*d.workspace);
+    set_state(d, w, true);
+    mj_kinematics(m_.get(), w.data.get());
+    mj_comPos(m_.get(), w.data.get());
+    pose_and_jacobian(w, d);
+    d.V_WE.noalias() = d.J_WE * d.qdot;
+    jacobian_dot_qdot(w, d);
+  }
+
   void do_compute(RobotData& d) const noexcept override {
     const mjModel* m = m_.get();
     auto& w = static_cast<MujocoWorkspace&>(*d.workspace);

@@ -67,8 +67,9 @@ struct JacobianConditioning {
   double damping = 0.0;  ///< lambda used [m]; with rotation, lambda_t sqrt(s)
 };
 
-/// One factorisation of J J^T + lambda^2 I per Jacobian (task size x n), for as many solves as
-/// needed.
+/// One factorisation of A = J J^T + lambda^2 I per Jacobian (task size x n), for as many solves as
+/// needed: for a task of 1 to 3 coordinates A's inverse by cofactors (A is at worst conditioned as
+/// (sigma_max / epsilon)^2, since the damping starts below epsilon), for more an LDLT.
 class DampedInverse {
  public:
   /// J's rows in one unit (a translational task)
@@ -77,12 +78,17 @@ class DampedInverse {
   DampedInverse(const TaskJacobian& j, const JacobianDamping& rule, const TaskAxes& axes) noexcept;
 
   /// J^-1 v, damped by the rule
-  JointVector solve(const TaskVector& v) const noexcept { return j_.transpose() * ldlt_.solve(v); }
+  JointVector solve(const TaskVector& v) const noexcept {
+    return j_.transpose() * (small_ ? TaskVector(inverse_ * v) : TaskVector(ldlt_.solve(v)));
+  }
   const JacobianConditioning& conditioning() const noexcept { return c_; }
 
  private:
   DampedInverse(const TaskJacobian& j, const JacobianDamping& rule, const TaskAxes& axes, int) noexcept;
+  void factorize(const TaskMatrix& a) noexcept;
   TaskJacobian j_;
+  bool small_ = false;    ///< m <= 3: inverse_ holds A^-1
+  TaskMatrix inverse_;
   Eigen::LDLT<TaskMatrix> ldlt_;
   JacobianConditioning c_;
 };

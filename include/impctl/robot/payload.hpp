@@ -45,6 +45,7 @@ class RobotWithPayload final : public RobotModel {
   struct Workspace;
   void do_compute_kinematics(RobotData& data) const noexcept override;
   void do_compute(RobotData& data) const noexcept override;
+  void do_compute_motion(RobotData& data) const noexcept override;
   std::unique_ptr<RobotWorkspace> make_workspace() const override;
 
   std::shared_ptr<const RobotModel> base_;

@@ -23,6 +23,7 @@ class PlanarTwoLinkModel final : public RobotModel {
  protected:
   void do_compute_kinematics(RobotData& data) const noexcept override;
   void do_compute(RobotData& data) const noexcept override;
+  void do_compute_motion(RobotData& data) const noexcept override;
 
  private:
   PlanarTwoLink arm_;

@@ -8,7 +8,8 @@
 // compute(q, qdot, data) fills every term of RobotData in one pass, so that a control cycle
 // computes each term once and every consumer (the impedance law, the inner loop, the guard)
 // reads the same numbers. compute_kinematics(q, data) fills the pose and the Jacobian only (the
-// iterations of an inverse kinematics). Both are const, noexcept and allocate nothing: the
+// iterations of an inverse kinematics); compute_motion(q, qdot, data) the pose, J, V and
+// Jdot qdot without H and h (a joint reference's feed-forward, joint_reference.hpp). Both are const, noexcept and allocate nothing: the
 // real-time path. A RobotModel is immutable once made; share it, give each user its own data.
 
 #include <memory>
@@ -51,6 +52,15 @@ class RobotModel {
     do_compute_kinematics(data);
   }
 
+  /// X_WE, J_WE, V_WE and Jdot_qdot_WE at (q, qdot); H and h are left as they were. Preconditions
+  /// as compute_kinematics.
+  void compute_motion(const JointVector& q, const JointVector& qdot, RobotData& data) const noexcept {
+    data.q = q;
+    data.qdot = qdot;
+    data.dynamics_valid = false;
+    do_compute_motion(data);
+  }
+
   /// Every term of RobotData at (q, qdot). Preconditions as compute_kinematics.
   void compute(const JointVector& q, const JointVector& qdot, RobotData& data) const noexcept {
     data.q = q;
@@ -73,6 +83,8 @@ class RobotModel {
   virtual void do_compute_kinematics(RobotData& data) const noexcept = 0;
   /// Fill every term from data.q and data.qdot.
   virtual void do_compute(RobotData& data) const noexcept = 0;
+  /// Fill X_WE, J_WE, V_WE and Jdot_qdot_WE from data.q and data.qdot (by default: every term).
+  virtual void do_compute_motion(RobotData& data) const noexcept { do_compute(data); }
   virtual std::unique_ptr<RobotWorkspace> make_workspace() const { return nullptr; }
 
  private:
