@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <cmath>
+#include <limits>
 #include <Eigen/SVD>
 
 #include "impctl/control/db_ic.hpp"
@@ -19,6 +21,30 @@ const PlanarTwoLink kArm{PlanarScenario::paper_nominal().robot};
 Eigen::Matrix2d jacobian_at_elbow(double q2) { return kArm.jacobian(Eigen::Vector2d(0.3, q2)); }
 
 double sigma_min_by_svd(const Eigen::Matrix2d& j) { return Eigen::JacobiSVD<Eigen::Matrix2d>(j).singularValues()(1); }
+
+// Damping switched off (max_damping = 0, a legal setting) at an exactly singular pose: J J^T is
+// singular. The map stays finite, the minimum-norm-like solve of an LDLT with its zero pivot
+// dropped (as before the small tasks' cofactor inverse, which such a matrix must not reach); a NaN
+// Jacobian is near singular and its map not finite (a guard then faults), as it always was.
+TEST(DampedInverse, WithoutDampingASingularPoseStaysFiniteAndANanJacobianIsReported) {
+  JacobianDamping undamped;
+  undamped.max_damping = 0.0;
+  const Eigen::Vector2d v(0.3, -0.7);
+  const Eigen::Matrix2d j = jacobian_at_elbow(0.0);  // stretched: rank 1
+  const DampedInverse inv(j, undamped);
+  EXPECT_EQ(inv.conditioning().status, JacobianStatus::kNearSingular);
+  const JointVector q = inv.solve(v);
+  ASSERT_TRUE(q.allFinite()) << q.transpose();
+  const Eigen::Matrix2d jjt = j * j.transpose();
+  const Eigen::Vector2d expected = j.transpose() * jjt.ldlt().solve(v);
+  EXPECT_LT((q - JointVector(expected)).norm(), test::kRoundoffTol * (1.0 + expected.norm()));
+
+  Eigen::Matrix2d bad = jacobian_at_elbow(0.5);
+  bad(0, 1) = std::numeric_limits<double>::quiet_NaN();
+  const DampedInverse nan(bad, JacobianDamping{});
+  EXPECT_EQ(nan.conditioning().status, JacobianStatus::kNearSingular);
+  EXPECT_FALSE(nan.solve(v).allFinite());
+}
 
 TEST(DampedInverse, AwayFromSingularPosesItIsTheInverse) {
   const JacobianDamping rule;

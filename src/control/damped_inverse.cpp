@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <cmath>
 
 namespace impctl {
 
@@ -80,13 +81,25 @@ DampedInverse::DampedInverse(const TaskJacobian& j, const JacobianDamping& rule,
   factorize(jjt + TaskMatrix((s * lambda2).asDiagonal()));
 }
 
+// A is symmetric positive semi-definite, so det(A) <= the product of its diagonal (Hadamard):
+// their ratio near 0 means A is near singular (damping off, max_damping = 0, at a singular pose),
+// where the cofactors would divide by ~0 and the LDLT, dropping the zero pivot, stays finite.
 void DampedInverse::factorize(const TaskMatrix& a) noexcept {
-  small_ = a.rows() <= 3;
-  switch (a.rows()) {
+  const int m = static_cast<int>(a.rows());
+  const double diagonal = a.diagonal().prod();
+  small_ = false;
+  if (m <= 3 && diagonal > 0.0) {
+    const double det = m == 1 ? a(0, 0) : (m == 2 ? Eigen::Matrix2d(a).determinant() : Eigen::Matrix3d(a).determinant());
+    small_ = det > 1e-12 * diagonal;  // false for NaN too
+  }
+  if (!small_) {
+    ldlt_.compute(a);
+    return;
+  }
+  switch (m) {
     case 1: inverse_ = TaskMatrix::Constant(1, 1, 1.0 / a(0, 0)); break;
     case 2: inverse_ = Eigen::Matrix2d(a).inverse(); break;
-    case 3: inverse_ = Eigen::Matrix3d(a).inverse(); break;
-    default: ldlt_.compute(a);
+    default: inverse_ = Eigen::Matrix3d(a).inverse(); break;
   }
 }
 

@@ -69,7 +69,8 @@ struct JacobianConditioning {
 
 /// One factorisation of A = J J^T + lambda^2 I per Jacobian (task size x n), for as many solves as
 /// needed: for a task of 1 to 3 coordinates A's inverse by cofactors (A is at worst conditioned as
-/// (sigma_max / epsilon)^2, since the damping starts below epsilon), for more an LDLT.
+/// (sigma_max / epsilon)^2, since the damping starts below epsilon), for more, or for an A that is
+/// near singular (damping off at a singular pose), an LDLT.
 class DampedInverse {
  public:
   /// J's rows in one unit (a translational task)
@@ -87,7 +88,7 @@ class DampedInverse {
   DampedInverse(const TaskJacobian& j, const JacobianDamping& rule, const TaskAxes& axes, int) noexcept;
   void factorize(const TaskMatrix& a) noexcept;
   TaskJacobian j_;
-  bool small_ = false;    ///< m <= 3: inverse_ holds A^-1
+  bool small_ = false;    ///< m <= 3 and A regular: inverse_ holds A^-1
   TaskMatrix inverse_;
   Eigen::LDLT<TaskMatrix> ldlt_;
   JacobianConditioning c_;
