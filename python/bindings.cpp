@@ -6,6 +6,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 
@@ -14,6 +16,7 @@
 #include "impctl/json/paper_json.hpp"
 #include "impctl/json/robot_json.hpp"
 #include "impctl/json/scene_json.hpp"
+#include "impctl/json/tune_json.hpp"
 #include "impctl/mujoco/scenario_plant.hpp"
 #include "impctl/robot_files/robot_query.hpp"
 #include "impctl/version.hpp"
@@ -79,6 +82,73 @@ py::array_t<double> matrix(const Eigen::Matrix<double, Rows, Cols>& m) {
 std::string analyze_json(const std::string& config, const std::vector<std::string>& sets) {
   const auto c = load_analysis(config, sets);
   return io::to_json(analysis1d::analyze(c), c).dump();
+}
+
+std::string analyze_sampled_json(const std::string& config, const std::vector<std::string>& sets, double period,
+                                 int delay) {
+  const auto c = load_analysis(config, sets);
+  analysis1d::SampledSettings s;
+  s.period = period;
+  s.delay = delay;
+  if (const ParamErrors bad = analysis1d::validate(s, ""); !bad.empty()) fail(bad);
+  std::array<analysis1d::SampledMethodReport, 3> r;
+  {
+    py::gil_scoped_release release;
+    r = analysis1d::analyze_sampled(c.params, c.robustness, s);
+  }
+  return io::to_json(r, s).dump();
+}
+
+// box: [m_lo, m_hi, b_lo, b_hi, k_lo, k_hi], NaN: held at the config's error
+std::string tune_json(const std::string& config, const std::vector<std::string>& sets, std::vector<double> box,
+                      const std::vector<std::string>& methods, bool sampled, double period, int delay,
+                      const std::string& accuracy, double min_damping, double max_radius, int grid,
+                      const std::vector<double>& pareto) {
+  const auto c = load_analysis(config, sets);
+  const analysis1d::Params& p = c.params;
+  ParamErrors errors;
+  if (box.size() != 6) errors.push_back({"uncertainty", std::to_string(box.size()) + " numbers", "must be 6"});
+  box.resize(6, std::numeric_limits<double>::quiet_NaN());
+  const double held[3] = {p.errors.eps_m, p.errors.eps_b, p.errors.eps_k};
+  for (std::size_t i = 0; i < 6; ++i) {
+    if (std::isnan(box[i])) box[i] = held[i / 2];
+  }
+  analysis1d::TuneSettings s;
+  s.box = {{box[0], box[1]}, {box[2], box[3]}, {box[4], box[5]}};
+  s.requirement.sampled = sampled;
+  s.requirement.sampling.period = period;
+  s.requirement.sampling.delay = delay;
+  s.requirement.min_damping = min_damping;
+  s.requirement.max_radius = max_radius;
+  s.grid = grid;
+  s.response = c.accuracy;
+  if (auto a = analysis1d::accuracy_criterion_from_key(accuracy)) {
+    s.accuracy = *a;
+  } else {
+    errors.push_back({"accuracy", "'" + accuracy + "'", "must be eigen, force_step, x0_step or offset"});
+  }
+  std::vector<Method> chosen;
+  for (const auto& m : methods) {
+    if (auto k = method_from_key(m)) {
+      chosen.push_back(*k);
+    } else {
+      errors.push_back({"method", "'" + m + "'", "must be db, pb or im"});
+    }
+  }
+  for (double f : pareto) {
+    if (!(f > 0.0 && f <= 16.0)) errors.push_back({"pareto", format_number(f), "each factor must be in (0, 16]"});
+  }
+  const ParamErrors bad = analysis1d::validate(s);
+  errors.insert(errors.end(), bad.begin(), bad.end());
+  if (!errors.empty()) fail(errors);
+  std::vector<analysis1d::Design> designs;
+  std::vector<analysis1d::ParetoPoint> front;
+  {
+    py::gil_scoped_release release;
+    for (Method m : chosen) designs.push_back(analysis1d::tune(p, m, s));
+    if (!pareto.empty()) front = analysis1d::pareto_front(p, s, pareto);
+  }
+  return io::tune_json(p, s, designs, front).dump();
 }
 
 py::dict sweep(const std::string& config, const std::vector<std::string>& sets, const std::string& name, double start,
@@ -343,6 +413,11 @@ PYBIND11_MODULE(_impctl, m) {
   m.attr("git_commit") = kGitCommit;
   m.def("analyze_json", &analyze_json, py::arg("config"), py::arg("sets"));
   m.def("paper_json", [] { return io::paper_json().dump(); });
+  m.def("analyze_sampled_json", &analyze_sampled_json, py::arg("config"), py::arg("sets"), py::arg("period"),
+        py::arg("delay"));
+  m.def("tune_json", &tune_json, py::arg("config"), py::arg("sets"), py::arg("box"), py::arg("methods"),
+        py::arg("sampled"), py::arg("period"), py::arg("delay"), py::arg("accuracy"), py::arg("min_damping"),
+        py::arg("max_radius"), py::arg("grid"), py::arg("pareto"));
   m.def("sweep", &sweep, py::arg("config"), py::arg("sets"), py::arg("name"), py::arg("start"), py::arg("stop"),
         py::arg("count"));
   m.def("sweep_info", &sweep_info, py::arg("scenario"), py::arg("sets"), py::arg("grid"), py::arg("controller"),

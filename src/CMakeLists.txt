@@ -7,6 +7,10 @@ add_library(impctl_core
   analysis1d/eigen_analysis.cpp
   analysis1d/closed_forms.cpp
   analysis1d/robustness.cpp
+  analysis1d/polynomial_family.cpp
+  analysis1d/sampled_loop.cpp
+  analysis1d/robust_box.cpp
+  analysis1d/tuner.cpp
   analysis1d/accuracy.cpp
   analysis1d/sweep.cpp
   analysis1d/analysis.cpp

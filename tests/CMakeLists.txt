@@ -25,6 +25,8 @@ add_executable(impctl_tests
   test_scenario_robot_files.cpp
   test_robot_scenario.cpp
   test_bench_floor.cpp
+  test_sampled_loop.cpp
+  test_tuner.cpp
 )
 find_package(nlohmann_json 3.10 REQUIRED)
 target_link_libraries(impctl_tests PRIVATE impctl::core impctl::yaml GTest::gtest_main nlohmann_json::nlohmann_json impctl_warnings)

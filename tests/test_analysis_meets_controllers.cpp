@@ -23,6 +23,7 @@
 #include "impctl/analysis1d/accuracy.hpp"
 #include "impctl/analysis1d/closed_loop.hpp"
 #include "impctl/analysis1d/eigen_analysis.hpp"
+#include "impctl/analysis1d/sampled_loop.hpp"
 #include "impctl/control/db_ic.hpp"
 #include "impctl/control/im_ic.hpp"
 #include "impctl/control/pb_ic.hpp"
@@ -116,8 +117,10 @@ struct Response {
   bool diverged = false;
 };
 
-/// The real controller of `m` on the true LinearAxis, sampled every dt.
-Response simulate(const Params& p, Method m, Input input, double dt) {
+/// The real controller of `m` on the true LinearAxis, sampled every dt, its torque applied
+/// `delay` samples late, the plant stepped by RK4 at `plant_step`.
+SimulationResult run_sampled(const Params& p, Method m, Input input, double dt, int delay, double plant_step,
+                             double duration) {
   const LinearAxis plant(axis(p.plant));
   const LinearAxis belief(axis(analysis1d::estimated_plant(p.plant, p.errors)));
   const TaskAxes x_axis = TaskAxes::parse("x").value();
@@ -149,12 +152,19 @@ Response simulate(const Params& p, Method m, Input input, double dt) {
   far_wall.point = Eigen::Vector3d(1e3, 0.0, 0.0);
   const Wall wall(far_wall);
   SimulationSettings s;
-  s.duration = kHorizon;
+  s.duration = duration;
   s.control_period = dt;
-  s.plant_step = dt / 2.0;
+  s.plant_step = plant_step;
+  s.computation_delay = delay;
+  s.divergence_speed = 1e6;
   Simulation sim(plant, x_axis, wall, imp, trajectory, ForceSensorParams{}, s);
   sim.set_force_profile(&force);
-  const SimulationResult r = sim.run(controller, JointVector::Zero(1));
+  return sim.run(controller, JointVector::Zero(1));
+}
+
+/// The same at delay 0 and a plant step of dt / 2, on the 5 ms grid.
+Response simulate(const Params& p, Method m, Input input, double dt) {
+  const SimulationResult r = run_sampled(p, m, input, dt, 0, dt / 2.0, kHorizon);
 
   Response out;
   out.diverged = r.metrics.diverged;
@@ -283,6 +293,75 @@ TEST(AnalysisMeetsControllers, TheSimulationsIdealReferenceIsTheComposedModel) {
     }
     // the reference holds x_0 over each 50 us plant step: first order in the plant step
     EXPECT_LT(worst, test::kReferenceRelTol * scale) << input_name(input) << ": " << worst << " of " << scale;
+  }
+}
+
+TEST(AnalysisMeetsControllers, TheSampledLoopIsTheSimulatedLoopAtEverySample) {
+  // sampled_loop.hpp's Phi and Gamma, stepped from rest, against the real controllers in the
+  // simulation at the same period and delay, sample by sample: the same loop, so they agree to
+  // the plant's RK4 error (a 50 us step: (lambda h)^5 ~ 1e-10 for the plant's fastest pole)
+  Params p = analysis1d::paper_example();
+  p.errors = {0.3, 0.03, -0.2};
+  constexpr double kPlantStep = 5e-5;
+  int compared = 0;
+  for (double period : {0.01, 0.002}) {
+    for (int delay : {0, 1, 2}) {
+      for (Method m : kMethods) {
+        for (Input input : {Input::kForceStep, Input::kX0Step}) {
+          analysis1d::SampledSettings s;
+          s.period = period;
+          s.delay = delay;
+          analysis1d::AccuracySettings a;
+          a.force_step = kForce;
+          a.x0_step = kX0;
+          a.duration = kHorizon;
+          const analysis1d::TimeResponse predicted = analysis1d::sampled_time_response(
+              p, m, input == Input::kForceStep ? analysis1d::ResponseKind::kForceStep : analysis1d::ResponseKind::kX0Step, a, s);
+          const SimulationResult r = run_sampled(p, m, input, period, delay, kPlantStep, kHorizon);
+          ASSERT_GE(r.samples.size() + 1, predicted.x_p.size());
+          double worst = 0.0, scale = 0.0;
+          for (std::size_t k = 0; k < r.samples.size(); ++k) {
+            worst = std::max(worst, std::abs(r.samples[k].x(0) - predicted.x_p[k]));
+            scale = std::max(scale, std::abs(predicted.x_p[k]));
+          }
+          EXPECT_LT(worst, 1e-7 * scale) << method_name(m) << " T " << period << " delay " << delay << " "
+                                         << input_name(input) << ": " << worst << " of " << scale;
+          ++compared;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(compared, 36);
+}
+
+TEST(AnalysisMeetsControllers, AnUnstableSampledLoopGrowsAtItsDominantEigenvalue) {
+  // an estimated damping just past each method's sampled-data bound at T = 10 ms (DB-IC 0.077,
+  // IM-IC 0.128, PB-IC 0.427; test_sampled_loop.cpp): the simulated response's envelope grows by
+  // |z_max| per sample, the envelope taken as the peak over one oscillation of the dominant pair
+  for (const auto& [m, eps_b] : {std::pair{Method::kDynamicsBased, 0.09}, std::pair{Method::kInstantaneousModel, 0.15},
+                                 std::pair{Method::kPositionBased, 0.5}}) {
+    Params p = analysis1d::paper_example();
+    p.errors = {0.0, eps_b, 0.0};
+    analysis1d::SampledSettings s;
+    s.period = 0.01;
+    const analysis1d::SampledEigenAnalysis e = analysis1d::analyze_sampled(analysis1d::compose_sampled_loop(p, m, p.errors, s));
+    ASSERT_GT(e.controller_radius, 1.0) << method_name(m);
+    const double rate = std::log(e.controller_radius) / s.period;  // [1/s]
+    // one oscillation of the dominant pair, in samples (at least 2)
+    const double angle = std::abs(std::arg(e.controller(0)));
+    const int window = std::max(2, static_cast<int>(std::ceil(2.0 * std::acos(-1.0) / std::max(angle, 1e-3))));
+    const double duration = std::min(20.0, std::max(2.0, 12.0 / rate));
+    const SimulationResult r = run_sampled(p, m, Input::kForceStep, s.period, 0, 5e-5, duration);
+    const std::size_t n = r.samples.size();
+    ASSERT_GT(n, static_cast<std::size_t>(4 * window)) << method_name(m);
+    auto envelope = [&](std::size_t end) {
+      double v = 0.0;
+      for (std::size_t k = end - static_cast<std::size_t>(window); k < end; ++k) v = std::max(v, std::abs(r.samples[k].x(0)));
+      return v;
+    };
+    const std::size_t late = n, early = n / 2;
+    const double measured = std::log(envelope(late) / envelope(early)) / (static_cast<double>(late - early) * s.period);
+    EXPECT_NEAR(measured, rate, 0.05 * rate) << method_name(m) << ": |z| = " << e.controller_radius;
   }
 }
 

@@ -312,10 +312,78 @@ TEST_F(Cli, HelpDocumentsEveryOption) {
     EXPECT_NE(a.out.find(opt), std::string::npos) << opt;
   }
   EXPECT_NE(top.out.find("robot"), std::string::npos);
+  EXPECT_NE(top.out.find("tune"), std::string::npos);
+  const CliRun t = run("tune --help");
+  EXPECT_EQ(t.status, 0);
+  for (const char* opt : {"--uncertainty", "--method", "--sampled", "--period", "--delay", "--accuracy", "--min-damping",
+                          "--max-radius", "--range", "--grid", "--pareto", "--json", "--csv"}) {
+    EXPECT_NE(t.out.find(opt), std::string::npos) << opt;
+  }
   const CliRun r = run("robot --help");
   EXPECT_EQ(r.status, 0);
   for (const char* opt : {"--tip", "--site", "--base", "--at", "--task", "--gravity", "--armature", "--json"}) {
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
+  }
+}
+
+// analyze --sampled: the sampled-data section, its exact intervals as the JSON gives them
+TEST_F(Cli, AnalyzeSampled) {
+  const CliRun r = run("analyze --sampled --period 0.01 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j.contains("sampled"));
+  EXPECT_EQ(j["sampled"]["period"], 0.01);
+  const auto& db = j["sampled"]["methods"]["DB-IC"];
+  EXPECT_EQ(db["controller_z"].size(), 2u);
+  EXPECT_TRUE(db["stable"].get<bool>());
+  // sampling at 10 ms moves DB-IC's damping bound from 0.0625 (continuous) to 0.0765
+  const double upper = db["robustness"]["eps_B"]["upper"];
+  EXPECT_GT(upper, 0.0625);
+  EXPECT_LT(upper, 0.08);
+  const CliRun delayed = run("analyze --sampled --delay 2");
+  ASSERT_EQ(delayed.status, 0) << delayed.err;
+  EXPECT_NE(delayed.out.find("computation delay 2 samples"), std::string::npos) << delayed.out;
+  const CliRun bad = run("analyze --sampled --period 0 --delay 99");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--period = 0"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("--delay = 99"), std::string::npos) << bad.err;
+}
+
+// impctl tune: a design per method with its proof, the same in JSON and CSV; bad input named
+TEST_F(Cli, TuneFindsRobustDesignsAndNamesBadInput) {
+  const std::string box = "--uncertainty eps_M=-0.3:0.3 --uncertainty eps_B=-0.1:0.2 --uncertainty eps_K=-0.5:0.5";
+  const CliRun text = run("tune " + box);
+  ASSERT_EQ(text.status, 0) << text.err;
+  for (const char* word : {"DB-IC", "PB-IC", "IM-IC", "Routh", "box factor"}) {
+    EXPECT_NE(text.out.find(word), std::string::npos) << word << "\n" << text.out;
+  }
+  const fs::path csv = dir_ / "designs.csv";
+  const CliRun r = run("tune --sampled --json --csv '" + csv.string() + "' " + box);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["schema"], "impctl.tune/1");
+  ASSERT_EQ(j["designs"].size(), 3u);
+  EXPECT_FALSE(j["designs"][0]["found"].get<bool>());  // DB-IC: not on this box
+  for (int m : {1, 2}) {
+    const auto& d = j["designs"][m];
+    EXPECT_TRUE(d["found"].get<bool>()) << d;
+    EXPECT_TRUE(d["proof"]["stable"].get<bool>());
+    EXPECT_EQ(d["proof"]["argument"], "edges");
+    EXPECT_EQ(d["proof"]["edges"], 12);
+    EXPECT_GE(d["box_factor"].get<double>(), 1.0);
+  }
+  const std::string rows = slurp(csv);
+  EXPECT_EQ(rows.rfind("method,found,p_gain,d_gain,integration_step,accuracy,box_factor\n", 0), 0u) << rows;
+  EXPECT_NE(rows.find("IM-IC,1,"), std::string::npos) << rows;
+  const CliRun pareto = run("tune --method pb --pareto 3 " + box);
+  ASSERT_EQ(pareto.status, 0) << pareto.err;
+  EXPECT_NE(pareto.out.find("Pareto front"), std::string::npos);
+  const CliRun bad = run("tune --uncertainty eps_X=0:1 --uncertainty eps_B=0.3:0.1 --method xx --accuracy fast "
+                         "--range P=0:10 --sampled --min-damping 0.5");
+  EXPECT_EQ(bad.status, 2);
+  for (const char* field : {"--uncertainty = 'eps_X=0:1'", "--uncertainty eps_B", "--method = 'xx'", "--accuracy = 'fast'",
+                            "--range P", "--min-damping"}) {
+    EXPECT_NE(bad.err.find(field), std::string::npos) << field << "\n" << bad.err;
   }
 }
 

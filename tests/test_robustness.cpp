@@ -10,10 +10,6 @@
 namespace impctl::analysis1d {
 namespace {
 
-ModelErrors along(const ModelErrors& base, const ModelErrors& d, double t) {
-  return {base.eps_m + t * d.eps_m, base.eps_b + t * d.eps_b, base.eps_k + t * d.eps_k};
-}
-
 // all four eigenvalues of the composed loop, by a general solver
 Eigen::Vector4cd eigenvalues(const Params& p, Method m, const ModelErrors& e) {
   return Eigen::EigenSolver<Eigen::Matrix4d>(compose_closed_loop(p, m, e).a, false).eigenvalues();

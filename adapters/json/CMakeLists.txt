@@ -5,6 +5,7 @@ add_library(impctl_json
   src/paper_json.cpp
   src/scene_json.cpp
   src/robot_json.cpp
+  src/tune_json.cpp
 )
 add_library(impctl::json ALIAS impctl_json)
 target_include_directories(impctl_json PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,10 +1,13 @@
 // impctl analyze: the paper's 1-D accuracy/robustness analysis of one configuration.
 
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 #include "commands.hpp"
+#include "impctl/analysis1d/sampled_loop.hpp"
 #include "impctl/analysis1d/sweep.hpp"
+#include "impctl/json/tune_json.hpp"
 #include "impctl/robot_files/robot_query.hpp"
 #include "impctl/version.hpp"
 #include "impctl/yaml/analysis_config.hpp"
@@ -82,6 +85,59 @@ std::string table(const AnalysisReport& report, const AnalysisConfig& c, const s
   return os.str();
 }
 
+
+std::string complex_text(std::complex<double> z, int decimals) {
+  std::string s = fixed(z.real(), decimals);
+  if (z.imag() != 0.0) s += (z.imag() < 0.0 ? "-" : "+") + fixed(std::abs(z.imag()), decimals) + "i";
+  return s;
+}
+
+std::string sampled_table(const AnalysisReport& report, const std::array<SampledMethodReport, 3>& sampled,
+                          const SampledSettings& s) {
+  std::ostringstream os;
+  os << "\nSampled data (sampled_loop.hpp): control period T = " << format_number(s.period) << " s, zero-order hold, "
+     << "computation delay " << s.delay << " sample" << (s.delay == 1 ? "" : "s") << "; PB-IC's model stepped "
+     << scheme_key(s.pb_scheme) << "\n";
+  os << pad("method", 8) << pad("continuous pair [1/s]", 24) << pad("sampled, ln(z)/T [1/s]", 26) << pad("max |z|", 9)
+     << pad("stable", 8) << pad("eps_M", 18) << pad("eps_B", 18) << "eps_K\n";
+  for (std::size_t i = 0; i < sampled.size(); ++i) {
+    const SampledMethodReport& r = sampled[i];
+    const EigenAnalysis& c = report.methods[i].eigen;
+    // the two s-plane equivalents nearest the continuous pair
+    std::string pair = "-";
+    double best = std::numeric_limits<double>::infinity();
+    for (Eigen::Index a = 0; a < r.eigen.controller_s.size(); ++a) {
+      for (Eigen::Index b = 0; b < r.eigen.controller_s.size(); ++b) {
+        if (a == b) continue;
+        const double d = std::max(std::abs(c.controller.first - r.eigen.controller_s(a)),
+                                  std::abs(c.controller.second - r.eigen.controller_s(b)));
+        if (d < best) {
+          best = d;
+          pair = complex_text(r.eigen.controller_s(a), 2) + ", " + complex_text(r.eigen.controller_s(b), 2);
+        }
+      }
+    }
+    os << pad(std::string(method_name(r.method)), 8)
+       << pad(complex_text(c.controller.first, 2) + ", " + complex_text(c.controller.second, 2), 24) << pad(pair, 26)
+       << pad(fixed(r.eigen.controller_radius, 4), 9) << pad(r.eigen.stable ? "yes" : "NO", 8)
+       << pad(interval_text(r.robustness[0], 4), 18) << pad(interval_text(r.robustness[1], 4), 18)
+       << interval_text(r.robustness[2], 4) << "\n";
+  }
+  os << "  intervals: where a root of the controller block crosses |z| = 1, exactly (polynomial_family.hpp); the scan and "
+        "bisection agree";
+  double worst = 0.0;
+  for (const auto& r : sampled) {
+    for (int i = 0; i < 3; ++i) {
+      const StableInterval& e = r.robustness[static_cast<std::size_t>(i)];
+      const StableInterval& b = r.robustness_check[static_cast<std::size_t>(i)];
+      if (e.nominal_stable && b.nominal_stable) worst = std::max({worst, std::abs(e.lower - b.lower), std::abs(e.upper - b.upper)});
+    }
+  }
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.1e", worst);
+  os << " to " << text << "\n";
+  return os.str();
+}
 
 std::string sweep_csv(const yaml::SweepSpec& spec, const std::vector<std::pair<double, AnalysisConfig>>& points) {
   std::ostringstream os;
@@ -185,7 +241,17 @@ int run_analyze(const AnalyzeOptions& o) {
     if (!errors.empty()) return report_errors(errors);
   }
 
+  SampledSettings sampling;
+  sampling.period = o.period;
+  sampling.delay = o.delay;
+  if (o.sampled) {
+    const ParamErrors bad = validate(sampling, "--");
+    if (!bad.empty()) return report_errors(bad);
+  }
+
   const AnalysisReport report = analyze(loaded.config);
+  const std::array<SampledMethodReport, 3> sampled =
+      o.sampled ? analyze_sampled(loaded.config.params, loaded.config.robustness, sampling) : std::array<SampledMethodReport, 3>{};
   if (sweep) {
     const std::string csv = sweep_csv(*sweep, points);
     if (o.csv_path.empty()) {
@@ -198,9 +264,12 @@ int run_analyze(const AnalyzeOptions& o) {
     std::cerr << "impctl: wrote " << o.csv_path << " (" << points.size() * kAllMethods.size() << " rows)\n";
   }
   if (o.json) {
-    std::cout << to_json(report, loaded.config).dump(2) << "\n";
+    nlohmann::json j = to_json(report, loaded.config);
+    if (o.sampled) j["sampled"] = to_json(sampled, sampling);
+    std::cout << j.dump(2) << "\n";
   } else {
     std::cout << robot_line << table(report, loaded.config, origin);
+    if (o.sampled) std::cout << sampled_table(report, sampled, sampling);
   }
   return kExitOk;
 }

@@ -42,6 +42,11 @@ int run_cli(int argc, char** argv) {  CLI::App app{"impctl: impedance control of
   a->add_option("--site", analyze.site, "--robot's MJCF end-effector site");
   a->add_option("--at", analyze.at, "--robot's configuration q1,...,qn [rad or m] (default: mid-range)");
   a->add_option("--axis", analyze.axis, "--robot's task axis: x, y, z, rx, ry or rz (default: x)");
+  a->add_flag("--sampled", analyze.sampled,
+              "Also the sampled-data loops: the controller every --period with its torque held, --delay samples late "
+              "(docs/tuning.md)");
+  a->add_option("--period", analyze.period, "--sampled's control period [s] (default 0.01, the paper's)");
+  a->add_option("--delay", analyze.delay, "--sampled's computation delay [whole samples] (default 0)");
   a->footer("Config keys (all in configs/paper-1d.yaml): plant.{mass,damping,stiffness} or plant.{zeta,omega,gain}; "
             "impedance.{...} likewise; pb.{p_gain,d_gain}; im.{p_gain,d_gain,integration_step,predictor}; "
             "errors.{eps_M,eps_B,eps_K}; robustness.{range,tolerance,scan_points}; "
@@ -76,6 +81,31 @@ int run_cli(int argc, char** argv) {  CLI::App app{"impctl: impedance control of
   sw->add_option("--jobs", sweep.jobs, "Threads (default: every core)");
   sw->add_option("--plant", sweep.plant, "builtin (default) or mujoco");
 
+  TuneOptions tune;
+  CLI::App* tu = app.add_subcommand("tune", "The most accurate design of each method proven stable over a box of model "
+                                            "errors, continuous or sampled (docs/tuning.md)");
+  tu->add_option("--config", tune.config_path, "YAML configuration as for analyze (default: the paper's example)");
+  tu->add_option("--set", tune.sets, "Override one config value, KEY=VALUE (repeatable)");
+  tu->add_option("--uncertainty", tune.uncertainty,
+                 "An axis of the box, eps_M=A:B, eps_B=A:B or eps_K=A:B (repeatable; an axis not given is held at the "
+                 "config's error)");
+  tu->add_option("--method", tune.method, "db, pb, im or all (default: all)");
+  tu->add_flag("--sampled", tune.sampled, "Stability and accuracy in sampled data (--period, --delay)");
+  tu->add_option("--period", tune.period, "--sampled's control period [s] (default 0.01)");
+  tu->add_option("--delay", tune.delay, "--sampled's computation delay [whole samples] (default 0)");
+  tu->add_option("--accuracy", tune.accuracy,
+                 "eigen (distance of the controller pair from the impedance's, default), force_step, x0_step or offset "
+                 "(RMS of the response against the ideal model)");
+  tu->add_option("--min-damping", tune.min_damping, "Continuous margin: every damping ratio on the box at least this");
+  tu->add_option("--max-radius", tune.max_radius, "Sampled margin: every |z| on the box below this (default 1)");
+  tu->add_option("--range", tune.ranges,
+                 "A search range, P=A:B [1/s^2], D=A:B [1/s] or dt=A:B [s] (defaults 1:1e5, 0.1:1e3, 1e-4:0.05)");
+  tu->add_option("--grid", tune.grid, "Grid points per parameter (default 51; Delta t gets half)");
+  tu->add_option("--pareto", tune.pareto, "Also the Pareto front over this many boxes, the given one scaled by k/N of --pareto-max");
+  tu->add_option("--pareto-max", tune.pareto_max, "The Pareto front's largest box, as a multiple of the given (default 2)");
+  tu->add_flag("--json", tune.json, "Print as JSON (schema impctl.tune/1)");
+  tu->add_option("--csv", tune.csv_path, "Write the designs (or, with --pareto, the front) as CSV");
+
   PaperOptions paper;
   CLI::App* p = app.add_subcommand("paper", "The paper's printed 1-D numbers (Eqs. 11-15, 24, Table 1) beside impctl's");
   p->add_flag("--json", paper.json, "Print as JSON (schema impctl.paper/1)");
@@ -99,9 +129,9 @@ int run_cli(int argc, char** argv) {  CLI::App app{"impctl: impedance control of
   // an unknown command gets a message that names it (CLI11 would only say one is required)
   if (argc > 1 && argv[1][0] != '-' && std::string(argv[1]) != "analyze" && std::string(argv[1]) != "paper" &&
       std::string(argv[1]) != "simulate" && std::string(argv[1]) != "parameters" && std::string(argv[1]) != "robot" &&
-      std::string(argv[1]) != "sweep") {
+      std::string(argv[1]) != "sweep" && std::string(argv[1]) != "tune") {
     std::cerr << "impctl: error: unknown command '" << argv[1]
-              << "': expected analyze, simulate, sweep, paper, robot or parameters\n";
+              << "': expected analyze, tune, simulate, sweep, paper, robot or parameters\n";
     return kExitBadInput;
   }
   try {
@@ -124,6 +154,7 @@ int run_cli(int argc, char** argv) {  CLI::App app{"impctl: impedance control of
   try {
     if (a->parsed()) status = run_analyze(analyze);
     if (p->parsed()) status = run_paper(paper);
+    if (tu->parsed()) status = run_tune(tune);
     if (sim->parsed()) status = run_simulate(simulate);
     if (sw->parsed()) status = run_sweep_command(sweep);
     if (r->parsed()) status = run_robot(robot);

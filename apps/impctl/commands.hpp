@@ -18,6 +18,10 @@ struct AnalyzeOptions {
   std::string tip, site;            ///< the end effector (URDF link, MJCF site)
   std::string at;                   ///< "q1,...,qn" ("" : mid-range)
   std::string axis = "x";           ///< one of x, y, z, rx, ry, rz
+  /// the sampled-data analysis beside the continuous one (sampled_loop.hpp)
+  bool sampled = false;
+  double period = 0.01;             ///< control period [s]
+  int delay = 0;                    ///< computation delay [whole samples]
 };
 
 int run_analyze(const AnalyzeOptions& options);
@@ -78,5 +82,30 @@ struct SweepOptions {
 };
 
 int run_sweep_command(const SweepOptions& options);
+
+}  // namespace impctl::app
+
+namespace impctl::app {
+
+struct TuneOptions {
+  std::string config_path;               ///< empty: the built-in paper example
+  std::vector<std::string> sets;         ///< KEY=VALUE overrides of the config
+  std::vector<std::string> uncertainty;  ///< eps_X=A:B, each an axis of the box
+  std::string method = "all";            ///< db, pb, im or all
+  bool sampled = false;
+  double period = 0.01;
+  int delay = 0;
+  std::string accuracy = "eigen";        ///< eigen, force_step, x0_step, offset
+  double min_damping = 0.0;
+  double max_radius = 1.0;
+  std::vector<std::string> ranges;       ///< P=A:B, D=A:B, dt=A:B
+  int grid = 51;
+  int pareto = 0;                        ///< boxes on the Pareto front (0: none)
+  double pareto_max = 2.0;               ///< the largest box, as a multiple of the given one
+  bool json = false;
+  std::string csv_path;                  ///< the designs (or the Pareto front) as CSV
+};
+
+int run_tune(const TuneOptions& options);
 
 }  // namespace impctl::app

@@ -87,6 +87,49 @@ def analyze(config: Optional[str] = None, set: Overrides = None) -> dict:
     return json.loads(_call(_impctl.analyze_json, config or "", _sets(set)))
 
 
+def analyze_sampled(config: Optional[str] = None, set: Overrides = None, period: float = 0.01,
+                    delay: int = 0) -> dict:
+    """The 1-D loops in sampled data (the controller every ``period`` seconds, its torque held and
+    applied ``delay`` samples late): the ``sampled`` block of ``impctl analyze --sampled --json``.
+
+    Returns:
+        A dict: ``period``, ``delay``, and per method (``methods["DB-IC"]`` ...) the controller
+        block's eigenvalues ``controller_z`` and their s-plane equivalents ``controller_s`` (pairs
+        [re, im]), ``controller_radius``, ``stable``, and the exact stable intervals of each error
+        alone (``robustness``) with their scan-and-bisection check (``robustness_check``).
+    """
+    return json.loads(_call(_impctl.analyze_sampled_json, config or "", _sets(set), float(period), int(delay)))
+
+
+def tune(uncertainty: dict, config: Optional[str] = None, set: Overrides = None, method: str = "all",
+         sampled: bool = False, period: float = 0.01, delay: int = 0, accuracy: str = "eigen",
+         min_damping: float = 0.0, max_radius: float = 1.0, grid: int = 51, pareto=None) -> dict:
+    """The most accurate design of each method proven stable over a box of model errors: the
+    document of ``impctl tune --json`` (schema ``impctl.tune/1``, docs/tuning.md).
+
+    Args:
+        uncertainty: the box, ``{"eps_M": (-0.3, 0.3), "eps_B": (0, 0.2)}``; an axis left out is
+            held at the config's error.
+        method: ``"db"``, ``"pb"``, ``"im"`` or ``"all"``.
+        sampled, period, delay: stability and accuracy in sampled data.
+        accuracy: ``"eigen"``, ``"force_step"``, ``"x0_step"`` or ``"offset"``.
+        min_damping: continuous margin; max_radius: sampled margin.
+        pareto: factors by which to scale the box for the Pareto front (e.g. ``[0.5, 1, 1.5, 2]``).
+    """
+    nan = float("nan")
+    box = []
+    unknown = sorted(set_ for set_ in uncertainty if set_ not in ("eps_M", "eps_B", "eps_K"))
+    if unknown:
+        raise ConfigError(f"impctl: error: uncertainty = {unknown[0]!r}: must be eps_M, eps_B or eps_K")
+    for axis in ("eps_M", "eps_B", "eps_K"):
+        lo, hi = uncertainty.get(axis, (nan, nan))
+        box += [float(lo), float(hi)]
+    methods = ["db", "pb", "im"] if method == "all" else [method]
+    return json.loads(_call(_impctl.tune_json, config or "", _sets(set), box, methods, bool(sampled), float(period),
+                            int(delay), accuracy, float(min_damping), float(max_radius), int(grid),
+                            [float(f) for f in (pareto or [])]))
+
+
 def paper() -> dict:
     """The paper's printed 1-D numbers beside impctl's: the document of ``impctl paper --json``."""
     return json.loads(_impctl.paper_json())
@@ -228,8 +271,8 @@ def robot(model: str, tip: str = None, site: str = None, base: str = None, at=No
                             gravity_list, armature_list))
 
 
-__all__ = ["ConfigError", "SimulationResult", "analyze", "closed_loop", "paper", "robot", "scenario_yaml", "scene", "simulate",
-           "sweep", "sweep_scenarios", "SweepTable", "__version__", "git_commit"]
+__all__ = ["ConfigError", "SimulationResult", "analyze", "analyze_sampled", "closed_loop", "paper", "robot", "scenario_yaml", "scene", "simulate",
+           "sweep", "sweep_scenarios", "tune", "SweepTable", "__version__", "git_commit"]
 
 
 from .sweeps import SweepTable, sweep_scenarios  # noqa: E402  (after _sets, which it uses)

@@ -538,6 +538,124 @@ class Report:
         fig.colorbar(im1, ax=axes[1, :], shrink=0.8)
         self.figure(fig, name, caption)
 
+    # sampled data and robust tuning --------------------------------------------------------
+    def sampled_and_tuning(self) -> None:
+        self.progress("sampled data and robust tuning")
+        self.heading("7. Beyond the paper: sampled data, and tuning for the trade-off (impctl tune)")
+        self.para("The paper analyses the loops in continuous time; every robot runs its controller in sampled "
+                  "data. Here each loop as the code runs it: the controller every T seconds, its torque held "
+                  "(zero-order hold), the plant exact in between (docs/tuning.md). Eigenvalues z of the controller "
+                  "block, shown as ln(z)/T; intervals exact (where a root crosses |z| = 1).")
+        continuous = self.data["analyze"] if "analyze" in self.data else impctl.analyze()
+        periods = (0.01, 0.001)
+        sampled = {T: impctl.analyze_sampled(period=T) for T in periods}
+        self.data["sampled"] = {str(T): sampled[T] for T in periods}
+
+        def interval(iv):
+            if not iv["nominal_stable"]:
+                return "none"
+            lo = ("(" if iv["lower_end"] != "search_range" else "[") + f"{iv['lower']:.4f}"
+            hi = f"{iv['upper']:.4f}" + (")" if iv["upper_end"] != "search_range" else "]")
+            return f"{lo}, {hi}"
+
+        def nearest_pair(cs, ref):
+            best, pair = float("inf"), ("-", "-")
+            for i, a in enumerate(cs):
+                for j, b in enumerate(cs):
+                    if i != j:
+                        d = max(abs(complex(*ref[0]) - complex(*a)), abs(complex(*ref[1]) - complex(*b)))
+                        if d < best:
+                            best, pair = d, (a, b)
+            return pair
+
+        rows = []
+        for m in continuous["methods"]:
+            ref = m["controller"]["eigenvalues"]
+            row = [m["method"], "continuous", f"{ref[0][0]:.2f} ± {abs(ref[0][1]):.2f}i", "yes" if m["stable"] else "NO"]
+            rows.append(row + [interval(m["robustness"][a]) for a in ("eps_M", "eps_B", "eps_K")])
+            for T in periods:
+                s = sampled[T]["methods"][m["method"]]
+                a, _ = nearest_pair(s["controller_s"], ref)
+                rows.append([m["method"], f"T = {T * 1e3:g} ms", f"{a[0]:.2f} ± {abs(a[1]):.2f}i",
+                             "yes" if s["stable"] else "NO"] + [interval(s["robustness"][x]) for x in ("eps_M", "eps_B", "eps_K")])
+        self.table(["method", "time", "controller pair [1/s]", "stable", "eps_M", "eps_B", "eps_K"], rows)
+
+        # the paper's 1-D conclusions, recomputed under sampling. Robustness to eps_B: the distance
+        # from the nominal error (0) to the nearer end of its stable interval; accuracy: the distance
+        # of the controller pair from the impedance's pair
+        def margin(iv):
+            return min(iv["upper"], -iv["lower"]) if iv["nominal_stable"] else -1.0
+
+        def distance(pair_s, model):
+            a, b = nearest_pair(pair_s, model)
+            if a == "-":
+                return float("inf")
+            return max(abs(complex(*model[0]) - complex(*a)), abs(complex(*model[1]) - complex(*b)))
+
+        model = continuous["model"]["eigenvalues"]
+        cont = {m["method"]: m for m in continuous["methods"]}
+        c_margin = {k: margin(m["robustness"]["eps_B"]) for k, m in cont.items()}
+        c_accuracy = {k: m["accuracy"]["eigen_distance"] for k, m in cont.items()}
+        order_r = sorted(c_margin, key=lambda k: -c_margin[k])
+        order_a = sorted(c_accuracy, key=lambda k: c_accuracy[k])
+        claims = []
+        for T in periods:
+            sm = sampled[T]["methods"]
+            s_margin = {k: margin(sm[k]["robustness"]["eps_B"]) for k in sm}
+            s_accuracy = {k: distance(sm[k]["controller_s"], model) for k in sm}
+            s_order_r = sorted(s_margin, key=lambda k: -s_margin[k])
+            s_order_a = sorted(s_accuracy, key=lambda k: s_accuracy[k])
+            label = f"{T * 1e3:g} ms"
+            claims.append([label, "robustness to eps_B, most to least: " + " > ".join(order_r),
+                           "holds" if s_order_r == order_r else "fails: " + " > ".join(s_order_r),
+                           ", ".join(f"{k} {s_margin[k]:.4f}" for k in s_order_r)])
+            claims.append([label, "accuracy, best to worst: " + " > ".join(order_a),
+                           "holds" if s_order_a == order_a else "fails: " + " > ".join(s_order_a),
+                           ", ".join(f"{k} {s_accuracy[k]:.3f} 1/s" for k in s_order_a)])
+            claims.append([label, "every method stable at the nominal plant",
+                           "holds" if all(sm[k]["stable"] for k in sm) else "fails",
+                           ", ".join(f"{k} |z| {sm[k]['controller_radius']:.4f}" for k in sm)])
+        self.data["sampled_claims"] = claims
+        self.heading("Which of the 1-D conclusions survive sampling", 3)
+        self.table(["period", "conclusion (continuous)", "in sampled data", "the figures"], claims)
+        self.para("Robustness: the distance from the nominal error to the nearer end of eps_B's stable interval; "
+                  "accuracy: the distance of the controller's pair (sampled: the two s-plane equivalents nearest) "
+                  "from the desired impedance's pair. Computed in this run.")
+
+        # the Pareto front
+        self.heading("The Pareto front: the best accuracy each method can reach as the uncertainty grows", 3)
+        box = {"eps_M": (-0.3, 0.3), "eps_B": (-0.1, 0.2), "eps_K": (-0.5, 0.5)}
+        factors = [0.25, 0.5, 1.0, 1.5, 2.0] if self.quick else [0.1 * k for k in range(1, 21)]
+        fronts = {"continuous": impctl.tune(box, pareto=factors),
+                  "sampled, T = 10 ms": impctl.tune(box, sampled=True, period=0.01, pareto=factors)}
+        self.data["tune"] = fronts
+        fig, ax = plt.subplots(figsize=(7.5, 4.5))
+        for style, (label, doc) in zip(("-", "--"), fronts.items()):
+            for k, method in enumerate(METHODS):
+                xs = [p["factor"] for p in doc["pareto"] if p["designs"][k]["found"]]
+                ys = [p["designs"][k]["accuracy"] for p in doc["pareto"] if p["designs"][k]["found"]]
+                if xs:
+                    ax.plot(xs, ys, style, marker="o" if method == "DB-IC" else None, color=COLORS[method],
+                            label=f"{method}, {label}")
+        ax.set_xlabel("box size (x the box eps_M ±0.3, eps_B -0.1..0.2, eps_K ±0.5, about its centre)")
+        ax.set_ylabel("|λ0 − λm| at the nominal plant [1/s]")
+        ax.set_yscale("symlog", linthresh=1.0)
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8)
+        self.figure(fig, "pareto-front", "The best accuracy (distance of the controller pair from the desired "
+                    "impedance's) of a design proven stable over the whole box, against the box's size: continuous "
+                    "(solid) and sampled at 10 ms (dashed). DB-IC has no free parameter: a point where it is stable "
+                    "on the box. impctl tune --pareto; proofs in docs/tuning.md")
+        rows = []
+        for label, doc in fronts.items():
+            for d in doc["designs"]:
+                rows.append([label, d["method"], "yes" if d["found"] else "no",
+                             f"{d['p_gain']:.4g}" if "p_gain" in d else "-", f"{d['d_gain']:.4g}" if "d_gain" in d else "-",
+                             f"{d['integration_step']:.4g}" if "integration_step" in d else "-",
+                             "-" if d["accuracy"] is None else f"{d['accuracy']:.4g}", f"{d['box_factor']:.3f}"])
+        self.para("The designs for the box itself (factor 1):")
+        self.table(["stability", "method", "robust", "P [1/s²]", "D [1/s]", "Δt [s]", "accuracy [1/s]", "box factor"], rows)
+
     # ---------------------------------------------------------------------------------------
     def write(self) -> str:
         os.makedirs(self.out, exist_ok=True)
@@ -547,6 +665,7 @@ class Report:
         self.guard()
         self.any_arm()
         self.maps()
+        self.sampled_and_tuning()
         seconds = time.monotonic() - self.started
         self.data["impctl"] = {"version": impctl.__version__, "commit": impctl.git_commit}
         self.data["seconds"] = seconds
@@ -570,7 +689,7 @@ pre {{ font-size: 0.75em; background: #f8f8f8; padding: 0.5em; }}
 (commit {html.escape(impctl.git_commit)}), written {stamp} in {seconds:.1f} s{' (quick configuration)' if self.quick else ''}.
 Every number on this page comes from this run.</p>
 {''.join(self.sections)}
-<h2>7. Parameters of each scenario</h2>
+<h2>8. Parameters of each scenario</h2>
 {params}
 <p>The 1-D example is configs/paper-1d.yaml (the built-in default). The notation and signs are in docs/notation.md.</p>
 </body></html>

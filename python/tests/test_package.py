@@ -41,6 +41,23 @@ def test_analyze_values_of_the_paper():
     assert im["robustness"]["eps_B"]["upper_end"] == "stability_lost"
 
 
+def test_sampled_analysis_and_tune_equal_the_cli_json():
+    mine = impctl.analyze_sampled(period=0.002, delay=1)
+    theirs = json.loads(cli("analyze", "--json", "--sampled", "--period", "0.002", "--delay", "1"))["sampled"]
+    assert mine == theirs
+    box = {"eps_M": (-0.3, 0.3), "eps_B": (-0.1, 0.2)}
+    mine = impctl.tune(box, sampled=True, period=0.01, pareto=[0.5, 1.0])
+    theirs = json.loads(cli("tune", "--json", "--sampled", "--period", "0.01", "--uncertainty", "eps_M=-0.3:0.3",
+                            "--uncertainty", "eps_B=-0.1:0.2", "--pareto", "2", "--pareto-max", "1"))
+    assert mine["designs"] == theirs["designs"]
+    assert mine["pareto"] == theirs["pareto"]
+    assert mine["box"]["eps_K"] == [0.0, 0.0]  # held at the config's error
+    with pytest.raises(impctl.ConfigError, match="eps_X"):
+        impctl.tune({"eps_X": (0, 1)})
+    with pytest.raises(impctl.ConfigError, match="accuracy = 'fast'"):
+        impctl.tune(box, accuracy="fast")
+
+
 def test_paper_equals_the_cli():
     assert impctl.paper()["rows"] == json.loads(cli("paper", "--json"))["rows"]
 

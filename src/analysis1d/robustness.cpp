@@ -13,10 +13,6 @@ namespace impctl::analysis1d {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-ModelErrors along(const ModelErrors& base, const ModelErrors& d, double t) {
-  return ModelErrors{base.eps_m + t * d.eps_m, base.eps_b + t * d.eps_b, base.eps_k + t * d.eps_k};
-}
-
 ModelErrors unit_direction(ErrorAxis axis) {
   ModelErrors d;
   switch (axis) {
@@ -36,31 +32,6 @@ double component(const ModelErrors& e, ErrorAxis axis) {
   return 0.0;
 }
 
-// The eps_M > -1 domain along the line, intersected with [t_lower, t_upper]: an open end where
-// the domain cuts the range.
-struct Domain {
-  double lower;
-  double upper;
-  bool lower_open;
-  bool upper_open;
-};
-Domain domain_of(const ModelErrors& base, const ModelErrors& d, double t_lower, double t_upper) {
-  Domain dom{t_lower, t_upper, false, false};
-  // 1 + eps_M(t) = (1 + base.eps_m) + t d_M > 0
-  const double p0 = 1.0 + base.eps_m;
-  if (d.eps_m > 0.0) {
-    const double t = -p0 / d.eps_m;
-    if (t >= dom.lower) dom = {t, dom.upper, true, dom.upper_open};
-  } else if (d.eps_m < 0.0) {
-    const double t = -p0 / d.eps_m;
-    if (t <= dom.upper) dom = {dom.lower, t, dom.lower_open, true};
-  }
-  return dom;
-}
-
-StableInterval empty_interval() {
-  return StableInterval{false, kNaN, kNaN, IntervalEnd::kStabilityLost, IntervalEnd::kStabilityLost};
-}
 IntervalEnd range_or_domain(bool open) { return open ? IntervalEnd::kDomain : IntervalEnd::kSearchRange; }
 
 // the controller pair of the composed loop, by a general eigensolver on the plant block
@@ -72,6 +43,28 @@ double controller_max_real(const Params& p, Method method, const ModelErrors& er
   return std::max(values(0).real(), values(1).real());
 }
 }  // namespace
+
+StableInterval empty_stable_interval() {
+  return StableInterval{false, kNaN, kNaN, IntervalEnd::kStabilityLost, IntervalEnd::kStabilityLost};
+}
+
+ModelErrors along(const ModelErrors& base, const ModelErrors& d, double t) {
+  return ModelErrors{base.eps_m + t * d.eps_m, base.eps_b + t * d.eps_b, base.eps_k + t * d.eps_k};
+}
+
+ErrorDomain error_domain(const ModelErrors& base, const ModelErrors& d, double t_lower, double t_upper) {
+  ErrorDomain dom{t_lower, t_upper, false, false};
+  // 1 + eps_M(t) = (1 + base.eps_m) + t d_M > 0
+  const double p0 = 1.0 + base.eps_m;
+  if (d.eps_m > 0.0) {
+    const double t = -p0 / d.eps_m;
+    if (t >= dom.lower) dom = {t, dom.upper, true, dom.upper_open};
+  } else if (d.eps_m < 0.0) {
+    const double t = -p0 / d.eps_m;
+    if (t <= dom.upper) dom = {dom.lower, t, dom.lower_open, true};
+  }
+  return dom;
+}
 
 const char* interval_end_key(IntervalEnd end) {
   switch (end) {
@@ -119,8 +112,8 @@ ParamErrors validate(const RobustnessSettings& s) {
 StableInterval stable_interval_closed_form(const Params& p, Method method, const ModelErrors& d, double t_lower,
                                            double t_upper) {
   const ModelErrors& base = p.errors;
-  const Domain dom = domain_of(base, d, t_lower, t_upper);
-  if (!(dom.lower <= 0.0 && 0.0 <= dom.upper)) return empty_interval();
+  const ErrorDomain dom = error_domain(base, d, t_lower, t_upper);
+  if (!(dom.lower <= 0.0 && 0.0 <= dom.upper)) return empty_stable_interval();
   const CharPoly2 nominal = table1_poly(p, method);
   // a1(t) = a1(base) + t * slope1, a0(t) = a0(base) + t * slope0 (affine, Table 2 generalised)
   const CharPoly2 at0 = table2_poly(nominal, p.plant, base);
@@ -130,7 +123,7 @@ StableInterval stable_interval_closed_form(const Params& p, Method method, const
 
   StableInterval out{true, dom.lower, dom.upper, range_or_domain(dom.lower_open), range_or_domain(dom.upper_open)};
   for (int i = 0; i < 2; ++i) {
-    if (!(offsets[i] > 0.0)) return empty_interval();  // unstable (or marginal) at t = 0
+    if (!(offsets[i] > 0.0)) return empty_stable_interval();  // unstable (or marginal) at t = 0
     if (slopes[i] == 0.0) continue;
     const double root = -offsets[i] / slopes[i];  // coefficient crosses zero here
     if (slopes[i] < 0.0 && root < out.upper) {
@@ -144,13 +137,12 @@ StableInterval stable_interval_closed_form(const Params& p, Method method, const
   return out;
 }
 
-StableInterval stable_interval_bisection(const Params& p, Method method, const ModelErrors& d, double t_lower,
-                                         double t_upper, double tolerance, int scan_points) {
-  const ModelErrors& base = p.errors;
-  const Domain dom = domain_of(base, d, t_lower, t_upper);
-  auto stable_at = [&](double t) { return controller_max_real(p, method, along(base, d, t)) < 0.0; };
-  if (!(dom.lower <= 0.0 && 0.0 <= dom.upper) || !stable_at(0.0)) return empty_interval();
-
+StableInterval stable_interval_search(const ModelErrors& base, const ModelErrors& d, double t_lower, double t_upper,
+                                      double tolerance, int scan_points,
+                                      const std::function<bool(const ModelErrors&)>& stable_at_errors) {
+  const ErrorDomain dom = error_domain(base, d, t_lower, t_upper);
+  auto stable_at = [&](double t) { return stable_at_errors(along(base, d, t)); };
+  if (!(dom.lower <= 0.0 && 0.0 <= dom.upper) || !stable_at(0.0)) return empty_stable_interval();
   const double step = (t_upper - t_lower) / static_cast<double>(scan_points - 1);
   // walk from 0 towards `limit` until unstable, then bisect. An open (domain) end is never
   // evaluated: past the last grid point the walk halves its distance to it down to the tolerance
@@ -191,6 +183,13 @@ StableInterval stable_interval_bisection(const Params& p, Method method, const M
   out.upper = search(dom.upper, dom.upper_open, +1.0, out.upper_end);
   out.lower = search(dom.lower, dom.lower_open, -1.0, out.lower_end);
   return out;
+}
+
+StableInterval stable_interval_bisection(const Params& p, Method method, const ModelErrors& d, double t_lower,
+                                         double t_upper, double tolerance, int scan_points) {
+  return stable_interval_search(p.errors, d, t_lower, t_upper, tolerance, scan_points, [&](const ModelErrors& e) {
+    return controller_max_real(p, method, e) < 0.0;
+  });
 }
 
 namespace {

@@ -12,6 +12,8 @@
 //
 // The estimated mass must stay positive (eps_M > -1): that is the domain, not a stability limit.
 
+#include <functional>
+
 #include "impctl/analysis1d/params.hpp"
 #include "impctl/method.hpp"
 
@@ -53,6 +55,29 @@ struct StableInterval {
   IntervalEnd lower_end = IntervalEnd::kSearchRange;
   IntervalEnd upper_end = IntervalEnd::kSearchRange;
 };
+
+/// Not stable at t = 0: nominal_stable false, NaN ends.
+StableInterval empty_stable_interval();
+
+/// base + t d
+ModelErrors along(const ModelErrors& base, const ModelErrors& d, double t);
+
+/// The part of [t_lower, t_upper] where the estimated mass stays positive, 1 + eps_M(t) > 0; an
+/// end is open where that condition, not the range, cuts it.
+struct ErrorDomain {
+  double lower = 0.0;
+  double upper = 0.0;
+  bool lower_open = false;
+  bool upper_open = false;
+};
+ErrorDomain error_domain(const ModelErrors& base, const ModelErrors& d, double t_lower, double t_upper);
+
+/// Scan and bisection of any stability test along eps = base + t d over [t_lower, t_upper]: walks
+/// from t = 0 outwards in steps of (t_upper - t_lower) / (scan_points - 1) to the first unstable
+/// point, then bisects to `tolerance`. An open (domain) end is never evaluated.
+StableInterval stable_interval_search(const ModelErrors& base, const ModelErrors& d, double t_lower, double t_upper,
+                                      double tolerance, int scan_points,
+                                      const std::function<bool(const ModelErrors&)>& stable_at);
 
 /// Closed form, over t in [t_lower, t_upper].
 StableInterval stable_interval_closed_form(const Params& p, Method method, const ModelErrors& direction,
