@@ -7,10 +7,6 @@ add_library(impctl_core
   analysis1d/eigen_analysis.cpp
   analysis1d/closed_forms.cpp
   analysis1d/robustness.cpp
-  analysis1d/polynomial_family.cpp
-  analysis1d/sampled_loop.cpp
-  analysis1d/robust_box.cpp
-  analysis1d/tuner.cpp
   analysis1d/accuracy.cpp
   analysis1d/sweep.cpp
   analysis1d/analysis.cpp
@@ -39,6 +35,12 @@ add_library(impctl_core
   sim/simulation.cpp
   sim/wall_slide_trajectory.cpp
   sim/robot_scenario.cpp
+  # last, in a unity batch of their own: the batches above keep the composition they were
+  # measured with (docs/performance.md)
+  analysis1d/polynomial_family.cpp
+  analysis1d/sampled_loop.cpp
+  analysis1d/robust_box.cpp
+  analysis1d/tuner.cpp
 )
 add_library(impctl::core ALIAS impctl_core)
 target_include_directories(impctl_core PUBLIC

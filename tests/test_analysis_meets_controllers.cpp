@@ -351,7 +351,8 @@ TEST(AnalysisMeetsControllers, AnUnstableSampledLoopGrowsAtItsDominantEigenvalue
     const double angle = std::abs(std::arg(e.controller(0)));
     const int window = std::max(2, static_cast<int>(std::ceil(2.0 * std::acos(-1.0) / std::max(angle, 1e-3))));
     const double duration = std::min(20.0, std::max(2.0, 12.0 / rate));
-    const SimulationResult r = run_sampled(p, m, Input::kForceStep, s.period, 0, 5e-5, duration);
+    // RK4 at 0.2 ms: (lambda h)^5 / 120 ~ 1e-9 per step for the plant's fastest pole (190 1/s)
+    const SimulationResult r = run_sampled(p, m, Input::kForceStep, s.period, 0, 2e-4, duration);
     const std::size_t n = r.samples.size();
     ASSERT_GT(n, static_cast<std::size_t>(4 * window)) << method_name(m);
     auto envelope = [&](std::size_t end) {

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -316,7 +317,8 @@ TEST_F(Cli, HelpDocumentsEveryOption) {
   const CliRun t = run("tune --help");
   EXPECT_EQ(t.status, 0);
   for (const char* opt : {"--uncertainty", "--method", "--sampled", "--period", "--delay", "--accuracy", "--min-damping",
-                          "--max-radius", "--range", "--grid", "--pareto", "--json", "--csv"}) {
+                          "--max-radius", "--range", "--grid", "--pareto", "--json", "--csv", "--robot", "--axis",
+                          "--spread", "--samples"}) {
     EXPECT_NE(t.out.find(opt), std::string::npos) << opt;
   }
   const CliRun r = run("robot --help");
@@ -352,13 +354,13 @@ TEST_F(Cli, AnalyzeSampled) {
 // impctl tune: a design per method with its proof, the same in JSON and CSV; bad input named
 TEST_F(Cli, TuneFindsRobustDesignsAndNamesBadInput) {
   const std::string box = "--uncertainty eps_M=-0.3:0.3 --uncertainty eps_B=-0.1:0.2 --uncertainty eps_K=-0.5:0.5";
-  const CliRun text = run("tune " + box);
+  const CliRun text = run("tune --grid 25 " + box);
   ASSERT_EQ(text.status, 0) << text.err;
   for (const char* word : {"DB-IC", "PB-IC", "IM-IC", "Routh", "box factor"}) {
     EXPECT_NE(text.out.find(word), std::string::npos) << word << "\n" << text.out;
   }
   const fs::path csv = dir_ / "designs.csv";
-  const CliRun r = run("tune --sampled --json --csv '" + csv.string() + "' " + box);
+  const CliRun r = run("tune --sampled --grid 11 --json --csv '" + csv.string() + "' " + box);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["schema"], "impctl.tune/1");
@@ -375,7 +377,7 @@ TEST_F(Cli, TuneFindsRobustDesignsAndNamesBadInput) {
   const std::string rows = slurp(csv);
   EXPECT_EQ(rows.rfind("method,found,p_gain,d_gain,integration_step,accuracy,box_factor\n", 0), 0u) << rows;
   EXPECT_NE(rows.find("IM-IC,1,"), std::string::npos) << rows;
-  const CliRun pareto = run("tune --method pb --pareto 3 " + box);
+  const CliRun pareto = run("tune --method pb --grid 11 --pareto 3 " + box);
   ASSERT_EQ(pareto.status, 0) << pareto.err;
   EXPECT_NE(pareto.out.find("Pareto front"), std::string::npos);
   const CliRun bad = run("tune --uncertainty eps_X=0:1 --uncertainty eps_B=0.3:0.1 --method xx --accuracy fast "
@@ -383,6 +385,45 @@ TEST_F(Cli, TuneFindsRobustDesignsAndNamesBadInput) {
   EXPECT_EQ(bad.status, 2);
   for (const char* field : {"--uncertainty = 'eps_X=0:1'", "--uncertainty eps_B", "--method = 'xx'", "--accuracy = 'fast'",
                             "--range P", "--min-damping"}) {
+    EXPECT_NE(bad.err.find(field), std::string::npos) << field << "\n" << bad.err;
+  }
+}
+
+// impctl tune --robot: per axis, the arm's apparent mass over the region is the plant's mass and
+// its range there the uncertainty on it; the mass at the centre is `impctl robot`'s Lambda
+TEST_F(Cli, TuneOnARealArmTakesItsMassRangeAsTheUncertainty) {
+  const CliRun robot = run("robot paper-two-link --at 0.3,1.2 --task x --json");
+  ASSERT_EQ(robot.status, 0) << robot.err;
+  const double lambda = nlohmann::json::parse(robot.out)["task"]["lambda"][0][0];
+  // one configuration: the centre's mass, and the box as given
+  const CliRun one = run("tune --robot paper-two-link --at 0.3,1.2 --axis x --samples 1 --uncertainty eps_M=-0.1:0.2 --json");
+  ASSERT_EQ(one.status, 0) << one.err;
+  const auto j1 = nlohmann::json::parse(one.out);
+  ASSERT_EQ(j1["axes"].size(), 1u);
+  EXPECT_NEAR(j1["axes"][0]["mass_nominal"].get<double>(), lambda, 1e-12 * lambda);
+  EXPECT_NEAR(j1["axes"][0]["tune"]["box"]["eps_M"][0].get<double>(), -0.1, 1e-12);
+  EXPECT_NEAR(j1["axes"][0]["tune"]["box"]["eps_M"][1].get<double>(), 0.2, 1e-12);
+  // a region: the centre inside the range; eps_M spans m_nom / m_max - 1 .. m_nom / m_min - 1
+  const CliRun region = run("tune --robot paper-two-link --at 0.3,1.2 --axis x,y --spread 0.3 --json");
+  ASSERT_EQ(region.status, 0) << region.err;
+  const auto j = nlohmann::json::parse(region.out);
+  ASSERT_EQ(j["axes"].size(), 2u);
+  const auto& x = j["axes"][0];
+  const double lo = x["mass_min"], hi = x["mass_max"], nominal = x["mass_nominal"];
+  EXPECT_LT(lo, lambda);
+  EXPECT_GT(hi, lambda);
+  EXPECT_NEAR(nominal, std::sqrt(lo * hi), 1e-12 * nominal);
+  EXPECT_NEAR(x["tune"]["box"]["eps_M"][0].get<double>(), nominal / hi - 1.0, 1e-12);
+  EXPECT_NEAR(x["tune"]["box"]["eps_M"][1].get<double>(), nominal / lo - 1.0, 1e-12);
+  EXPECT_EQ(x["configurations"], 200);
+  for (const auto& d : x["tune"]["designs"]) {
+    if (d["found"].get<bool>()) {
+      EXPECT_TRUE(d["proof"]["stable"].get<bool>()) << d;
+    }
+  }
+  const CliRun bad = run("tune --robot paper-two-link --axis q --spread -1 --samples 0 --set plant.mass=3");
+  EXPECT_EQ(bad.status, 2);
+  for (const char* field : {"--axis = 'q'", "--spread = -1", "--samples = 0", "--set plant.mass = 3"}) {
     EXPECT_NE(bad.err.find(field), std::string::npos) << field << "\n" << bad.err;
   }
 }
@@ -731,8 +772,11 @@ TEST_F(Cli, CtrlCStopsCleanly) {
   // simulate, stopped by SIGTERM (as a service manager stops it): nothing under the name, no
   // .part file, exit 128 + 15
   const std::string series = (dir_ / "series.csv").string();
+  // the signal once the run is under way: its temporary file exists (made just before the runs
+  // install the handler; a fixed sleep raced a slow start under ThreadSanitizer on a loaded machine)
   const auto [sim_code, sim_message] =
-      interrupted("simulate configs/panda-wall.yaml --csv '" + series + "'", "sleep 0.3", "TERM");
+      interrupted("simulate configs/panda-wall.yaml --csv '" + series + "'",
+                  "ls '" + series + ".part-'* >/dev/null 2>&1 && sleep 0.3", "TERM");
   EXPECT_EQ(sim_code, 143) << sim_message;
   EXPECT_NE(sim_message.find("nothing was written"), std::string::npos) << sim_message;
   for (const auto& f : fs::directory_iterator(dir_)) {

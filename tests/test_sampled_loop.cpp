@@ -11,6 +11,7 @@
 #include "impctl/analysis1d/eigen_analysis.hpp"
 #include "impctl/analysis1d/polynomial_family.hpp"
 #include "impctl/analysis1d/sampled_loop.hpp"
+#include "build_kind.hpp"
 #include "test_support.hpp"
 #include "tolerances.hpp"
 
@@ -63,7 +64,9 @@ TEST(PolynomialFamily, CrossingsAgreeWithABruteForceScan) {
   std::mt19937_64 rng(test::kSeed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   int changes = 0;
-  for (int c = 0; c < 40; ++c) {
+  // 40 families; under the sanitizers (make test's second build) the first 10
+  const int cases = test::kSanitizedBuild ? 10 : 40;
+  for (int c = 0; c < cases; ++c) {
     const int n = 2 + c % 5;
     Eigen::VectorXd p0(n + 1), dp = Eigen::VectorXd::Zero(n + 1);
     for (int j = 0; j < n; ++j) {
@@ -90,7 +93,7 @@ TEST(PolynomialFamily, CrossingsAgreeWithABruteForceScan) {
       previous = now;
     }
   }
-  EXPECT_GT(changes, 20);  // the families do cross
+  EXPECT_GT(changes, cases / 2);  // the families do cross
 }
 
 TEST(PolynomialFamily, ASegmentOfStablePolynomialsCanLeaveTheDisc) {

@@ -8,6 +8,7 @@
 
 #include "impctl/analysis1d/robust_box.hpp"
 #include "impctl/analysis1d/tuner.hpp"
+#include "build_kind.hpp"
 #include "test_support.hpp"
 #include "tolerances.hpp"
 
@@ -93,7 +94,8 @@ TuneSettings settings(const UncertaintyBox& b, const StabilityRequirement& r) {
   TuneSettings s;
   s.box = b;
   s.requirement = r;
-  s.grid = 17;
+  // the properties hold on any grid: a coarser one under the sanitizers (make test's second build)
+  s.grid = test::kSanitizedBuild ? 9 : 17;
   s.refine_tolerance = 1e-3;
   return s;
 }

@@ -103,6 +103,15 @@ int run_cli(int argc, char** argv) {  CLI::App app{"impctl: impedance control of
   tu->add_option("--grid", tune.grid, "Grid points per parameter (default 51; Delta t gets half)");
   tu->add_option("--pareto", tune.pareto, "Also the Pareto front over this many boxes, the given one scaled by k/N of --pareto-max");
   tu->add_option("--pareto-max", tune.pareto_max, "The Pareto front's largest box, as a multiple of the given (default 2)");
+  tu->add_option("--robot", tune.robot,
+                 "A real arm (URDF, MJCF or paper-two-link): per --axis, the plant's mass is the arm's apparent mass "
+                 "over the region, and its range there joins eps_M's uncertainty");
+  tu->add_option("--tip", tune.tip, "--robot's URDF end-effector link");
+  tu->add_option("--site", tune.site, "--robot's MJCF end-effector site");
+  tu->add_option("--at", tune.at, "--robot's region centre q1,...,qn [rad or m] (default: mid-range)");
+  tu->add_option("--axis", tune.axis, "--robot's task axes, tuned one by one: x, y, z, rx, ry, rz, comma-separated (default x)");
+  tu->add_option("--spread", tune.spread, "--robot's region: each joint within +-this of --at, in its range (default 0.3)");
+  tu->add_option("--samples", tune.samples, "--robot's configurations drawn in the region, seeded (default 200)");
   tu->add_flag("--json", tune.json, "Print as JSON (schema impctl.tune/1)");
   tu->add_option("--csv", tune.csv_path, "Write the designs (or, with --pareto, the front) as CSV");
 

@@ -104,6 +104,14 @@ struct TuneOptions {
   double pareto_max = 2.0;               ///< the largest box, as a multiple of the given one
   bool json = false;
   std::string csv_path;                  ///< the designs (or the Pareto front) as CSV
+  /// a real arm: its apparent mass along each axis over a region around `at` is the plant's
+  /// mass, and that mass's range there the uncertainty on it (eps_M)
+  std::string robot;                     ///< a .urdf, a .xml or paper-two-link ("" : the config's plant)
+  std::string tip, site;
+  std::string at;                        ///< "q1,...,qn" ("" : mid-range)
+  std::string axis = "x";                ///< one or more of x, y, z, rx, ry, rz, comma-separated
+  double spread = 0.3;                   ///< the region: each joint within +-spread of `at` [rad or m], in its range
+  int samples = 200;                     ///< configurations drawn in the region (seeded)
 };
 
 int run_tune(const TuneOptions& options);

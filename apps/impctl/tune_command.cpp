@@ -1,13 +1,18 @@
 // impctl tune: the most accurate design of each method that is proven stable over a box of model
 // errors (tuner.hpp, robust_box.hpp; docs/tuning.md).
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
+#include <random>
 #include <sstream>
 
 #include "commands.hpp"
 #include "impctl/analysis1d/tuner.hpp"
 #include "impctl/json/tune_json.hpp"
+#include "impctl/robot/task_space_inertia.hpp"
+#include "impctl/robot_files/robot_query.hpp"
 #include "impctl/version.hpp"
 #include "impctl/yaml/analysis_config.hpp"
 #include "output.hpp"
@@ -49,7 +54,13 @@ std::string pad(const std::string& s, std::size_t width) {
   return s.size() >= width ? s + " " : s + std::string(width - s.size(), ' ');
 }
 
-std::string range_text(const ErrorRange& r) { return "[" + format_number(r.lower) + ", " + format_number(r.upper) + "]"; }
+std::string short_number(double v) {
+  char b[32];
+  std::snprintf(b, sizeof(b), "%.6g", v);
+  return b;
+}
+
+std::string range_text(const ErrorRange& r) { return "[" + short_number(r.lower) + ", " + short_number(r.upper) + "]"; }
 
 std::string proof_text(const Design& d) {
   if (d.method != Method::kDynamicsBased && !d.found) return "no design in the search space has a proof";
@@ -160,34 +171,149 @@ int run_tune(const TuneOptions& o) {
                             format_number((centre + 1.0) / half * 0.999)});
     }
   }
+  // a real arm: per axis, its apparent mass over the region is the plant's mass, and the range
+  // of that mass there joins eps_M's uncertainty (a controller that believes the nominal mass)
+  struct Case {
+    std::string label;  // "" without --robot
+    std::string axis;
+    Params params;
+    TuneSettings settings;
+    double mass_min = 0.0, mass_max = 0.0;
+    int configurations = 0;
+  };
+  std::vector<Case> cases;
+  if (o.robot.empty()) {
+    cases.push_back({"", "", p, s});
+  } else if (errors.empty()) {
+    for (const auto& ov : overrides) {
+      if (ov.key == "plant.mass" || ov.key == "plant.gain") {
+        errors.push_back({"--set " + ov.key, ov.value, "conflicts with --robot, which gives the plant's mass"});
+      }
+    }
+    if (!(std::isfinite(o.spread) && o.spread >= 0.0 && o.spread <= 10.0)) {
+      errors.push_back({"--spread", format_number(o.spread), "must be in [0, 10] [rad or m]"});
+    }
+    if (o.samples < 1 || o.samples > 100000) {
+      errors.push_back({"--samples", std::to_string(o.samples), "must be an integer in [1, 100000]"});
+    }
+    robot_files::RobotQuery query;
+    query.source.model = o.robot;
+    query.source.tip = o.tip;
+    query.source.site = o.site;
+    if (!o.at.empty()) query.at = parse_list(o.at, "--at", errors);
+    query.task = "x";
+    std::vector<std::pair<std::string, TaskAxes>> axes;
+    std::istringstream list(o.axis);
+    for (std::string name; std::getline(list, name, ',');) {
+      const auto parsed = TaskAxes::parse(name);
+      if (!parsed || parsed->size() != 1) {
+        errors.push_back({"--axis", "'" + name + "'", "each must be one of x, y, z, rx, ry, rz"});
+      } else {
+        axes.emplace_back(name, *parsed);
+      }
+    }
+    const robot_files::RobotQueryResult arm =
+        errors.empty() ? robot_files::resolve_robot_query(query, "--") : robot_files::RobotQueryResult{};
+    errors.insert(errors.end(), arm.errors.begin(), arm.errors.end());
+    if (!errors.empty()) return report_errors(errors);
+    const RobotModel& model = *arm.model;
+    RobotData d = model.make_data();
+    const JointVector zero = JointVector::Zero(model.joint_count());
+    for (const auto& [name, axis] : axes) {
+      if (axis.size() > model.joint_count()) continue;
+      // the region's configurations: the centre, then seeded draws within +-spread, in range
+      std::mt19937_64 rng(20031590685ULL);
+      std::uniform_real_distribution<double> u(-o.spread, o.spread);
+      double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+      int used = 0;
+      for (int k = 0; k < o.samples; ++k) {
+        JointVector q = arm.q;
+        if (k > 0) {
+          for (int i = 0; i < q.size(); ++i) {
+            const JointInfo& j = model.joints()[static_cast<std::size_t>(i)];
+            q(i) = std::clamp(q(i) + u(rng), j.position_min, j.position_max);
+          }
+        }
+        model.compute(q, zero, d);
+        const double lambda = task_space_inertia(d, axis).lambda(0, 0);  // 1 / (u^T J H^-1 J^T u)
+        if (!(std::isfinite(lambda) && lambda > 0.0)) continue;          // a singular configuration
+        lo = std::min(lo, lambda);
+        hi = std::max(hi, lambda);
+        ++used;
+      }
+      if (used == 0) {
+        errors.push_back({"--axis", name, "the arm cannot move along it anywhere in the region (singular)"});
+        continue;
+      }
+      Case c{"", name, p, s, lo, hi, used};
+      // the controller believes the geometric mean: its relative error spans m_nom / m - 1 over
+      // the region, compounded with the given eps_M range
+      const double nominal = std::sqrt(lo * hi);
+      c.params.plant.mass = nominal;
+      c.settings.box.eps_m = {(1.0 + s.box.eps_m.lower) * nominal / hi - 1.0, (1.0 + s.box.eps_m.upper) * nominal / lo - 1.0};
+      std::ostringstream line;
+      const char* unit = name[0] == 'r' ? " kg m^2" : " kg";
+      line << "axis " << name << ": apparent mass of " << o.robot << " over " << used << " configurations within +-"
+           << format_number(o.spread) << " of q = [";
+      for (int i = 0; i < arm.q.size(); ++i) line << (i ? ", " : "") << format_number(arm.q(i));
+      line << "]: " << sci(lo) << " to " << sci(hi) << unit << "; plant.mass = " << sci(nominal) << unit
+           << " (their geometric mean), the config's damping and stiffness kept\n";
+      c.label = line.str();
+      cases.push_back(c);
+    }
+    if (cases.empty() && errors.empty()) {
+      errors.push_back({"--axis", o.axis, "no axis the arm can move along (it has " + std::to_string(model.joint_count()) + " joints)"});
+    }
+    for (const Case& c : cases) {
+      const ParamErrors bad = validate(c.settings);
+      errors.insert(errors.end(), bad.begin(), bad.end());
+    }
+  }
   if (!errors.empty()) return report_errors(errors);
   report_warnings(loaded.warnings);
 
-  std::vector<Design> designs;
-  for (Method m : methods) designs.push_back(tune(p, m, s));
-  std::vector<ParetoPoint> front;
-  if (o.pareto > 0) {
-    std::vector<double> factors;
-    for (int k = 1; k <= o.pareto; ++k) factors.push_back(o.pareto_max * k / o.pareto);
-    std::cerr << "impctl: tune: the Pareto front, " << o.pareto << " boxes x 3 methods\n";
-    front = pareto_front(p, s, factors);
+  struct Result {
+    std::vector<Design> designs;
+    std::vector<ParetoPoint> front;
+  };
+  std::vector<Result> results;
+  for (const Case& c : cases) {
+    Result r;
+    for (Method m : methods) r.designs.push_back(tune(c.params, m, c.settings));
+    if (o.pareto > 0) {
+      std::vector<double> factors;
+      for (int k = 1; k <= o.pareto; ++k) factors.push_back(o.pareto_max * k / o.pareto);
+      std::cerr << "impctl: tune: the Pareto front, " << o.pareto << " boxes x 3 methods\n";
+      r.front = pareto_front(c.params, c.settings, factors);
+    }
+    results.push_back(std::move(r));
   }
 
+  const bool robot = !o.robot.empty();
   if (!o.csv_path.empty()) {
     std::ostringstream csv;
+    const std::string axis_column = robot ? "axis," : "";
     if (o.pareto > 0) {
-      csv << "factor,eps_M_lower,eps_M_upper,eps_B_lower,eps_B_upper,eps_K_lower,eps_K_upper,method,found,p_gain,d_gain,"
+      csv << axis_column
+          << "factor,eps_M_lower,eps_M_upper,eps_B_lower,eps_B_upper,eps_K_lower,eps_K_upper,method,found,p_gain,d_gain,"
              "integration_step,accuracy,box_factor\n";
-      for (const ParetoPoint& pt : front) {
-        for (const Design& d : pt.designs) {
-          csv << format_number(pt.factor) << "," << format_number(pt.box.eps_m.lower) << "," << format_number(pt.box.eps_m.upper)
-              << "," << format_number(pt.box.eps_b.lower) << "," << format_number(pt.box.eps_b.upper) << ","
-              << format_number(pt.box.eps_k.lower) << "," << format_number(pt.box.eps_k.upper) << "," << design_csv_row(d) << "\n";
-        }
-      }
     } else {
-      csv << "method,found,p_gain,d_gain,integration_step,accuracy,box_factor\n";
-      for (const Design& d : designs) csv << design_csv_row(d) << "\n";
+      csv << axis_column << "method,found,p_gain,d_gain,integration_step,accuracy,box_factor\n";
+    }
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      const std::string prefix = robot ? cases[i].axis + "," : "";
+      if (o.pareto > 0) {
+        for (const ParetoPoint& pt : results[i].front) {
+          for (const Design& d : pt.designs) {
+            csv << prefix << format_number(pt.factor) << "," << format_number(pt.box.eps_m.lower) << ","
+                << format_number(pt.box.eps_m.upper) << "," << format_number(pt.box.eps_b.lower) << ","
+                << format_number(pt.box.eps_b.upper) << "," << format_number(pt.box.eps_k.lower) << ","
+                << format_number(pt.box.eps_k.upper) << "," << design_csv_row(d) << "\n";
+          }
+        }
+      } else {
+        for (const Design& d : results[i].designs) csv << prefix << design_csv_row(d) << "\n";
+      }
     }
     if (const std::string why = write_whole_file(o.csv_path, csv.str()); !why.empty()) {
       return report_write_failure("--csv", o.csv_path, why);
@@ -195,15 +321,30 @@ int run_tune(const TuneOptions& o) {
   }
 
   if (o.json) {
-    std::cout << tune_json(p, s, designs, front).dump(2) << "\n";
+    if (!robot) {
+      std::cout << tune_json(p, s, results[0].designs, results[0].front).dump(2) << "\n";
+      return kExitOk;
+    }
+    nlohmann::json j;
+    j["schema"] = "impctl.tune/1";
+    j["version"] = version_json();
+    j["robot"] = o.robot;
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      const Case& c = cases[i];
+      j["axes"].push_back({{"axis", c.axis},
+                           {"mass_min", c.mass_min},
+                           {"mass_max", c.mass_max},
+                           {"mass_nominal", c.params.plant.mass},
+                           {"configurations", c.configurations},
+                           {"tune", tune_json(c.params, c.settings, results[i].designs, results[i].front)}});
+    }
+    std::cout << j.dump(2) << "\n";
     return kExitOk;
   }
 
   std::ostringstream os;
   os << "impctl " << kVersion << " (" << kGitCommit << "): robust tuning of the 1-D loops (docs/tuning.md)\n";
   os << "config: " << origin << "\n";
-  os << "box: eps_M " << range_text(s.box.eps_m) << "  eps_B " << range_text(s.box.eps_b) << "  eps_K "
-     << range_text(s.box.eps_k) << "\n";
   os << "stability: ";
   if (s.requirement.sampled) {
     os << "sampled data, T = " << format_number(s.requirement.sampling.period) << " s, delay "
@@ -214,28 +355,34 @@ int run_tune(const TuneOptions& o) {
   os << " on the whole box\n";
   const std::string unit = s.accuracy == AccuracyCriterion::kEigen ? "[1/s]" : "[m]";
   os << "accuracy: " << accuracy_criterion_key(s.accuracy) << " " << unit << " at eps = [" << format_number(p.errors.eps_m)
-     << ", " << format_number(p.errors.eps_b) << ", " << format_number(p.errors.eps_k) << "] (smaller is better)\n\n";
-  os << pad("method", 8) << pad("robust", 8) << pad("P [1/s^2]", 11) << pad("D [1/s]", 10) << pad("Delta t [s]", 12)
-     << pad("accuracy", 11) << pad("box factor", 11) << "proof\n";
-  for (const Design& d : designs) {
-    const bool has = d.method != Method::kDynamicsBased && d.found;
-    os << pad(std::string(method_name(d.method)), 8) << pad(d.found ? "yes" : "NO", 8)
-       << pad(has ? sci(d.gains.p_gain) : "-", 11) << pad(has ? sci(d.gains.d_gain) : "-", 10)
-       << pad(has && d.method == Method::kInstantaneousModel ? sci(d.im_step) : "-", 12)
-       << pad(d.found || d.method == Method::kDynamicsBased ? sci(d.accuracy) : "-", 11) << pad(fixed(d.box_factor, 3), 11)
-       << proof_text(d) << "\n";
-  }
-  os << "  box factor: the largest scaling of the box about its centre that keeps a proof; just past it stability is lost\n";
-  if (!front.empty()) {
-    os << "\nPareto front: the best accuracy " << unit << " each method reaches as the box grows about its centre\n";
-    os << pad("factor", 8) << pad("DB-IC", 12) << pad("PB-IC", 12) << "IM-IC\n";
-    for (const ParetoPoint& pt : front) {
-      os << pad(fixed(pt.factor, 3), 8);
-      for (std::size_t m = 0; m < pt.designs.size(); ++m) {
-        const Design& d = pt.designs[m];
-        os << pad(d.found ? sci(d.accuracy) : "none", m + 1 < pt.designs.size() ? 12 : 0);
+     << ", " << format_number(p.errors.eps_b) << ", " << format_number(p.errors.eps_k) << "] (smaller is better)\n";
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const TuneSettings& cs = cases[i].settings;
+    os << "\n" << cases[i].label;
+    os << "box: eps_M " << range_text(cs.box.eps_m) << "  eps_B " << range_text(cs.box.eps_b) << "  eps_K "
+       << range_text(cs.box.eps_k) << "\n\n";
+    os << pad("method", 8) << pad("robust", 8) << pad("P [1/s^2]", 11) << pad("D [1/s]", 10) << pad("Delta t [s]", 12)
+       << pad("accuracy", 11) << pad("box factor", 11) << "proof\n";
+    for (const Design& d : results[i].designs) {
+      const bool has = d.method != Method::kDynamicsBased && d.found;
+      os << pad(std::string(method_name(d.method)), 8) << pad(d.found ? "yes" : "NO", 8)
+         << pad(has ? sci(d.gains.p_gain) : "-", 11) << pad(has ? sci(d.gains.d_gain) : "-", 10)
+         << pad(has && d.method == Method::kInstantaneousModel ? sci(d.im_step) : "-", 12)
+         << pad(d.found || d.method == Method::kDynamicsBased ? sci(d.accuracy) : "-", 11) << pad(fixed(d.box_factor, 3), 11)
+         << proof_text(d) << "\n";
+    }
+    os << "  box factor: the largest scaling of the box about its centre that keeps a proof; just past it stability is lost\n";
+    if (!results[i].front.empty()) {
+      os << "\nPareto front: the best accuracy " << unit << " each method reaches as the box grows about its centre\n";
+      os << pad("factor", 8) << pad("DB-IC", 12) << pad("PB-IC", 12) << "IM-IC\n";
+      for (const ParetoPoint& pt : results[i].front) {
+        os << pad(fixed(pt.factor, 3), 8);
+        for (std::size_t m = 0; m < pt.designs.size(); ++m) {
+          const Design& d = pt.designs[m];
+          os << pad(d.found ? sci(d.accuracy) : "none", m + 1 < pt.designs.size() ? 12 : 0);
+        }
+        os << "\n";
       }
-      os << "\n";
     }
   }
   std::cout << os.str();

@@ -625,9 +625,11 @@ class Report:
         # the Pareto front
         self.heading("The Pareto front: the best accuracy each method can reach as the uncertainty grows", 3)
         box = {"eps_M": (-0.3, 0.3), "eps_B": (-0.1, 0.2), "eps_K": (-0.5, 0.5)}
-        factors = [0.25, 0.5, 1.0, 1.5, 2.0] if self.quick else [0.1 * k for k in range(1, 21)]
-        fronts = {"continuous": impctl.tune(box, pareto=factors),
-                  "sampled, T = 10 ms": impctl.tune(box, sampled=True, period=0.01, pareto=factors)}
+        # the quick configuration (the tests): a coarser grid and three boxes
+        factors = [0.5, 1.0, 2.0] if self.quick else [0.2 * k for k in range(1, 11)]
+        grid = 17 if self.quick else 51
+        fronts = {"continuous": impctl.tune(box, pareto=factors, grid=grid),
+                  "sampled, T = 10 ms": impctl.tune(box, sampled=True, period=0.01, pareto=factors, grid=grid)}
         self.data["tune"] = fronts
         fig, ax = plt.subplots(figsize=(7.5, 4.5))
         for style, (label, doc) in zip(("-", "--"), fronts.items()):

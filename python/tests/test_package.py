@@ -46,9 +46,9 @@ def test_sampled_analysis_and_tune_equal_the_cli_json():
     theirs = json.loads(cli("analyze", "--json", "--sampled", "--period", "0.002", "--delay", "1"))["sampled"]
     assert mine == theirs
     box = {"eps_M": (-0.3, 0.3), "eps_B": (-0.1, 0.2)}
-    mine = impctl.tune(box, sampled=True, period=0.01, pareto=[0.5, 1.0])
+    mine = impctl.tune(box, sampled=True, period=0.01, pareto=[0.5, 1.0], grid=17)
     theirs = json.loads(cli("tune", "--json", "--sampled", "--period", "0.01", "--uncertainty", "eps_M=-0.3:0.3",
-                            "--uncertainty", "eps_B=-0.1:0.2", "--pareto", "2", "--pareto-max", "1"))
+                            "--uncertainty", "eps_B=-0.1:0.2", "--pareto", "2", "--pareto-max", "1", "--grid", "17"))
     assert mine["designs"] == theirs["designs"]
     assert mine["pareto"] == theirs["pareto"]
     assert mine["box"]["eps_K"] == [0.0, 0.0]  # held at the config's error

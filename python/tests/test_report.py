@@ -80,6 +80,28 @@ def test_claims_and_provenance(report):
     assert "paper-2d-double-load-fast-approach.yaml" in page
 
 
+def test_the_sampled_data_and_tuning_section(report):
+    out, data, page = report
+    # the sampled loops are the CLI's
+    theirs = cli("analyze", "--json", "--sampled", "--period", "0.001")["sampled"]
+    assert data["sampled"]["0.001"] == theirs
+    # the conclusions are computed: each names its figures, and the robustness order holds at 1 ms
+    claims = data["sampled_claims"]
+    assert len(claims) == 6
+    assert any(c[0] == "1 ms" and c[1].startswith("robustness") and c[2] == "holds" for c in claims)
+    # the Pareto front: monotone for each method, and every design on it proven
+    for label, doc in data["tune"].items():
+        assert len(doc["pareto"]) == 3, label
+        for k in (1, 2):
+            found = [p["designs"][k] for p in doc["pareto"] if p["designs"][k]["found"]]
+            assert found, label
+            assert all(d["proof"]["stable"] for d in found)
+            accuracies = [d["accuracy"] for d in found]
+            assert accuracies == sorted(accuracies), (label, accuracies)
+    assert "pareto-front.png" in data["figures"]
+    assert "Which of the 1-D conclusions survive sampling" in page
+
+
 def test_the_guard_section(report):
     out, data, page = report
     faults = data["guard_faults"]

@@ -43,6 +43,13 @@ Eigen::Matrix<double, 4, Eigen::Dynamic> exact_response(const ClosedLoop& loop, 
   return states;
 }
 
+Eigen::Matrix<double, 5, 5> held_input_step(const ClosedLoop& loop, const Eigen::Vector3d& v, double h) {
+  Eigen::Matrix<double, 5, 5> z = Eigen::Matrix<double, 5, 5>::Zero();
+  z.topLeftCorner<4, 4>() = loop.a;
+  z.topRightCorner<4, 1>() = loop.b * v;
+  return (z * h).exp();
+}
+
 TimeResponse time_response(const Params& p, Method method, ResponseKind kind, const AccuracySettings& s) {
   const ClosedLoop loop = compose_closed_loop(p, method);
   Eigen::Vector4d x0 = Eigen::Vector4d::Zero();

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "impctl/analysis1d/closed_loop.hpp"
+#include "impctl/analysis1d/eigen_analysis.hpp"
 #include "impctl/analysis1d/polynomial_family.hpp"
 
 namespace impctl::analysis1d {
@@ -25,10 +26,16 @@ std::vector<int> controller_indices(int delay) {
   return idx;
 }
 
-bool model_block_stable(const SampledLoop& loop) {
+// the model block's two eigenvalues, in closed form (first: imaginary part >= 0)
+EigenPair model_block_pair(const SampledLoop& loop) {
   Eigen::Matrix2d m;
   m << loop.phi(kXm, kXm), loop.phi(kXm, kVm), loop.phi(kVm, kXm), loop.phi(kVm, kVm);
-  return Eigen::EigenSolver<Eigen::Matrix2d>(m, false).eigenvalues().cwiseAbs().maxCoeff() < 1.0;
+  return pair_from_poly(poly_of_block(m));
+}
+
+bool model_block_stable(const SampledLoop& loop) {
+  const EigenPair z = model_block_pair(loop);
+  return std::max(std::abs(z.first), std::abs(z.second)) < 1.0;
 }
 
 }  // namespace
@@ -139,11 +146,8 @@ Eigen::VectorXd controller_char_poly(const Params& p, Method method, const Model
 
 SampledEigenAnalysis analyze_sampled(const SampledLoop& loop) {
   SampledEigenAnalysis e;
-  Eigen::Matrix2d m;
-  m << loop.phi(kXm, kXm), loop.phi(kXm, kVm), loop.phi(kVm, kXm), loop.phi(kVm, kVm);
-  const Eigen::Vector2cd zm = Eigen::EigenSolver<Eigen::Matrix2d>(m, false).eigenvalues();
-  e.model = {zm(0), zm(1)};
-  if (e.model[0].imag() < e.model[1].imag()) std::swap(e.model[0], e.model[1]);
+  const EigenPair zm = model_block_pair(loop);
+  e.model = {zm.first, zm.second};
   Eigen::VectorXcd z = Eigen::EigenSolver<Eigen::MatrixXd>(controller_block(loop), false).eigenvalues();
   std::vector<std::complex<double>> sorted(z.data(), z.data() + z.size());
   std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) {

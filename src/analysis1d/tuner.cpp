@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include "impctl/analysis1d/closed_forms.hpp"
 #include "impctl/analysis1d/closed_loop.hpp"
@@ -33,11 +32,7 @@ double continuous_rms(const Params& p, Method method, ResponseKind kind, const A
       ref(kXm) = a.offset;
       break;
   }
-  Eigen::Matrix<double, 5, 5> z = Eigen::Matrix<double, 5, 5>::Zero();
-  z.topLeftCorner<4, 4>() = loop.a;
-  z.topRightCorner<4, 1>() = loop.b * v;
-  const double h = a.duration / static_cast<double>(a.samples - 1);
-  const Eigen::Matrix<double, 5, 5> step = (z * h).exp();
+  const Eigen::Matrix<double, 5, 5> step = held_input_step(loop, v, a.duration / static_cast<double>(a.samples - 1));
   double sum = 0.0;
   for (int k = 0; k < a.samples; ++k) {
     // offset: the reference is the model's free response from x = delta (accuracy.hpp)

@@ -36,6 +36,11 @@ double pair_distance(const EigenPair& a, const EigenPair& b);
 Eigen::Matrix<double, 4, Eigen::Dynamic> exact_response(const ClosedLoop& loop, const Eigen::Vector4d& x0,
                                                         const Eigen::Vector3d& v, double duration, int samples);
 
+/// One step h of the closed loop under a held input, as an autonomous system over [X; 1]:
+/// exp([A  B v; 0  0] h) (5 x 5). Stepping it is exact_response's sampling, without an
+/// exponential per sample.
+Eigen::Matrix<double, 5, 5> held_input_step(const ClosedLoop& loop, const Eigen::Vector3d& v, double h);
+
 struct ResponseError {
   double rms = 0.0;             ///< RMS over the samples of x_p - x_ref [m]
   double peak = 0.0;            ///< max |x_p - x_ref| [m]
