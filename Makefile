@@ -60,16 +60,21 @@ test-sanitize: build-sanitize
 	  tools/run-ctest.sh $(SANITIZE) sanitize -j $(JOBS)
 
 # ThreadSanitizer (Clang) on the code that runs on threads: the sweep's pool (in process, both
-# plants) and impctl sweep --jobs through the command line, TSan halting on the first report
-TSAN_TESTS := ^(Threads\.|Cli\.Sweep|Cli\.CtrlC)
+# plants) and impctl sweep --jobs through the command line, TSan halting on the first report.
+# The command-line tests only start processes: the release build's test program runs them
+# against the ThreadSanitizer build's impctl (IMPCTL_CLI_UNDER_TEST), not compiled a third time.
+TSAN_TESTS := ^Threads\.
+TSAN_CLI_TESTS := Cli.Sweep*:Cli.CtrlC*
 build-tsan: deps
 	@CC=clang CXX=clang++ $(CONFIGURE) $(TSAN) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DIMPCTL_TSAN=ON
-	@cmake --build $(TSAN) -j $(JOBS) --target impctl impctl_thread_tests impctl_cli_tests
+	@cmake --build $(TSAN) -j $(JOBS) --target impctl impctl_thread_tests
 
-test-tsan: build-tsan
+test-tsan: build-tsan build
 	@TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
 	  ctest --test-dir $(TSAN) -j $(JOBS) --output-on-failure --no-tests=error -R '$(TSAN_TESTS)'
+	@TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 IMPCTL_CLI_UNDER_TEST=$(CURDIR)/$(TSAN)/apps/impctl/impctl \
+	  $(RELEASE)/tests/impctl_cli_tests --gtest_filter='$(TSAN_CLI_TESTS)'
 
 # every stage timed; the table is printed at the end, whether the stages passed or not
 test:

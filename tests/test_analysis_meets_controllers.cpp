@@ -30,6 +30,7 @@
 #include "impctl/robot/linear_axis.hpp"
 #include "impctl/sim/force_profile.hpp"
 #include "impctl/sim/simulation.hpp"
+#include "build_kind.hpp"
 #include "test_support.hpp"
 #include "tolerances.hpp"
 
@@ -237,7 +238,9 @@ TEST(AnalysisMeetsControllers, TheLinearAxisIsEquationSix) {
 
 TEST(AnalysisMeetsControllers, SimulatedResponsesConvergeToTheComposedLoopsAtFirstOrder) {
   std::mt19937_64 rng(test::kSeed);
-  constexpr int kCases = 6;
+  // the paper's example and five random cases; under the sanitizers (make test's second build)
+  // the paper's and one random case
+  const int kCases = test::kSanitizedBuild ? 2 : 6;
   const double dts[] = {5e-4, 2.5e-4, 1.25e-4};
   for (int c = 0; c < kCases; ++c) {
     // the paper's own example first, then random parameters and errors

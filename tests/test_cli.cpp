@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +17,13 @@ namespace {
 
 namespace fs = std::filesystem;
 namespace test = impctl::test;
+
+// the impctl under test: IMPCTL_CLI_UNDER_TEST when set (make test-tsan runs the threaded tests
+// below against the ThreadSanitizer build's impctl), else this build's own
+std::string cli_under_test() {
+  const char* e = std::getenv("IMPCTL_CLI_UNDER_TEST");
+  return e != nullptr && *e != '\0' ? std::string(e) : std::string(IMPCTL_CLI);
+}
 
 struct CliRun {
   int status = -1;
@@ -41,7 +49,7 @@ class Cli : public ::testing::Test {
 
   CliRun run(const std::string& args) {
     const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-    const std::string cmd = "cd '" IMPCTL_SOURCE_DIR "' && '" IMPCTL_CLI "' " + args + " >'" + out.string() + "' 2>'" +
+    const std::string cmd = "cd '" IMPCTL_SOURCE_DIR "' && '" + cli_under_test() + "' " + args + " >'" + out.string() + "' 2>'" +
                             err.string() + "' </dev/null";
     const int raw = std::system(cmd.c_str());
     CliRun r;
@@ -751,7 +759,7 @@ TEST_F(Cli, CtrlCStopsCleanly) {
     const fs::path status = dir_ / "status", err = dir_ / "err", script = dir_ / "stop.sh";
     {
       std::ofstream sh(script);
-      sh << "cd '" IMPCTL_SOURCE_DIR "'\n'" IMPCTL_CLI "' " << command << " >/dev/null 2>'" << err.string()
+      sh << "cd '" IMPCTL_SOURCE_DIR "'\n'" << cli_under_test() << "' " << command << " >/dev/null 2>'" << err.string()
          << "' &\npid=$!\nfor i in $(seq 600); do " << until << " && break; sleep 0.05; done\nkill -" << signal << " $pid\nwait $pid\necho $? >'" << status.string() << "'\n";
     }
     EXPECT_EQ(std::system(("bash '" + script.string() + "'").c_str()), 0);
@@ -798,7 +806,7 @@ ShellRun shell(const fs::path& dir, const std::string& script_text) {
   const fs::path script = dir / "run.sh", err = dir / "shell.err", status = dir / "shell.status";
   {
     std::ofstream sh(script);
-    sh << "cd '" IMPCTL_SOURCE_DIR "'\nIMPCTL='" IMPCTL_CLI "'\n" << script_text << " 2>'" << err.string()
+    sh << "cd '" IMPCTL_SOURCE_DIR "'\nIMPCTL='" << cli_under_test() << "'\n" << script_text << " 2>'" << err.string()
        << "'\necho $? >'" << status.string() << "'\n";
   }
   EXPECT_EQ(std::system(("bash '" + script.string() + "'").c_str()), 0);

@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "impctl/yaml/scenario_config.hpp"
+#include "build_kind.hpp"
 #include "tolerances.hpp"
 
 namespace impctl {
@@ -88,11 +89,14 @@ TEST_P(GuardInTheLoop, EveryInjectedFaultLatchesHoldsAndNeverReachesTheMethod) {
   // Three sets of limits: the task's own (guarded-nominal: 250 N m, 1e5 N m/s, which the task
   // never reaches), libfranka's (87 N m, 1000 N m/s: the rate limit acts hundreds of times), and
   // a tight one (20 N m, 1000 N m/s: the torque limit acts too).
-  const std::vector<std::pair<const char*, std::vector<yaml::Override>>> limit_sets = {
+  // Under the sanitizers (make test's second build) the tight set alone, where both limits act:
+  // the same code, a third of the runs.
+  std::vector<std::pair<const char*, std::vector<yaml::Override>>> limit_sets = {
       {"guarded-nominal", {}},
       {"libfranka", {{"guard.max_torque", "87"}, {"guard.max_torque_rate", "1000"}}},
       {"tight", {{"guard.max_torque", "20"}, {"guard.max_torque_rate", "1000"}}},
   };
+  if (test::kSanitizedBuild) limit_sets.erase(limit_sets.begin(), limit_sets.begin() + 2);
   for (const auto& [limits_name, limit_overrides] : limit_sets) {
     // guarded with these limits and fault-free: what the cycles before the fault must be
     const auto reference = run_planar(guarded(limit_overrides), method);

@@ -152,7 +152,13 @@ TEST(Tuner, ABiggerBoxNeverGivesAMoreAccurateDesign) {
     for (Method m : {Method::kPositionBased, Method::kInstantaneousModel}) {
       double previous = -1.0;
       for (double f : {0.5, 1.0, 2.0, 3.0}) {
-        const Design d = tune(p, m, settings(scaled_box(b, f), r));
+        // independent searches: monotone only as far as each finds the optimum. At a grid of 9
+        // IM-IC's search did not (0.00088 1/s on the bigger box against 0.00138 on the smaller,
+        // the sanitizer build of 9df489b), so this test keeps 17 in every build. The Pareto
+        // front is monotone by construction (seeded from the bigger box: tuner.hpp)
+        TuneSettings ts = settings(scaled_box(b, f), r);
+        ts.grid = 17;
+        const Design d = tune(p, m, ts);
         if (!d.found) break;
         EXPECT_GE(d.accuracy, previous * (1.0 - 1e-9)) << method_name(m) << " factor " << f;
         previous = d.accuracy;

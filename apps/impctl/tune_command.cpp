@@ -267,6 +267,13 @@ int run_tune(const TuneOptions& o) {
     for (const Case& c : cases) {
       const ParamErrors bad = validate(c.settings);
       errors.insert(errors.end(), bad.begin(), bad.end());
+      const ErrorRange& m = c.settings.box.eps_m;
+      const double centre = 0.5 * (m.lower + m.upper), half = 0.5 * (m.upper - m.lower);
+      if (o.pareto > 0 && !(centre - o.pareto_max * half > -1.0)) {
+        errors.push_back({"--pareto-max", format_number(o.pareto_max),
+                          "scales axis " + c.axis + "'s eps_M range below -1 (the estimated mass must stay positive); at most " +
+                              format_number((centre + 1.0) / half * 0.999)});
+      }
     }
   }
   if (!errors.empty()) return report_errors(errors);
