@@ -626,7 +626,7 @@ class Report:
         self.heading("The Pareto front: the best accuracy each method can reach as the uncertainty grows", 3)
         box = {"eps_M": (-0.3, 0.3), "eps_B": (-0.1, 0.2), "eps_K": (-0.5, 0.5)}
         # the quick configuration (the tests): a coarser grid and three boxes
-        factors = [0.5, 1.0, 2.0] if self.quick else [0.2 * k for k in range(1, 11)]
+        factors = [0.5, 1.0, 2.0] if self.quick else [round(0.2 * k, 10) for k in range(1, 11)]
         grid = 17 if self.quick else 51
         fronts = {"continuous": impctl.tune(box, pareto=factors, grid=grid),
                   "sampled, T = 10 ms": impctl.tune(box, sampled=True, period=0.01, pareto=factors, grid=grid)}
