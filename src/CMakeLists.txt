@@ -41,6 +41,7 @@ add_library(impctl_core
   analysis1d/sampled_loop.cpp
   analysis1d/robust_box.cpp
   analysis1d/tuner.cpp
+  robot/scaled_dynamics.cpp
 )
 add_library(impctl::core ALIAS impctl_core)
 target_include_directories(impctl_core PUBLIC

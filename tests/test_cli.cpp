@@ -436,6 +436,150 @@ TEST_F(Cli, TuneOnARealArmTakesItsMassRangeAsTheUncertainty) {
   }
 }
 
+// tune --scenario: the contact task's 1-D loop along the wall's normal, tuned at its control
+// period, validated by sweeping controller_model.inertia_scale over the box; and --along, the
+// constant-mass view over the same run's configurations. Checks, each against another path:
+// the apparent mass at the run's first configuration against impctl robot's Lambda; the range
+// over the run from two computations (the scenario's u^T J H^-1 J^T u, --along's
+// task_space_inertia); the validation's rows byte for byte against the impctl sweep it prints.
+TEST_F(Cli, TuneOnAScenarioIsValidatedByTheSweepItPrints) {
+  // the paper's task, one cycle (2 s) of it
+  const fs::path file = dir_ / "one-cycle.yaml";
+  {
+    std::string text = slurp(fs::path(IMPCTL_SOURCE_DIR) / "configs/paper-2d-nominal.yaml");
+    const std::string full = "duration: 4 ";
+    ASSERT_NE(text.find(full), std::string::npos);
+    text.replace(text.find(full), full.size(), "duration: 2 ");
+    std::ofstream(file) << text;
+  }
+  const std::string scenario = "'" + file.string() + "'";
+  const fs::path rows = dir_ / "validation.csv";
+  const CliRun r = run("tune --scenario " + scenario + " --uncertainty eps_M=-0.5:1 --validate 3 --jobs 2 --json "
+                       "--validation-csv '" + rows.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& sc = j["scenario"];
+  EXPECT_EQ(sc["normal"], nlohmann::json({1.0, 0.0, 0.0}));
+  EXPECT_EQ(sc["configurations"], 2001);
+  const double lo = sc["mass_min"], hi = sc["mass_max"], nominal = sc["mass_nominal"];
+  EXPECT_LT(lo, nominal);
+  EXPECT_LT(nominal, hi);
+  // the 1-D problem: the scenario's impedance along x, a frictionless plant, its control period
+  const auto& t = j["tune"];
+  EXPECT_EQ(j["problem"]["impedance"]["mass"], 100.0);
+  EXPECT_EQ(j["problem"]["impedance"]["stiffness"], 62500.0);
+  EXPECT_EQ(j["problem"]["plant"]["mass"], nominal);
+  EXPECT_EQ(j["problem"]["plant"]["damping"], 0.0);
+  EXPECT_EQ(j["problem"]["plant"]["stiffness"], 0.0);
+  EXPECT_EQ(t["requirement"]["period"], 0.001);
+  EXPECT_TRUE(t["requirement"]["sampled"].get<bool>());
+  // the designs as keys: the tuned gains
+  for (const auto& d : t["designs"]) {
+    if (d["method"] == "PB-IC") {
+      ASSERT_TRUE(d["found"].get<bool>());
+      EXPECT_EQ(j["scenario_keys"]["pb.p_gain"].get<double>(), d["p_gain"].get<double>());
+      EXPECT_EQ(j["scenario_keys"]["pb.d_gain"].get<double>(), d["d_gain"].get<double>());
+    }
+    if (d["method"] == "IM-IC") {
+      ASSERT_TRUE(d["found"].get<bool>());
+      EXPECT_EQ(j["scenario_keys"]["im.integration_step"].get<double>(), d["integration_step"].get<double>());
+    }
+  }
+  // the validation: every run stable and in contact, its rows those of the sweep it names
+  const auto& v = j["validation"];
+  ASSERT_EQ(v["methods"].size(), 3u);
+  for (const auto& m : v["methods"]) {
+    EXPECT_EQ(m["runs"], 3) << m;
+    EXPECT_EQ(m["stable"], 3) << m;
+    EXPECT_EQ(m["passed"], 3) << m;
+  }
+  std::string command = v["command"];
+  ASSERT_EQ(command.rfind("impctl sweep " + file.string() + " ", 0), 0u) << command;
+  const fs::path again = dir_ / "again.csv";
+  command = "sweep " + scenario + command.substr(std::string("impctl sweep ").size() + file.string().size());
+  command = command.substr(0, command.rfind(" --csv ")) + " --csv '" + again.string() + "'";
+  const CliRun sweep = run(command);
+  ASSERT_EQ(sweep.status, 0) << command << "\n" << sweep.err;
+  EXPECT_EQ(slurp(rows), slurp(again)) << command;
+  // the grid is 1 + eps_M: the box's ends and its middle
+  EXPECT_NE(slurp(rows).find("\n0,db,0.5,"), std::string::npos);
+  EXPECT_NE(slurp(rows).find("\n1,db,1.25,"), std::string::npos);
+  EXPECT_NE(slurp(rows).find("\n2,db,2,"), std::string::npos);
+
+  // --along: the first configuration alone is the start pose, Lambda_xx there as impctl robot has it
+  const CliRun first = run("tune --along " + scenario + " --samples 1 --axis x --json");
+  ASSERT_EQ(first.status, 0) << first.err;
+  const CliRun csv_run = run("simulate " + scenario + " --controller db --csv '" + (dir_ / "run.csv").string() + "'");
+  ASSERT_EQ(csv_run.status, 0) << csv_run.err;
+  std::ifstream run_csv(dir_ / "run.csv");
+  std::string header, row;
+  std::getline(run_csv, header);
+  std::getline(run_csv, row);  // method,t,q_joint1,q_joint2,...
+  std::istringstream cells(row);
+  std::string method, time, q1, q2;
+  std::getline(cells, method, ',');
+  std::getline(cells, time, ',');
+  std::getline(cells, q1, ',');
+  std::getline(cells, q2, ',');
+  const CliRun robot = run("robot paper-two-link --at " + q1 + "," + q2 + " --task x --json");
+  ASSERT_EQ(robot.status, 0) << robot.err;
+  const double lambda = nlohmann::json::parse(robot.out)["task"]["lambda"][0][0];
+  EXPECT_NEAR(nlohmann::json::parse(first.out)["axes"][0]["mass_nominal"].get<double>(), lambda, 1e-9 * lambda);
+  // every configuration: the same range as the scenario's own computation
+  const CliRun all = run("tune --along " + scenario + " --samples 100000 --axis x --json");
+  ASSERT_EQ(all.status, 0) << all.err;
+  const auto all_json = nlohmann::json::parse(all.out);
+  const auto& x = all_json["axes"][0];
+  EXPECT_EQ(x["configurations"], 2001);
+  EXPECT_NEAR(x["mass_min"].get<double>(), lo, 1e-12 * lo);
+  EXPECT_NEAR(x["mass_max"].get<double>(), hi, 1e-12 * hi);
+
+  // bad input, each named
+  const CliRun bad = run("tune --scenario configs/paper-2d-nominal.yaml --uncertainty eps_B=0:0.1 --period 0.01 "
+                         "--validate 1 --contact-tolerance 0 --config configs/paper-1d.yaml");
+  EXPECT_EQ(bad.status, 2);
+  for (const char* field : {"--uncertainty = 'eps_B=0:0.1': has no counterpart", "--period = 0.01", "--validate = 1",
+                            "--contact-tolerance = 0", "--config = configs/paper-1d.yaml"}) {
+    EXPECT_NE(bad.err.find(field), std::string::npos) << field << "\n" << bad.err;
+  }
+  const CliRun missing = run("tune --scenario configs/paper-2d-nominal.yaml");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.err.find("--uncertainty = (missing)"), std::string::npos) << missing.err;
+  const CliRun coupled = run("tune --scenario configs/paper-2d-nominal.yaml --uncertainty eps_M=0:0.1 "
+                             "--set 'impedance.mass=[[100, 10], [10, 100]]'");
+  EXPECT_EQ(coupled.status, 2);
+  EXPECT_NE(coupled.err.find("impedance.mass"), std::string::npos) << coupled.err;
+}
+
+// on a 7-joint arm in 6-D: the translation's impedance along the wall's normal, and the apparent
+// mass's range over the run as --along computes it
+TEST_F(Cli, TuneOnTheArmsScenarioTakesItsTranslationAlongTheNormal) {
+  const fs::path file = dir_ / "short.yaml";
+  {
+    std::string text = slurp(fs::path(IMPCTL_SOURCE_DIR) / "configs/panda-wall.yaml");
+    const std::string full = "duration: 4.0";
+    ASSERT_NE(text.find(full), std::string::npos);
+    text.replace(text.find(full), full.size(), "duration: 0.3");
+    std::ofstream(file) << text;
+  }
+  const CliRun r = run("tune --scenario '" + file.string() + "' --uncertainty eps_M=-0.2:0.2 --validate 0 --method pb "
+                       "--grid 9 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["problem"]["impedance"]["mass"], 5.0);
+  EXPECT_EQ(j["problem"]["impedance"]["damping"], 300.0);
+  EXPECT_EQ(j["problem"]["impedance"]["stiffness"], 2000.0);
+  EXPECT_FALSE(j.contains("validation"));
+  // the range over the run from --along's task_space_inertia (the arm with its 1 kg tool)
+  const CliRun along = run("tune --along '" + file.string() + "' --samples 100000 --axis x --method pb --grid 9 --json");
+  ASSERT_EQ(along.status, 0) << along.err;
+  const auto along_json = nlohmann::json::parse(along.out);
+  const auto& x = along_json["axes"][0];
+  EXPECT_EQ(x["configurations"], j["scenario"]["configurations"]);
+  EXPECT_NEAR(x["mass_min"].get<double>(), j["scenario"]["mass_min"].get<double>(), 1e-12 * x["mass_min"].get<double>());
+  EXPECT_NEAR(x["mass_max"].get<double>(), j["scenario"]["mass_max"].get<double>(), 1e-12 * x["mass_max"].get<double>());
+}
+
 TEST_F(Cli, PrintConfigRoundTrips) {
   const CliRun printed = run("analyze --print-config --set impedance.damping=420");
   ASSERT_EQ(printed.status, 0) << printed.err;

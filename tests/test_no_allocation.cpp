@@ -42,6 +42,7 @@ inline void note_allocation() noexcept {
 
 #include "impctl/control/db_ic.hpp"
 #include "impctl/robot/payload.hpp"
+#include "impctl/robot/scaled_dynamics.hpp"
 #include "impctl/control/guarded_controller.hpp"
 #include "impctl/control/im_ic.hpp"
 #include "impctl/control/pb_ic.hpp"
@@ -455,6 +456,12 @@ TEST(NoAllocation, ControllersOnThePanda) {
   tool.inertia_E = 0.002 * Eigen::Matrix3d::Identity();
   const RobotWithPayload tooled(std::shared_ptr<const RobotModel>(kdl_panda.model.get(), [](const RobotModel*) {}), tool);
   expect_methods_allocate_nothing(tooled, TaskAxes::all(), in6, 1e-3, sway);
+  // and believed heavier than it is (controller_model.mass_scale: compute() scales in place)
+  const RobotWithScaledDynamics heavier(std::shared_ptr<const RobotModel>(&tooled, [](const RobotModel*) {}), 1.5);
+  expect_methods_allocate_nothing(heavier, TaskAxes::all(), in6, 1e-3, sway);
+  const RobotWithScaledDynamics inertial(std::shared_ptr<const RobotModel>(&tooled, [](const RobotModel*) {}), 1.5,
+                                         RobotWithScaledDynamics::Terms::kInertial);
+  expect_methods_allocate_nothing(inertial, TaskAxes::all(), in6, 1e-3, sway);
 }
 
 }  // namespace

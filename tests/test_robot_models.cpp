@@ -18,6 +18,7 @@
 #include <functional>
 #include <memory>
 #include <random>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -25,6 +26,7 @@
 #include "impctl/mujoco/mujoco_robot_model.hpp"
 #include "impctl/robot/planar_two_link_model.hpp"
 #include "impctl/robot/payload.hpp"
+#include "impctl/robot/scaled_dynamics.hpp"
 #include "impctl/robot/task_axes.hpp"
 #include "impctl/robot/task_space_inertia.hpp"
 #include "model_text.hpp"
@@ -328,6 +330,84 @@ TEST(RobotModels, ComputeMotionIsComputeWithoutTheDynamics) {
       EXPECT_FALSE(motion.dynamics_valid) << m.name;
     }
   }
+}
+
+// controller_model.mass_scale: every mass and inertia times s. Checked against arms whose
+// parameters were scaled at the source: the closed forms with the three masses times s (the radii
+// of gyration are ratios, so the inertias follow), and a Panda URDF whose every <mass> and
+// <inertia> was multiplied by s, its tool too, through KDL; the kinematics are untouched.
+TEST(RobotModels, ScaledDynamicsIsTheArmWithEveryMassScaled) {
+  const double s = 1.7;
+  PlanarTwoLinkParams heavy = paper_arm(-9.81);
+  heavy.link1_mass *= s;
+  heavy.link2_mass *= s;
+  heavy.end_mass *= s;
+  const RobotWithScaledDynamics scaled_planar(std::make_shared<PlanarTwoLinkModel>(paper_arm(-9.81)), s);
+  expect_models_agree(scaled_planar, PlanarTwoLinkModel(heavy), 20, 1e-15, 1e-13);
+
+  std::ifstream in(model_path("panda.urdf"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string urdf = text.str();
+  const std::regex number_attribute(R"(((?:value|ixx|iyy|izz|ixy|ixz|iyz)=")([^"]+)("))");
+  const std::regex inertial_tag(R"(<(mass|inertia) [^>]*>)");
+  std::string scaled_text;
+  std::sregex_iterator it(urdf.begin(), urdf.end(), inertial_tag), end;
+  std::size_t last = 0;
+  int tags = 0;
+  for (; it != end; ++it, ++tags) {
+    scaled_text += urdf.substr(last, static_cast<std::size_t>(it->position()) - last);
+    std::string tag = it->str(), out;
+    std::sregex_iterator a(tag.begin(), tag.end(), number_attribute);
+    std::size_t at = 0;
+    for (; a != std::sregex_iterator(); ++a) {
+      out += tag.substr(at, static_cast<std::size_t>(a->position()) - at);
+      char value[64];
+      std::snprintf(value, sizeof value, "%.17g", s * std::stod((*a)[2].str()));
+      out += (*a)[1].str() + value + (*a)[3].str();
+      at = static_cast<std::size_t>(a->position() + a->length());
+    }
+    scaled_text += out + tag.substr(at);
+    last = static_cast<std::size_t>(it->position() + it->length());
+  }
+  scaled_text += urdf.substr(last);
+  ASSERT_GE(tags, 14);  // a <mass> and an <inertia> for each of the 7 moving links
+  const std::string scaled_path = testing::TempDir() + "/panda_scaled_masses.urdf";
+  std::ofstream(scaled_path) << scaled_text;
+
+  PayloadParams tool, heavy_tool;
+  tool.mass = 1.0;
+  tool.com_E = Eigen::Vector3d(0.0, 0.0, 0.05);
+  tool.inertia_E = 0.002 * Eigen::Matrix3d::Identity();
+  heavy_tool = tool;
+  heavy_tool.mass *= s;
+  heavy_tool.inertia_E *= s;
+  const std::shared_ptr<const RobotModel> panda = kdl_model(model_path("panda.urdf"), "panda_link8");
+  const std::shared_ptr<const RobotModel> heavy_panda = kdl_model(scaled_path, "panda_link8");
+  ASSERT_TRUE(panda && heavy_panda);
+  const RobotWithScaledDynamics scaled_panda(std::make_shared<RobotWithPayload>(panda, tool), s);
+  expect_models_agree(scaled_panda, RobotWithPayload(heavy_panda, heavy_tool), 20, 1e-15, 1e-12);
+  EXPECT_NEAR(scaled_panda.bodies().back().mass, s * tool.mass, 1e-15);
+
+  // the inertia alone (controller_model.inertia_scale): the heavy arm's H and velocity terms, the
+  // light arm's gravity, h_s = (h_heavy - g_heavy) + g
+  const RobotWithPayload light(panda, tool), heavy_arm(heavy_panda, heavy_tool);
+  const RobotWithScaledDynamics inertial(std::make_shared<RobotWithPayload>(panda, tool), s,
+                                         RobotWithScaledDynamics::Terms::kInertial);
+  RobotData di = inertial.make_data(), dh = heavy_arm.make_data(), dh0 = heavy_arm.make_data(), dl0 = light.make_data();
+  for (const State& st : random_states(inertial, 20, 5)) {
+    inertial.compute(st.q, st.qdot, di);
+    heavy_arm.compute(st.q, st.qdot, dh);
+    heavy_arm.compute(st.q, JointVector::Zero(7), dh0);
+    light.compute(st.q, JointVector::Zero(7), dl0);
+    const JointVector want = dh.h - dh0.h + dl0.h;
+    EXPECT_LE(max_abs(di.H - dh.H), 1e-12 * max_abs(dh.H));
+    EXPECT_LE(max_abs(di.h - want), 1e-12 * std::max(1.0, max_abs(want)));
+    EXPECT_LE(max_abs(di.J_WE - dh.J_WE), 1e-15);
+    EXPECT_GT(max_abs(di.h - dh.h), 1.0);  // gravity differs: the Panda's g is tens of N m
+  }
+  EXPECT_THROW(RobotWithScaledDynamics(panda, 0.0), std::invalid_argument);
+  EXPECT_THROW(RobotWithScaledDynamics(panda, std::nan("")), std::invalid_argument);
 }
 
 TEST(RobotModels, InertiaIsSymmetricPositiveDefinite) {

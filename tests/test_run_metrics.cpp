@@ -99,6 +99,18 @@ TEST(RunMetrics, TheModelsLossesUseTheModelsContact) {
   EXPECT_EQ(m.contact_losses, 0);
 }
 
+// "in contact where the ideal model is": the samples with the model in contact, and those of them
+// inside a phase, after the robot's first touch, with the robot out of it
+TEST(RunMetrics, TimeOutOfTheModelsContactCountsTheModelsContactSamplesTheRobotMisses) {
+  //                 0123456789012
+  auto v = run("..iiiiiiii...", "....cc.ccc.c.");
+  for (std::size_t k = 0; k < v.size(); ++k) v[k].model_in_contact = k >= 3 && k <= 11;  // 9 samples
+  const auto m = metrics(v);
+  EXPECT_DOUBLE_EQ(m.model_contact_time, 9 * kMetricsDt);
+  // sample 6 only: 3 is before the robot's first touch (a late arrival), 10 after x_0 has left
+  EXPECT_DOUBLE_EQ(m.time_out_of_model_contact, kMetricsDt);
+}
+
 TEST(RunMetrics, SteadyForceIsTheMeanOverTheLastQuarterOfEachCompletedPhase) {
   // phase 1: samples 2-11 (n = 10, window floor(10/4) = 2: samples 10, 11);
   // phase 2: samples 14-21 (n = 8, window 2: samples 20, 21)

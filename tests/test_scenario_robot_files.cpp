@@ -194,5 +194,49 @@ TEST(ScenarioRobotFiles, TheControllersBelieveTheFileByDefaultAndTheYamlRoundTri
   EXPECT_EQ(yaml::to_yaml(again.scenario), text);
 }
 
+// controller_model.mass_scale: the controllers' arm believed s times as heavy (every mass and
+// inertia). On the closed forms that is the three masses times s, given key by key: the same
+// runs to round-off. With robot.model alone the key is the one controller_model key allowed
+// (the controllers believe the file, scaled), and it survives the YAML's round trip.
+TEST(ScenarioRobotFiles, ControllerMassScaleIsTheBeliefWithEveryMassScaled) {
+  const std::string base = "simulation:\n  duration: 1\n";
+  const auto scaled = yaml::ScenarioSource::from_string(base + "controller_model:\n  mass_scale: 1.5\n").load();
+  const auto keyed = yaml::ScenarioSource::from_string(
+                         base + "controller_model:\n  link1_mass: 12\n  link2_mass: 7.5\n  end_mass: 6\n")
+                         .load();
+  const auto nominal = yaml::ScenarioSource::from_string(base).load();
+  ASSERT_TRUE(scaled.ok() && keyed.ok() && nominal.ok()) << all(scaled.errors) << all(keyed.errors);
+  for (Method m : kAllMethods) {
+    const RunMetrics a = run_planar(scaled.scenario, m).metrics;
+    const RunMetrics b = run_planar(keyed.scenario, m).metrics;
+    const RunMetrics c = run_planar(nominal.scenario, m).metrics;
+    EXPECT_NEAR(a.rms_impedance_error, b.rms_impedance_error, 1e-9 * b.rms_impedance_error) << method_name(m);
+    EXPECT_NEAR(a.peak_force, b.peak_force, 1e-9 * b.peak_force) << method_name(m);
+    // and the scale does act: the believed arm 1.5 times heavy is not the nominal run
+    EXPECT_GT(std::abs(a.rms_impedance_error - c.rms_impedance_error), 0.1 * c.rms_impedance_error) << method_name(m);
+  }
+  EXPECT_TRUE(names(load_errors("controller_model:\n  mass_scale: 0\n"), "controller_model.mass_scale", "> 0"));
+  EXPECT_TRUE(names(load_errors("controller_model:\n  inertia_scale: -1\n"), "controller_model.inertia_scale", "> 0"));
+  // the planar arm has no gravity: the inertia alone is every term
+  const auto inertial = yaml::ScenarioSource::from_string(base + "controller_model:\n  inertia_scale: 1.5\n").load();
+  ASSERT_TRUE(inertial.ok()) << all(inertial.errors);
+  const RunMetrics pb_inertial = run_planar(inertial.scenario, Method::kPositionBased).metrics;
+  const RunMetrics pb_scaled = run_planar(scaled.scenario, Method::kPositionBased).metrics;
+  EXPECT_NEAR(pb_inertial.rms_impedance_error, pb_scaled.rms_impedance_error, 1e-9 * pb_scaled.rms_impedance_error);
+
+  const std::string urdf = source_path("models/two_link.urdf");
+  const auto file = yaml::ScenarioSource::from_string("robot:\n  model: " + urdf +
+                                                      "\n  tip: tip\ncontroller_model:\n  mass_scale: 2\n")
+                        .load();
+  ASSERT_TRUE(file.ok()) << all(file.errors);
+  EXPECT_EQ(file.scenario.controller_robot_model, file.scenario.robot_model);
+  EXPECT_EQ(file.scenario.controller_mass_scale, 2.0);
+  const std::string text = yaml::to_yaml(file.scenario);
+  EXPECT_NE(text.find("controller_model:\n  mass_scale: 2\n"), std::string::npos) << text;
+  const auto again = yaml::ScenarioSource::from_string(text).load();
+  ASSERT_TRUE(again.ok()) << all(again.errors);
+  EXPECT_EQ(again.scenario.controller_mass_scale, 2.0);
+}
+
 }  // namespace
 }  // namespace impctl

@@ -13,6 +13,7 @@ add_library(impctl_app STATIC
   run_control.cpp
   sweep_command.cpp
   tune_command.cpp
+  tune_scenario.cpp
 )
 target_include_directories(impctl_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(impctl_app PUBLIC impctl::core impctl::yaml impctl::json impctl::robot_files impctl::mujoco CLI11::CLI11

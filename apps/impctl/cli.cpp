@@ -91,8 +91,8 @@ int run_cli(int argc, char** argv) {  CLI::App app{"impctl: impedance control of
                  "config's error)");
   tu->add_option("--method", tune.method, "db, pb, im or all (default: all)");
   tu->add_flag("--sampled", tune.sampled, "Stability and accuracy in sampled data (--period, --delay)");
-  tu->add_option("--period", tune.period, "--sampled's control period [s] (default 0.01)");
-  tu->add_option("--delay", tune.delay, "--sampled's computation delay [whole samples] (default 0)");
+  CLI::Option* tune_period = tu->add_option("--period", tune.period, "--sampled's control period [s] (default 0.01)");
+  CLI::Option* tune_delay = tu->add_option("--delay", tune.delay, "--sampled's computation delay [whole samples] (default 0)");
   tu->add_option("--accuracy", tune.accuracy,
                  "eigen (distance of the controller pair from the impedance's, default), force_step, x0_step or offset "
                  "(RMS of the response against the ideal model)");
@@ -111,7 +111,20 @@ int run_cli(int argc, char** argv) {  CLI::App app{"impctl: impedance control of
   tu->add_option("--at", tune.at, "--robot's region centre q1,...,qn [rad or m] (default: mid-range)");
   tu->add_option("--axis", tune.axis, "--robot's task axes, tuned one by one: x, y, z, rx, ry, rz, comma-separated (default x)");
   tu->add_option("--spread", tune.spread, "--robot's region: each joint within +-this of --at, in its range (default 0.3)");
-  tu->add_option("--samples", tune.samples, "--robot's configurations drawn in the region, seeded (default 200)");
+  tu->add_option("--samples", tune.samples, "--robot's (or --along's) configurations, seeded (default 200)");
+  tu->add_option("--along", tune.along,
+                 "As --robot, over the configurations of this scenario's nominal DB-IC run (its true arm) instead of a "
+                 "region: the apparent mass along a task");
+  tu->add_option("--scenario", tune.scenario,
+                 "A contact scenario (configs/paper-2d-*.yaml, configs/panda-wall*.yaml): its 1-D loop along the wall's "
+                 "normal at its control period, eps_M as controller_model.mass_scale - 1; the designs validated by "
+                 "sweeping it over the box");
+  tu->add_option("--validate", tune.validate, "--scenario's validation: mass_scale values swept (default 5; 0: none)");
+  tu->add_option("--validation-csv", tune.validation_csv, "--scenario's validation rows, as impctl sweep writes them");
+  tu->add_option("--jobs", tune.jobs, "--scenario's validation threads (default: every core)");
+  tu->add_option("--contact-tolerance", tune.contact_tolerance,
+                 "--scenario's validation: the fraction of the ideal model's contact time a run may be out of contact "
+                 "while the model is in it (default 0.01)");
   tu->add_flag("--json", tune.json, "Print as JSON (schema impctl.tune/1)");
   tu->add_option("--csv", tune.csv_path, "Write the designs (or, with --pareto, the front) as CSV");
 
@@ -163,7 +176,11 @@ int run_cli(int argc, char** argv) {  CLI::App app{"impctl: impedance control of
   try {
     if (a->parsed()) status = run_analyze(analyze);
     if (p->parsed()) status = run_paper(paper);
-    if (tu->parsed()) status = run_tune(tune);
+    if (tu->parsed()) {
+      tune.period_given = tune_period->count() > 0;
+      tune.delay_given = tune_delay->count() > 0;
+      status = run_tune(tune);
+    }
     if (sim->parsed()) status = run_simulate(simulate);
     if (sw->parsed()) status = run_sweep_command(sweep);
     if (r->parsed()) status = run_robot(robot);

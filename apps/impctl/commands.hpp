@@ -112,6 +112,19 @@ struct TuneOptions {
   std::string axis = "x";                ///< one or more of x, y, z, rx, ry, rz, comma-separated
   double spread = 0.3;                   ///< the region: each joint within +-spread of `at` [rad or m], in its range
   int samples = 200;                     ///< configurations drawn in the region (seeded)
+  /// the constant-mass view along a task instead of a region: the configurations of this
+  /// scenario's nominal DB-IC run (its true arm), thinned to `samples`
+  std::string along;
+  /// a contact scenario's own 1-D problem along its wall's normal, tuned at its control period
+  /// (tune_scenario.hpp), and validated by sweeping it over the box
+  std::string scenario;
+  int validate = 5;                      ///< --scenario: mass_scale values swept (0: no validation)
+  std::string validation_csv;            ///< --scenario: the validation's rows, as impctl sweep writes them
+  int jobs = 0;                          ///< the validation's threads (0: every core)
+  /// --scenario's validation: a run is in contact where the ideal model is when it is out of
+  /// contact for at most this fraction of the model's contact time while the model is in contact
+  double contact_tolerance = 0.01;
+  bool period_given = false, delay_given = false;
 };
 
 int run_tune(const TuneOptions& options);

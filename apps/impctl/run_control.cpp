@@ -32,6 +32,8 @@ std::atomic<bool>& stop_requested() {
 
 int stop_signal() { return g_signal.load(); }
 
+int interrupted_status() { return 128 + (stop_signal() != 0 ? stop_signal() : 2); }
+
 ProgressBar::ProgressBar(std::string label, double total, std::function<double()> done) {
   if (isatty(STDERR_FILENO) == 0 || !(total > 0.0)) return;
   thread_ = std::thread([this, label = std::move(label), total, done = std::move(done)] {

@@ -15,6 +15,8 @@ namespace impctl::app {
 std::atomic<bool>& stop_requested();
 /// The signal that set it (SIGINT or SIGTERM), 0 if none: the exit status is 128 + it.
 int stop_signal();
+/// The exit status of a run the signal stopped: 128 + stop_signal() (SIGINT's if none was seen).
+int interrupted_status();
 
 class ProgressBar {
  public:

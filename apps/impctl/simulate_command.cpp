@@ -122,8 +122,6 @@ bool run_methods(const std::vector<Method>& methods, double steps_per_run, CsvSe
   return true;
 }
 
-int interrupted_status() { return 128 + (stop_signal() != 0 ? stop_signal() : 2); }
-
 // the planar run's scene names the joints and the axes
 std::string csv_header(const nlohmann::json& scene) {
   std::vector<std::string> joints, axes;

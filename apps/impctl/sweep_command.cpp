@@ -150,7 +150,7 @@ int run_sweep_command(const SweepOptions& o) {
   if (next < sweep->points()) {
     std::cerr << "impctl: interrupted: " << next << " of " << sweep->points() << " points (" << next * methods
               << " rows) are in " << o.csv_path << "; the same command resumes from point " << next << "\n";
-    return 128 + (stop_signal() != 0 ? stop_signal() : 2);
+    return interrupted_status();
   }
   char line[256];
   std::snprintf(line, sizeof(line), "impctl sweep: %ld points x %ld methods = %ld runs", sweep->points(), methods,

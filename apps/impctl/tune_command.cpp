@@ -17,11 +17,15 @@
 #include "impctl/yaml/analysis_config.hpp"
 #include "output.hpp"
 #include "output_file.hpp"
+#include "tune_scenario.hpp"
+#include "tune_text.hpp"
 
 namespace impctl::app {
 
-namespace {
 using namespace impctl::analysis1d;
+using namespace impctl::app::tune_text;
+
+namespace tune_text {
 
 // "NAME=A:B" -> NAME, A, B; errors name `flag`
 bool parse_range(const std::string& text, const std::string& flag, std::string& name, double& lo, double& hi,
@@ -83,9 +87,57 @@ std::string design_csv_row(const Design& d) {
          (has && d.method == Method::kInstantaneousModel ? format_number(d.im_step) : "") + "," + csv_number(d.accuracy) +
          "," + format_number(d.box_factor);
 }
-}  // namespace
+
+std::vector<Method> search_options(const TuneOptions& o, TuneSettings& s, ParamErrors& errors) {
+  for (const auto& text : o.ranges) {
+    std::string name;
+    double lo = 0.0, hi = 0.0;
+    if (!parse_range(text, "--range", name, lo, hi, errors)) continue;
+    if (name == "P") {
+      s.p_gain = {lo, hi};
+    } else if (name == "D") {
+      s.d_gain = {lo, hi};
+    } else if (name == "dt") {
+      s.im_step = {lo, hi};
+    } else {
+      errors.push_back({"--range", "'" + text + "'", "must be P, D or dt (IM-IC's Delta t)"});
+    }
+  }
+  if (auto c = accuracy_criterion_from_key(o.accuracy)) {
+    s.accuracy = *c;
+  } else {
+    errors.push_back({"--accuracy", "'" + o.accuracy + "'", "must be eigen, force_step, x0_step or offset"});
+  }
+  s.grid = o.grid;
+  std::vector<Method> methods;
+  if (o.method == "all") {
+    methods.assign(kAllMethods.begin(), kAllMethods.end());
+  } else if (auto m = method_from_key(o.method)) {
+    methods.push_back(*m);
+  } else {
+    errors.push_back({"--method", "'" + o.method + "'", "must be db, pb, im or all"});
+  }
+  return methods;
+}
+
+std::string design_table(const std::vector<Design>& designs) {
+  std::ostringstream os;
+  os << pad("method", 8) << pad("robust", 8) << pad("P [1/s^2]", 11) << pad("D [1/s]", 10) << pad("Delta t [s]", 12)
+     << pad("accuracy", 11) << pad("box factor", 11) << "proof\n";
+  for (const Design& d : designs) {
+    const bool has = d.method != Method::kDynamicsBased && d.found;
+    os << pad(std::string(method_name(d.method)), 8) << pad(d.found ? "yes" : "NO", 8)
+       << pad(has ? sci(d.gains.p_gain) : "-", 11) << pad(has ? sci(d.gains.d_gain) : "-", 10)
+       << pad(has && d.method == Method::kInstantaneousModel ? sci(d.im_step) : "-", 12)
+       << pad(d.found || d.method == Method::kDynamicsBased ? sci(d.accuracy) : "-", 11) << pad(fixed(d.box_factor, 3), 11)
+       << proof_text(d) << "\n";
+  }
+  return os.str();
+}
+}  // namespace tune_text
 
 int run_tune(const TuneOptions& o) {
+  if (!o.scenario.empty()) return run_tune_scenario(o);
   ParamErrors errors;
   std::vector<yaml::Override> overrides;
   for (const auto& text : o.sets) {
@@ -116,20 +168,7 @@ int run_tune(const TuneOptions& o) {
       errors.push_back({"--uncertainty", "'" + text + "'", hint});
     }
   }
-  for (const auto& text : o.ranges) {
-    std::string name;
-    double lo = 0.0, hi = 0.0;
-    if (!parse_range(text, "--range", name, lo, hi, errors)) continue;
-    if (name == "P") {
-      s.p_gain = {lo, hi};
-    } else if (name == "D") {
-      s.d_gain = {lo, hi};
-    } else if (name == "dt") {
-      s.im_step = {lo, hi};
-    } else {
-      errors.push_back({"--range", "'" + text + "'", "must be P, D or dt (IM-IC's Delta t)"});
-    }
-  }
+  std::vector<Method> methods = search_options(o, s, errors);
   s.requirement.sampled = o.sampled;
   s.requirement.sampling.period = o.period;
   s.requirement.sampling.delay = o.delay;
@@ -141,21 +180,7 @@ int run_tune(const TuneOptions& o) {
   if (!o.sampled && o.max_radius != 1.0) {
     errors.push_back({"--max-radius", format_number(o.max_radius), "is the sampled-data margin: needs --sampled"});
   }
-  if (auto c = accuracy_criterion_from_key(o.accuracy)) {
-    s.accuracy = *c;
-  } else {
-    errors.push_back({"--accuracy", "'" + o.accuracy + "'", "must be eigen, force_step, x0_step or offset"});
-  }
-  s.grid = o.grid;
   s.response = loaded.config.accuracy;
-  std::vector<Method> methods;
-  if (o.method == "all") {
-    methods.assign(kAllMethods.begin(), kAllMethods.end());
-  } else if (auto m = method_from_key(o.method)) {
-    methods.push_back(*m);
-  } else {
-    errors.push_back({"--method", "'" + o.method + "'", "must be db, pb, im or all"});
-  }
   if (o.pareto < 0 || o.pareto > 50) errors.push_back({"--pareto", std::to_string(o.pareto), "must be an integer in [0, 50]"});
   if (!(o.pareto_max > 0.0 && o.pareto_max <= 16.0)) {
     errors.push_back({"--pareto-max", format_number(o.pareto_max), "must be in (0, 16]"});
@@ -182,14 +207,19 @@ int run_tune(const TuneOptions& o) {
     int configurations = 0;
   };
   std::vector<Case> cases;
-  if (o.robot.empty()) {
+  std::string along_arm_name;
+  const bool along = !o.along.empty();
+  if (o.robot.empty() && !along) {
     cases.push_back({"", "", p, s});
   } else if (errors.empty()) {
+    const std::string view = along ? "--along" : "--robot";
     for (const auto& ov : overrides) {
       if (ov.key == "plant.mass" || ov.key == "plant.gain") {
-        errors.push_back({"--set " + ov.key, ov.value, "conflicts with --robot, which gives the plant's mass"});
+        errors.push_back({"--set " + ov.key, ov.value, "conflicts with " + view + ", which gives the plant's mass"});
       }
     }
+    if (along && !o.robot.empty()) errors.push_back({"--robot", o.robot, "conflicts with --along, whose arm is the scenario's"});
+    if (along && !o.at.empty()) errors.push_back({"--at", o.at, "is --robot's region; --along follows the scenario's run"});
     if (!(std::isfinite(o.spread) && o.spread >= 0.0 && o.spread <= 10.0)) {
       errors.push_back({"--spread", format_number(o.spread), "must be in [0, 10] [rad or m]"});
     }
@@ -212,20 +242,32 @@ int run_tune(const TuneOptions& o) {
         axes.emplace_back(name, *parsed);
       }
     }
-    const robot_files::RobotQueryResult arm =
-        errors.empty() ? robot_files::resolve_robot_query(query, "--") : robot_files::RobotQueryResult{};
-    errors.insert(errors.end(), arm.errors.begin(), arm.errors.end());
+    robot_files::RobotQueryResult arm;
+    TuningScenario along_run;
+    if (errors.empty() && !along) {
+      arm = robot_files::resolve_robot_query(query, "--");
+      errors.insert(errors.end(), arm.errors.begin(), arm.errors.end());
+    }
+    if (errors.empty() && along) {
+      std::cerr << "impctl: tune: the scenario's nominal DB-IC run, for the arm's configurations along the task\n";
+      load_tuning_scenario(o.along, {}, along_run, errors);
+    }
     if (!errors.empty()) return report_errors(errors);
-    const RobotModel& model = *arm.model;
-    RobotData d = model.make_data();
-    const JointVector zero = JointVector::Zero(model.joint_count());
-    for (const auto& [name, axis] : axes) {
-      if (axis.size() > model.joint_count()) continue;
-      // the region's configurations: the centre, then seeded draws within +-spread, in range
+    const RobotModel& model = along ? *along_run.plant : *arm.model;
+    // the configurations: --robot's region (the centre, then seeded draws within +-spread, in
+    // range), or --along's run (its samples, evenly thinned to --samples)
+    std::vector<JointVector> configurations;
+    if (along) {
+      const std::size_t n = along_run.q.size(), want = static_cast<std::size_t>(o.samples);
+      if (want >= n) {
+        configurations = along_run.q;
+      } else {
+        // the first and the last sample, and want - 2 evenly between
+        for (std::size_t k = 0; k < want; ++k) configurations.push_back(along_run.q[want == 1 ? 0 : k * (n - 1) / (want - 1)]);
+      }
+    } else {
       std::mt19937_64 rng(20031590685ULL);
       std::uniform_real_distribution<double> u(-o.spread, o.spread);
-      double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
-      int used = 0;
       for (int k = 0; k < o.samples; ++k) {
         JointVector q = arm.q;
         if (k > 0) {
@@ -234,6 +276,26 @@ int run_tune(const TuneOptions& o) {
             q(i) = std::clamp(q(i) + u(rng), j.position_min, j.position_max);
           }
         }
+        configurations.push_back(q);
+      }
+    }
+    std::string where;
+    if (along) {
+      where = "along the nominal DB-IC run of " + o.along;
+    } else {
+      where = "within +-" + format_number(o.spread) + " of q = [";
+      for (int i = 0; i < arm.q.size(); ++i) where += (i ? ", " : "") + format_number(arm.q(i));
+      where += "]";
+    }
+    const std::string arm_name = along ? along_run.arm_name : o.robot;
+    along_arm_name = arm_name;
+    RobotData d = model.make_data();
+    const JointVector zero = JointVector::Zero(model.joint_count());
+    for (const auto& [name, axis] : axes) {
+      if (axis.size() > model.joint_count()) continue;
+      double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+      int used = 0;
+      for (const JointVector& q : configurations) {
         model.compute(q, zero, d);
         const double lambda = task_space_inertia(d, axis).lambda(0, 0);  // 1 / (u^T J H^-1 J^T u)
         if (!(std::isfinite(lambda) && lambda > 0.0)) continue;          // a singular configuration
@@ -242,7 +304,7 @@ int run_tune(const TuneOptions& o) {
         ++used;
       }
       if (used == 0) {
-        errors.push_back({"--axis", name, "the arm cannot move along it anywhere in the region (singular)"});
+        errors.push_back({"--axis", name, "the arm cannot move along it anywhere " + where + " (singular)"});
         continue;
       }
       Case c{"", name, p, s, lo, hi, used};
@@ -253,10 +315,8 @@ int run_tune(const TuneOptions& o) {
       c.settings.box.eps_m = {(1.0 + s.box.eps_m.lower) * nominal / hi - 1.0, (1.0 + s.box.eps_m.upper) * nominal / lo - 1.0};
       std::ostringstream line;
       const char* unit = name[0] == 'r' ? " kg m^2" : " kg";
-      line << "axis " << name << ": apparent mass of " << o.robot << " over " << used << " configurations within +-"
-           << format_number(o.spread) << " of q = [";
-      for (int i = 0; i < arm.q.size(); ++i) line << (i ? ", " : "") << format_number(arm.q(i));
-      line << "]: " << sci(lo) << " to " << sci(hi) << unit << "; plant.mass = " << sci(nominal) << unit
+      line << "axis " << name << ": apparent mass of " << arm_name << " over " << used << " configurations " << where
+           << ": " << sci(lo) << " to " << sci(hi) << unit << "; plant.mass = " << sci(nominal) << unit
            << " (their geometric mean), the config's damping and stiffness kept\n";
       c.label = line.str();
       cases.push_back(c);
@@ -296,7 +356,7 @@ int run_tune(const TuneOptions& o) {
     results.push_back(std::move(r));
   }
 
-  const bool robot = !o.robot.empty();
+  const bool robot = !o.robot.empty() || along;
   if (!o.csv_path.empty()) {
     std::ostringstream csv;
     const std::string axis_column = robot ? "axis," : "";
@@ -335,7 +395,8 @@ int run_tune(const TuneOptions& o) {
     nlohmann::json j;
     j["schema"] = "impctl.tune/1";
     j["version"] = version_json();
-    j["robot"] = o.robot;
+    j["robot"] = along ? along_arm_name : o.robot;
+    if (along) j["along"] = o.along;
     for (std::size_t i = 0; i < cases.size(); ++i) {
       const Case& c = cases[i];
       j["axes"].push_back({{"axis", c.axis},
@@ -368,16 +429,7 @@ int run_tune(const TuneOptions& o) {
     os << "\n" << cases[i].label;
     os << "box: eps_M " << range_text(cs.box.eps_m) << "  eps_B " << range_text(cs.box.eps_b) << "  eps_K "
        << range_text(cs.box.eps_k) << "\n\n";
-    os << pad("method", 8) << pad("robust", 8) << pad("P [1/s^2]", 11) << pad("D [1/s]", 10) << pad("Delta t [s]", 12)
-       << pad("accuracy", 11) << pad("box factor", 11) << "proof\n";
-    for (const Design& d : results[i].designs) {
-      const bool has = d.method != Method::kDynamicsBased && d.found;
-      os << pad(std::string(method_name(d.method)), 8) << pad(d.found ? "yes" : "NO", 8)
-         << pad(has ? sci(d.gains.p_gain) : "-", 11) << pad(has ? sci(d.gains.d_gain) : "-", 10)
-         << pad(has && d.method == Method::kInstantaneousModel ? sci(d.im_step) : "-", 12)
-         << pad(d.found || d.method == Method::kDynamicsBased ? sci(d.accuracy) : "-", 11) << pad(fixed(d.box_factor, 3), 11)
-         << proof_text(d) << "\n";
-    }
+    os << design_table(results[i].designs);
     os << "  box factor: the largest scaling of the box about its centre that keeps a proof; just past it stability is lost\n";
     if (!results[i].front.empty()) {
       os << "\nPareto front: the best accuracy " << unit << " each method reaches as the box grows about its centre\n";

@@ -629,10 +629,11 @@ class Report:
         factors = [0.5, 1.0, 2.0] if self.quick else [round(0.2 * k, 10) for k in range(1, 11)]
         grid = 17 if self.quick else 51
         fronts = {"continuous": impctl.tune(box, pareto=factors, grid=grid),
-                  "sampled, T = 10 ms": impctl.tune(box, sampled=True, period=0.01, pareto=factors, grid=grid)}
+                  "sampled, T = 10 ms": impctl.tune(box, sampled=True, period=0.01, pareto=factors, grid=grid),
+                  "sampled, T = 1 ms": impctl.tune(box, sampled=True, period=0.001, pareto=factors, grid=grid)}
         self.data["tune"] = fronts
         fig, ax = plt.subplots(figsize=(7.5, 4.5))
-        for style, (label, doc) in zip(("-", "--"), fronts.items()):
+        for style, (label, doc) in zip(("-", "--", ":"), fronts.items()):
             for k, method in enumerate(METHODS):
                 xs = [p["factor"] for p in doc["pareto"] if p["designs"][k]["found"]]
                 ys = [p["designs"][k]["accuracy"] for p in doc["pareto"] if p["designs"][k]["found"]]
@@ -646,7 +647,7 @@ class Report:
         ax.legend(fontsize=8)
         self.figure(fig, "pareto-front", "The best accuracy (distance of the controller pair from the desired "
                     "impedance's) of a design proven stable over the whole box, against the box's size: continuous "
-                    "(solid) and sampled at 10 ms (dashed). DB-IC has no free parameter: a point where it is stable "
+                    "(solid), sampled at 10 ms (dashed) and at 1 ms (dotted). DB-IC has no free parameter: a point where it is stable "
                     "on the box. impctl tune --pareto; proofs in docs/tuning.md")
         rows = []
         for label, doc in fronts.items():

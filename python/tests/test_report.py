@@ -90,6 +90,7 @@ def test_the_sampled_data_and_tuning_section(report):
     assert len(claims) == 6
     assert any(c[0] == "1 ms" and c[1].startswith("robustness") and c[2] == "holds" for c in claims)
     # the Pareto front: monotone for each method, and every design on it proven
+    assert set(data["tune"]) == {"continuous", "sampled, T = 10 ms", "sampled, T = 1 ms"}
     for label, doc in data["tune"].items():
         assert len(doc["pareto"]) == 3, label
         for k in (1, 2):

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "impctl/robot/planar_two_link_model.hpp"
+#include "impctl/robot/scaled_dynamics.hpp"
 #include "impctl/sampling.hpp"
 
 #include "impctl/control/make_method.hpp"
@@ -33,6 +34,11 @@ ParamErrors PlanarScenario::validate() const {
   const auto add = [&](ParamErrors more) { errors.insert(errors.end(), more.begin(), more.end()); };
   add(robot.validate("robot."));
   add(controller_model.validate("controller_model."));
+  {
+    ParamChecker check(errors);
+    check.positive("controller_model.mass_scale", controller_mass_scale);
+    check.positive("controller_model.inertia_scale", controller_inertia_scale);
+  }
   add(impedance.validate("impedance.", kTaskSize));
   add(task.validate("task."));
   add(wall.validate("wall."));
@@ -126,8 +132,9 @@ std::shared_ptr<const RobotModel> planar_arm(const PlanarScenario& s) {
 }
 
 std::shared_ptr<const RobotModel> planar_belief(const PlanarScenario& s) {
-  if (s.controller_robot_model) return s.controller_robot_model;
-  return std::make_shared<const PlanarTwoLinkModel>(s.controller_model);
+  std::shared_ptr<const RobotModel> arm = s.controller_robot_model;
+  if (!arm) arm = std::make_shared<const PlanarTwoLinkModel>(s.controller_model);
+  return with_scaled_dynamics(std::move(arm), s.controller_mass_scale, s.controller_inertia_scale);
 }
 
 struct PlanarController::Parts {

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "impctl/control/make_method.hpp"
+#include "impctl/robot/scaled_dynamics.hpp"
 
 namespace impctl {
 
@@ -16,7 +17,9 @@ std::shared_ptr<const RobotModel> with_tool(const std::shared_ptr<const RobotMod
 std::shared_ptr<const RobotModel> scenario_plant(const RobotScenario& s) { return with_tool(s.robot_model, s.tool); }
 
 std::shared_ptr<const RobotModel> scenario_belief(const RobotScenario& s) {
-  return with_tool(s.controller_robot_model ? s.controller_robot_model : s.robot_model, s.controller_tool);
+  std::shared_ptr<const RobotModel> arm =
+      with_tool(s.controller_robot_model ? s.controller_robot_model : s.robot_model, s.controller_tool);
+  return with_scaled_dynamics(std::move(arm), s.controller_mass_scale, s.controller_inertia_scale);
 }
 
 WallSlideTrajectory scenario_trajectory(const RobotScenario& s) {
@@ -43,6 +46,8 @@ ParamErrors RobotScenario::validate() const {
   if (const std::string why = axes.unsupported_reason(); !why.empty()) check.fail("task.axes", axes.to_string(), why);
   add(tool.validate("tool."));
   add(controller_tool.validate("controller_tool."));
+  check.positive("controller_model.mass_scale", controller_mass_scale);
+  check.positive("controller_model.inertia_scale", controller_inertia_scale);
   add(impedance.validate("impedance.", axes));
   add(task.validate("task."));
   add(wall.validate("wall."));

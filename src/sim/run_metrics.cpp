@@ -37,6 +37,11 @@ void RunMetricsAccumulator::add(const SimulationSample& s) {
     model_touched_ |= s.model_in_contact;
     if (robot_touched_ && !s.in_contact) m.time_out_of_contact += dt_;
   }
+  if (s.model_in_contact) {
+    m.model_contact_time += dt_;
+    // after the robot's first contact of the phase: a late first touch is the impedance error's
+    if (s.x0_inside && robot_touched_ && !s.in_contact) m.time_out_of_model_contact += dt_;
+  }
   prev_robot_ = s.in_contact;
   prev_model_ = s.model_in_contact;
   if (s.guard.fault != Fault::kNone && m.fault == "none") {

@@ -136,6 +136,8 @@ nlohmann::json to_json(const RunMetrics& m) {
           {"model_peak_force", m.model_peak_force},
           {"model_steady_force", m.model_steady_force},
           {"model_contact_losses", m.model_contact_losses},
+          {"model_contact_time", m.model_contact_time},
+          {"time_out_of_model_contact", m.time_out_of_model_contact},
           {"diverged", m.diverged},
           {"diverged_at", m.diverged ? nlohmann::json(m.diverged_at) : nlohmann::json()},
           {"status", m.status},

@@ -82,6 +82,14 @@ const std::vector<Field>& fields() {
     std::vector<Field> f;
     add_file_fields(f, "robot", &RobotScenario::robot_file, "true arm: ");
     add_file_fields(f, "controller_model", &RobotScenario::controller_file, "controllers' arm (default: robot): ");
+    f.push_back({{"controller_model.mass_scale", "", "controllers' arm: every mass and inertia it believes, its tool's "
+                  "included, times this factor (H and h scaled: an error eps_M = factor - 1 on the task-space inertia at "
+                  "every pose; docs/tuning.md; default 1)", false, "number", "> 0"},
+                 [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.controller_mass_scale); }});
+    f.push_back({{"controller_model.inertia_scale", "", "controllers' arm: its inertia H and Coriolis terms times this "
+                  "factor, gravity as believed (the 1-D analysis's eps_M = factor - 1 alone; docs/tuning.md; default 1)", false,
+                  "number", "> 0"},
+                 [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.controller_inertia_scale); }});
     f.push_back({{"robot.mjcf", "", "the true arm as an MJCF, for --plant mujoco (default: robot.model if it is an MJCF), "
                   "its path relative to the working directory", false, "path", "an MJCF (.xml) of the same arm"},
                  [](Ctx& c, const YAML::Node& n) { c.text(n, c.s.mujoco_file.model); }, true});
@@ -392,8 +400,10 @@ std::string to_yaml(const RobotScenario& s) {
   os << file("robot", s.robot_file);
   if (!s.mujoco_file.model.empty()) os << "  mjcf: " << s.mujoco_file.model << "\n";
   if (!s.mujoco_file.site.empty()) os << "  mjcf_site: " << s.mujoco_file.site << "\n";
-  os << file("controller_model", s.controller_file) << tool("tool", s.tool)
-     << tool("controller_tool", s.controller_tool);
+  os << file("controller_model", s.controller_file);
+  if (s.controller_mass_scale != 1.0) os << "  mass_scale: " << n(s.controller_mass_scale) << "\n";
+  if (s.controller_inertia_scale != 1.0) os << "  inertia_scale: " << n(s.controller_inertia_scale) << "\n";
+  os << tool("tool", s.tool) << tool("controller_tool", s.controller_tool);
   os << "task:\n  axes: " << s.axes.to_string() << "\n  slide_direction: " << list(s.task.slide_direction)
      << "\n  slide_length: " << n(s.task.slide_length) << "\n  depth: " << n(s.task.depth) << "\n  period: "
      << n(s.task.period) << "\n  start_time: " << n(s.task.start_time)

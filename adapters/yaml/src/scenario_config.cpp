@@ -85,6 +85,14 @@ const std::vector<Field>& fields() {
     add_robot_fields(f, "robot.", &robot_of, "true arm: ");
     add_robot_file_fields(f, "controller_model.", &belief_file_of, "controllers' model (default: as robot): ");
     add_robot_fields(f, "controller_model.", &belief_of, "controllers' model (default: as robot): ");
+    f.push_back({{"controller_model.mass_scale", "", "controllers' model: every mass and inertia it believes times this "
+                  "factor, after the keys above or the file (H and h scaled: an error eps_M = factor - 1 on the task-space "
+                  "inertia at every pose; docs/tuning.md; default 1)", false, "number", "> 0"},
+                 [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.controller_mass_scale); }});
+    f.push_back({{"controller_model.inertia_scale", "", "controllers' model: its inertia H and Coriolis terms times this "
+                  "factor, gravity as believed (the 1-D analysis's eps_M = factor - 1 alone; docs/tuning.md; default 1)", false,
+                  "number", "> 0"},
+                 [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.controller_inertia_scale); }});
     const auto mat = [&](const std::string& key, const char* unit, const char* what, TaskMatrix ImpedanceParams::*m) {
       f.push_back({{key, unit, what, false, kMatrixType, "symmetric, positive definite"}, [m](Ctx& c, const YAML::Node& n) { c.matrix(n, kTask, c.s.impedance.*m); }});
     };
@@ -256,7 +264,7 @@ void load_robot_files(const YAML::Node& root, ScenarioLoadResult& result) {
       const std::string& key = f.info.key;
       if (key.rfind(section + ".", 0) != 0) continue;
       const std::string item = key.substr(section.size() + 1);
-      if (item != "model" && item != "tip" && item != "site" && given(section, item)) {
+      if (item != "model" && item != "tip" && item != "site" && item != "mass_scale" && item != "inertia_scale" && given(section, item)) {
         result.errors.push_back({key, describe(root[section][item]),
                                  "the arm is " + section + ".model (" + name.model + "); its parameters come from the file"});
       }
@@ -275,7 +283,9 @@ void load_robot_files(const YAML::Node& root, ScenarioLoadResult& result) {
   if (robot_named && !belief_named) {
     // the controllers believe the true arm, as controller_model defaults to robot
     const YAML::Node belief = root["controller_model"];
-    if (belief.IsDefined() && belief.IsMap() && belief.size() > 0) {
+    const std::size_t scale_given = (given("controller_model", "mass_scale") ? 1 : 0) +
+                                    (given("controller_model", "inertia_scale") ? 1 : 0);
+    if (belief.IsDefined() && belief.IsMap() && belief.size() > scale_given) {
       result.errors.push_back({"controller_model", describe(belief),
                                "with robot.model, give controller_model.model too (or leave controller_model out: the "
                                "controllers then believe robot.model)"});
@@ -380,11 +390,19 @@ std::string to_yaml(const PlanarScenario& s) {
   } else {
     file("robot", s.robot_file);
   }
+  bool belief_printed = true;
   if (s.controller_file.model.empty()) {
     arm("controller_model", s.controller_model);
   } else if (s.controller_file.model != s.robot_file.model || s.controller_file.tip != s.robot_file.tip ||
              s.controller_file.site != s.robot_file.site) {
     file("controller_model", s.controller_file);
+  } else {
+    belief_printed = false;
+  }
+  if (s.controller_mass_scale != 1.0 || s.controller_inertia_scale != 1.0) {
+    if (!belief_printed) os << "controller_model:\n";
+    if (s.controller_mass_scale != 1.0) os << "  mass_scale: " << n(s.controller_mass_scale) << "\n";
+    if (s.controller_inertia_scale != 1.0) os << "  inertia_scale: " << n(s.controller_inertia_scale) << "\n";
   }
   os << "impedance:\n  mass: " << m2(s.impedance.mass) << "\n  damping: " << m2(s.impedance.damping)
      << "\n  stiffness: " << m2(s.impedance.stiffness) << "\n";

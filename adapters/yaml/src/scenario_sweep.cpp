@@ -36,7 +36,7 @@ const char* const kMetricColumns =
     "peak_orientation_error,contact_losses,time_out_of_contact,peak_force,steady_force,model_peak_force,"
     "model_steady_force,model_contact_losses,fault,fault_at,held_cycles,torque_limited_cycles,rate_limited_cycles,"
     "peak_torque,peak_torque_rate,near_singular_cycles,min_jacobian_sigma,mean_ik_iterations,max_ik_iterations,"
-    "ik_failed_cycles";
+    "ik_failed_cycles,model_contact_time,time_out_of_model_contact";
 
 std::string metric_fields(const RunMetrics& m) {
   std::string r = field(m.status) + "," + (m.diverged ? "1" : "0") + "," + exact(m.diverged_at);
@@ -50,7 +50,7 @@ std::string metric_fields(const RunMetrics& m) {
        std::to_string(m.rate_limited_cycles) + "," + exact(m.peak_torque) + "," + exact(m.peak_torque_rate) + "," +
        std::to_string(m.near_singular_cycles) + "," + exact(m.min_jacobian_sigma) + "," +
        exact(m.mean_ik_iterations) + "," + std::to_string(m.max_ik_iterations) + "," +
-       std::to_string(m.ik_failed_cycles);
+       std::to_string(m.ik_failed_cycles) + "," + exact(m.model_contact_time) + "," + exact(m.time_out_of_model_contact);
   return r;
 }
 

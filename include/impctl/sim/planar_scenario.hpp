@@ -57,6 +57,11 @@ struct PlanarScenario {
   /// `controller_model`.
   std::shared_ptr<const RobotModel> controller_robot_model;
   RobotFileName robot_file, controller_file;
+  /// Every mass and inertia of the controllers' arm times this (scaled_dynamics.hpp): their H and
+  /// h are s times the arm's they would otherwise believe. 1: as believed.
+  double controller_mass_scale = 1.0;
+  /// Their H and Coriolis terms only, gravity as believed: the 1-D analysis's eps_M alone. 1: none.
+  double controller_inertia_scale = 1.0;
 
   /// The paper's nominal scenario (Sec. 5.1-5.2), with impctl's choices for what it leaves open
   /// (docs/reproduction.md).

@@ -30,6 +30,11 @@ struct RobotScenario {
   RobotFileName mujoco_file;
   PayloadParams tool;             ///< the true tool on E
   PayloadParams controller_tool;  ///< the tool the controllers believe in
+  /// Every mass and inertia of the controllers' arm and believed tool times this
+  /// (scaled_dynamics.hpp). 1: as believed.
+  double controller_mass_scale = 1.0;
+  /// Their H and Coriolis terms only, gravity as believed: the 1-D analysis's eps_M alone. 1: none.
+  double controller_inertia_scale = 1.0;
   TaskAxes axes = TaskAxes::translation();
   ImpedanceParams impedance = ImpedanceParams::identity(3);  ///< m x m
   WallSlideTaskParams task;

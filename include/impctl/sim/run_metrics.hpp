@@ -16,6 +16,11 @@
 //                         wall is no loss (x_0 itself pulls the robot out)
 //   time_out_of_contact   dt times the samples inside a phase, after its first contact, out of
 //                         contact (contact never made in a phase: 0)
+//   model_contact_time    dt times the samples with the ideal reference in contact
+//   time_out_of_model_contact  dt times the samples inside a phase, after the robot's first
+//                         contact in it, with the ideal reference in contact and the robot not:
+//                         "in contact where the ideal model is" fails for this long (a first touch
+//                         later than the model's is not counted: that is the impedance error)
 //   peak_force            max_k |F_int,k|
 //   steady_force          mean |F_int| over the last floor(n/4) samples of each completed inside
 //                         phase of n samples (an unfinished phase, as when a run diverges
@@ -43,6 +48,8 @@ struct RunMetrics {
   double model_peak_force = 0.0;      ///< the same for the ideal reference [N]
   double model_steady_force = 0.0;    ///< [N]
   int model_contact_losses = 0;
+  double model_contact_time = 0.0;         ///< the ideal reference in contact [s]
+  double time_out_of_model_contact = 0.0;  ///< after the robot's first contact: the model in contact, it not [s]
   bool diverged = false;
   double diverged_at = 0.0;           ///< [s], if diverged
   std::string status = "ok";          ///< "ok" or why the run stopped early
