@@ -41,6 +41,44 @@ namespace impctl::app {
 using namespace impctl::analysis1d;
 using namespace impctl::app::tune_text;
 
+namespace {
+// per sample: lambda = 1 / (u^T J_v H^-1 J_v^T u) of the true arm at the sample's q (singular
+// configurations, where it is not finite, are skipped); min, max and the sum of logs into `t`,
+// and every stride-th usable q into t.q
+class ApparentMassAlong final : public SampleObserver {
+ public:
+  ApparentMassAlong(const RobotModel& plant, const Eigen::Vector3d& u, long stride, TuningScenario& t)
+      : plant_(plant), u_(u), stride_(stride), t_(t), data_(plant.make_data()),
+        zero_(JointVector::Zero(plant.joint_count())) {
+    t_.mass_min = std::numeric_limits<double>::infinity();
+    t_.mass_max = 0.0;
+  }
+  void on_sample(const SimulationSample& s) override {
+    plant_.compute(s.q, zero_, data_);
+    const Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::ColMajor, 3, kMaxJoints> j_v = data_.J_WE.topRows<3>();
+    const JointVector jt_u = j_v.transpose() * u_;
+    const double mobility = jt_u.dot(data_.H.ldlt().solve(jt_u));  // u^T J_v H^-1 J_v^T u
+    const double lambda = 1.0 / mobility;
+    if (!(std::isfinite(lambda) && lambda > 0.0)) return;
+    if (used % stride_ == 0) t_.q.push_back(s.q);
+    ++used;
+    t_.mass_min = std::min(t_.mass_min, lambda);
+    t_.mass_max = std::max(t_.mass_max, lambda);
+    log_sum += std::log(lambda);
+  }
+  long used = 0;
+  double log_sum = 0.0;
+
+ private:
+  const RobotModel& plant_;
+  Eigen::Vector3d u_;
+  long stride_;
+  TuningScenario& t_;
+  RobotData data_;
+  JointVector zero_;
+};
+}  // namespace
+
 bool load_tuning_scenario(const std::string& path, const std::vector<yaml::Override>& overrides,
                           TuningScenario& t, ParamErrors& errors) {
   const std::optional<std::string> text = yaml::read_scenario_text(path, errors);
@@ -103,34 +141,25 @@ bool load_tuning_scenario(const std::string& path, const std::vector<yaml::Overr
   t.impedance_stiffness = along(stiffness, "impedance.stiffness");
   if (!errors.empty()) return false;
 
-  // the arm's configurations along the task: the nominal DB-IC run, every control sample
+  // the arm's configurations along the task: the nominal DB-IC run, every control sample, its
+  // apparent mass along u taken as the run goes (constant memory); the configurations kept for
+  // --along every stride-th sample, at most kMaxConfigurations
+  const SimulationSettings& sim = t.robot ? t.arm.simulation : t.planar.simulation;
+  const double expected = std::floor(sim.duration / sim.control_period + 1e-9) + 1.0;
+  const long stride = static_cast<long>(std::max(1.0, std::ceil(expected / static_cast<double>(kMaxConfigurations))));
+  ApparentMassAlong observer(*t.plant, u, stride, t);
   RunOptions options;
-  options.keep_samples = true;
+  options.keep_samples = false;
+  options.observer = &observer;
   const SimulationResult run = t.robot ? run_robot_scenario(t.arm, Method::kDynamicsBased, options)
                                        : run_planar(t.planar, Method::kDynamicsBased, options);
   t.nominal = run.metrics;
-  RobotData d = t.plant->make_data();
-  const JointVector zero = JointVector::Zero(t.plant->joint_count());
-  t.mass_min = std::numeric_limits<double>::infinity();
-  t.mass_max = 0.0;
-  double log_sum = 0.0;
-  for (const SimulationSample& s : run.samples) {
-    t.plant->compute(s.q, zero, d);
-    const Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::ColMajor, 3, kMaxJoints> j_v = d.J_WE.topRows<3>();
-    const JointVector jt_u = j_v.transpose() * u;
-    const double mobility = jt_u.dot(d.H.ldlt().solve(jt_u));  // u^T J_v H^-1 J_v^T u
-    const double lambda = 1.0 / mobility;
-    if (!(std::isfinite(lambda) && lambda > 0.0)) continue;  // a singular configuration
-    t.q.push_back(s.q);
-    t.mass_min = std::min(t.mass_min, lambda);
-    t.mass_max = std::max(t.mass_max, lambda);
-    log_sum += std::log(lambda);
-  }
-  if (t.q.empty()) {
+  if (observer.used == 0) {
     errors.push_back({"--scenario", path, "the arm cannot move along the wall's normal anywhere on its nominal run"});
     return false;
   }
-  t.mass_nominal = std::exp(log_sum / static_cast<double>(t.q.size()));
+  t.configurations = observer.used;
+  t.mass_nominal = std::exp(observer.log_sum / static_cast<double>(observer.used));
   return true;
 }
 
@@ -386,7 +415,7 @@ int run_tune_scenario(const TuneOptions& o) {
                      {"mass_min", t.mass_min},
                      {"mass_max", t.mass_max},
                      {"mass_nominal", t.mass_nominal},
-                     {"configurations", static_cast<long>(t.q.size())}};
+                     {"configurations", t.configurations}};
     j["problem"] = {{"plant", {{"mass", p.plant.mass}, {"damping", p.plant.damping}, {"stiffness", p.plant.stiffness}}},
                     {"impedance",
                      {{"mass", p.impedance.mass}, {"damping", p.impedance.damping}, {"stiffness", p.impedance.stiffness}}},
@@ -432,7 +461,7 @@ int run_tune_scenario(const TuneOptions& o) {
      << ", " << format_number(t.normal(2)) << "]:\n";
   os << "  impedance  M_m = " << sci(t.impedance_mass) << " kg, B_m = " << sci(t.impedance_damping)
      << " N s/m, K_m = " << sci(t.impedance_stiffness) << " N/m\n";
-  os << "  plant      the arm's apparent mass along it over the nominal DB-IC run's " << t.q.size() << " samples: "
+  os << "  plant      the arm's apparent mass along it over the nominal DB-IC run's " << t.configurations << " samples: "
      << sci(t.mass_min) << " to " << sci(t.mass_max) << " kg (M_p = " << sci(t.mass_nominal)
      << ", their geometric mean); B_p = K_p = 0\n";
   os << "             the laws use the model's H(q), so this range is not an error for them; the model's own error is:\n";

@@ -29,10 +29,15 @@ struct TuningScenario {
   double period = 0.0;
   int delay = 0;
   IntegrationScheme pb_scheme = IntegrationScheme::kExact, im_scheme = IntegrationScheme::kExact;
-  std::vector<JointVector> q;   ///< along the nominal run, where the arm can move along u
+  long configurations = 0;      ///< the run's samples where the arm can move along u
+  std::vector<JointVector> q;   ///< those configurations, every stride-th: at most kMaxConfigurations
   double mass_min = 0.0, mass_max = 0.0, mass_nominal = 0.0;  ///< 1 / (u^T J_v H^-1 J_v^T u) [kg]
   RunMetrics nominal;           ///< the nominal DB-IC run's
 };
+
+/// The configurations a TuningScenario keeps (--along's --samples at most this): 1e5 of 12
+/// joints is 10 MB, whatever the run's duration.
+inline constexpr long kMaxConfigurations = 100000;
 
 /// Loads `path` with `overrides` and runs it once (DB-IC); false with errors naming the field.
 bool load_tuning_scenario(const std::string& path, const std::vector<yaml::Override>& overrides, TuningScenario& t,
