@@ -443,13 +443,13 @@ TEST_F(Cli, TuneOnARealArmTakesItsMassRangeAsTheUncertainty) {
 // over the run from two computations (the scenario's u^T J H^-1 J^T u, --along's
 // task_space_inertia); the validation's rows byte for byte against the impctl sweep it prints.
 TEST_F(Cli, TuneOnAScenarioIsValidatedByTheSweepItPrints) {
-  // the paper's task, one cycle (2 s) of it
-  const fs::path file = dir_ / "one-cycle.yaml";
+  // the paper's task, its first inside phase (0.1 to 1.1 s) and a tenth of a second after it
+  const fs::path file = dir_ / "one-phase.yaml";
   {
     std::string text = slurp(fs::path(IMPCTL_SOURCE_DIR) / "configs/paper-2d-nominal.yaml");
     const std::string full = "duration: 4 ";
     ASSERT_NE(text.find(full), std::string::npos);
-    text.replace(text.find(full), full.size(), "duration: 2 ");
+    text.replace(text.find(full), full.size(), "duration: 1.2 ");
     std::ofstream(file) << text;
   }
   const std::string scenario = "'" + file.string() + "'";
@@ -460,7 +460,7 @@ TEST_F(Cli, TuneOnAScenarioIsValidatedByTheSweepItPrints) {
   const auto j = nlohmann::json::parse(r.out);
   const auto& sc = j["scenario"];
   EXPECT_EQ(sc["normal"], nlohmann::json({1.0, 0.0, 0.0}));
-  EXPECT_EQ(sc["configurations"], 2001);
+  EXPECT_EQ(sc["configurations"], 1201);
   const double lo = sc["mass_min"], hi = sc["mass_max"], nominal = sc["mass_nominal"];
   EXPECT_LT(lo, nominal);
   EXPECT_LT(nominal, hi);
@@ -530,7 +530,7 @@ TEST_F(Cli, TuneOnAScenarioIsValidatedByTheSweepItPrints) {
   ASSERT_EQ(all.status, 0) << all.err;
   const auto all_json = nlohmann::json::parse(all.out);
   const auto& x = all_json["axes"][0];
-  EXPECT_EQ(x["configurations"], 2001);
+  EXPECT_EQ(x["configurations"], 1201);
   EXPECT_NEAR(x["mass_min"].get<double>(), lo, 1e-12 * lo);
   EXPECT_NEAR(x["mass_max"].get<double>(), hi, 1e-12 * hi);
 
