@@ -350,7 +350,7 @@ std::string robot_json(const std::string& model, const std::string& tip, const s
 // points [first, last) computed on `jobs` threads
 std::unique_ptr<yaml::ScenarioSweep> scenario_sweep(const std::string& scenario, const std::vector<std::string>& sets,
                                                     const std::vector<std::string>& grid, const std::string& controller,
-                                                    const std::string& plant) {
+                                                    const std::string& plant, const std::string& points) {
   ParamErrors errors;
   yaml::ScenarioSweepSpec spec;
   spec.scenario_path = scenario;
@@ -358,6 +358,7 @@ std::unique_ptr<yaml::ScenarioSweep> scenario_sweep(const std::string& scenario,
   for (const auto& g : grid) {
     if (auto a = yaml::parse_sweep(g, errors, "grid")) spec.grid.push_back(*a);
   }
+  if (!points.empty()) spec.points = yaml::load_sweep_points(points, errors);
   if (controller == "all") {
     spec.methods.assign(kAllMethods.begin(), kAllMethods.end());
   } else if (auto m = method_from_key(controller)) {
@@ -378,8 +379,9 @@ std::unique_ptr<yaml::ScenarioSweep> scenario_sweep(const std::string& scenario,
 }
 
 py::dict sweep_info(const std::string& scenario, const std::vector<std::string>& sets,
-                    const std::vector<std::string>& grid, const std::string& controller, const std::string& plant) {
-  const auto sweep = scenario_sweep(scenario, sets, grid, controller, plant);
+                    const std::vector<std::string>& grid, const std::string& controller, const std::string& plant,
+                    const std::string& points) {
+  const auto sweep = scenario_sweep(scenario, sets, grid, controller, plant, points);
   py::dict d;
   d["points"] = sweep->points();
   d["runs"] = sweep->runs();
@@ -390,8 +392,9 @@ py::dict sweep_info(const std::string& scenario, const std::vector<std::string>&
 
 std::vector<std::string> sweep_rows(const std::string& scenario, const std::vector<std::string>& sets,
                                     const std::vector<std::string>& grid, const std::string& controller,
-                                    const std::string& plant, long first, long last, int jobs) {
-  const auto sweep = scenario_sweep(scenario, sets, grid, controller, plant);
+                                    const std::string& plant, long first, long last, int jobs,
+                                    const std::string& points) {
+  const auto sweep = scenario_sweep(scenario, sets, grid, controller, plant, points);
   if (first < 0 || last > sweep->points() || first > last) {
     fail({{"points", "[" + std::to_string(first) + ", " + std::to_string(last) + ")",
            "must lie within [0, " + std::to_string(sweep->points()) + ")"}});
@@ -421,9 +424,9 @@ PYBIND11_MODULE(_impctl, m) {
   m.def("sweep", &sweep, py::arg("config"), py::arg("sets"), py::arg("name"), py::arg("start"), py::arg("stop"),
         py::arg("count"));
   m.def("sweep_info", &sweep_info, py::arg("scenario"), py::arg("sets"), py::arg("grid"), py::arg("controller"),
-        py::arg("plant"));
+        py::arg("plant"), py::arg("points") = std::string());
   m.def("sweep_rows", &sweep_rows, py::arg("scenario"), py::arg("sets"), py::arg("grid"), py::arg("controller"),
-        py::arg("plant"), py::arg("first"), py::arg("last"), py::arg("jobs"));
+        py::arg("plant"), py::arg("first"), py::arg("last"), py::arg("jobs"), py::arg("points") = std::string());
   m.def("closed_loop", &closed_loop, py::arg("config"), py::arg("sets"), py::arg("method"));
   m.def("simulate", &simulate, py::arg("scenario"), py::arg("is_text"), py::arg("sets"), py::arg("controller"));
   m.def("scenario_yaml", &scenario_yaml, py::arg("scenario"), py::arg("is_text"), py::arg("sets"));

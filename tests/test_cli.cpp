@@ -888,6 +888,98 @@ TEST_F(Cli, SweepIsTheSameOnAnyThreadsAndResumes) {
   EXPECT_NE(e.err.find("wall.stiffnes"), std::string::npos) << e.err;
 }
 
+// impctl sweep --points: each point is the scenario with its keys set, as --set would (its rows'
+// metrics equal a sweep with those --set); the columns are the label and every key of the file,
+// empty where a point keeps the scenario's value; a resume needs the same file (its digest is in
+// the signature); a bad point is named by its number, label and key.
+TEST_F(Cli, SweepOverAPointsFileIsEachPointSetAsBySetAndResumes) {
+  const std::string points = (dir_ / "points.yaml").string(), csv = (dir_ / "points.csv").string();
+  const auto write = [](const std::string& path, const std::string& text) {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out << text;
+  };
+  write(points,
+        "- label: as shipped\n"
+        "- label: elbow down, heavier belief\n  start.elbow: down\n  controller_model.end_mass: 6\n"
+        "- robot.gravity: [0, -9.81]\n  controller_model.gravity: [0, -9.81]\n");
+  const std::string base = "sweep configs/paper-2d-double-load.yaml --set simulation.duration=0.3 --jobs 2 ";
+  const CliRun a = run(base + "--points '" + points + "' --csv '" + csv + "'");
+  ASSERT_EQ(a.status, 0) << a.err;
+  EXPECT_NE(a.out.find("3 points x 3 methods = 9 runs"), std::string::npos) << a.out;
+  const std::string full = sweep_file(csv);
+  std::istringstream lines(full);
+  std::string signature, header;
+  std::getline(lines, signature);
+  std::getline(lines, header);
+  EXPECT_NE(signature.find("--points " + points + " (3 points, FNV-1a "), std::string::npos) << signature;
+  EXPECT_EQ(header.rfind("point,method,label,start.elbow,controller_model.end_mass,robot.gravity,"
+                         "controller_model.gravity,status,", 0), 0u) << header;
+  std::vector<std::string> rows;
+  for (std::string row; std::getline(lines, row);) rows.push_back(row);
+  ASSERT_EQ(rows.size(), 9u);
+  EXPECT_EQ(rows[0].rfind("0,db,as shipped,,,,,ok,", 0), 0u) << rows[0];
+  EXPECT_EQ(rows[4].rfind("1,pb,\"elbow down, heavier belief\",down,6,,,ok,", 0), 0u) << rows[4];
+  EXPECT_EQ(rows[8].rfind("2,im,,,,\"[0, -9.81]\",\"[0, -9.81]\",ok,", 0), 0u) << rows[8];
+  // the metrics (from the status on) of each point against a one-point sweep with --set
+  const auto metrics_of = [](const std::string& row) { return row.substr(row.find(",ok,")); };
+  const std::vector<std::string> sets = {"", "--set start.elbow=down --set controller_model.end_mass=6 ",
+                                         "--set 'robot.gravity=[0,-9.81]' --set 'controller_model.gravity=[0,-9.81]' "};
+  for (std::size_t p = 0; p < sets.size(); ++p) {
+    const std::string one = (dir_ / ("one" + std::to_string(p) + ".csv")).string();
+    ASSERT_EQ(run(base + sets[p] + "--grid simulation.duration=0.3:0.3:1 --csv '" + one + "'").status, 0);
+    std::istringstream in(sweep_file(one));
+    std::string line;
+    std::getline(in, line);
+    std::getline(in, line);
+    for (std::size_t m = 0; m < 3; ++m) {
+      ASSERT_TRUE(std::getline(in, line));
+      EXPECT_EQ(metrics_of(line), metrics_of(rows[3 * p + m])) << "point " << p << " method " << m;
+    }
+  }
+  // the three points differ (the elbow and the gravity change the runs)
+  EXPECT_NE(metrics_of(rows[0]), metrics_of(rows[3]));
+  EXPECT_NE(metrics_of(rows[0]), metrics_of(rows[6]));
+  // resumed after a kill mid-row: the same bytes; the points file changed: refused
+  std::size_t cut = 0;
+  for (int n = 0; n < 2 + 4; ++n) cut = full.find('\n', cut) + 1;
+  write(csv, full.substr(0, cut + 10));
+  const CliRun b = run(base + "--points '" + points + "' --csv '" + csv + "'");
+  ASSERT_EQ(b.status, 0) << b.err;
+  EXPECT_NE(b.out.find("(1 points resumed from the file)"), std::string::npos) << b.out;
+  EXPECT_EQ(sweep_file(csv), full);
+  // one value changed: the same points, keys and header, another file
+  write(points,
+        "- label: as shipped\n"
+        "- label: elbow down, heavier belief\n  start.elbow: down\n  controller_model.end_mass: 7\n"
+        "- robot.gravity: [0, -9.81]\n  controller_model.gravity: [0, -9.81]\n");
+  const CliRun c = run(base + "--points '" + points + "' --csv '" + csv + "'");
+  EXPECT_EQ(c.status, 2);
+  EXPECT_NE(c.err.find("holds another sweep"), std::string::npos) << c.err;
+  EXPECT_EQ(sweep_file(csv), full);
+  // bad points, each named
+  const auto refused = [&](const std::string& text, const std::string& args, const std::string& expected) {
+    write(points, text);
+    const CliRun r = run(base + args + "--points '" + points + "' --csv '" + (dir_ / "bad.csv").string() + "'");
+    EXPECT_EQ(r.status, 2) << text;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << text << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(dir_ / "bad.csv")) << text;
+  };
+  refused("- label: fine\n- label: typo\n  start.elbw: down\n", "",
+          "--points = '" + points + "' point 2 (typo): ");
+  refused("- label: fine\n- label: typo\n  start.elbw: down\n", "", "start.elbw");
+  refused("- start.elbow: sideways\n", "", "point 1: ");
+  refused("start.elbow: down\n", "", "must be a non-empty YAML sequence of points");
+  refused("[]\n", "", "must be a non-empty YAML sequence of points");
+  refused("- start.elbow: down\n  start.elbow: up\n", "", "point 1 key start.elbow: is given twice");
+  refused("- task.x_outside:\n", "", "point 1 key task.x_outside: has no value");
+  refused("- label: fine\n", "--grid wall.stiffness=1e5:2e5:2 ", "cannot be given with --grid");
+  const CliRun missing = run(base + "--points '" + (dir_ / "none.yaml").string() + "' --csv '" +
+                             (dir_ / "bad.csv").string() + "'");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.err.find("--points = '" + (dir_ / "none.yaml").string() + "': must be a readable YAML file"),
+            std::string::npos) << missing.err;
+}
+
 // Ctrl-C: a sweep stops keeping its whole points (exit 130, the message says where it resumes)
 // and the same command completes it to the bytes of an uninterrupted sweep; a simulate stopped
 // midway writes nothing and leaves no temporary file.

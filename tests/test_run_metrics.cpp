@@ -45,6 +45,44 @@ TEST(RunMetrics, ALossInsideAPhaseCountsWithItsTimeOut) {
   EXPECT_DOUBLE_EQ(m.time_out_of_contact, kMetricsDt);
 }
 
+// max_phase_contact_losses tells one bounce per phase (a hard impact) from a phase that makes and
+// breaks contact repeatedly (Fig. 9's contact instability): the total alone cannot
+TEST(RunMetrics, TheMostLossesInOnePhaseAndTheFirstLossTimeTellABounceFromMakeAndBreak) {
+  //                 0         1         2
+  //                 0123456789012345678901234
+  const auto bounce = metrics(run("..iiiiiiii....iiiiiiii...", "...c.ccccc.....c.ccccc..."));
+  EXPECT_EQ(bounce.contact_losses, 2);            // samples 4 and 16
+  EXPECT_EQ(bounce.max_phase_contact_losses, 1);  // one in each phase
+  EXPECT_DOUBLE_EQ(bounce.first_contact_loss_at, 4 * kMetricsDt);
+  const auto chatter = metrics(run("..iiiiiiii....iiiiiiii...", "...cccccccc....c.c.c.c..."));
+  EXPECT_EQ(chatter.contact_losses, 3);            // none in the first phase, 16, 18, 20 in the second
+  EXPECT_EQ(chatter.max_phase_contact_losses, 3);
+  EXPECT_DOUBLE_EQ(chatter.first_contact_loss_at, 16 * kMetricsDt);
+  const auto none = metrics(run("..iiiiiiii...", "...ccccccc..."));
+  EXPECT_EQ(none.max_phase_contact_losses, 0);
+  EXPECT_DOUBLE_EQ(none.first_contact_loss_at, 0.0);
+}
+
+// min_force_after_impact: how near a phase came to losing contact after its impact: the force's
+// least value once it has begun to fall (its rise on the first samples in contact excluded)
+TEST(RunMetrics, TheLeastForceAfterTheImpactsPeakIsTheMarginToALoss) {
+  //                 0123456789012
+  auto v = run("..iiiiiiii...", "...ccccccc...");
+  const double force[] = {0, 0, 0, 10, 50, 80, 40, 30, 60, 55, 0, 0, 0};  // peak at 5, falls to 30 at 7
+  for (std::size_t k = 0; k < v.size(); ++k) v[k].force(0) = force[k];
+  EXPECT_DOUBLE_EQ(metrics(v).min_force_after_impact, 30.0);  // not the 10 of the first touch
+  // the same phase, then a second whose rebound comes nearer: the least over the phases
+  auto w = run("..iiiiiiii....iiiiii...", "...ccccccc.....ccccc...");
+  const double force2[] = {0, 0, 0, 10, 50, 80, 40, 30, 60, 55, 0, 0, 0, 0, 0, 20, 90, 12, 70, 70, 0, 0, 0};
+  for (std::size_t k = 0; k < w.size(); ++k) w[k].force(0) = force2[k];
+  EXPECT_DOUBLE_EQ(metrics(w).min_force_after_impact, 12.0);
+  // a loss: 0
+  auto lost = run("..iiiiiiii...", "...ccc.ccc...");
+  const double force3[] = {0, 0, 0, 10, 50, 20, 0, 30, 60, 55, 0, 0, 0};
+  for (std::size_t k = 0; k < lost.size(); ++k) lost[k].force(0) = force3[k];
+  EXPECT_DOUBLE_EQ(metrics(lost).min_force_after_impact, 0.0);
+}
+
 TEST(RunMetrics, ALossExactlyAtThePhaseBoundaryIsNoLoss) {
   // contact ends in the very sample where x_0 leaves the wall (sample 10): x_0 pulls it out
   const auto m = metrics(run("..iiiiiiii...", "...ccccccc..."));

@@ -33,8 +33,16 @@ echo
 echo "impctl: the experiments of docs/reproduction.md"
 tools/reproduction-experiments.sh "$impctl" | tee "$out/reproduction-experiments.txt"
 echo
-echo "impctl: the report (python3 -m impctl.report)"
-PYTHONPATH="$(dirname "$impctl")/../../python" /usr/bin/python3 -m impctl.report --out "$out/report"
+echo "impctl: the claims matrix: every claim of Sec. 5 under every open choice (python3 -m impctl.claims)"
+# it rewrites the committed docs/claims-matrix.json and the generated parts of docs/reproduction.md
+# and README.md (python/tests/test_claims.py checks them against a regenerated part)
+PYTHONPATH="$(dirname "$impctl")/../../python" /usr/bin/python3 -m impctl.claims --out "$out/claims" --docs . \
+  | tee "$out/claims.txt"
 echo
-echo "impctl: everything is in $out/ (paper-1d-*, analysis-1d.*, fig2-eps_B-sweep.csv, paper-2d-*.{txt,json,csv}, panda-wall*.{txt,csv}, reproduction-experiments.txt)"
+echo "impctl: the report (python3 -m impctl.report)"
+PYTHONPATH="$(dirname "$impctl")/../../python" /usr/bin/python3 -m impctl.report --out "$out/report" \
+  --claims "$out/claims/matrix.json"
+echo
+echo "impctl: everything is in $out/ (paper-1d-*, analysis-1d.*, fig2-eps_B-sweep.csv, paper-2d-*.{txt,json,csv}, panda-wall*.{txt,csv}, reproduction-experiments.txt, claims/)"
 echo "impctl: open the report: $out/report/index.html"
+echo "impctl: make reproduce took ${SECONDS} s after the build"

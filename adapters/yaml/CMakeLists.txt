@@ -8,6 +8,7 @@ add_library(impctl_yaml
   src/robot_scenario_config.cpp
   src/parameters_doc.cpp
   src/scenario_sweep.cpp
+  src/sweep_points.cpp
 )
 find_package(Threads REQUIRED)
 add_library(impctl::yaml ALIAS impctl_yaml)

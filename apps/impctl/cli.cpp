@@ -69,12 +69,15 @@ int run_cli(int argc, char** argv) {  CLI::App app{"impctl: impedance control of
                   "docs/plants.md)");
 
   SweepOptions sweep;
-  CLI::App* sw = app.add_subcommand("sweep", "A contact scenario over a grid of its keys, every method, on a thread "
+  CLI::App* sw = app.add_subcommand("sweep", "A contact scenario over a grid of its keys (or a list of variants), every method, on a thread "
                                              "pool, into a CSV that the same command resumes (docs/sweeps.md)");
   sw->add_option("scenario", sweep.scenario_path, "Scenario YAML (configs/paper-2d-*.yaml, configs/panda-wall*.yaml)");
   sw->add_option("--grid", sweep.grid,
                  "An axis of the grid, KEY=START:STOP:COUNT (repeatable; any numeric scenario key), e.g. "
                  "--grid controller_model.end_mass=2:6:50 --grid wall.stiffness=5e4:2e5:50");
+  sw->add_option("--points", sweep.points_path,
+                 "Instead of --grid, a YAML list of points, each a mapping of scenario keys to values with an "
+                 "optional label (docs/sweeps.md)");
   sw->add_option("--set", sweep.sets, "Override one scenario value for every point, KEY=VALUE (repeatable)");
   sw->add_option("--controller", sweep.controller, "db, pb, im or all (default: all)");
   sw->add_option("--csv", sweep.csv_path, "The rows' file (required); a rerun of the same command resumes it");

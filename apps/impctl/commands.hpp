@@ -74,6 +74,7 @@ namespace impctl::app {
 struct SweepOptions {
   std::string scenario_path;
   std::vector<std::string> grid;   ///< KEY=START:STOP:COUNT, each an axis
+  std::string points_path;         ///< --points: a YAML list of variants instead of a grid
   std::vector<std::string> sets;
   std::string controller = "all";
   std::string csv_path;

@@ -89,6 +89,7 @@ int run_sweep_command(const SweepOptions& o) {
   for (const auto& text : o.grid) {
     if (auto parsed = yaml::parse_sweep(text, errors, "--grid")) spec.grid.push_back(*parsed);
   }
+  if (!o.points_path.empty()) spec.points = yaml::load_sweep_points(o.points_path, errors);
   if (o.controller == "all") {
     spec.methods.assign(kAllMethods.begin(), kAllMethods.end());
   } else if (auto m = method_from_key(o.controller)) {

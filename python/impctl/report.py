@@ -41,9 +41,10 @@ def _source_dir() -> str:
 
 
 class Report:
-    def __init__(self, out_dir: str, quick: bool):
+    def __init__(self, out_dir: str, quick: bool, claims: str | None = None):
         self.out = out_dir
         self.quick = quick
+        self.claims_path = claims
         self.src = _source_dir()
         self.sections: list[str] = []
         self.figures: list[str] = []
@@ -237,6 +238,8 @@ class Report:
         self.table(["figure", "the paper says", "method", "scenario as printed", "holds", "scenario that shows it",
                     "contact losses", "rms error [mm]", "peak force [N]", "verdict"], rows)
 
+        self.claims_matrix()
+
         self.heading("Metrics of every scenario", 3)
         rows = []
         for s in scenarios:
@@ -266,6 +269,54 @@ class Report:
         ]
         for name, title, scenario, methods in figs:
             self.contact_figure(name, title, scenario, runs[scenario], methods)
+
+    def claims_matrix(self) -> None:
+        """The claims matrix (python/impctl/claims.py): make reproduce computes it into out/claims and
+        passes it here; otherwise the committed docs/claims-matrix.json, which the tests regenerate."""
+        from . import claims as cm
+        path = self.claims_path or os.path.join(self.src, "docs", "claims-matrix.json")
+        with open(path, encoding="utf-8") as f:
+            matrix = json.load(f)
+        self.data["claims_matrix"] = {"source": os.path.relpath(path, self.src) if path.startswith(self.src) else path,
+                                      "verdicts": {c["id"]: c["verdict"] for c in matrix["claims"]}}
+        columns = matrix["columns"]
+        n = matrix["sample"]["count"]
+        self.heading("Every claim under every choice: the claims matrix", 3)
+        self.para(f"Each claim is a predicate on the runs' metrics, judged on the three paper scenarios as shipped, "
+                  f"under each open choice changed alone ({len(columns) - 1} single changes), and on {n} random "
+                  f"combinations of them all (seed {matrix['sample']['seed']}), from impctl sweep --points runs "
+                  f"({html.escape(self.data['claims_matrix']['source'])}; docs/reproduction.md explains the choices "
+                  f"and the predicates).")
+        rows = []
+        for c in matrix["claims"]:
+            held = sum(1 for v in c["cells"].values() if v["holds"])
+            rows.append([f"{c['source']}: {c['text']}", c["test"], cm.CATEGORY[c["verdict"]["category"]],
+                         f"{held} of {len(columns)}", f"{c['sample']['holds']} of {n}", c["verdict"]["text"]])
+        self.table(["claim", "test", "verdict", "as shipped and single changes", "random combinations", "in full"],
+                   rows)
+        header = ["claim"] + [col["id"] for col in columns]
+        rows = [[c["id"]] + [cm._cell_text(c["cells"][col["id"]]) for col in columns] for c in matrix["claims"]]
+        self.table(header, rows, cls="matrix")
+        self.para("Columns: " + "; ".join(f"{html.escape(col['id'])} = {html.escape(col['label'])}" for col in columns)
+                  + ". Each cell is ✓ (holds) or ✗ (fails) with the number that decided it (docs/reproduction.md "
+                    "names it for each claim).")
+        fig, ax = plt.subplots(figsize=(9, 3.2))
+        ids = [c["id"] for c in matrix["claims"]]
+        ax.bar(ids, [100 * c["sample"]["fraction"] for c in matrix["claims"]], color="#777777")
+        ax.set_ylabel(f"% of {n} random combinations")
+        ax.set_ylim(0, 105)
+        ax.set_title("How often each claim holds over the open choices")
+        self.figure(fig, "claims-matrix-fractions", f"The share of the {n} random combinations of the open choices "
+                    "in which each claim holds.")
+        self.heading("Why the failing cells fail", 4)
+        items = []
+        for c in matrix["claims"]:
+            for col in columns:
+                cell = c["cells"][col["id"]]
+                if not cell["holds"]:
+                    items.append(f"<li><b>{html.escape(c['id'])}</b>, {html.escape(col['label'])}: "
+                                 f"{html.escape(cell['why'])}</li>")
+        self.sections.append("<ul>" + "".join(items) + "</ul>")
 
     def contact_figure(self, name, title, scenario, runs, methods) -> None:
         wall_x = self.wall_x(scenario)
@@ -752,9 +803,11 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python3 -m impctl.report", description=__doc__.splitlines()[0])
     parser.add_argument("--out", default="out/report", help="output folder (default out/report)")
     parser.add_argument("--quick", action="store_true", help="a shortened configuration (fewer points, shorter runs)")
+    parser.add_argument("--claims", default=None, help="the claims matrix to show (python3 -m impctl.claims's "
+                                                       "matrix.json; default: the committed docs/claims-matrix.json)")
     args = parser.parse_args(argv)
     try:
-        index = Report(args.out, args.quick).write()
+        index = Report(args.out, args.quick, args.claims).write()
     except OSError as e:  # a full disk, a folder that cannot be written: named, exit 3 as the CLI's
         print(f"impctl report: error: {e.filename or args.out}: could not be written: {e.strerror}", file=sys.stderr)
         return 3

@@ -50,15 +50,16 @@ class SweepTable:
 
 
 def _sweep_chunk(scenario: str, sets: List[str], grid: List[str], controller: str, plant: str,
-                 first: int, last: int) -> List[str]:
+                 first: int, last: int, points: str = "") -> List[str]:
     """One task of a distributed sweep: points [first, last) by the C++ engine on one thread."""
     from impctl import _impctl as engine  # imported on the worker
-    return [r.rstrip("\n") for r in engine.sweep_rows(scenario, sets, grid, controller, plant, first, last, 1)]
+    return [r.rstrip("\n") for r in engine.sweep_rows(scenario, sets, grid, controller, plant, first, last, 1,
+                                                        points)]
 
 
-def sweep_scenarios(scenario: str, grid: Grid, controller: str = "all", set: Optional[Mapping[str, object]] = None,
-                    plant: str = "builtin", client=None, points_per_task: Optional[int] = None,
-                    jobs: int = 0) -> SweepTable:
+def sweep_scenarios(scenario: str, grid: Optional[Grid] = None, controller: str = "all",
+                    set: Optional[Mapping[str, object]] = None, plant: str = "builtin", client=None,
+                    points_per_task: Optional[int] = None, jobs: int = 0, points: Optional[str] = None) -> SweepTable:
     """A contact scenario over a grid of its keys, every method: ``impctl sweep`` from Python.
 
     Args:
@@ -67,6 +68,9 @@ def sweep_scenarios(scenario: str, grid: Grid, controller: str = "all", set: Opt
             worker's, so run them where the same paths hold, e.g. a shared file system).
         grid: ``{"controller_model.end_mass": (2, 8, 50), "wall.stiffness": (2e4, 2e5, 50)}`` or
             ``["controller_model.end_mass=2:8:50", ...]``; any numeric scenario key.
+        points: instead of a grid, a points file (``impctl sweep --points``: a YAML list of
+            variants, each a mapping of scenario keys to values with an optional label); the
+            workers of a cluster read it at the same path.
         controller: ``"db"``, ``"pb"``, ``"im"`` or ``"all"``.
         set: fixed overrides for every point.
         plant: ``"builtin"`` or ``"mujoco"``.
@@ -80,22 +84,23 @@ def sweep_scenarios(scenario: str, grid: Grid, controller: str = "all", set: Opt
     """
     from . import _call, _sets
     sets = _sets(set)
-    texts = _grid_texts(grid)
-    info = _call(_impctl.sweep_info, str(scenario), sets, texts, controller, plant)
-    points = int(info["points"])
+    texts = _grid_texts(grid) if grid is not None else []
+    points = str(points) if points is not None else ""
+    info = _call(_impctl.sweep_info, str(scenario), sets, texts, controller, plant, points)
+    count = int(info["points"])
     if client is None:
         if not jobs:
             import os
             jobs = os.cpu_count() or 1
         rows = [r.rstrip("\n") for r in _call(_impctl.sweep_rows, str(scenario), sets, texts, controller, plant, 0,
-                                                   points, int(jobs))]
+                                                   count, int(jobs), points)]
     else:
         if points_per_task is None:
             threads = sum(client.nthreads().values()) or 1
-            points_per_task = max(1, -(-points // (4 * threads)))
-        bounds = [(a, min(points, a + points_per_task)) for a in range(0, points, points_per_task)]
+            points_per_task = max(1, -(-count // (4 * threads)))
+        bounds = [(a, min(count, a + points_per_task)) for a in range(0, count, points_per_task)]
         futures = client.map(_sweep_chunk, [str(scenario)] * len(bounds), [sets] * len(bounds),
                              [texts] * len(bounds), [controller] * len(bounds), [plant] * len(bounds),
-                             [a for a, _ in bounds], [b for _, b in bounds], pure=False)
+                             [a for a, _ in bounds], [b for _, b in bounds], [points] * len(bounds), pure=False)
         rows = [r for chunk in client.gather(futures) for r in chunk]
     return SweepTable(signature=info["signature"].rstrip("\n"), header=info["header"].rstrip("\n"), rows=rows)

@@ -70,6 +70,17 @@ def test_tables_equal_the_cli_json(report):
 
 def test_claims_and_provenance(report):
     out, data, page = report
+    # the claims matrix: the committed one (make reproduce passes its own), every verdict shown
+    with open(os.path.join(SOURCE, "docs", "claims-matrix.json"), encoding="utf-8") as f:
+        matrix = json.load(f)
+    assert data["claims_matrix"]["verdicts"] == {c["id"]: c["verdict"] for c in matrix["claims"]}
+    assert "Every claim under every choice: the claims matrix" in page
+    for c in matrix["claims"]:
+        assert html.escape(c["verdict"]["text"]) in page, c["id"]
+        for column, cell in c["cells"].items():
+            if not cell["holds"]:
+                assert html.escape(cell["why"]) in page, (c["id"], column)
+    assert "claims-matrix-fractions.svg" in data["figures"] or "claims-matrix-fractions.png" in data["figures"]
     claims = {c["figure"]: c for c in data["claims"]}
     assert set(claims) == {"Fig. 5", "Fig. 6", "Fig. 7", "Fig. 8", "Fig. 9"}
     assert claims["Fig. 5"]["holds_as_printed"] and claims["Fig. 8"]["holds_as_printed"]

@@ -30,12 +30,27 @@ void RunMetricsAccumulator::add(const SimulationSample& s) {
   m.model_peak_force = std::max(m.model_peak_force, s.force_model.norm());
   if (!s.x0_inside) {
     robot_touched_ = model_touched_ = false;
+    phase_losses_ = 0;
+    impact_peaked_ = false;
+    prev_force_ = 0.0;
   } else {
-    if (prev_robot_ && !s.in_contact && robot_touched_) ++m.contact_losses;
+    if (prev_robot_ && !s.in_contact && robot_touched_) {
+      if (m.contact_losses++ == 0) m.first_contact_loss_at = s.t;
+      m.max_phase_contact_losses = std::max(m.max_phase_contact_losses, ++phase_losses_);
+    }
     if (prev_model_ && !s.model_in_contact && model_touched_) ++m.model_contact_losses;
     robot_touched_ |= s.in_contact;
     model_touched_ |= s.model_in_contact;
     if (robot_touched_ && !s.in_contact) m.time_out_of_contact += dt_;
+    const double f = s.force.norm();
+    if (robot_touched_) {
+      impact_peaked_ |= f < prev_force_;
+      if (impact_peaked_) {
+        m.min_force_after_impact = after_impact_seen_ ? std::min(m.min_force_after_impact, f) : f;
+        after_impact_seen_ = true;
+      }
+    }
+    prev_force_ = f;
   }
   if (s.model_in_contact) {
     m.model_contact_time += dt_;

@@ -1,6 +1,7 @@
 #include "impctl/yaml/scenario_sweep.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <condition_variable>
 #include <map>
 #include <mutex>
@@ -36,7 +37,7 @@ const char* const kMetricColumns =
     "peak_orientation_error,contact_losses,time_out_of_contact,peak_force,steady_force,model_peak_force,"
     "model_steady_force,model_contact_losses,fault,fault_at,held_cycles,torque_limited_cycles,rate_limited_cycles,"
     "peak_torque,peak_torque_rate,near_singular_cycles,min_jacobian_sigma,mean_ik_iterations,max_ik_iterations,"
-    "ik_failed_cycles,model_contact_time,time_out_of_model_contact";
+    "ik_failed_cycles,model_contact_time,time_out_of_model_contact,max_phase_contact_losses,first_contact_loss_at,min_force_after_impact";
 
 std::string metric_fields(const RunMetrics& m) {
   std::string r = field(m.status) + "," + (m.diverged ? "1" : "0") + "," + exact(m.diverged_at);
@@ -50,7 +51,9 @@ std::string metric_fields(const RunMetrics& m) {
        std::to_string(m.rate_limited_cycles) + "," + exact(m.peak_torque) + "," + exact(m.peak_torque_rate) + "," +
        std::to_string(m.near_singular_cycles) + "," + exact(m.min_jacobian_sigma) + "," +
        exact(m.mean_ik_iterations) + "," + std::to_string(m.max_ik_iterations) + "," +
-       std::to_string(m.ik_failed_cycles) + "," + exact(m.model_contact_time) + "," + exact(m.time_out_of_model_contact);
+       std::to_string(m.ik_failed_cycles) + "," + exact(m.model_contact_time) + "," + exact(m.time_out_of_model_contact) + "," +
+       std::to_string(m.max_phase_contact_losses) + "," + exact(m.first_contact_loss_at) + "," +
+       exact(m.min_force_after_impact);
   return r;
 }
 
@@ -79,7 +82,7 @@ LoadedPoint load_point(const std::string& text, const std::string& origin, bool 
 }  // namespace
 
 std::vector<double> ScenarioSweep::values(long index) const {
-  std::vector<double> v(spec_.grid.size());
+  std::vector<double> v(spec_.points ? 0 : spec_.grid.size());
   for (std::size_t a = spec_.grid.size(); a-- > 0;) {
     const long count = spec_.grid[a].count;
     v[a] = axis_value(spec_.grid[a], index % count);
@@ -88,8 +91,25 @@ std::vector<double> ScenarioSweep::values(long index) const {
   return v;
 }
 
+std::string ScenarioSweep::point_fields(long index) const {
+  std::string text;
+  if (spec_.points) {
+    const SweepPoint& p = spec_.points->points[static_cast<std::size_t>(index)];
+    text += "," + field(p.label);
+    for (const std::string& key : spec_.points->keys) text += "," + field(point_value(p, key));
+    return text;
+  }
+  for (double v : values(index)) text += "," + exact(v);
+  return text;
+}
+
 std::vector<Override> ScenarioSweep::overrides(long index) const {
   std::vector<Override> o = spec_.sets;
+  if (spec_.points) {
+    const SweepPoint& p = spec_.points->points[static_cast<std::size_t>(index)];
+    o.insert(o.end(), p.values.begin(), p.values.end());
+    return o;
+  }
   const std::vector<double> v = values(index);
   for (std::size_t a = 0; a < v.size(); ++a) o.push_back({spec_.grid[a].key, exact(v[a])});
   return o;
@@ -99,7 +119,12 @@ std::unique_ptr<ScenarioSweep> ScenarioSweep::make(const ScenarioSweepSpec& spec
   const std::size_t before = errors.size();
   std::unique_ptr<ScenarioSweep> s(new ScenarioSweep());
   s->spec_ = spec;
-  if (spec.grid.empty()) errors.push_back({"--grid", "(none)", "required: one or more KEY=START:STOP:COUNT"});
+  if (spec.points && !spec.grid.empty()) {
+    errors.push_back({"--points", "'" + spec.points->path + "'", "cannot be given with --grid (a sweep is a grid or a list)"});
+  }
+  if (!spec.points && spec.grid.empty()) {
+    errors.push_back({"--grid", "(none)", "required: one or more KEY=START:STOP:COUNT (or --points FILE)"});
+  }
   if (spec.methods.empty()) errors.push_back({"--controller", "(none)", "must name one or more methods"});
   const std::optional<std::string> text = read_scenario_text(spec.scenario_path, errors);
   if (!text || errors.size() > before) return nullptr;
@@ -107,14 +132,30 @@ std::unique_ptr<ScenarioSweep> ScenarioSweep::make(const ScenarioSweepSpec& spec
   s->robot_ = is_robot_scenario(*text);
   double points = 1.0;
   for (const SweepSpec& a : spec.grid) points *= a.count;
+  if (spec.points) points = static_cast<double>(spec.points->points.size());
   const double runs = points * static_cast<double>(spec.methods.size());
   if (!(runs <= spec.max_runs)) {
-    errors.push_back({"--grid", format_number(points) + " points",
+    errors.push_back({spec.points ? "--points" : "--grid", format_number(points) + " points",
                       "make " + format_number(runs) + " runs, beyond the bound of " + format_number(spec.max_runs) +
                           " (fewer points per axis)"});
     return nullptr;
   }
   s->points_ = static_cast<long>(points);
+  if (spec.points) {
+    // every point loads: an error names the point, its label and the scenario's message
+    for (long i = 0; i < s->points_; ++i) {
+      const SweepPoint& sp = spec.points->points[static_cast<std::size_t>(i)];
+      const LoadedPoint p = load_point(s->text_, spec.scenario_path, s->robot_, s->overrides(i));
+      for (const ParamError& e : p.errors) {
+        errors.push_back({"--points", "'" + spec.points->path + "' point " + std::to_string(i + 1) +
+                                          (sp.label.empty() ? "" : " (" + sp.label + ")"),
+                          e.message()});
+      }
+      if (!p.errors.empty()) return nullptr;
+      if (i == 0) s->steps_per_run_ = p.planar ? p.planar->simulation.plant_steps() : p.robot->simulation.plant_steps();
+    }
+    return s;
+  }
   // each axis' values, the others at their first: an error names the axis and its value
   for (std::size_t a = 0; a < spec.grid.size(); ++a) {
     for (long i = 0; i < spec.grid[a].count; ++i) {
@@ -138,6 +179,12 @@ std::unique_ptr<ScenarioSweep> ScenarioSweep::make(const ScenarioSweepSpec& spec
 std::string ScenarioSweep::signature() const {
   std::string sig = "# impctl sweep: scenario " + spec_.scenario_path;
   for (const Override& o : spec_.sets) sig += "; --set " + o.key + "=" + o.value;
+  if (spec_.points) {
+    char digest[32];
+    std::snprintf(digest, sizeof(digest), "%016llx", static_cast<unsigned long long>(spec_.points->digest));
+    sig += "; --points " + spec_.points->path + " (" + std::to_string(spec_.points->points.size()) +
+           " points, FNV-1a " + digest + ")";
+  }
   for (const SweepSpec& a : spec_.grid) {
     sig += "; --grid " + a.key + "=" + exact(a.start) + ":" + exact(a.stop) + ":" + std::to_string(a.count);
   }
@@ -148,14 +195,17 @@ std::string ScenarioSweep::signature() const {
 
 std::string ScenarioSweep::header() const {
   std::string h = "point,method";
+  if (spec_.points) {
+    h += ",label";
+    for (const std::string& key : spec_.points->keys) h += "," + field(key);
+  }
   for (const SweepSpec& a : spec_.grid) h += "," + field(a.key);
   return h + "," + kMetricColumns + "\n";
 }
 
 std::vector<std::string> ScenarioSweep::point_rows(long index, const std::atomic<bool>* stop,
                                                    std::atomic<std::int64_t>* plant_steps_done) const {
-  std::string prefix_values;
-  for (double v : values(index)) prefix_values += "," + exact(v);
+  const std::string prefix_values = point_fields(index);
   std::vector<std::string> rows;
   const LoadedPoint p = load_point(text_, spec_.scenario_path, robot_, overrides(index));
   std::unique_ptr<Plant> plant;

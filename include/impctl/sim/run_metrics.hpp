@@ -14,6 +14,13 @@
 //   contact_losses        samples k inside a phase with in_contact[k-1] and !in_contact[k], after
 //                         the phase's first contact; a loss in the sample where x_0 leaves the
 //                         wall is no loss (x_0 itself pulls the robot out)
+//   max_phase_contact_losses  the most contact_losses in one inside phase: 2 or more is a
+//                         phase that made and broke contact repeatedly (contact instability)
+//   first_contact_loss_at the time of the first of contact_losses [s] (none: 0)
+//   min_force_after_impact  the least |F_int| inside a phase after its impact's peak (from the
+//                         first sample, after the phase's first contact, at which |F_int| falls),
+//                         the least over the phases: how near the robot came to losing contact
+//                         (0 if it did; no phase with contact: 0) [N]
 //   time_out_of_contact   dt times the samples inside a phase, after its first contact, out of
 //                         contact (contact never made in a phase: 0)
 //   model_contact_time    dt times the samples with the ideal reference in contact
@@ -42,6 +49,9 @@ struct RunMetrics {
   double rms_orientation_error = 0.0;   ///< a task with orientation: RMS of |log(R R_model^T)| [rad]
   double peak_orientation_error = 0.0;  ///< [rad]
   int contact_losses = 0;             ///< contact -> free transitions while x_0 is inside the wall
+  int max_phase_contact_losses = 0;   ///< the most of them in one inside phase
+  double first_contact_loss_at = 0.0; ///< [s], the first of them (none: 0)
+  double min_force_after_impact = 0.0; ///< [N], the least |F_int| after an impact's peak
   double time_out_of_contact = 0.0;   ///< while x_0 is inside, after the phase's first contact [s]
   double peak_force = 0.0;            ///< max |F_int| [N]
   double steady_force = 0.0;          ///< mean |F_int| over the last quarter of the inside phases [N]
@@ -96,6 +106,9 @@ class RunMetricsAccumulator {
   double sum_sq_ = 0.0, sum_sq_rotation_ = 0.0, ik_sum_ = 0.0;
   bool robot_touched_ = false, model_touched_ = false, prev_robot_ = false, prev_model_ = false;
   bool sigma_seen_ = false;
+  int phase_losses_ = 0;  // contact_losses in the current inside phase
+  bool impact_peaked_ = false, after_impact_seen_ = false;  // this phase's impact peak passed; any phase's
+  double prev_force_ = 0.0;
   JointVector prev_tau_;
   // the steady force: committed sums, and the current phase's window being summed
   double force_sum_ = 0.0, model_sum_ = 0.0;

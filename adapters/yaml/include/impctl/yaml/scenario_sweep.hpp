@@ -4,7 +4,8 @@
 // and method with the swept values and every metric (run_metrics.hpp). impctl sweep and the
 // Python package's sweep_scenarios (on a Dask cluster) are this.
 //
-// Points are numbered row-major: the last --grid axis varies fastest. A point's rows depend on
+// Points are numbered row-major: the last --grid axis varies fastest. With --points instead of a
+// grid (sweep_points.hpp), they are the file's points in its order. A point's rows depend on
 // its index alone (each run is deterministic and owns its data), so the rows are the same, byte
 // for byte, whatever the threads or machines computed them, and a sweep resumed at a point gives
 // the rows the uninterrupted one would.
@@ -25,6 +26,7 @@
 #include "impctl/sim/planar_scenario.hpp"
 #include "impctl/sim/robot_scenario.hpp"
 #include "impctl/yaml/overrides.hpp"
+#include "impctl/yaml/sweep_points.hpp"
 
 namespace impctl::yaml {
 
@@ -35,7 +37,8 @@ using PlantMaker = std::function<std::unique_ptr<Plant>(const PlanarScenario* pl
 struct ScenarioSweepSpec {
   std::string scenario_path;
   std::vector<Override> sets;    ///< fixed overrides, before the grid's
-  std::vector<SweepSpec> grid;   ///< 1 or more axes
+  std::vector<SweepSpec> grid;   ///< 1 or more axes, or none with points
+  std::optional<SweepPoints> points;  ///< --points: a list of variants instead of a grid
   std::vector<Method> methods;   ///< 1 or more
   std::string plant = "builtin"; ///< the engine's name, for the record
   PlantMaker plant_maker;        ///< null: the built-in plant
@@ -54,8 +57,11 @@ class ScenarioSweep {
   double plant_steps_per_run() const noexcept { return steps_per_run_; }
   const ScenarioSweepSpec& spec() const noexcept { return spec_; }
 
-  /// the values of each axis at point `index`
+  /// the values of each axis at point `index` (a grid sweep; empty with points)
   std::vector<double> values(long index) const;
+  /// the CSV fields that say which point `index` is, each after a comma: the grid's values, or the
+  /// point's label and its value of every key of the points file ("" where it keeps the scenario's)
+  std::string point_fields(long index) const;
   /// "# impctl sweep: ..." : the arguments that give these rows (a resumed file must show the same)
   std::string signature() const;
   std::string header() const;  ///< the CSV's column names, with "\n"
