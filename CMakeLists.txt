@@ -1,5 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
-project(impctl VERSION 0.1.0 DESCRIPTION "Impedance control of robot manipulators" LANGUAGES CXX)
+# the one version number: impctl --version, impctl.__version__, the CMake package, the .deb
+project(impctl VERSION 0.2.0 DESCRIPTION "Impedance control of robot manipulators" LANGUAGES CXX)
+include(GNUInstallDirs)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -97,3 +99,6 @@ endif()
 if(IMPCTL_BUILD_BENCH AND NOT IMPCTL_SANITIZE AND NOT IMPCTL_TSAN AND NOT IMPCTL_FUZZ)
   add_subdirectory(bench)    # Google Benchmark: make bench
 endif()
+
+include(cmake/install.cmake) # cmake --install (docs/install.md)
+include(cmake/package.cmake) # make package: the .deb (CPack)

@@ -7,6 +7,7 @@
 #   make bench       (optional) the cost of a control cycle, guarded against bare (Google Benchmark)
 #   make fuzz        (optional) builds the libFuzzer targets with Clang and runs each FUZZ_SECONDS (default 60);
 #                    FUZZ_ONLY="config im" runs only those
+#   make package     (optional) build/impctl_<version>_amd64.deb (CPack), for apt-get install ./build/impctl_*.deb
 #   make mutants     (optional) each deliberate fault of tests/mutants/mutants.ini must make a test fail;
 #                    MUTANTS="db-jt-sign guard-stale" runs only those
 JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
@@ -19,7 +20,7 @@ FUZZ    := build/fuzz
 FUZZ_SECONDS ?= 60
 FUZZ_TARGETS := impctl_fuzz_config impctl_fuzz_db impctl_fuzz_pb impctl_fuzz_im impctl_fuzz_urdf impctl_fuzz_mjcf impctl_fuzz_cli
 
-.PHONY: mutants all deps build build-app build-sanitize build-tsan test test-release test-sanitize test-tsan soak reproduce fuzz fuzz-build fuzz-merge bench clean
+.PHONY: package mutants all deps build build-app build-sanitize build-tsan test test-release test-sanitize test-tsan soak reproduce fuzz fuzz-build fuzz-merge bench clean
 
 STAGES  := build/stages.tsv
 STAGE   := tools/stage.sh $(STAGES)
@@ -32,13 +33,14 @@ all: build
 deps:
 	@tools/ensure-deps.sh
 
+# the prefix /usr: what cmake --install and make package lay out is Debian's (lib/<multiarch>)
 build: deps
-	@$(CONFIGURE) $(RELEASE) -DCMAKE_BUILD_TYPE=Release
+	@$(CONFIGURE) $(RELEASE) -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX=/usr
 	@cmake --build $(RELEASE) -j $(JOBS)
 
 # what make reproduce needs: the app and the Python package, not the tests
 build-app: deps
-	@$(CONFIGURE) $(RELEASE) -DCMAKE_BUILD_TYPE=Release
+	@$(CONFIGURE) $(RELEASE) -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX=/usr
 	@cmake --build $(RELEASE) -j $(JOBS) --target impctl _impctl
 
 # Clang's AddressSanitizer and UndefinedBehaviorSanitizer (GCC's take a third longer to compile
@@ -117,6 +119,10 @@ bench: build
 mutants:
 	@tools/ensure-deps.sh --mutants
 	@tools/mutants.py --jobs $(JOBS) $(if $(MUTANTS),--only $(shell echo $(MUTANTS) | tr ' ' ','))
+
+# the .deb: build/impctl_<version>_amd64.deb (cmake/package.cmake; docs/install.md)
+package: build
+	@cd $(RELEASE) && cpack -G DEB
 
 reproduce: build-app
 	@tools/reproduce.sh $(IMPCTL) $(OUT)

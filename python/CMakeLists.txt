@@ -20,5 +20,6 @@ foreach(source ${IMPCTL_PY_SOURCES})
   get_filename_component(name ${source} NAME)
   configure_file(${source} ${IMPCTL_PYTHON_DIR}/${name} COPYONLY)
 endforeach()
+set(IMPCTL_PY_SOURCES ${IMPCTL_PY_SOURCES} PARENT_SCOPE)  # cmake/install.cmake installs them
 set(IMPCTL_PYTHON_PATH ${CMAKE_BINARY_DIR}/python PARENT_SCOPE)
 set(IMPCTL_PYTHON_EXECUTABLE ${Python_EXECUTABLE} PARENT_SCOPE)

@@ -45,9 +45,11 @@ add_library(impctl_core
 )
 add_library(impctl::core ALIAS impctl_core)
 target_include_directories(impctl_core PUBLIC
-  ${PROJECT_SOURCE_DIR}/include
-  ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(impctl_core PUBLIC Eigen3::Eigen PRIVATE impctl_warnings)
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(impctl_core PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:impctl_warnings>)
+set_target_properties(impctl_core PROPERTIES EXPORT_NAME core)
 # Eigen evaluates a product coefficient by coefficient when every size of it is below this, and by
 # its cache-blocked GEMM/GEMV kernels otherwise. Its default, 8, sends every product with a joint
 # matrix (capacity kMaxJoints = 12, joint_space.hpp) to the kernels, which for the few joints of

@@ -97,6 +97,15 @@ else()
 endif()
 set_tests_properties(examples.python_twins PROPERTIES SKIP_RETURN_CODE 77)
 
+# the installed impctl, used from a project of its own (tools/test_install.sh): not under the
+# sanitizers, whose libraries a project outside this build could not link without their runtime
+if(NOT IMPCTL_SANITIZE AND NOT IMPCTL_TSAN AND NOT IMPCTL_FUZZ)
+  add_test(NAME install.staged
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_install.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+                   ${PROJECT_VERSION} $<$<BOOL:${IMPCTL_BUILD_PYTHON}>:${IMPCTL_PYTHON_EXECUTABLE}>)
+  set_tests_properties(install.staged PROPERTIES TIMEOUT 600)
+endif()
+
 # every mutant of make mutants still applies to the code (tools/mutants.py --check)
 add_test(NAME tools.mutants_apply COMMAND ${IMPCTL_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/mutants.py --check)
 

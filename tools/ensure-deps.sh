@@ -13,6 +13,7 @@ packages=(
   liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev  # adapters/kdl (URDF robots)
   libmujoco-dev libtinyxml2-dev  # adapters/mujoco (MJCF robots and the MuJoCo plant; Debian 12: MuJoCo 2.2.2)
   libcli11-dev nlohmann-json3-dev  # apps/impctl
+  help2man bash-completion         # the man page and the bash completion of impctl (cmake/install.cmake)
   libgtest-dev           # tests
   libbenchmark-dev       # bench
   pybind11-dev python3-dev python3-numpy   # python/

@@ -94,7 +94,8 @@ def first_failure(log):
 # What a mutant rebuilds: the test executables and the command they run. The fuzz-corpus
 # replays and the examples are left out (they would rebuild the guarded controllers three times
 # more for each mutant, and the unit tests test the same code), and so are their tests.
-TARGETS = ["impctl_tests", "impctl_cli_tests", "impctl_no_allocation_tests", "impctl_robot_model_tests", "impctl"]
+TARGETS = ["impctl_tests", "impctl_cli_tests", "impctl_no_allocation_tests", "impctl_robot_model_tests", "impctl",
+           "impctl_cli_extras"]  # the man page and the completion, which install.staged installs
 EXCLUDED_TESTS = "^(tools[.]mutants_apply|fuzz[.]replay[.].*|examples[.].*)$"
 
 

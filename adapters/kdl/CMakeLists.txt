@@ -10,7 +10,9 @@ find_library(TINYXML2_LIBRARY tinyxml2 REQUIRED)  # the inertials urdfdom drops 
 
 add_library(impctl_kdl src/kdl_robot_model.cpp)
 add_library(impctl::kdl ALIAS impctl_kdl)
-target_include_directories(impctl_kdl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(impctl_kdl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(impctl_kdl PROPERTIES EXPORT_NAME kdl)
 target_include_directories(impctl_kdl SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${KDL_PARSER_INCLUDE_DIR} ${URDFDOM_INCLUDE_DIR})
 target_link_libraries(impctl_kdl PUBLIC impctl::core PRIVATE ${orocos_kdl_LIBRARIES} ${KDL_PARSER_LIBRARY}
-                      ${URDFDOM_MODEL_LIBRARY} ${TINYXML2_LIBRARY} impctl_warnings)
+                      ${URDFDOM_MODEL_LIBRARY} ${TINYXML2_LIBRARY} $<BUILD_INTERFACE:impctl_warnings>)

@@ -9,6 +9,8 @@ find_library(TINYXML2_LIBRARY tinyxml2 REQUIRED)
 
 add_library(impctl_mujoco src/mujoco_robot_model.cpp src/mujoco_plant.cpp src/scenario_plant.cpp)
 add_library(impctl::mujoco ALIAS impctl_mujoco)
-target_include_directories(impctl_mujoco PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(impctl_mujoco PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(impctl_mujoco PROPERTIES EXPORT_NAME mujoco)
 target_include_directories(impctl_mujoco SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
-target_link_libraries(impctl_mujoco PUBLIC impctl::core PRIVATE ${MUJOCO_LIBRARY} ${TINYXML2_LIBRARY} impctl_warnings)
+target_link_libraries(impctl_mujoco PUBLIC impctl::core PRIVATE ${MUJOCO_LIBRARY} ${TINYXML2_LIBRARY} $<BUILD_INTERFACE:impctl_warnings>)

@@ -34,6 +34,7 @@ SCENARIOS = {
 METHODS = {"db": "DB-IC", "pb": "PB-IC", "im": "IM-IC"}
 SEED = 2003
 SAMPLE = 200
+MAX_SAMPLE = 2000
 # the shipped scenarios' geometry (configs/paper-2d-nominal.yaml): the wall x = 0.5 m, x_0 5 cm in
 # front of it and 5 mm behind it
 WALL_X, APPROACH, PRELOAD = 0.5, 0.05, 0.005
@@ -208,11 +209,9 @@ def run_points(src: str, points: Sequence[Point], out_dir: str, jobs: int = 0, c
 
 
 def _write(path: str, text: str) -> None:
-    """Whole or not at all: a temporary file beside it, renamed."""
-    tmp = f"{path}.part-{os.getpid()}"
-    with open(tmp, "w", encoding="utf-8") as f:
-        f.write(text)
-    os.replace(tmp, path)
+    """Whole or not at all (the report's writer: a temporary file beside it, synced, renamed)."""
+    from .report import _write_whole
+    _write_whole(path, lambda f: f.write(text))
 
 
 # --- the claims -------------------------------------------------------------------------------
@@ -705,17 +704,35 @@ def main(argv=None) -> int:
     parser.add_argument("--seed", type=int, default=SEED, help=f"their seed (default {SEED})")
     parser.add_argument("--jobs", type=int, default=0, help="threads (default: every core)")
     args = parser.parse_args(argv)
-    if not 0 <= args.sample <= 10000:
-        print(f"impctl claims: error: --sample = {args.sample}: must be 0 to 10000", file=sys.stderr)
+    # a bound on the work: 2000 combinations are 2219 points x 3 scenarios x 3 methods, about
+    # 20000 runs of the 4 s task (about ten minutes on two cores)
+    errors = []
+    if not 0 <= args.sample <= MAX_SAMPLE:
+        errors.append(f"--sample = {args.sample}: must be 0 to {MAX_SAMPLE} (the random combinations)")
+    if not 0 <= args.jobs <= 1024:
+        errors.append(f"--jobs = {args.jobs}: must be 0 (every core) to 1024")
+    if args.docs is not None and not os.path.isfile(os.path.join(args.docs, "docs", "reproduction.md")):
+        errors.append(f"--docs = {args.docs}: must be a checkout's root (it has no docs/reproduction.md)")
+    for e in errors:
+        print(f"impctl claims: error: {e}", file=sys.stderr)
+    if errors:
         return 2
     from .report import _source_dir
     src = _source_dir()
     started = time.monotonic()
-    matrix = compute(src, args.out, args.sample, args.seed, args.jobs)
-    _write(os.path.join(args.out, "matrix.json"), json.dumps(matrix, indent=1) + "\n")
-    _write(os.path.join(args.out, "matrix.md"), markdown(matrix))
-    if args.docs:
-        write_docs(matrix, args.docs)
+    points = len(one_at_a_time()) + args.sample
+    print(f"impctl claims: {points} points x {len(SCENARIOS)} scenarios x {len(METHODS)} methods = "
+          f"{points * len(SCENARIOS) * len(METHODS)} runs", flush=True)
+    try:
+        matrix = compute(src, args.out, args.sample, args.seed, args.jobs,
+                         log=lambda line: print(line, flush=True))
+        _write(os.path.join(args.out, "matrix.json"), json.dumps(matrix, indent=1) + "\n")
+        _write(os.path.join(args.out, "matrix.md"), markdown(matrix))
+        if args.docs:
+            write_docs(matrix, args.docs)
+    except OSError as e:  # a full disk, a folder that cannot be written: named, exit 3 as the CLI's
+        print(f"impctl claims: error: {e.filename or args.out}: could not be written: {e.strerror}", file=sys.stderr)
+        return 3
     for c in matrix["claims"]:
         print(f"{c['id']:12s} {c['verdict']['text']}")
     print(f"impctl claims: the scenarios as shipped, {len(matrix['columns']) - 1} single changes and {args.sample} combinations x 3 scenarios in "

@@ -203,3 +203,14 @@ def test_the_eigenvalue_mechanism_uses_the_scenarios_impedance_and_gains():
     text = claims.im_mechanism(SOURCE, {"im.integration_step": 0.01})
     assert f"{slow[0]:.2f} ± {slow[1]:.2f}i" in text and "10 ms" in text
     assert "-0.05 ± 0.71i" in claims.im_mechanism(SOURCE, {"im.acceleration_feedforward": False})
+
+
+def test_bad_options_are_named_with_exit_2(tmp_path, capsys):
+    assert claims.main(["--out", str(tmp_path / "x"), "--sample", "2001"]) == 2
+    assert claims.main(["--out", str(tmp_path / "x"), "--jobs", "-1"]) == 2
+    assert claims.main(["--out", str(tmp_path / "x"), "--sample", "0", "--docs", str(tmp_path)]) == 2
+    err = capsys.readouterr().err
+    assert "--sample = 2001: must be 0 to 2000" in err
+    assert "--jobs = -1: must be 0 (every core) to 1024" in err
+    assert f"--docs = {tmp_path}: must be a checkout's root" in err
+    assert not (tmp_path / "x").exists()  # nothing written

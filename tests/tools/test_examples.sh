@@ -17,6 +17,13 @@ cpp_guard=$("$bin/guarded_loop")
 echo "$cpp_guard"
 grep -q "^t = 1.000 s: fault non_finite_force; holding" <<<"$cpp_guard" || { echo "FAIL: guarded_loop did not fault at 1 s"; exit 1; }
 
+cpp_models=$("$bin/urdf_and_mjcf" models/panda.urdf models/panda.xml)
+echo "$cpp_models"
+grep -q "^models/panda.urdf: 7 joints (KDL), 7 joints (MuJoCo)$" <<<"$cpp_models" || { echo "FAIL: urdf_and_mjcf's joints"; exit 1; }
+# the two files and the two libraries agree on H, h and the pose (docs/robots.md: the cross-checks)
+awk '/max \|H_KDL/ { gsub(",", ""); if (!($6 < 1e-6 && $14 < 1e-6)) exit 1 } /max \|p_KDL/ { if (!($6 < 1e-9)) exit 1 }' <<<"$cpp_models" \
+  || { echo "FAIL: urdf_and_mjcf: KDL and MuJoCo disagree"; exit 1; }
+
 if [[ -n $python && -n $pythonpath ]]; then
   py_analysis=$(PYTHONPATH=$pythonpath "$python" examples/analyze_my_plant.py)
   [[ "$py_analysis" == "$cpp_analysis" ]] || { echo "FAIL: analyze_my_plant.py differs:"; echo "$py_analysis"; exit 1; }
