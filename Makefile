@@ -4,7 +4,8 @@
 #                    test and prints how long each stage took
 #   make test-tsan   (part of make test) the threaded code under ThreadSanitizer
 #   make soak        (optional) an hour of each method, guarded, on both arms: memory flat, outputs in limits
-#   make bench       (optional) the cost of a control cycle, guarded against bare (Google Benchmark)
+#   make bench       (optional) the cost of a control cycle, guarded against bare (Google Benchmark), and
+#                    the 1 kHz real-time loop's jitter (examples/rt_loop.cpp)
 #   make fuzz        (optional) builds the libFuzzer targets with Clang and runs each FUZZ_SECONDS (default 60);
 #                    FUZZ_ONLY="config im" runs only those
 #   make package     (optional) build/impctl_<version>_amd64.deb (CPack), for apt-get install ./build/impctl_*.deb
@@ -114,6 +115,8 @@ soak: build
 # the cost of a control cycle, as ratios against baselines of the same run (tools/bench.sh)
 bench: build
 	@tools/bench.sh $(RELEASE)/bench/impctl_bench
+	@echo "impctl: the real-time loop (examples/rt_loop.cpp), 10 s at 1 kHz"
+	@$(RELEASE)/examples/rt_loop 10
 
 # the mutation check (tools/mutants.py): a scratch copy in build/mutants, one rebuild per mutant
 mutants:
