@@ -137,7 +137,7 @@ std::unique_ptr<ScenarioSweep> ScenarioSweep::make(const ScenarioSweepSpec& spec
   if (!(runs <= spec.max_runs)) {
     errors.push_back({spec.points ? "--points" : "--grid", format_number(points) + " points",
                       "make " + format_number(runs) + " runs, beyond the bound of " + format_number(spec.max_runs) +
-                          " (fewer points per axis)"});
+                          (spec.points ? " (fewer points in the file)" : " (fewer points per axis)")});
     return nullptr;
   }
   s->points_ = static_cast<long>(points);
