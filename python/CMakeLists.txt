@@ -9,7 +9,9 @@ find_package(pybind11 2.10 CONFIG REQUIRED)
 
 # NO_EXTRAS: no link-time optimisation (its serial LTO link cost the build a minute; the module is
 # glue, its work is in the core)
-pybind11_add_module(_impctl NO_EXTRAS bindings.cpp)
+pybind11_add_module(_impctl NO_EXTRAS bindings.cpp blocks.cpp)
+# two translation units compiled side by side (pybind11 makes each slow to compile), not one batch
+set_target_properties(_impctl PROPERTIES UNITY_BUILD OFF)
 target_link_libraries(_impctl PRIVATE impctl::core impctl::yaml impctl::json impctl::robot_files impctl::mujoco)
 target_compile_options(_impctl PRIVATE -Wall -Wextra -Werror)
 set(IMPCTL_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/impctl)

@@ -24,37 +24,18 @@
 #include "impctl/yaml/robot_scenario_config.hpp"
 #include "impctl/yaml/scenario_config.hpp"
 #include "impctl/yaml/scenario_sweep.hpp"
+#include "common.hpp"
 
 namespace py = pybind11;
 using namespace impctl;
 
 namespace {
 
-struct ConfigError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-[[noreturn]] void fail(const ParamErrors& errors) {
-  std::string text;
-  for (const auto& e : errors) text += (text.empty() ? "" : "\n") + std::string("impctl: error: ") + e.message();
-  throw ConfigError(text);
-}
-
-// legal but likely unstable in discrete time: Python's RuntimeWarning, the CLI's stderr line
-void warn(const ParamErrors& warnings) {
-  for (const auto& w : warnings) {
-    const std::string text = "impctl: warning: " + w.message();
-    if (PyErr_WarnEx(PyExc_RuntimeWarning, text.c_str(), 1) != 0) throw py::error_already_set();
-  }
-}
-
-std::vector<yaml::Override> overrides_of(const std::vector<std::string>& sets, ParamErrors& errors) {
-  std::vector<yaml::Override> out;
-  for (const auto& s : sets) {
-    if (auto o = yaml::parse_override(s, "--set", errors)) out.push_back(*o);
-  }
-  return out;
-}
+using python::ConfigError;
+using python::fail;
+using python::overrides_of;
+using python::scenario_source;
+using python::warn;
 
 yaml::AnalysisConfigSource analysis_source(const std::string& config) {
   return config.empty() ? yaml::AnalysisConfigSource::builtin() : yaml::AnalysisConfigSource::from_file(config);
@@ -200,11 +181,6 @@ py::tuple closed_loop(const std::string& config, const std::vector<std::string>&
   if (!m) fail({{"method", "'" + method + "'", "must be one of db, pb, im"}});
   const auto loop = analysis1d::compose_closed_loop(c.params, *m);
   return py::make_tuple(matrix<4, 4>(loop.a), matrix<4, 3>(loop.b));
-}
-
-// a path, or (when `is_text`) the YAML/JSON text of a scenario
-yaml::ScenarioSource scenario_source(const std::string& scenario, bool is_text) {
-  return is_text ? yaml::ScenarioSource::from_string(scenario, "<python scenario>") : yaml::ScenarioSource::from_file(scenario);
 }
 
 py::list simulate(const std::string& scenario, bool is_text, const std::vector<std::string>& sets,
@@ -433,4 +409,5 @@ PYBIND11_MODULE(_impctl, m) {
   m.def("scene_json", &scene_json, py::arg("scenario"), py::arg("is_text"), py::arg("sets"));
   m.def("robot_json", &robot_json, py::arg("model"), py::arg("tip"), py::arg("site"), py::arg("base"), py::arg("at"),
         py::arg("task"), py::arg("gravity"), py::arg("armature"));
+  python::bind_blocks(m);
 }

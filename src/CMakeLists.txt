@@ -42,6 +42,7 @@ add_library(impctl_core
   analysis1d/robust_box.cpp
   analysis1d/tuner.cpp
   robot/scaled_dynamics.cpp
+  sim/ideal_reference.cpp
 )
 add_library(impctl::core ALIAS impctl_core)
 target_include_directories(impctl_core PUBLIC

@@ -10,6 +10,7 @@
 #include "impctl/robot/linear_axis.hpp"
 #include "impctl/sim/force_profile.hpp"
 #include "impctl/sim/force_sensor.hpp"
+#include "impctl/sim/ideal_reference.hpp"
 #include "impctl/sim/simulation.hpp"
 #include "impctl/sim/wall.hpp"
 #include "test_support.hpp"
@@ -209,6 +210,45 @@ TEST(Wall, DampingAddsOnApproachAndNeverPulls) {
     if (approach > 0.0) {
       EXPECT_GT(f.norm(), p.stiffness * depth);  // damping adds when approaching
     }
+  }
+}
+
+// The ideal reference at rest: off the wall, the impedance's spring balances the external force,
+// x = x_0 - K^-1 F_ext, and its F_int is F_ext; pressed into the wall, the impedance and the wall are
+// two springs in series, K (x_0 - x) = K_e (x - x_wall) along the normal.
+TEST(IdealReference, SettlesWhereItsSpringBalancesTheExternalForceAndTheWall) {
+  const TaskAxes axes = TaskAxes::planar_xy();
+  ImpedanceParams imp = ImpedanceParams::identity(2);
+  imp.damping = 35.0 * TaskMatrix::Identity(2, 2);
+  imp.stiffness = 625.0 * TaskMatrix::Identity(2, 2);
+  WallParams wp;
+  wp.point = Vec3(0.5, 0.0, 0.0);
+  wp.stiffness = 1e4;
+  const Wall wall(wp);
+  const double h = 1e-4;
+  const Eigen::Isometry3d start(Eigen::Translation3d(0.4, 0.1, 0.2));
+  TaskVector f_ext(2);
+  f_ext << 5.0, -3.0;
+  const StepForce profile(f_ext, 0.0);
+  for (const double x_0 : {0.4, 0.51}) {
+    TaskVector x0(2);
+    x0 << x_0, 0.1;
+    const ConstantTrajectory trajectory(x0);
+    IdealReference reference(axes, wall, imp, trajectory, h);
+    reference.set_force_profile(&profile);
+    IdealReferenceState s = reference.start(start);
+    EXPECT_EQ(s.p_rest_WE, start.translation());
+    for (int k = 0; k < 30000; ++k) reference.step(s, k * h);  // 3 s: e^{-17.5 * 3} of the start is left
+    const double x_wall = (625.0 * x_0 - 5.0 + 1e4 * 0.5) / (625.0 + 1e4);
+    const bool pressed = x_0 > 0.5;
+    EXPECT_EQ(reference.in_contact(s), pressed);
+    EXPECT_EQ(reference.x0_inside(3.0, s.p_rest_WE), pressed);
+    EXPECT_NEAR(s.x(0), pressed ? x_wall : x_0 - 5.0 / 625.0, 1e-12);
+    EXPECT_NEAR(s.x(1), 0.1 + 3.0 / 625.0, 1e-12);
+    EXPECT_NEAR(s.xdot.norm(), 0.0, 1e-10);
+    const TaskVector f = reference.force(s, 3.0);
+    EXPECT_NEAR(f(0), 5.0 + (pressed ? 1e4 * (x_wall - 0.5) : 0.0), 1e-8);
+    EXPECT_NEAR(f(1), -3.0, 1e-12);
   }
 }
 

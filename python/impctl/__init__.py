@@ -10,6 +10,15 @@ The Python face of the C++ library. It gives the same numbers as the ``impctl`` 
     r = impctl.simulate("configs/paper-2d-nominal.yaml", controller="im")
     r.t, r.x, r.force, r.metrics
 
+and the building blocks a loop of one's own is made of (examples/python_loop.py):
+
+    arm = impctl.RobotModel("models/panda.urdf", tip="panda_link8")
+    arm.compute(q, qdot)["H"]                                  # the terms at (q, qdot)
+    parts = impctl.load_scenario("configs/panda-wall.yaml")
+    controller = parts.controller("im")                        # guarded as the scenario says
+    plant = parts.plant("mujoco")                              # reset, sense, advance
+    out = controller.update(q, qdot, f_int, t)                 # out.tau, out.q_d, out.guard
+
 Bad input raises :class:`ConfigError`, whose message holds the lines the command line prints,
 each naming the field, its value and the constraint.
 """
@@ -30,12 +39,13 @@ git_commit = _impctl.git_commit
 Overrides = Union[None, Mapping[str, object], Sequence[str]]
 
 
-class ConfigError(ValueError):
-    """Bad input. ``str(e)`` is what the command line prints; ``e.errors`` lists its lines."""
-
-    def __init__(self, message: str):
-        super().__init__(message)
-        self.errors: List[str] = [line.removeprefix("impctl: error: ") for line in message.splitlines()]
+# Bad input, from the whole runs and the building blocks alike: the C++ module's exception (a
+# ValueError), with its lines as ``errors``.
+ConfigError = _impctl.ConfigError
+ConfigError.__module__ = "impctl"
+ConfigError.__doc__ = """Bad input. ``str(e)`` is what the command line prints; ``e.errors`` lists its lines,
+each ``FIELD = VALUE: CONSTRAINT``."""
+ConfigError.errors = property(lambda self: [line.removeprefix("impctl: error: ") for line in str(self).splitlines()])
 
 
 def _sets(overrides: Overrides) -> List[str]:
@@ -65,10 +75,7 @@ def _yaml_value(v: object) -> str:
 
 
 def _call(fn, *args):
-    try:
-        return fn(*args)
-    except _impctl.ConfigError as e:
-        raise ConfigError(str(e)) from None
+    return fn(*args)
 
 
 def analyze(config: Optional[str] = None, set: Overrides = None) -> dict:
@@ -271,7 +278,57 @@ def robot(model: str, tip: str = None, site: str = None, base: str = None, at=No
                             gravity_list, armature_list))
 
 
-__all__ = ["ConfigError", "SimulationResult", "analyze", "analyze_sampled", "closed_loop", "paper", "robot", "scenario_yaml", "scene", "simulate",
+# ---- the building blocks ------------------------------------------------------------------------
+# The C++ objects themselves, each owning its data (made once): a loop over them runs the code
+# ``impctl simulate`` runs. Arrays in and out are numpy arrays; a wrong size or value raises
+# ConfigError naming the argument. A block's object is for one thread at a time (make one per
+# thread); its heavy calls release the GIL. docs/python.md describes each.
+
+RobotModel = _impctl.RobotModel
+ImpedanceModel = _impctl.ImpedanceModel
+TaskAxes = _impctl.TaskAxes
+ScenarioParts = _impctl.ScenarioParts
+Controller = _impctl.Controller
+ControllerOutput = _impctl.ControllerOutput
+Plant = _impctl.Plant
+PlantState = _impctl.PlantState
+ForceSensor = _impctl.ForceSensor
+IdealReference = _impctl.IdealReference
+Metrics = _impctl.Metrics
+
+
+def load_scenario(scenario: Scenario = None, set: Overrides = None) -> ScenarioParts:
+    """A scenario loaded and validated as ``impctl simulate`` loads it, to take its parts from.
+
+    Args:
+        scenario: a scenario YAML file (the planar task, ``configs/paper-2d-*.yaml``, or the task
+            for any arm, ``configs/panda-wall.yaml``), a dict of sections, or ``None`` (the
+            paper's nominal scenario), as for :func:`simulate`.
+        set: overrides, ``{"guard.enabled": True}``.
+
+    Returns:
+        A :class:`ScenarioParts`: ``belief()`` and ``arm()`` (RobotModel: what the controllers
+        believe, the true arm), ``controller(method, guarded=None)``, ``plant("builtin" |
+        "mujoco")``, ``force_sensor()``, ``reference()`` (the ideal impedance against the wall,
+        whose ``metrics()`` computes a run's metrics), ``impedance_model(step=None)``, and the
+        settings (``q_start``, ``control_period``, ``plant_step``, ``samples``, ``task_axes``, ...).
+    """
+    text, is_text = _scenario(scenario)
+    return ScenarioParts(text, is_text, _sets(set))
+
+
+def _finish(self: Metrics, diverged: bool = False, diverged_at: float = 0.0, status: str = "ok") -> dict:
+    """The run's metrics, the dict ``impctl simulate --json`` prints under ``metrics``. What only
+    the loop knows is passed: whether it diverged, when, and its status text."""
+    return json.loads(self.finish_json(diverged, diverged_at, status))
+
+
+Metrics.finish = _finish
+
+
+__all__ = ["ConfigError", "SimulationResult", "RobotModel", "ImpedanceModel", "TaskAxes", "ScenarioParts", "Controller",
+           "ControllerOutput", "Plant", "PlantState", "ForceSensor", "IdealReference", "Metrics", "load_scenario",
+           "analyze", "analyze_sampled", "closed_loop", "paper", "robot", "scenario_yaml", "scene", "simulate",
            "sweep", "sweep_scenarios", "tune", "SweepTable", "__version__", "git_commit"]
 
 

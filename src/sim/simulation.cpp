@@ -10,16 +10,15 @@ Simulation::Simulation(const RobotModel& plant, const TaskAxes& axes, const Wall
                        const VirtualTrajectory& trajectory, const ForceSensorParams& sensor, const SimulationSettings& s,
                        const SensorFaultParams& fault)
     : own_plant_(std::make_unique<BuiltinPlant>(plant, wall.params(), s.plant_step)), plant_(*own_plant_), axes_(axes),
-      wall_(wall), impedance_(impedance, s.plant_step, IntegrationScheme::kExact, axes), trajectory_(trajectory),
-      sensor_(sensor), s_(s), fault_(fault) {
+      wall_(wall), trajectory_(trajectory), reference_(axes, wall, impedance, trajectory, s.plant_step), sensor_(sensor), s_(s), fault_(fault) {
   check_task_sizes(axes_, {{"the impedance", impedance.size()}, {"the virtual trajectory", trajectory.size()}});
 }
 
 Simulation::Simulation(const Plant& plant, const TaskAxes& axes, const Wall& wall, const ImpedanceParams& impedance,
                        const VirtualTrajectory& trajectory, const ForceSensorParams& sensor, const SimulationSettings& s,
                        const SensorFaultParams& fault)
-    : plant_(plant), axes_(axes), wall_(wall), impedance_(impedance, s.plant_step, IntegrationScheme::kExact, axes),
-      trajectory_(trajectory), sensor_(sensor), s_(s), fault_(fault) {
+    : plant_(plant), axes_(axes), wall_(wall), trajectory_(trajectory),
+      reference_(axes, wall, impedance, trajectory, s.plant_step), sensor_(sensor), s_(s), fault_(fault) {
   check_task_sizes(axes_, {{"the impedance", impedance.size()}, {"the virtual trajectory", trajectory.size()}});
   if (std::abs(plant.step() - s.plant_step) > 1e-12 * s.plant_step) {
     throw std::invalid_argument("Simulation: the plant's step " + format_number(plant.step()) +
@@ -27,57 +26,18 @@ Simulation::Simulation(const Plant& plant, const TaskAxes& axes, const Wall& wal
   }
 }
 
-// One run's state and the physics that acts on it; everything a run changes is here, so that
-// Simulation::run is const.
+// One run's state and what acts on it; everything a run changes is here, so that Simulation::run
+// is const.
 struct Simulation::Run {
   const Simulation& sim;
-  Eigen::Vector3d p_rest_WE;  // the end effector's start position: the reference's other coordinates
+  const IdealReference& reference;  // the desired impedance against the wall: the run's x_model
 
-  TaskVector external(double t) const {
-    return sim.profile_ ? sim.profile_->at(t) : TaskVector(TaskVector::Zero(sim.axes_.size()));
-  }
-  // a task position in W: the rest position with the task's translational coordinates replaced
-  Eigen::Vector3d in_world(const TaskVector& x, const Eigen::Vector3d& rest) const {
-    return sim.axes_.position(x, rest);
-  }
-  // a task vector's translational part in W (zero elsewhere)
-  Eigen::Vector3d along_axes(const TaskVector& f) const { return in_world(f, Eigen::Vector3d::Zero()); }
+  TaskVector external(double t) const { return reference.external(t); }
   // a task vector (a wrench along the task's axes) as a spatial vector of W (zero elsewhere)
   SpatialVector spatial(const TaskVector& f) const {
     SpatialVector w = SpatialVector::Zero();
     for (int i = 0; i < sim.axes_.size(); ++i) w(sim.axes_.row(i)) = f(i);
     return w;
-  }
-
-  // the wall's force on the reference, in task coordinates
-  TaskVector wall_force(const TaskVector& x, const TaskVector& xdot) const {
-    SpatialVector w = SpatialVector::Zero();
-    w.head<3>() = sim.wall_.force(in_world(x, p_rest_WE), along_axes(xdot));
-    return sim.axes_.select(w);
-  }
-
-  // the desired impedance against the wall: M xddot = K (x_0 (-) x) + B (xdot_0 - xdot) - F_wall(x, xdot),
-  // by RK4 in the chart at x (x (+) z, z = 0 at the step's start; for a translational task x + z)
-  void reference_step(TaskVector& x, TaskVector& xd, double t) const {
-    const double h = sim.s_.plant_step;
-    TaskVector x0, xd0;
-    sim.trajectory_.sample(t, x0, xd0);  // x_0 held over the plant step
-    const TaskVector f_ext = external(t);
-    const TaskAxes& axes = sim.axes_;
-    auto acc = [&](const TaskVector& z, const TaskVector& v) {
-      const TaskVector p = axes.retract(x, z);
-      return sim.impedance_.acceleration(p, v, x0, xd0, TaskVector(wall_force(p, v) + f_ext));
-    };
-    const TaskVector z1 = TaskVector::Zero(axes.size());
-    const TaskVector a1 = acc(z1, xd);
-    const TaskVector z2 = z1 + 0.5 * h * xd, v2 = xd + 0.5 * h * a1;
-    const TaskVector a2 = acc(z2, v2);
-    const TaskVector z3 = z1 + 0.5 * h * v2, v3 = xd + 0.5 * h * a2;
-    const TaskVector a3 = acc(z3, v3);
-    const TaskVector z4 = z1 + h * v3, v4 = xd + h * a3;
-    const TaskVector a4 = acc(z4, v4);
-    x = axes.retract(x, TaskVector(h / 6.0 * (xd + 2.0 * v2 + 2.0 * v3 + v4)));
-    xd += h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
   }
 
   // what the driver hands the controller while the fault acts (the true state is untouched)
@@ -123,7 +83,7 @@ SimulationResult Simulation::run(const ImpedanceController& controller, const Jo
   const int samples = static_cast<int>(std::floor(s_.duration / s_.control_period + 1e-9)) + 1;
   if (options.keep_samples) result.samples.reserve(static_cast<std::size_t>(samples));
 
-  Run r{*this, Eigen::Vector3d::Zero()};
+  Run r{*this, reference_};
   const int n = plant_.joint_count();
   const std::unique_ptr<PlantData> plant_data = plant_.make_data();
   PlantState state(n);
@@ -150,25 +110,12 @@ SimulationResult Simulation::run(const ImpedanceController& controller, const Jo
   const auto contact_wrench_W = [&](double t) { return SpatialVector(r.spatial(r.external(t)) + state.contact_W); };
   plant_.reset(q_start, JointVector::Zero(n), *plant_data);
   plant_.sense(*plant_data, state);
-  r.p_rest_WE = state.X_WE.translation();
-  TaskVector xm = axes_.coordinates(state.X_WE), xdm = TaskVector::Zero(axes_.size());  // the ideal reference
+  IdealReferenceState model = reference_.start(state.X_WE);  // x_model, xdot_model
   std::vector<JointVector> pending(static_cast<std::size_t>(s_.computation_delay) + 1,
                                    state.bias);  // torque queue; starts holding gravity
 
   // x_0 depends on time alone: its inside phases are known before the run (the steady force's windows)
-  std::vector<InsidePhase> phases;
-  {
-    TaskVector x0, xd0;
-    bool inside_before = false;
-    long begin = 0;
-    for (int k = 0; k < samples; ++k) {
-      trajectory_.sample(k * s_.control_period, x0, xd0);
-      const bool inside = wall_.in_contact(r.in_world(x0, r.p_rest_WE));
-      if (inside && !inside_before) begin = k;
-      if (!inside && inside_before) phases.push_back({begin, k});
-      inside_before = inside;
-    }
-  }
+  std::vector<InsidePhase> phases = reference_.inside_phases(model.p_rest_WE, s_.control_period, samples);
   RunMetricsAccumulator metrics(s_.control_period, &axes_, std::move(phases));
 
   ControllerInput in = controller.make_input();
@@ -237,12 +184,12 @@ SimulationResult Simulation::run(const ImpedanceController& controller, const Jo
     } else {
       sample.q_d.setConstant(n, ControllerOutput::kNaN);
     }
-    sample.x_model = xm;
-    sample.xdot_model = xdm;
-    sample.force_model = r.wall_force(xm, xdm) + r.external(t);
+    sample.x_model = model.x;
+    sample.xdot_model = model.xdot;
+    sample.force_model = reference_.force(model, t);
     sample.in_contact = state.in_contact;
-    sample.model_in_contact = wall_.in_contact(r.in_world(xm, r.p_rest_WE));
-    sample.x0_inside = wall_.in_contact(r.in_world(x0, r.p_rest_WE));
+    sample.model_in_contact = reference_.in_contact(model);
+    sample.x0_inside = reference_.x0_inside(t, model.p_rest_WE);
     const bool finite = state.q.allFinite() && state.qdot.allFinite() && tau.allFinite();
     if (!finite || !(sample.xdot.norm() < s_.divergence_speed)) {
       known.diverged = true;
@@ -258,7 +205,7 @@ SimulationResult Simulation::run(const ImpedanceController& controller, const Jo
     for (int i = 0; i < substeps; ++i) {
       const double ti = t + i * s_.plant_step;
       plant_.advance(tau, r.spatial(r.external(ti)), *plant_data);
-      r.reference_step(xm, xdm, ti);
+      reference_.step(model, ti);
     }
     if (options.plant_steps_done != nullptr) options.plant_steps_done->fetch_add(substeps, std::memory_order_relaxed);
   }

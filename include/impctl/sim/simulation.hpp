@@ -28,6 +28,7 @@
 #include "impctl/sim/force_profile.hpp"
 #include "impctl/sim/builtin_plant.hpp"
 #include "impctl/sim/force_sensor.hpp"
+#include "impctl/sim/ideal_reference.hpp"
 #include "impctl/sim/plant.hpp"
 #include "impctl/sim/run_metrics.hpp"
 #include "impctl/sim/sample_observer.hpp"
@@ -129,7 +130,10 @@ class Simulation {
   /// Adds a state-independent F_int(t) (task coordinates) to the wall's force, for the robot and
   /// the reference alike (held over each plant step). `profile` must outlive the simulation;
   /// nullptr: none.
-  void set_force_profile(const ForceProfile* profile) noexcept { profile_ = profile; }
+  void set_force_profile(const ForceProfile* profile) noexcept {
+    profile_ = profile;
+    reference_.set_force_profile(profile);
+  }
 
   /// A wrist force/torque sensor (force_torque_sensor.hpp) instead of a reading of the contact
   /// wrench itself: it reads the true tool's weight (mass `tool_mass` at `tool_com_S` in S) and
@@ -158,8 +162,8 @@ class Simulation {
   const Plant& plant_;
   TaskAxes axes_;
   const Wall& wall_;
-  ImpedanceModel impedance_;
   const VirtualTrajectory& trajectory_;
+  IdealReference reference_;  // the ideal reference (ideal_reference.hpp)
   ForceSensorParams sensor_;
   SimulationSettings s_;
   SensorFaultParams fault_;

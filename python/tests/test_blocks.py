@@ -1,0 +1,290 @@
+"""The building blocks in Python: a loop over them reproduces impctl simulate; each block against
+an independent computation (a second backend, finite differences, a closed form, the law written
+out in numpy); their errors; and the GIL released in the heavy calls."""
+
+import json
+import math
+import os
+import subprocess
+import sys
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import impctl
+
+CLI = os.environ["IMPCTL_CLI"]
+SOURCE = os.environ["IMPCTL_SOURCE_DIR"]
+sys.path.insert(0, os.path.join(SOURCE, "examples"))
+import python_loop  # noqa: E402  (examples/python_loop.py)
+
+
+def path(*parts):
+    return os.path.join(SOURCE, *parts)
+
+
+@pytest.fixture(autouse=True)
+def in_the_source_tree(monkeypatch):
+    """robot.model in a scenario names its file from the working directory, as for the command."""
+    monkeypatch.chdir(SOURCE)
+
+
+def cli_metrics(scenario, method, plant, sets=()):
+    cmd = [CLI, "simulate", scenario, "--controller", method, "--plant", plant, "--json"]
+    for s in sets:
+        cmd += ["--set", s]
+    out = subprocess.run(cmd, cwd=SOURCE, capture_output=True, text=True, check=True).stdout
+    return json.loads(out)["runs"][0]["metrics"]
+
+
+# ---- the loop of examples/python_loop.py against impctl simulate -----------------------------------
+
+@pytest.mark.parametrize("scenario, method, plant, sets", [
+    ("configs/panda-wall.yaml", "im", "mujoco", []),  # the issue's case: the guard on, as shipped
+    ("configs/paper-2d-nominal.yaml", "pb", "builtin", ["guard.enabled=true"]),
+    ("configs/paper-2d-double-load.yaml", "db", "mujoco",
+     ["simulation.computation_delay=2", "sensor.noise_std=0.5", "sensor.cutoff_hz=50", "sensor.delay_samples=1"]),
+])
+def test_a_python_loop_over_the_blocks_gives_impctl_simulates_metrics(scenario, method, plant, sets):
+    mine = python_loop.run(path(scenario), method, plant, sets)
+    theirs = cli_metrics(path(scenario), method, plant, sets)
+    assert mine == theirs  # every metric, to the last bit: the same code in the same order
+    assert theirs["contact_losses"] >= 0 and theirs["rms_impedance_error"] > 0.0
+
+
+def test_the_example_prints_the_metrics_and_names_a_bad_option():
+    env = dict(os.environ)
+    run = subprocess.run([sys.executable, path("examples", "python_loop.py"), path("configs", "panda-wall.yaml"), "--json"],
+                         cwd=SOURCE, capture_output=True, text=True, env=env, check=True)
+    assert json.loads(run.stdout) == cli_metrics(path("configs", "panda-wall.yaml"), "im", "mujoco")
+    bad = subprocess.run([sys.executable, path("examples", "python_loop.py"), path("configs", "panda-wall.yaml"),
+                          "--set", "impedance.damping=-1"], cwd=SOURCE, capture_output=True, text=True, env=env)
+    assert bad.returncode == 2 and bad.stdout == ""
+    assert "impctl: error: impedance.damping" in bad.stderr
+
+
+def test_a_scenario_with_what_the_blocks_do_not_model_is_refused_by_the_loop():
+    parts = impctl.load_scenario(path("configs", "paper-2d-nominal.yaml"), set={"fault.kind": "nan_force"})
+    assert parts.not_in_blocks == ["fault.kind"]
+    with pytest.raises(impctl.ConfigError, match="fault.kind"):
+        python_loop.run(path("configs", "paper-2d-nominal.yaml"), "im", "builtin", ["fault.kind=nan_force"])
+
+
+# ---- each block against an independent computation -------------------------------------------------
+
+def test_robot_model_terms_through_kdl_equal_mujocos_and_the_jacobian_its_finite_differences():
+    kdl = impctl.RobotModel(path("models", "panda.urdf"), tip="panda_link8")
+    mj = impctl.RobotModel(path("models", "panda.xml"), site="panda_link8")
+    assert (kdl.backend, mj.backend) == ("kdl", "mujoco")
+    assert kdl.joint_names == mj.joint_names and kdl.joint_count == 7
+    rng = np.random.default_rng(17)
+    limits = kdl.joint_limits
+    q = limits[:, 0] + (limits[:, 1] - limits[:, 0]) * rng.uniform(0.2, 0.8, 7)
+    qdot = rng.uniform(-1, 1, 7)
+    a, b = kdl.compute(q, qdot), mj.compute(q, qdot)
+    for term, tol in (("X_WE", 1e-9), ("J_WE", 1e-9), ("V_WE", 1e-9), ("H", 1e-6), ("h", 1e-6), ("Jdot_qdot_WE", 1e-6)):
+        assert np.max(np.abs(a[term] - b[term])) < tol, term
+    # J's translational rows against central differences of p_WE
+    eps = 1e-6
+    fd = np.column_stack([(kdl.kinematics(q + eps * e)["p_WE"] - kdl.kinematics(q - eps * e)["p_WE"]) / (2 * eps)
+                          for e in np.eye(7)])
+    assert np.max(np.abs(fd - a["J_WE"][:3])) < 1e-8
+    assert np.allclose(a["V_WE"], a["J_WE"] @ qdot, atol=1e-12)
+    assert np.allclose(a["H"], a["H"].T, atol=1e-12) and np.all(np.linalg.eigvalsh(a["H"]) > 0)
+    # gravity alone at rest: h(q, 0) is the gradient of the potential, sum m g z_com
+    assert np.allclose(kdl.gravity_W, [0, 0, -9.81])
+
+
+def test_the_impedance_models_exact_step_is_the_closed_form_of_a_damped_oscillator():
+    # M = 1, B = 35, K = 625: omega = 25 rad/s, zeta = 0.7, from x = 0.01, at rest, x_0 = 0, F = 0
+    imp = impctl.ImpedanceModel([[1.0]], [[35.0]], [[625.0]], 1e-3)
+    x, xd = np.array([0.01]), np.array([0.0])
+    for _ in range(100):
+        x, xd = imp.step(x, xd, [0.0], [0.0], [0.0])
+    w, z, t = 25.0, 0.7, 0.1
+    wd = w * math.sqrt(1 - z * z)
+    closed = 0.01 * math.exp(-z * w * t) * (math.cos(wd * t) + z * w / wd * math.sin(wd * t))
+    assert x[0] == pytest.approx(closed, abs=1e-14)
+    # the acceleration, by hand
+    acc = imp.acceleration([0.002], [0.1], [0.005], [0.0], [3.0])
+    assert acc[0] == pytest.approx(625 * 0.003 + 35 * (-0.1) - 3.0, abs=1e-12)
+    assert imp.scheme == "exact" and imp.step_size == 1e-3 and imp.size == 1
+
+
+def test_db_ic_update_is_eq_3_written_out_with_the_models_terms():
+    parts = impctl.load_scenario(path("configs", "paper-2d-nominal.yaml"))
+    controller, belief, reference = parts.controller("db"), parts.belief(), parts.reference()
+    imp = parts.impedance_model()
+    axes = parts.task_axes
+    rng = np.random.default_rng(3)
+    q = parts.q_start + rng.uniform(-0.05, 0.05, 2)
+    qdot, f, t = rng.uniform(-0.3, 0.3, 2), rng.uniform(-20, 20, 2), 0.7
+    controller.reset(q, qdot, f, 0.0)
+    out = controller.update(q, qdot, f, t)
+    r = belief.compute(q, qdot)
+    j = r["J_WE"][:2]
+    x0, xd0 = reference.x0(t)
+    x, xd = r["p_WE"][:2], j @ qdot
+    xdd = np.linalg.solve(imp.mass, imp.stiffness @ (x0 - x) + imp.damping @ (xd0 - xd) - f)
+    tau = j.T @ f + r["h"] + r["H"] @ np.linalg.solve(j, xdd - r["Jdot_qdot_WE"][:2])
+    assert np.allclose(out.tau, tau, rtol=1e-10, atol=1e-9)
+    assert not out.has_reference and np.isnan(out.q_d).all() and out.jacobian["status"] == "regular"
+    assert list(axes.names) == ["x", "y"]
+
+
+def test_pb_and_im_give_a_joint_reference_whose_pose_is_their_task_reference():
+    parts = impctl.load_scenario(path("configs", "paper-2d-nominal.yaml"))
+    arm = parts.belief()
+    q = parts.q_start
+    for method in ("pb", "im"):
+        c = parts.controller(method)
+        c.reset(q, np.zeros(2), np.zeros(2), 0.0)
+        out = c.update(q, np.zeros(2), np.zeros(2), 0.2)
+        assert out.has_reference and out.ik_status == "ok"
+        assert np.allclose(arm.kinematics(out.q_d)["p_WE"][:2], out.x_d, atol=1e-9)
+
+
+def test_the_guard_from_python_holds_on_a_nan_force_until_reset():
+    parts = impctl.load_scenario(path("configs", "guarded-nominal.yaml"))
+    assert parts.guard_enabled
+    bare, guarded = parts.controller("pb", guarded=False), parts.controller("pb")
+    assert (bare.guarded, guarded.guarded) == (False, True)
+    q, zero = parts.q_start, np.zeros(2)
+    guarded.reset(q, zero, zero, 0.0)
+    out = guarded.update(q, zero, [float("nan"), 0.0], 0.001)
+    assert out.guard["fault"] != "none" and out.guard["holding"]
+    assert np.isfinite(out.tau).all()
+    still = guarded.update(q, zero, zero, 0.002)
+    assert still.guard["holding"]  # latched
+    guarded.reset(q, zero, zero, 0.003)
+    assert not guarded.update(q, zero, zero, 0.004).guard["holding"]
+    # the bare method passes the NaN through: the guard is what stops it
+    bare.reset(q, zero, zero, 0.0)
+    assert not np.isfinite(bare.update(q, zero, [float("nan"), 0.0], 0.001).tau).all()
+
+
+def test_the_plants_split_step_is_a_whole_step_and_its_data_its_own():
+    parts = impctl.load_scenario(path("configs", "paper-2d-nominal.yaml"))
+    for engine in ("builtin", "mujoco"):
+        a, b = parts.plant(engine), parts.plant(engine)
+        for p in (a, b):
+            p.reset(parts.q_start)
+        s0 = a.sense()
+        again = a.sense()  # sensing twice changes nothing
+        assert np.array_equal(s0.q, again.q) and np.array_equal(s0.X_WE, again.X_WE)
+        tau = s0.bias + np.array([1.0, -0.5])
+        a.advance(tau, steps=10)
+        for _ in range(10):
+            b.advance(tau)
+        assert np.array_equal(a.sense().q, b.sense().q)
+        assert a.time == pytest.approx(10 * parts.plant_step)
+        assert not np.array_equal(a.sense().q, s0.q)
+        # holding the weight at rest, the arm stays: h is gravity (none in the plane) plus zero
+        a.reset(parts.q_start)
+        a.advance(a.sense().bias, steps=100)
+        assert np.max(np.abs(a.sense().q - parts.q_start)) < 1e-9
+
+
+def test_the_ideal_reference_starts_where_the_end_effector_is_and_settles_on_the_wall():
+    parts = impctl.load_scenario(path("configs", "paper-2d-nominal.yaml"))
+    plant, reference = parts.plant(), parts.reference()
+    plant.reset(parts.q_start)
+    s = plant.sense()
+    reference.start(s.X_WE)
+    assert np.allclose(reference.x, s.X_WE[:2, 3]) and not reference.in_contact
+    reference.advance(0.0, steps=round(1.0 / parts.plant_step))
+    # x_0 is 5 mm into the wall from 0.2 s to 1 s, sliding along it: across the wall the model and
+    # the wall are two springs in series, K (x_0 - x) = K_e (x - x_wall)
+    x0, _ = reference.x0(1.0)
+    assert reference.in_contact and reference.x0_inside(1.0) and not reference.x0_inside(1.5)
+    k = parts.impedance_model().stiffness[0, 0]
+    k_e = impctl.scene(path("configs", "paper-2d-nominal.yaml"))["wall"]["stiffness"]
+    f = reference.force(1.0)[0]
+    assert f == pytest.approx(k * (x0[0] - reference.x[0]), rel=1e-3)
+    assert f == pytest.approx(k * k_e / (k + k_e) * (x0[0] - 0.5), rel=1e-3)
+
+
+# ---- errors, as the C++ API names them -------------------------------------------------------------
+
+def test_bad_input_raises_config_error_naming_the_argument():
+    parts = impctl.load_scenario(path("configs", "panda-wall.yaml"))
+    c = parts.controller("im")
+    cases = [
+        (lambda: c.update(np.zeros(6), np.zeros(7), np.zeros(6), 0.0), "q = 6 entries: must have 7 (one per joint"),
+        (lambda: c.update(np.zeros(7), np.zeros(7), np.zeros(3), 0.0), "f_int = 3 entries: must have 6"),
+        (lambda: c.update(np.zeros(7), "fast", np.zeros(6), 0.0), "qdot = 'fast': must be 7 numbers"),
+        (lambda: parts.controller("xx"), "method = 'xx': must be one of db, pb, im"),
+        (lambda: parts.plant("ode"), "engine = 'ode': must be builtin or mujoco"),
+        (lambda: parts.plant().advance(np.zeros(7), steps=0), "steps = 0: must be an integer in [1, 1e8]"),
+        (lambda: parts.reference().start(np.eye(3)), "X_WE = an array of 9 numbers: must be a 4 x 4"),
+        (lambda: impctl.ImpedanceModel([[1.0]], [[-1.0]], [[1.0]], 1e-3), "damping = [-1]: must be positive definite"),
+        (lambda: impctl.ImpedanceModel([[1.0]], [[1.0]], [[1.0]], 0.0), "step = 0: must be > 0 [s]"),
+        (lambda: impctl.ImpedanceModel(np.eye(2), np.eye(3), np.eye(2), 1e-3), "damping = an array of shape 3 x 3: must be 2 x 2"),
+        (lambda: impctl.TaskAxes("x,w"), "axes = 'x,w'"),
+        (lambda: impctl.RobotModel(path("models", "panda.urdf"), tip="nowhere"), "tip"),
+        (lambda: impctl.RobotModel(path("models", "panda.urdf"), tip="panda_link8").compute(np.zeros(7), np.zeros(2)),
+         "qdot = 2 entries: must have 7"),
+    ]
+    for call, text in cases:
+        with pytest.raises(impctl.ConfigError) as e:
+            call()
+        assert text in str(e.value), (text, str(e.value))
+        assert e.value.errors and isinstance(e.value, ValueError)
+
+
+def test_a_bad_scenario_is_named_as_the_command_line_names_it():
+    with pytest.raises(impctl.ConfigError) as e:
+        impctl.load_scenario(path("configs", "panda-wall.yaml"), set={"wall.stiffness": -5, "guard.max_torque": "x"})
+    cli = subprocess.run([CLI, "simulate", path("configs", "panda-wall.yaml"), "--set", "wall.stiffness=-5",
+                          "--set", "guard.max_torque=x"], cwd=SOURCE, capture_output=True, text=True)
+    assert cli.returncode == 2
+    assert str(e.value).splitlines() == cli.stderr.strip().splitlines()
+
+
+# ---- the GIL ---------------------------------------------------------------------------------------
+
+def test_a_plants_steps_release_the_gil():
+    """A thread counts while another steps the plant: it advances only if the stepping thread let go
+    of the GIL (held, the counter could move only between the calls)."""
+    parts = impctl.load_scenario(path("configs", "paper-2d-nominal.yaml"))
+    plant = parts.plant()
+    plant.reset(parts.q_start)
+    tau = plant.sense().bias
+    count, stop = [0], threading.Event()
+
+    def counter():
+        while not stop.is_set():
+            count[0] += 1
+            time.sleep(0)
+
+    t = threading.Thread(target=counter)
+    t.start()
+    try:
+        during = []
+        for _ in range(5):
+            before = count[0]
+            plant.advance(tau, steps=20000)  # about 0.05-0.2 s of RK4 in C++
+            during.append(count[0] - before)
+    finally:
+        stop.set()
+        t.join()
+    assert sum(during) > 50, during
+
+
+def test_the_loop_in_docs_python_md_runs_and_gives_the_commands_metrics():
+    with open(path("docs", "python.md"), encoding="utf-8") as f:
+        text = f.read()
+    code = text.split("```python\n", 1)[1].split("```", 1)[0]
+    run = subprocess.run([sys.executable, "-c", code], cwd=SOURCE, capture_output=True, text=True, check=True)
+    import ast
+    assert ast.literal_eval(run.stdout.strip()) == cli_metrics(path("configs", "panda-wall.yaml"), "im", "mujoco")
+
+
+def test_the_readmes_python_example_runs_as_its_comments_say():
+    with open(path("README.md"), encoding="utf-8") as f:
+        text = f.read()
+    code = text.split("## Using the Python package", 1)[1].split("```python\n", 1)[1].split("```", 1)[0]
+    run = subprocess.run([sys.executable, "-c", code], cwd=SOURCE, capture_output=True, text=True, check=True)
+    assert run.stdout.strip().splitlines()[-1] == "['plant.mass = -1: must be a finite number > 0 [kg]']"
