@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "common.hpp"
+#include "impctl/control/commanded_trajectory.hpp"
 #include "impctl/control/controller.hpp"
 #include "impctl/json/analysis_json.hpp"
 #include "impctl/mujoco/scenario_plant.hpp"
@@ -247,16 +248,22 @@ struct ScenarioParts {
 
 class PyController {
  public:
-  PyController(std::shared_ptr<const ScenarioParts> parts, Method method, bool guarded) : parts_(std::move(parts)) {
+  PyController(std::shared_ptr<const ScenarioParts> parts, Method method, bool guarded, bool commanded)
+      : parts_(std::move(parts)) {
+    if (commanded) {  // x_0 set by the caller, starting at the scenario's x_0(0)
+      TaskVector x0, xd0;
+      parts_->trajectory()->sample(0.0, x0, xd0);
+      commanded_ = std::make_unique<CommandedTrajectory>(x0);
+    }
     if (parts_->planar) {
       PlanarScenario s = *parts_->planar;
       s.guard_enabled = guarded;
-      planar_ = std::make_unique<PlanarController>(s, method);
+      planar_ = std::make_unique<PlanarController>(s, method, commanded_.get());
       controller_ = &planar_->controller();
     } else {
       RobotScenario s = *parts_->robot;
       s.guard_enabled = guarded;
-      robot_ = std::make_unique<RobotController>(s, method);
+      robot_ = std::make_unique<RobotController>(s, method, commanded_.get());
       controller_ = &robot_->controller();
     }
     guarded_ = guarded;
@@ -267,6 +274,28 @@ class PyController {
 
   const ImpedanceController& controller() const { return *controller_; }
   bool guarded() const { return guarded_; }
+  bool commanded() const { return commanded_ != nullptr; }
+
+  // the next cycles' x_0, xdot_0 (a commanded controller only)
+  void command(const py::handle& x0, const py::handle& xdot0) {
+    const int m = controller_->task_size();
+    const std::string what = "one per task axis " + controller_->task_axes().to_string();
+    if (!commanded_) {
+      fail({{"commanded", "false", "this controller follows the scenario's x_0(t); make it with "
+                                   "parts.controller(method, commanded=True) to command x_0"}});
+    }
+    const TaskVector x = vector_arg<TaskVector>(x0, m, "x0", what + " [m, rad]");
+    const TaskVector v = xdot0.is_none() ? TaskVector(TaskVector::Zero(m))
+                                         : vector_arg<TaskVector>(xdot0, m, "xdot0", what + " [m/s, rad/s]");
+    if (!x.allFinite() || !v.allFinite()) {
+      fail({{x.allFinite() ? "xdot0" : "x0", "(a vector with NaN or inf)", "must be finite"}});
+    }
+    commanded_->set(x, v);
+  }
+  py::tuple commanded_x0() const {
+    if (!commanded_) return py::make_tuple(py::none(), py::none());
+    return py::make_tuple(vec(commanded_->x0()), vec(commanded_->xdot0()));
+  }
 
   void set_input(const py::handle& q, const py::handle& qdot, const py::handle& f_int, double t,
                  double measurement_age, const py::handle& tau_measured) {
@@ -292,6 +321,7 @@ class PyController {
 
  private:
   std::shared_ptr<const ScenarioParts> parts_;
+  std::unique_ptr<CommandedTrajectory> commanded_;  // before the controllers: it outlives them
   std::unique_ptr<PlanarController> planar_;
   std::unique_ptr<RobotController> robot_;
   const ImpedanceController* controller_ = nullptr;
@@ -623,6 +653,10 @@ void bind_blocks(py::module_& m) {
   py::class_<PyController>(m, "Controller", "One method on a scenario's belief, with or without its guard.")
       .def_property_readonly("method", [](const PyController& c) { return std::string(method_key(c.controller().method())); })
       .def_property_readonly("guarded", &PyController::guarded)
+      .def_property_readonly("commanded", &PyController::commanded)
+      .def("command", &PyController::command, py::arg("x0"), py::arg("xdot0") = py::none(),
+           "A commanded controller's x_0 and xdot_0 (default 0) for the next cycles, held.")
+      .def_property_readonly("x0", &PyController::commanded_x0, "(x_0, xdot_0) as commanded; (None, None) if not")
       .def_property_readonly("joint_count", [](const PyController& c) { return c.controller().joint_count(); })
       .def_property_readonly("task_axes", [](const PyController& c) { return c.controller().task_axes(); })
       .def("reset",
@@ -703,14 +737,27 @@ void bind_blocks(py::module_& m) {
       .def_property_readonly("computation_delay", [](const ScenarioParts& p) { return p.simulation().computation_delay; })
       .def_property_readonly("divergence_speed", [](const ScenarioParts& p) { return p.simulation().divergence_speed; })
       .def_property_readonly("guard_enabled", &ScenarioParts::guard_enabled)
+      .def_property_readonly("wall",
+                             [](const ScenarioParts& p) {
+                               const WallParams& w = p.wall();
+                               py::dict d;
+                               d["point"] = vec(w.point);
+                               d["normal"] = vec(w.normal);
+                               d["stiffness"] = w.stiffness;
+                               d["damping"] = w.damping;
+                               d["friction"] = w.friction;
+                               return d;
+                             })
       .def_property_readonly("not_in_blocks", &ScenarioParts::not_in_blocks)
       .def("belief", [](const ScenarioParts& p) { return PyRobotModel(p.belief(), "scenario"); })
       .def("arm", [](const ScenarioParts& p) { return PyRobotModel(p.arm(), "scenario"); })
       .def("controller",
-           [](const std::shared_ptr<ScenarioParts>& p, const std::string& method, std::optional<bool> guarded) {
-             return std::make_unique<PyController>(p, method_arg(method), guarded.value_or(p->guard_enabled()));
+           [](const std::shared_ptr<ScenarioParts>& p, const std::string& method, std::optional<bool> guarded,
+              bool commanded) {
+             return std::make_unique<PyController>(p, method_arg(method), guarded.value_or(p->guard_enabled()),
+                                                   commanded);
            },
-           py::arg("method"), py::arg("guarded") = std::nullopt)
+           py::arg("method"), py::arg("guarded") = std::nullopt, py::arg("commanded") = false)
       .def("plant", [](const std::shared_ptr<ScenarioParts>& p, const std::string& engine) {
              return std::make_unique<PyPlant>(p, engine);
            }, py::arg("engine") = "builtin")

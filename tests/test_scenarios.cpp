@@ -5,6 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "impctl/control/commanded_trajectory.hpp"
 #include "impctl/yaml/scenario_config.hpp"
 #include "tolerances.hpp"
 
@@ -20,6 +21,53 @@ PlanarScenario load(const std::string& name, const std::vector<yaml::Override>& 
 }
 
 RunMetrics metrics(const PlanarScenario& s, Method m) { return run_planar(s, m).metrics; }
+
+// What a robot's planner does: before each cycle it commands x_0(t), xdot_0(t) into a
+// CommandedTrajectory. Fed the task's own x_0(t), a controller made on it is the scenario's.
+class Commanding final : public ImpedanceController {
+ public:
+  Commanding(const ImpedanceController& inner, CommandedTrajectory& commanded, const VirtualTrajectory& source)
+      : inner_(inner), commanded_(commanded), source_(source) {}
+  Method method() const noexcept override { return inner_.method(); }
+  const RobotModel& model() const noexcept override { return inner_.model(); }
+  const TaskAxes& task_axes() const noexcept override { return inner_.task_axes(); }
+  void reset(const ControllerInput& in, ControllerData& data) const noexcept override {
+    command(in.t);
+    inner_.reset(in, data);
+  }
+  void update(const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept override {
+    command(in.t);
+    inner_.update(in, data, out);
+  }
+
+ private:
+  void command(double t) const noexcept {
+    TaskVector x0, xdot0;
+    source_.sample(t, x0, xdot0);
+    commanded_.set(x0, xdot0);
+  }
+  const ImpedanceController& inner_;
+  CommandedTrajectory& commanded_;
+  const VirtualTrajectory& source_;
+};
+
+TEST(Scenarios, ACommandedX0FedTheTasksOwnIsTheScenariosRun) {
+  const PlanarScenario s = load("paper-2d-nominal.yaml");
+  const ContactTaskTrajectory task(s.task);
+  for (Method m : kAllMethods) {
+    CommandedTrajectory commanded(TaskVector::Zero(2));  // far from the task: any x_0 left unfed would show
+    const PlanarController made(s, m, &commanded);
+    const Commanding planner(made.controller(), commanded, task);
+    const RunMetrics a = run_planar(s, planner).metrics, b = metrics(s, m);
+    EXPECT_EQ(a.rms_impedance_error, b.rms_impedance_error) << method_name(m);
+    EXPECT_EQ(a.peak_impedance_error, b.peak_impedance_error) << method_name(m);
+    EXPECT_EQ(a.contact_losses, b.contact_losses) << method_name(m);
+    EXPECT_EQ(a.peak_force, b.peak_force) << method_name(m);
+    EXPECT_EQ(a.steady_force, b.steady_force) << method_name(m);
+    EXPECT_EQ(a.time_out_of_contact, b.time_out_of_contact) << method_name(m);
+    EXPECT_GT(a.steady_force, 100.0) << method_name(m);  // it pressed on the wall: x_0 was the task's
+  }
+}
 
 TEST(Scenarios, NominalFileIsTheBuiltInScenario) {
   EXPECT_EQ(yaml::to_yaml(load("paper-2d-nominal.yaml")), yaml::to_yaml(PlanarScenario::paper_nominal()));

@@ -200,10 +200,66 @@ def test_the_ideal_reference_starts_where_the_end_effector_is_and_settles_on_the
     x0, _ = reference.x0(1.0)
     assert reference.in_contact and reference.x0_inside(1.0) and not reference.x0_inside(1.5)
     k = parts.impedance_model().stiffness[0, 0]
-    k_e = impctl.scene(path("configs", "paper-2d-nominal.yaml"))["wall"]["stiffness"]
+    k_e = parts.wall["stiffness"]
+    assert k_e == impctl.scene(path("configs", "paper-2d-nominal.yaml"))["wall"]["stiffness"]
     f = reference.force(1.0)[0]
     assert f == pytest.approx(k * (x0[0] - reference.x[0]), rel=1e-3)
     assert f == pytest.approx(k * k_e / (k + k_e) * (x0[0] - 0.5), rel=1e-3)
+
+
+def test_a_commanded_controller_fed_the_tasks_x0_is_the_scenarios_controller():
+    parts = impctl.load_scenario(path("configs", "paper-2d-nominal.yaml"))
+    reference = parts.reference()
+    for method in ("db", "pb", "im"):
+        own, commanded = parts.controller(method), parts.controller(method, commanded=True)
+        assert (own.commanded, commanded.commanded) == (False, True)
+        assert np.array_equal(commanded.x0[0], reference.x0(0.0)[0])  # it starts at the task's x_0(0)
+        plant = parts.plant()
+        plant.reset(parts.q_start)
+        s = plant.sense()
+        for c in (own, commanded):
+            c.reset(s.q, s.qdot, [0.0, 0.0], 0.0)
+        for k in range(400):
+            t = k * parts.control_period
+            s = plant.sense()
+            f = parts.task_axes.select(s.contact_W)
+            commanded.command(*reference.x0(t))
+            a, b = own.update(s.q, s.qdot, f, t), commanded.update(s.q, s.qdot, f, t)
+            assert np.array_equal(a.tau, b.tau), (method, k)
+            plant.advance(a.tau, steps=round(parts.control_period / parts.plant_step))
+
+
+def rotation(v):
+    """exp of a rotation vector (Rodrigues), written out: independent of impctl's so3."""
+    angle = float(np.linalg.norm(v))
+    k = np.array([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]]) / angle
+    return np.eye(3) + math.sin(angle) * k + (1 - math.cos(angle)) * k @ k
+
+
+def test_a_commanded_x0_is_where_the_arm_settles_in_free_space():
+    """Regulation on the Panda, out of contact: at rest K (x_0 (-) x) = 0, so x = x_0, every method."""
+    parts = impctl.load_scenario(path("configs", "panda-wall.yaml"))
+    normal = parts.wall["normal"]
+    for method in ("db", "pb", "im"):
+        plant, c = parts.plant(), parts.controller(method, commanded=True)
+        plant.reset(parts.q_start)
+        s = plant.sense()
+        goal = parts.task_axes.coordinates(s.X_WE)
+        goal[:3] += -0.03 * normal + 0.02 * np.cross(normal, [0.0, 0.0, 1.0])  # away from the wall and along it
+        goal[3:] += [0.05, -0.05, 0.0]  # and turned [rad]
+        c.reset(s.q, s.qdot, np.zeros(6), 0.0, tau_measured=s.bias)
+        c.command(goal)
+        tau = s.bias
+        for k in range(1500):
+            s = plant.sense()
+            tau = c.update(s.q, s.qdot, np.zeros(6), k * parts.control_period, tau_measured=tau).tau
+            plant.advance(tau, steps=round(parts.control_period / parts.plant_step))
+        X = plant.sense().X_WE
+        assert not plant.sense().in_contact
+        assert np.max(np.abs(X[:3, 3] - goal[:3])) < 1e-4, (method, X[:3, 3] - goal[:3])
+        # the orientation: the angle of R_goal^T R, R_goal = exp(the commanded rotation vector)
+        turn = np.clip((np.trace(rotation(goal[3:]).T @ X[:3, :3]) - 1.0) / 2.0, -1.0, 1.0)
+        assert math.acos(turn) < 1e-3, (method, math.acos(turn))
 
 
 # ---- errors, as the C++ API names them -------------------------------------------------------------
@@ -216,6 +272,9 @@ def test_bad_input_raises_config_error_naming_the_argument():
         (lambda: c.update(np.zeros(7), np.zeros(7), np.zeros(3), 0.0), "f_int = 3 entries: must have 6"),
         (lambda: c.update(np.zeros(7), "fast", np.zeros(6), 0.0), "qdot = 'fast': must be 7 numbers"),
         (lambda: parts.controller("xx"), "method = 'xx': must be one of db, pb, im"),
+        (lambda: c.command(np.zeros(6)), "commanded = false: this controller follows the scenario's x_0(t)"),
+        (lambda: parts.controller("im", commanded=True).command(np.zeros(3)), "x0 = 3 entries: must have 6"),
+        (lambda: parts.controller("db", commanded=True).command([0, 0, np.nan, 0, 0, 0]), "x0 = (a vector with NaN or inf): must be finite"),
         (lambda: parts.plant("ode"), "engine = 'ode': must be builtin or mujoco"),
         (lambda: parts.plant().advance(np.zeros(7), steps=0), "steps = 0: must be an integer in [1, 1e8]"),
         (lambda: parts.reference().start(np.eye(3)), "X_WE = an array of 9 numbers: must be a 4 x 4"),

@@ -150,10 +150,11 @@ struct PlanarController::Parts {
   PdInverseDynamicsLoop pb_loop, im_loop;
 };
 
-PlanarController::PlanarController(const PlanarScenario& s, Method method) : parts_(std::make_unique<Parts>(s)) {
+PlanarController::PlanarController(const PlanarScenario& s, Method method, const VirtualTrajectory* trajectory)
+    : parts_(std::make_unique<Parts>(s)) {
   const Parts& p = *parts_;
-  method_ = make_method(method, {*p.belief, p.axes, p.pb_model, p.im_model, p.trajectory, p.pb_loop, p.im_loop,
-                                 s.jacobian_damping, {}, {}});
+  method_ = make_method(method, {*p.belief, p.axes, p.pb_model, p.im_model, trajectory ? *trajectory : p.trajectory,
+                                 p.pb_loop, p.im_loop, s.jacobian_damping, {}, {}});
   if (s.guard_enabled) guard_ = std::make_unique<GuardedController>(*method_, planar_guard_params(s));
 }
 

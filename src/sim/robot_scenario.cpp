@@ -107,10 +107,11 @@ struct RobotController::Parts {
   PdInverseDynamicsLoop pb_loop, im_loop;
 };
 
-RobotController::RobotController(const RobotScenario& s, Method method) : parts_(std::make_unique<Parts>(s)) {
+RobotController::RobotController(const RobotScenario& s, Method method, const VirtualTrajectory* trajectory)
+    : parts_(std::make_unique<Parts>(s)) {
   const Parts& p = *parts_;
-  method_ = make_method(method, {*p.belief, p.axes, p.pb_model, p.im_model, p.trajectory, p.pb_loop, p.im_loop,
-                                 s.jacobian_damping, s.null_space, p.ik});
+  method_ = make_method(method, {*p.belief, p.axes, p.pb_model, p.im_model, trajectory ? *trajectory : p.trajectory,
+                                 p.pb_loop, p.im_loop, s.jacobian_damping, s.null_space, p.ik});
   if (s.guard_enabled) {
     GuardParams g = s.guard;
     g.control_period = s.simulation.control_period;

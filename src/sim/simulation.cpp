@@ -10,14 +10,15 @@ Simulation::Simulation(const RobotModel& plant, const TaskAxes& axes, const Wall
                        const VirtualTrajectory& trajectory, const ForceSensorParams& sensor, const SimulationSettings& s,
                        const SensorFaultParams& fault)
     : own_plant_(std::make_unique<BuiltinPlant>(plant, wall.params(), s.plant_step)), plant_(*own_plant_), axes_(axes),
-      wall_(wall), trajectory_(trajectory), reference_(axes, wall, impedance, trajectory, s.plant_step), sensor_(sensor), s_(s), fault_(fault) {
+      trajectory_(trajectory), reference_(axes, wall, impedance, trajectory, s.plant_step), sensor_(sensor), s_(s),
+      fault_(fault) {
   check_task_sizes(axes_, {{"the impedance", impedance.size()}, {"the virtual trajectory", trajectory.size()}});
 }
 
 Simulation::Simulation(const Plant& plant, const TaskAxes& axes, const Wall& wall, const ImpedanceParams& impedance,
                        const VirtualTrajectory& trajectory, const ForceSensorParams& sensor, const SimulationSettings& s,
                        const SensorFaultParams& fault)
-    : plant_(plant), axes_(axes), wall_(wall), trajectory_(trajectory),
+    : plant_(plant), axes_(axes), trajectory_(trajectory),
       reference_(axes, wall, impedance, trajectory, s.plant_step), sensor_(sensor), s_(s), fault_(fault) {
   check_task_sizes(axes_, {{"the impedance", impedance.size()}, {"the virtual trajectory", trajectory.size()}});
   if (std::abs(plant.step() - s.plant_step) > 1e-12 * s.plant_step) {

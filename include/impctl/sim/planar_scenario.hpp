@@ -85,7 +85,10 @@ std::shared_ptr<const RobotModel> planar_belief(const PlanarScenario& scenario);
 /// ControllerData). Precondition: scenario.validate() is empty.
 class PlanarController {
  public:
-  PlanarController(const PlanarScenario& scenario, Method method);
+  /// `trajectory`: the x_0 the method follows instead of the scenario's task (a
+  /// CommandedTrajectory, commanded_trajectory.hpp; it must outlive the controller); null: the
+  /// scenario's.
+  PlanarController(const PlanarScenario& scenario, Method method, const VirtualTrajectory* trajectory = nullptr);
   ~PlanarController();
   PlanarController(const PlanarController&) = delete;
   PlanarController& operator=(const PlanarController&) = delete;

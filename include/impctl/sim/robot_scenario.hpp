@@ -74,7 +74,9 @@ WallSlideTrajectory scenario_trajectory(const RobotScenario& s);
 /// One method on the scenario's belief, and its guard when guard_enabled, owned together.
 class RobotController {
  public:
-  RobotController(const RobotScenario& scenario, Method method);
+  /// `trajectory`: the x_0 the method follows instead of the scenario's wall-and-slide task (a
+  /// CommandedTrajectory; it must outlive the controller); null: the scenario's.
+  RobotController(const RobotScenario& scenario, Method method, const VirtualTrajectory* trajectory = nullptr);
   ~RobotController();
   RobotController(const RobotController&) = delete;
   RobotController& operator=(const RobotController&) = delete;

@@ -130,10 +130,7 @@ class Simulation {
   /// Adds a state-independent F_int(t) (task coordinates) to the wall's force, for the robot and
   /// the reference alike (held over each plant step). `profile` must outlive the simulation;
   /// nullptr: none.
-  void set_force_profile(const ForceProfile* profile) noexcept {
-    profile_ = profile;
-    reference_.set_force_profile(profile);
-  }
+  void set_force_profile(const ForceProfile* profile) noexcept { reference_.set_force_profile(profile); }
 
   /// A wrist force/torque sensor (force_torque_sensor.hpp) instead of a reading of the contact
   /// wrench itself: it reads the true tool's weight (mass `tool_mass` at `tool_com_S` in S) and
@@ -161,13 +158,11 @@ class Simulation {
   std::unique_ptr<BuiltinPlant> own_plant_;  // when made from a RobotModel
   const Plant& plant_;
   TaskAxes axes_;
-  const Wall& wall_;
   const VirtualTrajectory& trajectory_;
   IdealReference reference_;  // the ideal reference (ideal_reference.hpp)
   ForceSensorParams sensor_;
   SimulationSettings s_;
   SensorFaultParams fault_;
-  const ForceProfile* profile_ = nullptr;
   std::optional<WristSensor> wrist_;
 };
 
