@@ -235,6 +235,20 @@ struct ScenarioParts {
   long samples() const {
     return static_cast<long>(std::floor(simulation().duration / simulation().control_period + 1e-9)) + 1;
   }
+  /// the backend that reads a model file named as the scenario names it (load_robot.hpp)
+  static std::string backend_of(const RobotFileName& f) {
+    const auto ends = [&](const char* suffix) {
+      const std::string x(suffix);
+      return f.model.size() >= x.size() && f.model.compare(f.model.size() - x.size(), x.size(), x) == 0;
+    };
+    if (f.model.empty() || f.model == robot_files::kPaperTwoLink) return "analytic";
+    return ends(".urdf") ? "kdl" : ends(".xml") ? "mujoco" : "?";
+  }
+  std::string arm_backend() const { return backend_of(planar ? planar->robot_file : robot->robot_file); }
+  std::string belief_backend() const {
+    const RobotFileName& f = planar ? planar->controller_file : robot->controller_file;
+    return f.model.empty() && robot ? arm_backend() : backend_of(f);  // a robot scenario's belief defaults to its arm
+  }
   /// what a loop over the blocks would have to model beside them: a fault injection, a wrist sensor
   std::vector<std::string> not_in_blocks() const {
     std::vector<std::string> out;
@@ -749,8 +763,8 @@ void bind_blocks(py::module_& m) {
                                return d;
                              })
       .def_property_readonly("not_in_blocks", &ScenarioParts::not_in_blocks)
-      .def("belief", [](const ScenarioParts& p) { return PyRobotModel(p.belief(), "scenario"); })
-      .def("arm", [](const ScenarioParts& p) { return PyRobotModel(p.arm(), "scenario"); })
+      .def("belief", [](const ScenarioParts& p) { return PyRobotModel(p.belief(), p.belief_backend()); })
+      .def("arm", [](const ScenarioParts& p) { return PyRobotModel(p.arm(), p.arm_backend()); })
       .def("controller",
            [](const std::shared_ptr<ScenarioParts>& p, const std::string& method, std::optional<bool> guarded,
               bool commanded) {

@@ -116,6 +116,9 @@ def test_the_impedance_models_exact_step_is_the_closed_form_of_a_damped_oscillat
 def test_db_ic_update_is_eq_3_written_out_with_the_models_terms():
     parts = impctl.load_scenario(path("configs", "paper-2d-nominal.yaml"))
     controller, belief, reference = parts.controller("db"), parts.belief(), parts.reference()
+    assert (belief.backend, parts.arm().backend) == ("analytic", "analytic")
+    panda = impctl.load_scenario(path("configs", "panda-wall.yaml"))
+    assert (panda.belief().backend, panda.arm().backend, panda.belief().joint_count) == ("kdl", "kdl", 7)
     imp = parts.impedance_model()
     axes = parts.task_axes
     rng = np.random.default_rng(3)
