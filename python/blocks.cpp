@@ -486,12 +486,13 @@ class PyMetrics {
     sample_.in_contact = in_contact;
     sample_.model_in_contact = model_in_contact;
     sample_.x0_inside = x0_inside;
-    if (out != nullptr) {  // what the controller did, as Simulation records it
-      sample_.guard = out->guard;
-      sample_.jacobian = out->jacobian;
-      sample_.ik_iterations = out->has_reference ? out->ik_iterations : 0;
-      sample_.ik_status = out->ik_status;
-    }
+    // what the controller did, as Simulation records it; no output: a bare sample, nothing carried over
+    const ControllerOutput none;
+    const ControllerOutput& o = out != nullptr ? *out : none;
+    sample_.guard = o.guard;
+    sample_.jacobian = o.jacobian;
+    sample_.ik_iterations = o.has_reference ? o.ik_iterations : 0;
+    sample_.ik_status = o.ik_status;
     acc_.add(sample_);
   }
   std::string finish(bool diverged, double diverged_at, const std::string& status) const {

@@ -350,3 +350,23 @@ def test_the_readmes_python_example_runs_as_its_comments_say():
     code = text.split("## Using the Python package", 1)[1].split("```python\n", 1)[1].split("```", 1)[0]
     run = subprocess.run([sys.executable, "-c", code], cwd=SOURCE, capture_output=True, text=True, check=True)
     assert run.stdout.strip().splitlines()[-1] == "['plant.mass = -1: must be a finite number > 0 [kg]']"
+
+
+def test_metrics_without_an_output_carry_nothing_over_from_the_sample_before():
+    parts = impctl.load_scenario(path("configs", "guarded-nominal.yaml"))
+    plant, reference, c = parts.plant(), parts.reference(), parts.controller("pb")
+    plant.reset(parts.q_start)
+    s = plant.sense()
+    reference.start(s.X_WE)
+    c.reset(s.q, s.qdot, np.zeros(2), 0.0)
+    held = c.update(s.q, s.qdot, [float("nan"), 0.0], 0.001)  # the guard latches and holds
+    assert held.guard["holding"]
+    x, f = parts.task_axes.coordinates(s.X_WE), np.zeros(2)
+    args = (x, reference.x, f, f, held.tau, False, False, False)
+    with_output, then_none = reference.metrics(), reference.metrics()
+    with_output.add(0.0, *args, held)
+    with_output.add(0.001, *args, held)
+    then_none.add(0.0, *args, held)
+    then_none.add(0.001, *args)
+    assert with_output.finish()["guard"]["held_cycles"] == 2
+    assert then_none.finish()["guard"]["held_cycles"] == 1
