@@ -47,7 +47,8 @@ build-app: deps
 # Clang's AddressSanitizer and UndefinedBehaviorSanitizer (GCC's take a third longer to compile
 # here: docs/performance.md), at -O2 -g1 (AddressSanitizer's documentation asks for -O1 or
 # higher; -O2 compiles in the same time here and runs the tests a tenth faster), with line
-# tables enough for the sanitizers' stack traces.
+# tables enough for the sanitizers' stack traces. The test programs' own code is at -O0
+# (tests/CMakeLists.txt: half the sanitizer build's test compile, linked behind the libraries).
 build-sanitize: deps
 	@CC=clang CXX=clang++ $(CONFIGURE) $(SANITIZE) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DIMPCTL_SANITIZE=ON

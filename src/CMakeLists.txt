@@ -43,6 +43,7 @@ add_library(impctl_core
   analysis1d/tuner.cpp
   robot/scaled_dynamics.cpp
   sim/ideal_reference.cpp
+  build_flags.cpp
 )
 add_library(impctl::core ALIAS impctl_core)
 target_include_directories(impctl_core PUBLIC

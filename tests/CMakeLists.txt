@@ -4,6 +4,39 @@ include(GoogleTest)
 # the sanitizer build's tests know it (build_kind.hpp)
 add_compile_definitions($<$<BOOL:${IMPCTL_SANITIZE}>:IMPCTL_SANITIZED_BUILD>)
 
+# The test programs' own code is compiled at a lower optimisation level than the code it tests:
+# -O0 under the sanitizers (Clang's back end with AddressSanitizer is half of a test file's
+# compile time), -O1 in an optimised build (GCC); the library, the adapters and the command keep
+# the build type's flags. A function template or inline function instantiated both in a test
+# file and in a library is one weak (COMDAT) definition in the program, the first the linker
+# sees, which would be the test's unoptimised copy, also for the library's own calls (the
+# Panda's runs seven times slower under the sanitizers). So the program links the libraries'
+# objects whole ahead of its own: their copies come first. docs/performance.md has the figures.
+if(IMPCTL_SANITIZE)
+  set(_tests_optimization -O0)
+elseif(IMPCTL_TSAN OR IMPCTL_FUZZ OR NOT CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$")
+  set(_tests_optimization "")
+else()
+  set(_tests_optimization -O1)
+endif()
+set(IMPCTL_TESTS_OPTIMIZATION "${_tests_optimization}" CACHE STRING
+    "Optimisation flag of the test programs' own code (empty: the build type's)")
+# impctl_test_program(TARGET LIBRARY...): TARGET's code at IMPCTL_TESTS_OPTIMIZATION, and the
+# objects of the impctl libraries it links, named with their dependencies, ahead of its own
+function(impctl_test_program target)
+  if(NOT IMPCTL_TESTS_OPTIMIZATION)
+    return()
+  endif()
+  target_compile_options(${target} PRIVATE ${IMPCTL_TESTS_OPTIMIZATION})
+  set(archives "")
+  foreach(library IN LISTS ARGN)
+    list(APPEND archives "$<TARGET_FILE:${library}>")
+  endforeach()
+  if(archives)
+    target_link_options(${target} PRIVATE "LINKER:--whole-archive" ${archives} "LINKER:--no-whole-archive")
+  endif()
+endfunction()
+
 add_executable(impctl_tests
   test_discretize.cpp
   test_appendix.cpp
@@ -27,10 +60,12 @@ add_executable(impctl_tests
   test_bench_floor.cpp
   test_sampled_loop.cpp
   test_tuner.cpp
+  test_build_flags.cpp
 )
 find_package(nlohmann_json 3.10 REQUIRED)
 target_link_libraries(impctl_tests PRIVATE impctl::core impctl::yaml GTest::gtest_main nlohmann_json::nlohmann_json impctl_warnings)
 target_compile_definitions(impctl_tests PRIVATE IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+impctl_test_program(impctl_tests impctl_core impctl_yaml impctl_robot_files impctl_kdl impctl_mujoco)
 gtest_discover_tests(impctl_tests DISCOVERY_TIMEOUT 60)
 
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -40,6 +75,7 @@ target_compile_definitions(impctl_cli_tests PRIVATE IMPCTL_CLI="$<TARGET_FILE:im
                                                     IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(impctl_cli_tests impctl)
 set_target_properties(impctl_cli_tests PROPERTIES UNITY_BUILD OFF)  # one file: nothing to merge
+impctl_test_program(impctl_cli_tests)
 gtest_discover_tests(impctl_cli_tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME tools.ensure_deps_without_root COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_ensure_deps.sh ${PROJECT_SOURCE_DIR})
@@ -56,23 +92,30 @@ add_executable(impctl_robot_model_tests test_robot_models.cpp test_simulation_an
   test_orientation.cpp test_wrench.cpp test_hostile_models.cpp)
 target_link_libraries(impctl_robot_model_tests PRIVATE impctl::core impctl::kdl impctl::mujoco GTest::gtest_main impctl_warnings)
 target_compile_definitions(impctl_robot_model_tests PRIVATE IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+impctl_test_program(impctl_robot_model_tests impctl_core impctl_kdl impctl_mujoco)
 gtest_discover_tests(impctl_robot_model_tests DISCOVERY_TIMEOUT 60)
 
 # the plants: MuJoCo's wall and sensor, the built-in and MuJoCo plants against each other
 add_executable(impctl_plant_tests test_plants.cpp)
 target_link_libraries(impctl_plant_tests PRIVATE impctl::core impctl::yaml impctl::mujoco GTest::gtest_main impctl_warnings)
 target_compile_definitions(impctl_plant_tests PRIVATE IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+impctl_test_program(impctl_plant_tests impctl_core impctl_yaml impctl_robot_files impctl_kdl impctl_mujoco)
 gtest_discover_tests(impctl_plant_tests DISCOVERY_TIMEOUT 60)
 
 # threads: the sweep's pool on both plants (make test-tsan runs it under ThreadSanitizer)
 add_executable(impctl_thread_tests test_threads.cpp)
 target_link_libraries(impctl_thread_tests PRIVATE impctl::core impctl::yaml impctl::mujoco GTest::gtest_main impctl_warnings)
 target_compile_definitions(impctl_thread_tests PRIVATE IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+impctl_test_program(impctl_thread_tests impctl_core impctl_yaml impctl_robot_files impctl_kdl impctl_mujoco)
 gtest_discover_tests(impctl_thread_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(impctl_no_allocation_tests test_no_allocation.cpp)
 target_link_libraries(impctl_no_allocation_tests PRIVATE impctl::core impctl::kdl impctl::mujoco GTest::gtest_main impctl_warnings)
 target_compile_definitions(impctl_no_allocation_tests PRIVATE IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# its own objects first, as the usual link order has them: its second net is Eigen's allocation
+# check, compiled into this program's copies of Eigen's allocation functions only
+# (EIGEN_RUNTIME_NO_MALLOC, test_no_allocation.cpp), which must be the copies the libraries call
+impctl_test_program(impctl_no_allocation_tests)
 gtest_discover_tests(impctl_no_allocation_tests DISCOVERY_TIMEOUT 60)
 
 if(IMPCTL_BUILD_PYTHON)

@@ -94,8 +94,9 @@ def first_failure(log):
 # What a mutant rebuilds: the test executables and the command they run. The fuzz-corpus
 # replays and the examples are left out (they would rebuild the guarded controllers three times
 # more for each mutant, and the unit tests test the same code), and so are their tests.
-TARGETS = ["impctl_tests", "impctl_cli_tests", "impctl_no_allocation_tests", "impctl_robot_model_tests", "impctl",
-           "impctl_cli_extras"]  # the man page and the completion, which install.staged installs
+# impctl_cli_extras: the man page and the completion, which install.staged installs
+TARGETS = ["impctl_tests", "impctl_cli_tests", "impctl_no_allocation_tests", "impctl_robot_model_tests",
+           "impctl_plant_tests", "impctl_thread_tests", "impctl_soak", "impctl", "impctl_cli_extras"]
 EXCLUDED_TESTS = "^(tools[.]mutants_apply|fuzz[.]replay[.].*|examples[.].*)$"
 
 
@@ -145,13 +146,14 @@ def main():
     os.makedirs(build, exist_ok=True)
     os.makedirs(logs, exist_ok=True)
     # -O1: each mutant is a rebuild, and -O1 compiles Eigen-heavy code about twice as fast as -O2;
-    # the tests and their verdicts are the same
+    # the tests and their verdicts are the same; the test programs' own code at -O0, as under the
+    # sanitizers (tests/CMakeLists.txt), where BuildFlags tells whether they run the libraries' copies
     # ccache: restoring a mutated file brings back the baseline's objects from the cache, so each
     # mutant costs one rebuild of what depends on its file, not two; no unity build, so that a
     # mutant recompiles its own file and not the seven batched with it
     configure = ["cmake", "-S", src, "-B", build, "-DCMAKE_BUILD_TYPE=Release", "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG",
                  "-DIMPCTL_BUILD_PYTHON=OFF", "-DIMPCTL_BUILD_BENCH=OFF", "-DCMAKE_CXX_COMPILER_LAUNCHER=ccache",
-                 "-DIMPCTL_UNITY_BUILD=OFF"]
+                 "-DIMPCTL_UNITY_BUILD=OFF", "-DIMPCTL_TESTS_OPTIMIZATION=-O0"]
     if run(configure, src, os.path.join(logs, "configure.log")) != 0:
         fail(f"configure failed: {os.path.join(logs, 'configure.log')}")
     print("mutants: building and testing the unmutated tree", file=sys.stderr)
