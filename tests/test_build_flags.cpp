@@ -11,10 +11,11 @@ namespace impctl {
 namespace {
 
 TEST(BuildFlags, TheProgramCallsTheLibrarysCopiesOfSharedInlineFunctions) {
-  ASSERT_TRUE(core_is_optimized()) << "the tests are meant to run the core as it ships, optimised";
-  EXPECT_TRUE(linked_inline_copy_is_optimized())
-      << "the program links its own unoptimised copy of an inline function the core also has: the "
-         "libraries' objects are not linked ahead of the program's (impctl_test_program)";
+  // the copy the program calls is compiled as the core is (both optimised, or in a Debug build
+  // neither), whatever this file's own level
+  EXPECT_EQ(linked_inline_copy_is_optimized(), core_is_optimized())
+      << "the program links its own copy of an inline function the core also has, compiled at "
+         "another level: the libraries' objects are not linked ahead of the program's (impctl_test_program)";
 }
 
 }  // namespace

@@ -6,7 +6,7 @@
 // impctl's test programs compile their own code at -O0 under the sanitizers and the libraries at
 // -O2 (tests/CMakeLists.txt); they link the libraries' objects ahead of their own, so that the
 // copies the program calls, the libraries' calls included, are the optimised ones. These two
-// functions let a test check that: in such a program both are true.
+// functions let a test check that: in such a program they agree.
 
 namespace impctl {
 
