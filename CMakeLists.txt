@@ -89,15 +89,20 @@ if(IMPCTL_BUILD_PYTHON)
   add_subdirectory(python)   # impctl         (the Python package)
 endif()
 
+if(IMPCTL_BUILD_TESTS)
+  enable_testing()           # before the bench, whose smoke runs are tests of make test
+endif()
+# Before the examples and the tests: Ninja (1.11) starts the jobs that are ready in the order
+# they are declared, and the bench's one long batch (25 s) declared last ran alone at the end of
+# the build while the other core idled (docs/performance.md)
+if(IMPCTL_BUILD_BENCH AND NOT IMPCTL_SANITIZE AND NOT IMPCTL_TSAN AND NOT IMPCTL_FUZZ)
+  add_subdirectory(bench)    # Google Benchmark: make bench
+endif()
+
 add_subdirectory(examples)   # short programs that use the library
 
 if(IMPCTL_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
-endif()
-
-if(IMPCTL_BUILD_BENCH AND NOT IMPCTL_SANITIZE AND NOT IMPCTL_TSAN AND NOT IMPCTL_FUZZ)
-  add_subdirectory(bench)    # Google Benchmark: make bench
 endif()
 
 include(cmake/install.cmake) # cmake --install (docs/install.md)

@@ -1,8 +1,13 @@
 # impctl: the two commands a user needs.
 #   make reproduce   installs missing Debian packages, builds (Release) and runs the paper's analysis into out/
-#   make test        installs missing Debian packages, builds (Release, and ASan+UBSan with Clang), runs every
-#                    test and prints how long each stage took
-#   make test-tsan   (part of make test) the threaded code under ThreadSanitizer
+#   make test        installs missing Debian packages, builds (Release) and runs every test of that build
+#                    (C++, Python, the docs' quoted outputs, the install, the examples, the benchmarks' smoke
+#                    runs) and prints how long each stage took: the developer's and newcomer's check
+# and the one CI runs:
+#   make check       make test, then the AddressSanitizer + UBSan build (Clang) and its tests, then the
+#                    threaded code under ThreadSanitizer, every stage timed; .ci/run calls it. It shares
+#                    make test's release tree: after make test it does not rebuild it
+#   make test-sanitize, make test-tsan   (parts of make check) one sanitizer stage alone
 #   make soak        (optional) an hour of each method, guarded, on both arms: memory flat, outputs in limits
 #   make bench       (optional) the cost of a control cycle, guarded against bare (Google Benchmark), and
 #                    the 1 kHz real-time loop's jitter (examples/rt_loop.cpp)
@@ -21,7 +26,7 @@ FUZZ    := build/fuzz
 FUZZ_SECONDS ?= 60
 FUZZ_TARGETS := impctl_fuzz_config impctl_fuzz_db impctl_fuzz_pb impctl_fuzz_im impctl_fuzz_urdf impctl_fuzz_mjcf impctl_fuzz_cli
 
-.PHONY: package mutants all deps build build-app build-sanitize build-tsan test test-release test-sanitize test-tsan soak reproduce fuzz fuzz-build fuzz-merge bench clean
+.PHONY: package mutants all deps build build-app build-sanitize build-tsan test check test-release test-sanitize test-tsan soak reproduce fuzz fuzz-build fuzz-merge bench clean
 
 STAGES  := build/stages.tsv
 STAGE   := tools/stage.sh $(STAGES)
@@ -80,17 +85,24 @@ test-tsan: build-tsan build
 	@TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 IMPCTL_CLI_UNDER_TEST=$(CURDIR)/$(TSAN)/apps/impctl/impctl \
 	  $(RELEASE)/tests/impctl_cli_tests --gtest_filter='$(TSAN_CLI_TESTS)'
 
-# every stage timed; the table is printed at the end, whether the stages passed or not
+# every stage timed; the table is printed at the end, whether the stages passed or not.
+# make test: the release tree and its tests; make check: the same stages, then the sanitizers'
+RELEASE_STAGES = $(STAGE) dependencies tools/ensure-deps.sh && \
+	$(STAGE) "release build" $(MAKE) --no-print-directory build && \
+	$(STAGE) "release tests" $(MAKE) --no-print-directory test-release
+SANITIZER_STAGES = $(STAGE) "sanitizer build" $(MAKE) --no-print-directory build-sanitize && \
+	$(STAGE) "sanitizer tests" $(MAKE) --no-print-directory test-sanitize && \
+	$(STAGE) "thread sanitizer" $(MAKE) --no-print-directory test-tsan
+
 test:
 	@rm -f $(STAGES)
-	@status=0; \
-	$(STAGE) dependencies tools/ensure-deps.sh && \
-	$(STAGE) "release build" $(MAKE) --no-print-directory build && \
-	$(STAGE) "release tests" $(MAKE) --no-print-directory test-release && \
-	$(STAGE) "sanitizer build" $(MAKE) --no-print-directory build-sanitize && \
-	$(STAGE) "sanitizer tests" $(MAKE) --no-print-directory test-sanitize && \
-	$(STAGE) "thread sanitizer" $(MAKE) --no-print-directory test-tsan || status=$$?; \
-	tools/stage.sh --report $(STAGES); exit $$status
+	@status=0; $(RELEASE_STAGES) || status=$$?; \
+	tools/stage.sh --report $(STAGES) "make test"; exit $$status
+
+check:
+	@rm -f $(STAGES)
+	@status=0; $(RELEASE_STAGES) && $(SANITIZER_STAGES) || status=$$?; \
+	tools/stage.sh --report $(STAGES) "make check"; exit $$status
 
 # libFuzzer is Clang's: Debian's clang and libclang-rt-14-dev (installed for the sanitizer build)
 fuzz-build: deps

@@ -94,6 +94,12 @@ target_link_libraries(impctl_robot_model_tests PRIVATE impctl::core impctl::kdl 
 target_compile_definitions(impctl_robot_model_tests PRIVATE IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 impctl_test_program(impctl_robot_model_tests impctl_core impctl_kdl impctl_mujoco)
 gtest_discover_tests(impctl_robot_model_tests DISCOVERY_TIMEOUT 60)
+# tests do not depend on how they are started: the hostile model files again, with the test
+# program's stdin a regular file (as under `ctest < file` or in a shell's `while read` loop),
+# where an include of /dev/stdin would be read and accepted
+add_test(NAME tests.independent_of_stdin
+         COMMAND bash -c "exec \"$1\" --gtest_filter='HostileModels.*' < \"$2\""
+                 _ $<TARGET_FILE:impctl_robot_model_tests> ${PROJECT_SOURCE_DIR}/models/two_link.xml)
 
 # the plants: MuJoCo's wall and sensor, the built-in and MuJoCo plants against each other
 add_executable(impctl_plant_tests test_plants.cpp)

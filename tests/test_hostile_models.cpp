@@ -8,6 +8,8 @@
 #include <sstream>
 #include <string>
 
+#include <sys/stat.h>
+
 #include "impctl/kdl/kdl_robot_model.hpp"
 #include "impctl/mujoco/mujoco_robot_model.hpp"
 #include "impctl/robot/model_file.hpp"
@@ -154,10 +156,16 @@ TEST_F(HostileModels, MjcfsThatAreErrorsNamingWhatIsWrong) {
   deep += "</worldbody></mujoco>";
   expect_refused("5000 nested bodies", mjcf(file("deep.xml", deep)), "has more than 1000 bodies");
   expect_refused("a device", mjcf("/dev/zero"), "robot.model = /dev/zero: must be a regular file");
-  // an include of a device that never answers (stdin): refused, not read
-  std::string stdin_include = good;
-  stdin_include.replace(stdin_include.find("<worldbody>"), 11, "<include file=\"/dev/stdin\"/><worldbody>");
-  expect_refused("an include of /dev/stdin", mjcf(file("stdin.xml", stdin_include)), "must be a regular file");
+  // an include of a pipe that never answers (a FIFO of the test's own, no writer: opened for
+  // reading it would block for ever): refused, not read. Not /dev/stdin, which is whatever the
+  // test runner was started with (a regular file under `ctest < file`, read and accepted)
+  const fs::path fifo = dir_ / "never.fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0) << fifo;
+  std::string fifo_include = good;
+  fifo_include.replace(fifo_include.find("<worldbody>"), 11, "<include file=\"" + fifo.string() + "\"/><worldbody>");
+  expect_refused("an include of a FIFO", mjcf(file("fifo.xml", fifo_include)), "must be a regular file");
+  // the model itself a FIFO: refused by the same check
+  expect_refused("a FIFO", mjcf(fifo.string()), "must be a regular file");
 }
 
 }  // namespace

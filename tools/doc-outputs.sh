@@ -21,13 +21,13 @@ cd "$(dirname "$0")/.."
 files=("$@")
 [[ ${#files[@]} -gt 0 ]] || files=(README.md docs/*.md)
 
-render() {  # the command's output as it stands in a doc
+render() {  # the command's output as it stands in a doc; its stdin is empty, not the doc being read
   local cmd=$1
   if [[ $cmd == impctl\ * ]]; then
     # shellcheck disable=SC2086
-    eval "\"$impctl\" ${cmd#impctl }"
+    eval "\"$impctl\" ${cmd#impctl }" < /dev/null
   else  # a script of tools/, given the binary
-    bash "$cmd" "$impctl"
+    bash "$cmd" "$impctl" < /dev/null
   fi | sed -E '/^impctl [0-9]+\.[0-9]+\.[0-9]+ \(/d; s/[[:space:]]+$//'
 }
 

@@ -13,6 +13,79 @@ GuardParams GuardParams::for_model(const RobotModel& model) {
   return g;
 }
 
+ParamErrors GuardParams::validate(const std::string& prefix, int joints) const {
+  ParamErrors errors;
+  ParamChecker check(errors);
+  bool sized = true;
+  for (const auto& [name, v] : {std::pair<const char*, const JointVector*>{"max_torque", &max_torque},
+                                {"max_torque_rate", &max_torque_rate},
+                                {"max_reference_rate", &max_reference_rate},
+                                {"hold_damping", &hold_damping},
+                                {"hold_stiffness", &hold_stiffness},
+                                {"joint_min", &joint_min},
+                                {"joint_max", &joint_max}}) {
+    if (v->size() != joints) {
+      check.fail(prefix + name, std::to_string(v->size()) + " entries",
+                 "must have " + std::to_string(joints) + " (one per joint)");
+      sized = false;
+    }
+  }
+  check.positive(prefix + "control_period", control_period, "s");
+  if (!(std::isfinite(period_tolerance) && period_tolerance > 0.0 && period_tolerance < 0.5)) {
+    check.fail(prefix + "period_tolerance", format_number(period_tolerance), "must be a number in (0, 0.5)");
+  }
+  if (max_missed_cycles < 0) check.fail(prefix + "max_missed_cycles", std::to_string(max_missed_cycles), "must be >= 0");
+  check.positive(prefix + "max_measurement_age", max_measurement_age, "s");
+  check.positive(prefix + "force_range", force_range, "N");
+  check.positive(prefix + "moment_range", moment_range, "N m");
+  if (stuck_force_samples < 0) {
+    check.fail(prefix + "stuck_force_samples", std::to_string(stuck_force_samples), "must be >= 0 (0: off)");
+  }
+  const auto positive_vector = [&](const char* name, const JointVector& v, const char* unit) {
+    for (int i = 0; i < v.size(); ++i) {
+      if (!(std::isfinite(v(i)) && v(i) > 0.0)) {
+        check.fail(prefix + name + "[" + std::to_string(i) + "]", format_number(v(i)),
+                   std::string("must be a finite number > 0 [") + unit + "]");
+      }
+    }
+  };
+  positive_vector("max_torque", max_torque, "N m");
+  positive_vector("max_torque_rate", max_torque_rate, "N m/s");
+  positive_vector("max_reference_rate", max_reference_rate, "rad/s");
+  for (int i = 0; sized && i < joints; ++i) {
+    if (!(std::isfinite(hold_damping(i)) && hold_damping(i) >= 0.0)) {
+      check.fail(prefix + "hold_damping[" + std::to_string(i) + "]", format_number(hold_damping(i)),
+                 "must be a finite number >= 0 [N m s/rad]");
+    }
+    const std::string joint = "[" + std::to_string(i) + "]";
+    if (std::isnan(joint_max(i))) {
+      check.fail(prefix + "joint_max" + joint, format_number(joint_max(i)), "must be a number [rad] (inf: no limit)");
+    } else if (!(joint_min(i) < joint_max(i))) {
+      // either may be the one that is wrong: both are named
+      check.fail(prefix + "joint_min" + joint, format_number(joint_min(i)),
+                 "must be < guard.joint_max" + joint + " = " + format_number(joint_max(i)) + " [rad]");
+      check.fail(prefix + "joint_max" + joint, format_number(joint_max(i)),
+                 "must be > guard.joint_min" + joint + " = " + format_number(joint_min(i)) + " [rad]");
+    }
+    if (!(std::isfinite(hold_stiffness(i)) && hold_stiffness(i) >= 0.0)) {
+      check.fail(prefix + "hold_stiffness[" + std::to_string(i) + "]", format_number(hold_stiffness(i)),
+                 "must be a finite number >= 0 [N m/rad]");
+    }
+  }
+  return errors;
+}
+
+GuardedController::GuardedController(const ImpedanceController& inner, const GuardParams& params)
+    : inner_(inner), p_(params) {
+  if (dynamic_cast<const GuardedController*>(&inner) != nullptr) {
+    throw std::invalid_argument("GuardedController: the wrapped controller is a guard already");
+  }
+  if (params.max_torque.size() != inner.joint_count()) {
+    throw std::invalid_argument("GuardedController: limits for " + std::to_string(params.max_torque.size()) +
+                                " joints around a controller of " + std::to_string(inner.joint_count()));
+  }
+}
+
 void GuardedController::reset(const ControllerInput& in, ControllerData& data) const noexcept {
   GuardState& g = data.guard;
   g.fault = Fault::kNone;
