@@ -155,6 +155,19 @@ if(NOT IMPCTL_SANITIZE AND NOT IMPCTL_TSAN AND NOT IMPCTL_FUZZ)
   set_tests_properties(install.staged PROPERTIES TIMEOUT 600)
 endif()
 
+# The longest tests first: on a fresh clone CTest has no times of its own (Testing/Temporary/
+# CTestCostData.txt) and runs in the order of declaration, where these came last and ran alone
+# at the end of the release tests (docs/performance.md). COST: their seconds on 2 cores, roughly
+if(IMPCTL_BUILD_PYTHON)
+  set_tests_properties(python.pytest PROPERTIES COST 45)
+endif()
+if(TEST install.staged)
+  set_tests_properties(install.staged PROPERTIES COST 32)
+endif()
+if(TEST docs.quoted_outputs_are_current)
+  set_tests_properties(docs.quoted_outputs_are_current PROPERTIES COST 27)
+endif()
+
 # every mutant of make mutants still applies to the code (tools/mutants.py --check)
 add_test(NAME tools.mutants_apply COMMAND ${IMPCTL_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/mutants.py --check)
 
