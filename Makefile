@@ -72,7 +72,7 @@ test-sanitize: build-sanitize
 # plants) and impctl sweep --jobs through the command line, TSan halting on the first report.
 # The command-line tests only start processes: the release build's test program runs them
 # against the ThreadSanitizer build's impctl (IMPCTL_CLI_UNDER_TEST), not compiled a third time.
-TSAN_TESTS := ^Threads\.
+TSAN_TESTS := ^Threads$$
 TSAN_CLI_TESTS := Cli.Sweep*:Cli.CtrlC*
 build-tsan: deps
 	@CC=clang CXX=clang++ $(CONFIGURE) $(TSAN) -DCMAKE_BUILD_TYPE=RelWithDebInfo \

@@ -1,6 +1,5 @@
 find_package(GTest REQUIRED)
 find_program(IMPCTL_PYTHON3 NAMES python3 REQUIRED)  # the doc checks (not the module)
-include(GoogleTest)
 # the sanitizer build's tests know it (build_kind.hpp)
 add_compile_definitions($<$<BOOL:${IMPCTL_SANITIZE}>:IMPCTL_SANITIZED_BUILD>)
 
@@ -37,6 +36,28 @@ function(impctl_test_program target)
   endif()
 endfunction()
 
+# impctl_add_gtest_suites(TARGET): one CTest entry per GoogleTest suite of TARGET, named by the
+# suite (`ctest -R Guard`, `--gtest_filter=Guard.*`), discovered after each build as
+# gtest_discover_tests does (tests/cmake/gtest_suites.cmake); a case that calls GTEST_SKIP marks
+# its suite skipped, which tools/check-skips.sh then names
+# LONG SUITE...: suites of many seconds, started first on a fresh clone (their COST) so that
+# none of them runs alone at the end
+function(impctl_add_gtest_suites target)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "LONG")
+  set(listing "${CMAKE_CURRENT_BINARY_DIR}/${target}_suites.cmake")
+  string(REPLACE ";" "," long "${arg_LONG}")
+  add_custom_command(TARGET ${target} POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -D EXECUTABLE=$<TARGET_FILE:${target}> -D OUTPUT=${listing} -D TIMEOUT=60
+            "-D LONG=${long}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/gtest_suites.cmake
+    VERBATIM)
+  # a program not built (the ThreadSanitizer tree builds one) is one test that says so when run
+  set(include_file "${CMAKE_CURRENT_BINARY_DIR}/${target}_include.cmake")
+  file(WRITE "${include_file}"
+       "if(EXISTS \"${listing}\")\n  include(\"${listing}\")\nelse()\n"
+       "  add_test(${target}_NOT_BUILT ${target}_NOT_BUILT)\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${include_file}")
+endfunction()
+
 add_executable(impctl_tests
   test_discretize.cpp
   test_appendix.cpp
@@ -66,7 +87,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 target_link_libraries(impctl_tests PRIVATE impctl::core impctl::yaml GTest::gtest_main nlohmann_json::nlohmann_json impctl_warnings)
 target_compile_definitions(impctl_tests PRIVATE IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 impctl_test_program(impctl_tests impctl_core impctl_yaml impctl_robot_files impctl_kdl impctl_mujoco)
-gtest_discover_tests(impctl_tests DISCOVERY_TIMEOUT 60)
+impctl_add_gtest_suites(impctl_tests LONG Paper/ScenarioFromFiles PandaWall)
 
 find_package(nlohmann_json 3.10 REQUIRED)
 add_executable(impctl_cli_tests test_cli.cpp)
@@ -76,7 +97,7 @@ target_compile_definitions(impctl_cli_tests PRIVATE IMPCTL_CLI="$<TARGET_FILE:im
 add_dependencies(impctl_cli_tests impctl)
 set_target_properties(impctl_cli_tests PROPERTIES UNITY_BUILD OFF)  # one file: nothing to merge
 impctl_test_program(impctl_cli_tests)
-gtest_discover_tests(impctl_cli_tests DISCOVERY_TIMEOUT 60)
+impctl_add_gtest_suites(impctl_cli_tests LONG Cli)
 
 add_test(NAME tools.ensure_deps_without_root COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_ensure_deps.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME docs.cited_files_exist COMMAND ${IMPCTL_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/check-doc-paths.py ${PROJECT_SOURCE_DIR})
@@ -93,7 +114,7 @@ add_executable(impctl_robot_model_tests test_robot_models.cpp test_simulation_an
 target_link_libraries(impctl_robot_model_tests PRIVATE impctl::core impctl::kdl impctl::mujoco GTest::gtest_main impctl_warnings)
 target_compile_definitions(impctl_robot_model_tests PRIVATE IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 impctl_test_program(impctl_robot_model_tests impctl_core impctl_kdl impctl_mujoco)
-gtest_discover_tests(impctl_robot_model_tests DISCOVERY_TIMEOUT 60)
+impctl_add_gtest_suites(impctl_robot_model_tests)
 # tests do not depend on how they are started: the hostile model files again, with the test
 # program's stdin a regular file (as under `ctest < file` or in a shell's `while read` loop),
 # where an include of /dev/stdin would be read and accepted
@@ -106,14 +127,14 @@ add_executable(impctl_plant_tests test_plants.cpp)
 target_link_libraries(impctl_plant_tests PRIVATE impctl::core impctl::yaml impctl::mujoco GTest::gtest_main impctl_warnings)
 target_compile_definitions(impctl_plant_tests PRIVATE IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 impctl_test_program(impctl_plant_tests impctl_core impctl_yaml impctl_robot_files impctl_kdl impctl_mujoco)
-gtest_discover_tests(impctl_plant_tests DISCOVERY_TIMEOUT 60)
+impctl_add_gtest_suites(impctl_plant_tests LONG PlantCrossCheck)
 
 # threads: the sweep's pool on both plants (make test-tsan runs it under ThreadSanitizer)
 add_executable(impctl_thread_tests test_threads.cpp)
 target_link_libraries(impctl_thread_tests PRIVATE impctl::core impctl::yaml impctl::mujoco GTest::gtest_main impctl_warnings)
 target_compile_definitions(impctl_thread_tests PRIVATE IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 impctl_test_program(impctl_thread_tests impctl_core impctl_yaml impctl_robot_files impctl_kdl impctl_mujoco)
-gtest_discover_tests(impctl_thread_tests DISCOVERY_TIMEOUT 60)
+impctl_add_gtest_suites(impctl_thread_tests)
 
 add_executable(impctl_no_allocation_tests test_no_allocation.cpp)
 target_link_libraries(impctl_no_allocation_tests PRIVATE impctl::core impctl::kdl impctl::mujoco GTest::gtest_main impctl_warnings)
@@ -122,7 +143,7 @@ target_compile_definitions(impctl_no_allocation_tests PRIVATE IMPCTL_SOURCE_DIR=
 # check, compiled into this program's copies of Eigen's allocation functions only
 # (EIGEN_RUNTIME_NO_MALLOC, test_no_allocation.cpp), which must be the copies the libraries call
 impctl_test_program(impctl_no_allocation_tests)
-gtest_discover_tests(impctl_no_allocation_tests DISCOVERY_TIMEOUT 60)
+impctl_add_gtest_suites(impctl_no_allocation_tests)
 
 if(IMPCTL_BUILD_PYTHON)
   add_test(NAME python.pytest
@@ -167,6 +188,12 @@ endif()
 if(TEST docs.quoted_outputs_are_current)
   set_tests_properties(docs.quoted_outputs_are_current PROPERTIES COST 27)
 endif()
+
+# every GoogleTest suite of these programs is one CTest entry (impctl_add_gtest_suites)
+add_test(NAME tests.every_suite_registered
+         COMMAND ${IMPCTL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_suites_registered.py ${PROJECT_BINARY_DIR}
+                 $<TARGET_FILE:impctl_tests> $<TARGET_FILE:impctl_cli_tests> $<TARGET_FILE:impctl_robot_model_tests>
+                 $<TARGET_FILE:impctl_plant_tests> $<TARGET_FILE:impctl_thread_tests> $<TARGET_FILE:impctl_no_allocation_tests>)
 
 # every mutant of make mutants still applies to the code (tools/mutants.py --check)
 add_test(NAME tools.mutants_apply COMMAND ${IMPCTL_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/mutants.py --check)

@@ -1105,6 +1105,76 @@ TEST_F(Cli, AFailedWriteIsAnErrorAndLeavesNoPartialFile) {
   EXPECT_NE(device.err.find("--csv = '/dev/full': must be a regular file"), std::string::npos) << device.err;
 }
 
+TEST_F(Cli, ACommittedOutputIsOnDiskBeforeItReplacesTheOldOne) {
+  // Debian's strace watches the system calls from outside: the temporary file's data is synced
+  // (an fsync of its descriptor) before it is renamed over the output's name. And a sync that
+  // fails (strace injects EIO into every fsync) is an error, exit 3: the old file kept as it
+  // was, no temporary file left beside it
+  ASSERT_EQ(std::system("command -v strace >/dev/null"), 0) << "no strace (tools/ensure-deps.sh installs it)";
+  const fs::path csv = dir_ / "run.csv", log = dir_ / "calls.log";
+  const std::string simulate = "\"$IMPCTL\" simulate configs/paper-2d-nominal.yaml --controller db "
+                               "--set simulation.duration=0.3 --csv '" + csv.string() + "' >/dev/null";
+  const ShellRun ok = shell(dir_, "strace -f -qq -s 4096 -e trace=openat,fsync,fdatasync,rename,renameat,renameat2 -o '" +
+                                      log.string() + "' " + simulate);
+  ASSERT_EQ(ok.status, 0) << ok.err;
+  std::vector<std::string> calls;
+  {
+    std::ifstream in(log);
+    for (std::string line; std::getline(in, line);) calls.push_back(line);
+  }
+  fs::remove(log);
+  const auto quoted = [](const std::string& line) {  // the call's string arguments, in order
+    std::vector<std::string> out;
+    for (std::size_t a = line.find('"'); a != std::string::npos; a = line.find('"', a + 1)) {
+      const std::size_t b = line.find('"', a + 1);
+      if (b == std::string::npos) break;
+      out.push_back(line.substr(a + 1, b - a - 1));
+      a = b;
+    }
+    return out;
+  };
+  std::size_t renamed = calls.size();
+  std::string temp;
+  for (std::size_t i = 0; i < calls.size(); ++i) {
+    const auto args = quoted(calls[i]);
+    if (calls[i].find("rename") != std::string::npos && args.size() == 2 && args[1] == csv.string() &&
+        calls[i].find("= 0") != std::string::npos) {
+      renamed = i;
+      temp = args[0];
+    }
+  }
+  ASSERT_LT(renamed, calls.size()) << "no rename onto " << csv;
+  EXPECT_EQ(temp.rfind(csv.string() + ".part-", 0), 0u) << temp;
+  std::size_t opened = calls.size();
+  std::string fd;
+  for (std::size_t i = 0; i < renamed; ++i) {
+    const auto args = quoted(calls[i]);
+    const std::size_t eq = calls[i].rfind("= ");
+    if (calls[i].find("openat(") != std::string::npos && !args.empty() && args[0] == temp && eq != std::string::npos) {
+      opened = i;
+      fd = calls[i].substr(eq + 2);
+    }
+  }
+  ASSERT_LT(opened, renamed) << "the temporary file " << temp << " was not opened before its rename";
+  bool synced = false;
+  for (std::size_t i = opened + 1; i < renamed; ++i) {
+    if (calls[i].find("fsync(" + fd + ")") != std::string::npos && calls[i].find("= 0") != std::string::npos) synced = true;
+  }
+  EXPECT_TRUE(synced) << "no fsync(" << fd << ") of " << temp << " before it replaced " << csv;
+
+  // a failing sync: the old file stays whole, nothing beside it
+  { std::ofstream(csv) << "the old file\n"; }
+  const ShellRun failed = shell(dir_, "strace -f -qq -o /dev/null -e trace=fsync -e inject=fsync:error=EIO " + simulate);
+  EXPECT_EQ(failed.status, 3) << failed.err;
+  EXPECT_NE(failed.err.find("--csv = '" + csv.string() + "': could not be written (sync): Input/output error"),
+            std::string::npos)
+      << failed.err;
+  const std::string kept = slurp(csv);
+  EXPECT_TRUE(kept == "the old file\n") << "the old file was replaced: " << kept.size() << " bytes now, starting "
+                                          << kept.substr(0, 40);
+  EXPECT_EQ(files_in(dir_), std::vector<std::string>{"run.csv"});
+}
+
 TEST_F(Cli, AClosedPipeEndsQuietly) {
   // a 1-D sweep's CSV of about 0.5 MB to stdout, its reader gone after 100 bytes: the writer ends
   // by SIGPIPE (exit 141 as the shell reports it), with nothing on stderr; and the same when

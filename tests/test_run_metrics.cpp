@@ -6,6 +6,9 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
+
+#include "impctl/robot/task_axes.hpp"
 #include "impctl/sim/run_metrics.hpp"
 
 namespace impctl {
@@ -200,6 +203,50 @@ TEST(RunMetrics, ImpedanceErrorRmsAndPeak) {
   const auto m = metrics(v);
   EXPECT_DOUBLE_EQ(m.rms_impedance_error, std::sqrt((9.0 + 16.0 + 0.0 + 1.0) / 4.0));
   EXPECT_DOUBLE_EQ(m.peak_impedance_error, 4.0);
+}
+
+TEST(RunMetrics, A6DRunsTranslationAndRotationErrorsAreKeptApart) {
+  // the translation error in metres and the rotation error |log(R R_model^T)| in radians, each
+  // known by construction: the rotation applied on the left of a model orientation far from the
+  // identity (a difference of rotation vectors component by component would not give it)
+  const TaskAxes axes = TaskAxes::all();
+  const Eigen::Vector3d dp[] = {{0.003, 0.004, 0.0}, {0.0, 0.0, -0.012}, {0.0, 0.0, 0.0}, {0.001, 0.002, 0.002}};
+  const double theta[] = {0.02, 0.05, 0.0, 0.1};
+  const Eigen::Vector3d axis[] = {Eigen::Vector3d::UnitX(), Eigen::Vector3d(1.0, 1.0, 0.0).normalized(),
+                                  Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
+  std::vector<Sample> v;
+  for (int k = 0; k < 4; ++k) {
+    Sample s;
+    s.t = kMetricsDt * k;
+    s.q = s.qdot = s.tau = s.q_d = Vec1::Zero();
+    s.xdot = s.xdot_model = s.x0 = s.reference = TaskVector::Zero(6);
+    s.force = s.force_model = s.force_measured = TaskVector::Zero(6);
+    Eigen::Isometry3d model = Eigen::Isometry3d::Identity();
+    model.linear() = Eigen::AngleAxisd(2.5, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
+    model.translation() = Eigen::Vector3d(0.5, -0.1, 0.4 + 0.01 * k);
+    Eigen::Isometry3d robot = model;
+    robot.linear() = Eigen::AngleAxisd(theta[k], axis[k]).toRotationMatrix() * model.linear();
+    robot.translation() += dp[k];
+    s.x = axes.coordinates(robot);
+    s.x_model = axes.coordinates(model);
+    v.push_back(s);
+  }
+  const RunMetrics m = run_metrics(v, kMetricsDt, {}, &axes);
+  // 5, 12, 0, 3 mm; 0.02, 0.05, 0, 0.1 rad
+  EXPECT_NEAR(m.rms_impedance_error, std::sqrt((25.0 + 144.0 + 0.0 + 9.0) / 4.0) * 1e-3, 1e-12);
+  EXPECT_NEAR(m.peak_impedance_error, 0.012, 1e-12);
+  EXPECT_NEAR(m.rms_orientation_error, std::sqrt((0.0004 + 0.0025 + 0.0 + 0.01) / 4.0), 1e-12);
+  EXPECT_NEAR(m.peak_orientation_error, 0.1, 1e-12);
+  // a translational task of the same run: its error is the translation alone, no orientation
+  std::vector<Sample> t = v;
+  const TaskAxes xyz = TaskAxes::translation();
+  for (Sample& s : t) {
+    s.x = s.x.head(3).eval();
+    s.x_model = s.x_model.head(3).eval();
+  }
+  const RunMetrics mt = run_metrics(t, kMetricsDt, {}, &xyz);
+  EXPECT_NEAR(mt.rms_impedance_error, m.rms_impedance_error, 1e-15);
+  EXPECT_EQ(mt.peak_orientation_error, 0.0);
 }
 
 TEST(RunMetrics, TorqueAndGuardBookkeeping) {

@@ -5,6 +5,9 @@
 
 #include <cmath>
 #include <random>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "impctl/analysis1d/robust_box.hpp"
 #include "impctl/analysis1d/tuner.hpp"
@@ -217,6 +220,74 @@ TEST(Tuner, DbIcIsStableOnTheBoxOrNot) {
   EXPECT_FALSE(d.found);
   // scaled about the centre 0.035: the upper end 0.035 (1 + f) reaches 0.0625 at f = 0.7857
   EXPECT_NEAR(d.box_factor, (0.0625 - 0.035) / 0.035, 1e-3);
+}
+
+TEST(Tuner, ItsTimeDomainCriteriaAreTheAnalysisResponses) {
+  // The tuner computes the force-step, x_0-step and offset criteria by stepping one exponential
+  // of the held-input loop (tuner.cpp); the analysis computes the same responses by an
+  // exponential per sample (accuracy.cpp). Each criterion, each method, the paper's design and
+  // two others: the same RMS. And the offset's reference, independently of both: the desired
+  // impedance's free response from x = delta in closed form.
+  const Params paper = paper_example();
+  const std::vector<std::pair<InnerLoopGains, double>> designs = {
+      {paper.pb, paper.im_step}, {{400.0, 30.0}, 0.002}, {{2500.0, 90.0}, 0.02}};
+  const std::vector<std::pair<AccuracyCriterion, ResponseKind>> criteria = {
+      {AccuracyCriterion::kForceStep, ResponseKind::kForceStep},
+      {AccuracyCriterion::kX0Step, ResponseKind::kX0Step},
+      {AccuracyCriterion::kOffset, ResponseKind::kOffset}};
+  TuneSettings s = settings(box(-0.1, 0.1, 0, 0, 0, 0), {});
+  s.response.samples = 401;
+  // without model errors only the offset shows an inner loop (a step is followed exactly from
+  // rest); with them every criterion of every method has an error to compare
+  const ModelErrors exact{}, wrong{0.2, 0.05, -0.2};
+  for (const ModelErrors& errors : {exact, wrong}) {
+    for (const auto& [criterion, kind] : criteria) {
+      s.accuracy = criterion;
+      for (Method m : kAllMethods) {
+        for (const auto& [gains, step] : designs) {
+          Params p = with_design(paper, m, gains, step);
+          p.errors = errors;
+          const double tuner = design_accuracy(p, m, s);
+          const double analysis = response_error(time_response(p, m, kind, s.response)).rms;
+          const std::string what = std::string(method_name(m)) + " " + std::string(accuracy_criterion_key(criterion)) +
+                                   " P = " + std::to_string(gains.p_gain) + " eps_M = " + std::to_string(errors.eps_m);
+          if (errors.eps_m != 0.0 || (kind == ResponseKind::kOffset && m != Method::kDynamicsBased)) {
+            EXPECT_GT(analysis, 1e-6) << what;  // something to compare
+          }
+          EXPECT_NEAR(tuner, analysis, 1e-9 * analysis + 1e-15) << what;
+        }
+      }
+    }
+  }
+  // DB-IC without model errors is the desired impedance: no error under any criterion
+  for (const auto& [criterion, kind] : criteria) {
+    s.accuracy = criterion;
+    EXPECT_LT(design_accuracy(paper, Method::kDynamicsBased, s), 1e-12) << accuracy_criterion_key(criterion);
+  }
+  // the offset's reference: x_m(t) = delta e^(-zeta omega t) (cos w_d t + zeta / sqrt(1 - zeta^2) sin w_d t)
+  const SecondOrderForm f = to_second_order(paper.impedance);
+  ASSERT_LT(f.zeta, 1.0);
+  const double wd = f.omega * std::sqrt(1.0 - f.zeta * f.zeta), delta = s.response.offset;
+  const TimeResponse r = time_response(paper, Method::kPositionBased, ResponseKind::kOffset, s.response);
+  for (std::size_t k = 0; k < r.t.size(); k += 20) {
+    const double t = r.t[k];
+    const double free = delta * std::exp(-f.zeta * f.omega * t) *
+                        (std::cos(wd * t) + f.zeta / std::sqrt(1.0 - f.zeta * f.zeta) * std::sin(wd * t));
+    EXPECT_NEAR(r.x_ref[k], free, 1e-12) << "t = " << t;
+  }
+  // and the plant starts there too: the error is the inner loop's, not a step
+  EXPECT_NEAR(r.x_p.front(), delta, 1e-15);
+}
+
+TEST(Tuner, EachCriterionHasItsKey) {
+  for (AccuracyCriterion c : {AccuracyCriterion::kEigen, AccuracyCriterion::kForceStep, AccuracyCriterion::kX0Step,
+                              AccuracyCriterion::kOffset}) {
+    const auto back = accuracy_criterion_from_key(accuracy_criterion_key(c));
+    ASSERT_TRUE(back.has_value()) << accuracy_criterion_key(c);
+    EXPECT_EQ(*back, c) << accuracy_criterion_key(c);
+  }
+  EXPECT_EQ(accuracy_criterion_key(AccuracyCriterion::kOffset), "offset");
+  EXPECT_FALSE(accuracy_criterion_from_key("rms").has_value());
 }
 
 }  // namespace

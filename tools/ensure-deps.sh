@@ -20,6 +20,7 @@ packages=(
   python3-matplotlib python3-pytest        # the report, the Python tests
   python3-distributed                      # impctl.sweep_scenarios on a Dask cluster (tested on a LocalCluster)
   chromium               # the report's headless-browser screenshot test (never skipped: tests/allowed-skips.txt)
+  strace                 # the CLI's test that an output is synced before it replaces the old one (and a failed sync)
 )
 
 # make mutants also needs ccache (make fuzz needs nothing more than make test)
