@@ -1114,7 +1114,10 @@ TEST_F(Cli, ACommittedOutputIsOnDiskBeforeItReplacesTheOldOne) {
   const fs::path csv = dir_ / "run.csv", log = dir_ / "calls.log";
   const std::string simulate = "\"$IMPCTL\" simulate configs/paper-2d-nominal.yaml --controller db "
                                "--set simulation.duration=0.3 --csv '" + csv.string() + "' >/dev/null";
-  const ShellRun ok = shell(dir_, "strace -f -qq -s 4096 -e trace=openat,fsync,fdatasync,rename,renameat,renameat2 -o '" +
+  // LeakSanitizer refuses to run under ptrace (strace): off for the traced runs alone, the last
+  // detect_leaks of ASAN_OPTIONS being the one that counts (the other CLI tests keep it)
+  const std::string strace = "ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0\" strace -f -qq ";
+  const ShellRun ok = shell(dir_, strace + "-s 4096 -e trace=openat,fsync,fdatasync,rename,renameat,renameat2 -o '" +
                                       log.string() + "' " + simulate);
   ASSERT_EQ(ok.status, 0) << ok.err;
   std::vector<std::string> calls;
@@ -1164,7 +1167,7 @@ TEST_F(Cli, ACommittedOutputIsOnDiskBeforeItReplacesTheOldOne) {
 
   // a failing sync: the old file stays whole, nothing beside it
   { std::ofstream(csv) << "the old file\n"; }
-  const ShellRun failed = shell(dir_, "strace -f -qq -o /dev/null -e trace=fsync -e inject=fsync:error=EIO " + simulate);
+  const ShellRun failed = shell(dir_, strace + "-o /dev/null -e trace=fsync -e inject=fsync:error=EIO " + simulate);
   EXPECT_EQ(failed.status, 3) << failed.err;
   EXPECT_NE(failed.err.find("--csv = '" + csv.string() + "': could not be written (sync): Input/output error"),
             std::string::npos)
