@@ -269,6 +269,48 @@ TEST(SixDImpedance, TheComplianceFrameRotatesTheStiffness) {
   EXPECT_NE(e.front().message().find("impedance.compliance_frame"), std::string::npos) << e.front().message();
 }
 
+TEST(SixDImpedance, TheComplianceFrameRotatesTheRotationalBlockAsTheTranslational) {
+  // M, B, K given in C on a 6-D task: anisotropic in both blocks, K coupling C's x with the
+  // rotation about C's z, and R_WC tilted about no single axis of W. In W each is T X T^T with
+  // T = diag(R_WC, R_WC) (impedance_model.hpp), built here from the definition
+  ImpedanceParams c = ImpedanceParams::identity(6);
+  c.mass.diagonal() << 2.0, 3.0, 4.0, 0.05, 0.08, 0.1;
+  c.damping.diagonal() << 40.0, 50.0, 60.0, 1.0, 2.0, 3.0;
+  c.stiffness.diagonal() << 1000.0, 200.0, 50.0, 30.0, 8.0, 2.0;
+  c.stiffness(0, 5) = c.stiffness(5, 0) = 5.0;
+  const Eigen::Matrix3d r = Eigen::AngleAxisd(0.7, Eigen::Vector3d(0.3, -0.6, 0.74).normalized()).toRotationMatrix();
+  c.compliance_rotation = r;
+  const TaskAxes axes = TaskAxes::all();
+  ASSERT_TRUE(c.validate("impedance.", axes).empty());
+  const ImpedanceModel model(c, 1e-3, IntegrationScheme::kExact, axes);
+  Eigen::Matrix<double, 6, 6> t = Eigen::Matrix<double, 6, 6>::Zero();
+  t.topLeftCorner<3, 3>() = r;
+  t.bottomRightCorner<3, 3>() = r;
+  const auto in_world = [&](const TaskMatrix& x) { return Eigen::Matrix<double, 6, 6>(t * x * t.transpose()); };
+  EXPECT_LT((model.mass_W() - in_world(c.mass)).norm(), 1e-12 * c.mass.norm());
+  EXPECT_LT((model.damping_W() - in_world(c.damping)).norm(), 1e-12 * c.damping.norm());
+  EXPECT_LT((model.stiffness_W() - in_world(c.stiffness)).norm(), 1e-12 * c.stiffness.norm());
+  // the rotational block alone, and the coupling block: R K_r R^T, R K_tr R^T
+  EXPECT_LT((model.stiffness_W().bottomRightCorner(3, 3) - r * c.stiffness.bottomRightCorner(3, 3) * r.transpose()).norm(),
+            1e-12 * 30.0);
+  EXPECT_LT((model.stiffness_W().topRightCorner(3, 3) - r * c.stiffness.topRightCorner(3, 3) * r.transpose()).norm(),
+            1e-12 * 30.0);
+  // at rest at the identity, x_0 turned by theta about W's u: the acceleration is the one of C's
+  // impedance for the same turn seen in C (R^T u), mapped back: T M^-1 K [0; theta R^T u]
+  const Eigen::Vector3d u = Eigen::Vector3d(-0.2, 0.9, 0.4).normalized();
+  const double theta = 0.01;
+  TaskVector x0 = TaskVector::Zero(6);
+  x0.tail(3) = theta * u;
+  const TaskVector zero = TaskVector::Zero(6);
+  const TaskVector a = model.acceleration(zero, zero, x0, zero, zero);
+  Eigen::Matrix<double, 6, 1> turn_c = Eigen::Matrix<double, 6, 1>::Zero();
+  turn_c.tail<3>() = theta * r.transpose() * u;
+  const Eigen::Matrix<double, 6, 1> expected = t * (c.mass.llt().solve(Eigen::MatrixXd(c.stiffness)) * turn_c);
+  EXPECT_LT((a - expected).norm(), 1e-9 * expected.norm()) << a.transpose() << "\n" << expected.transpose();
+  // the coupling makes a turn push the translation too, along R's image of C's x
+  EXPECT_GT(std::abs(a.head(3).dot(r.col(0))), 1e-3 * a.norm());
+}
+
 // ---------------------------------------------------------------- the damped inverse, m and rad
 
 TEST(SixDDampedInverse, RotationalRowsHaveTheirOwnRegion) {
