@@ -1,8 +1,8 @@
 # Run after a GoogleTest program is built (tests/CMakeLists.txt, impctl_add_gtest_suites): lists
 # its tests and writes one CTest entry per test suite, named by the suite and running it as one
 # process (--gtest_filter=SUITE.*). One process per test case costs each case the program's
-# start-up, 30 to 40 ms of loading its shared libraries, about 30 CPU-seconds over the release
-# tests (docs/performance.md).
+# start-up, 30 to 40 ms of loading its shared libraries: 104 CPU-seconds for the release build's
+# 755 cases one process each, 62 for its 60 suites (docs/performance.md).
 #   cmake -D EXECUTABLE=... -D OUTPUT=... -D TIMEOUT=... [-D LONG=SUITE,SUITE] -P gtest_suites.cmake
 # LONG: suites given a COST, so that CTest starts them first when it has no times of its own
 cmake_minimum_required(VERSION 3.25)  # the policies of the project (IN_LIST)

@@ -4,6 +4,8 @@
 For each program: the suites it lists (--gtest_list_tests) are exactly the CTest entries that run
 it, one per suite, each named by its suite, running --gtest_filter=SUITE.* and keeping the skip
 rule (a case that calls GTEST_SKIP marks its entry skipped, which tools/check-skips.sh names).
+And no suite is among tests/allowed-skips.txt's allowed skips: the entry of a suite one of whose
+cases skips is skipped as a whole, so allowing it would let its other cases' failures pass.
   test_suites_registered.py BUILD_DIR PROGRAM...
 """
 import json
@@ -30,8 +32,14 @@ def main():
         if command and os.path.basename(command[0]) in {os.path.basename(p) for p in programs}:
             props = {p["name"]: p["value"] for p in t.get("properties", [])}
             entries[t["name"]] = (command, props)
+    allowed = set()
+    with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "allowed-skips.txt"), encoding="utf-8") as f:
+        for line in f:
+            fields = line.strip().split("|")
+            if not line.startswith("#") and len(fields) >= 3 and fields[0] == "ctest":
+                allowed.add(fields[2])
     problems = []
-    cases = 0
+    registered = 0
     for program in programs:
         suites = listed_suites(program)
         if not suites:
@@ -46,14 +54,17 @@ def main():
                 problems.append(f"{suite}: runs {command}, not {program} --gtest_filter={suite}.*")
             if "SKIPPED" not in str(props.get("SKIP_REGULAR_EXPRESSION", "")):
                 problems.append(f"{suite}: no SKIP_REGULAR_EXPRESSION (a skipped case would pass unseen)")
-        cases += len(suites)
+            if suite in allowed:
+                problems.append(f"{suite}: allowed to skip by tests/allowed-skips.txt, which would let the failures of "
+                                "its other cases pass as the suite's skip (allow no GoogleTest suite there)")
+        registered += len(suites)
     for name in entries:
         problems.append(f"CTest entry {name} runs a program but no suite of it")
     for p in problems:
         print("FAIL:", p)
     if problems:
         return 1
-    print(f"ok: {cases} suites of {len(programs)} programs, each one CTest entry")
+    print(f"ok: {registered} suites of {len(programs)} programs, each one CTest entry")
     return 0
 
 
