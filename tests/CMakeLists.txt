@@ -1,5 +1,7 @@
 find_package(GTest REQUIRED)
 find_program(IMPCTL_PYTHON3 NAMES python3 REQUIRED)  # the doc checks (not the module)
+# Debian's, whose packages tools/ensure-deps.sh installs (python3-yaml), whatever python3 is first on PATH
+find_program(IMPCTL_DEBIAN_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 # the sanitizer build's tests know it (build_kind.hpp)
 add_compile_definitions($<$<BOOL:${IMPCTL_SANITIZE}>:IMPCTL_SANITIZED_BUILD>)
 
@@ -188,6 +190,12 @@ endif()
 if(TEST docs.quoted_outputs_are_current)
   set_tests_properties(docs.quoted_outputs_are_current PROPERTIES COST 27)
 endif()
+
+# every option the shipped configs leave off has a row in docs/reliability.md naming a test that exists
+add_test(NAME docs.every_option_pinned
+         COMMAND ${IMPCTL_DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_options_pinned.py ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE:impctl_tests> $<TARGET_FILE:impctl_cli_tests> $<TARGET_FILE:impctl_robot_model_tests>
+                 $<TARGET_FILE:impctl_plant_tests> $<TARGET_FILE:impctl_thread_tests> $<TARGET_FILE:impctl_no_allocation_tests>)
 
 # every GoogleTest suite of these programs is one CTest entry (impctl_add_gtest_suites)
 add_test(NAME tests.every_suite_registered

@@ -1,7 +1,7 @@
 // The plants (impctl/sim/plant.hpp): MuJoCo's wall has the stiffness it states (a static press),
 // its wrist sensor's sign and frame (a static load), and the built-in and MuJoCo plants give the
 // same metrics on the paper's planar task and on the Panda's wall task. Streaming runs equal
-// kept ones bit for bit; the built-in wall's Coulomb friction in the loop.
+// kept ones bit for bit; the wall's Coulomb friction in the loop, on both plants.
 
 #include <gtest/gtest.h>
 
@@ -26,13 +26,14 @@ PlanarScenario planar(const std::vector<yaml::Override>& o = {}) {
   return r.scenario;
 }
 
-RobotScenario robot(const std::string& config) {
+RobotScenario robot(const std::string& config, std::vector<yaml::Override> more = {}) {
   ParamErrors errors;
   const auto text = yaml::read_scenario_text(kSource + "/configs/" + config, errors);
   // the configs name their files relative to the repository
-  const auto r = yaml::load_robot_scenario(*text, config,
-                                           {{"robot.model", kSource + "/models/panda.urdf"},
-                                            {"robot.mjcf", kSource + "/models/panda.xml"}});
+  std::vector<yaml::Override> o = {{"robot.model", kSource + "/models/panda.urdf"},
+                                   {"robot.mjcf", kSource + "/models/panda.xml"}};
+  o.insert(o.end(), more.begin(), more.end());
+  const auto r = yaml::load_robot_scenario(*text, config, o);
   EXPECT_TRUE(r.errors.empty()) << r.errors.front().message();
   return r.scenario;
 }
@@ -131,6 +132,20 @@ TEST(MujocoPlant, TheWristSensorsSignUnderAStaticLoad) {
   EXPECT_NEAR((sensor.contact_wrench_W(reading, state.X_WE, g) - F_ext).norm(), 0.0, 1e-6);
 }
 
+// robot.mjcf_site (never set by a shipped config: the Panda's MJCF names its flange site as the
+// URDF names its tip) is the site the MuJoCo plant puts E at: a site the MJCF does not have is
+// refused by its name, and naming the flange's gives the plant of the default
+TEST(MujocoPlant, RobotMjcfSiteIsTheSiteOfE) {
+  const RobotScenario named = robot("panda-wall.yaml", {{"robot.mjcf_site", "panda_link8"}});
+  ParamErrors errors;
+  EXPECT_NE(mujoco::make_mujoco_plant(nullptr, &named, errors), nullptr);
+  EXPECT_TRUE(errors.empty());
+  const RobotScenario wrong = robot("panda-wall.yaml", {{"robot.mjcf_site", "no_such_site"}});
+  EXPECT_EQ(mujoco::make_mujoco_plant(nullptr, &wrong, errors), nullptr);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors.front().message().find("'no_such_site'"), std::string::npos) << errors.front().message();
+}
+
 // The same task on both plants. Tolerances: contact losses equal; steady force within 1 %; peak
 // force within 3 % (the impact: the plate's 2 g and the contact read one plant step late); RMS
 // impedance error within 10 % of the built-in's (MuJoCo's split step is first-order Euler: at
@@ -171,6 +186,65 @@ TEST(PlantCrossCheck, ADampedWallOnBothPlants) {
                       run_planar(s, Method::kDynamicsBased, stream, plant.get()).metrics, "DB-IC, B_e 1000");
 }
 
+// wall.friction_speed, the regularisation v_s (1e-3 m/s by default, never set by a shipped config):
+// at v_s = 0.5 m/s the tip's 0.2 m/s slide is inside the viscous region, and the tangential force
+// is mu F_n v_t / sqrt(v_t^2 + v_s^2), about 0.37 mu F_n, sample by sample
+TEST(BuiltinPlant, TheFrictionsRegularisationSpeedIsWallFrictionSpeed) {
+  const PlanarScenario s = planar({{"wall.friction", "0.3"}, {"wall.friction_speed", "0.5"}});
+  const SimulationResult r = run_planar(s, Method::kDynamicsBased);
+  int viscous = 0;
+  for (const auto& x : r.samples) {
+    if (!x.in_contact || std::abs(x.xdot(1)) < 1e-2) continue;
+    EXPECT_NEAR(x.force(1), 0.3 * x.force(0) * x.xdot(1) / std::hypot(x.xdot(1), 0.5), 1e-9 * x.force(0)) << x.t;
+    if (std::abs(x.force(1)) < 0.5 * 0.3 * x.force(0)) ++viscous;
+  }
+  EXPECT_GT(viscous, 1000);
+}
+
+// A wall with friction (mu = 0.3, not in the shipped scenarios): the three methods slide along it
+// at about 0.2 m/s on both plants, within the same tolerances (the MuJoCo plant applies the wall's
+// friction law at E, its header says why; MuJoCo's own frictional contact chattered).
+TEST(PlantCrossCheck, AWallWithFrictionOnBothPlants) {
+  const PlanarScenario s = planar({{"wall.friction", "0.3"}});
+  const std::unique_ptr<Plant> plant = mujoco_plant(&s, nullptr);
+  RunOptions stream;
+  stream.keep_samples = false;
+  for (Method m : kAllMethods) {
+    const RunMetrics builtin = run_planar(s, m, stream).metrics;
+    expect_same_metrics(builtin, run_planar(s, m, stream, plant.get()).metrics,
+                        std::string(method_name(m)) + ", mu 0.3");
+    // the friction is felt: the steady force is 4 % above the frictionless run's (the arm's
+    // reaction to the drag along the wall), well outside the tolerance of 1 %
+    EXPECT_GT(builtin.steady_force, 1.03 * run_planar(planar(), m, stream).metrics.steady_force) << method_name(m);
+  }
+}
+
+// Coulomb friction on the MuJoCo plant, as on the built-in (BuiltinPlant.CoulombFrictionAlongTheWall
+// InTheLoop): while DB-IC slides along the wall the tangential force the plant reports is mu times
+// its normal force and points along the motion. The friction is computed from the push of one
+// plant step before (h = 1e-4 s; the sample's normal force is this step's): within 1 % plus
+// mu |dF_n/dt| h, the normal force's rise over that step (2.8 N at the impacts, 26 N/ms).
+TEST(MujocoPlant, CoulombFrictionAlongTheWallInTheLoop) {
+  const PlanarScenario s = planar({{"wall.friction", "0.3"}});
+  const std::unique_ptr<Plant> plant = mujoco_plant(&s, nullptr);
+  const SimulationResult r = run_planar(s, Method::kDynamicsBased, RunOptions{}, plant.get());
+  const double h = plant->step();
+  int sliding = 0;
+  for (std::size_t k = 1; k + 1 < r.samples.size(); ++k) {
+    const auto& x = r.samples[k];
+    // inside a contact phase (at its first and last samples the force jumps from or to zero
+    // within the sample interval, which the samples' rate does not bound)
+    if (!x.in_contact || !r.samples[k - 1].in_contact || !r.samples[k + 1].in_contact) continue;
+    if (std::abs(x.xdot(1)) < 1e-2 || x.force(0) < 10.0) continue;
+    ++sliding;
+    const double rate = (r.samples[k + 1].force(0) - r.samples[k - 1].force(0)) /
+                        (r.samples[k + 1].t - r.samples[k - 1].t);  // dF_n/dt [N/s]
+    EXPECT_GT(x.force(1) * x.xdot(1), 0.0) << x.t;
+    EXPECT_NEAR(std::abs(x.force(1)), 0.3 * x.force(0), 0.01 * 0.3 * x.force(0) + 0.3 * std::abs(rate) * h) << x.t;
+  }
+  EXPECT_GT(sliding, 1000);
+}
+
 #ifndef IMPCTL_SANITIZED_BUILD  // the Panda in the release build only (18 s there, minutes under ASan)
 void panda_cross_check(const std::string& config) {
   const RobotScenario s = robot(config);
@@ -187,6 +261,17 @@ TEST(PlantCrossCheck, ThePandaWallTaskOnBothPlants) { panda_cross_check("panda-w
 TEST(PlantCrossCheck, ThePandaWallVariantsOnBothPlants) {
   panda_cross_check("panda-wall-heavy-tool.yaml");
   panda_cross_check("panda-wall-stiff.yaml");
+}
+// friction in 6-D: the Panda's tool drags along the wall (DB-IC; the other methods' IK makes
+// the three runs 18 s)
+TEST(PlantCrossCheck, ThePandaWallWithFrictionOnBothPlants) {
+  RobotScenario s = robot("panda-wall.yaml");
+  s.wall.friction = 0.3;
+  const std::unique_ptr<Plant> plant = mujoco_plant(nullptr, &s);
+  RunOptions stream;
+  stream.keep_samples = false;
+  expect_same_metrics(run_robot_scenario(s, Method::kDynamicsBased, stream).metrics,
+                      run_robot_scenario(s, Method::kDynamicsBased, stream, plant.get()).metrics, "Panda DB-IC, mu 0.3");
 }
 #endif
 

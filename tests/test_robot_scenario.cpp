@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "impctl/robot/inverse_kinematics.hpp"
+#include "impctl/sim/wall_slide_trajectory.hpp"
 #include "impctl/yaml/robot_scenario_config.hpp"
 #include "tolerances.hpp"
 
@@ -153,6 +154,53 @@ TEST(PandaWall, DbIcsErrorUnderAHeavierToolIsItsClosedForm) {
   const SimulationResult nominal_run = run_robot_scenario(nominal, Method::kDynamicsBased);
   const SimulationSample& rest = nominal_run.samples.back();
   EXPECT_LT(s.axes.difference(rest.x0, rest.x).norm(), 0.05 * predicted.norm());
+}
+
+// task.approach_time: x_0 steps along the wall's normal at 0 (the planar task's Fig. 4) and ramps
+// at d_in / approach_time over the first approach_time of each half otherwise, in and out; the
+// slide along s is the same in both; the ramp's velocity is its position's derivative
+TEST(WallSlideTask, TheApproachIsAStepAtZeroAndARampOtherwise) {
+  Eigen::Isometry3d X_start = Eigen::Isometry3d::Identity();
+  X_start.translation() = Eigen::Vector3d(0.3, 0.0, 0.5);
+  WallParams wall;
+  wall.point = Eigen::Vector3d(0.4, 0.0, 0.0);
+  WallSlideTaskParams task;  // d_in = 0.1 + 0.01 = 0.11 m, L = 0.1 m over 1 s halves from 0.1 s
+  task.approach_time = 0.0;
+  const WallSlideTrajectory step(TaskAxes::translation(), X_start, wall, task);
+  task.approach_time = 0.2;
+  const WallSlideTrajectory ramp(TaskAxes::translation(), X_start, wall, task);
+  ASSERT_NEAR(ramp.inside_distance(), 0.11, 1e-15);
+  TaskVector x(3), v(3), xs(3), vs(3);
+  const auto at = [&](const WallSlideTrajectory& t, double time, TaskVector& p, TaskVector& d) { t.sample(time, p, d); };
+  // a quarter into the ramp in: a quarter of d_in at 0.55 m/s; the step is all the way in at rest
+  at(ramp, 0.15, x, v);
+  at(step, 0.15, xs, vs);
+  EXPECT_NEAR(x(0), 0.3 + 0.25 * 0.11, 1e-12);
+  EXPECT_NEAR(v(0), 0.55, 1e-12);
+  EXPECT_NEAR(xs(0), 0.3 + 0.11, 1e-12);
+  EXPECT_EQ(vs(0), 0.0);
+  EXPECT_NEAR(x(1), 0.1 * 0.05, 1e-12);  // the slide: L / (period / 2) = 0.1 m/s, in both
+  EXPECT_NEAR(xs(1), x(1), 1e-15);
+  EXPECT_NEAR(v(1), 0.1, 1e-12);
+  // past the ramp the two agree; half-way through the ramp out, half of d_in at -0.55 m/s
+  at(ramp, 0.5, x, v);
+  at(step, 0.5, xs, vs);
+  EXPECT_NEAR(x(0), xs(0), 1e-15);
+  EXPECT_EQ(v(0), 0.0);
+  at(ramp, 1.2, x, v);
+  at(step, 1.2, xs, vs);
+  EXPECT_NEAR(x(0), 0.3 + 0.5 * 0.11, 1e-12);
+  EXPECT_NEAR(v(0), -0.55, 1e-12);
+  EXPECT_NEAR(xs(0), 0.3, 1e-12);
+  EXPECT_NEAR(x(2), 0.5, 1e-15);  // off the plane of n and s nothing moves
+  // velocity = d position / dt inside the ramps (central differences)
+  for (double t : {0.13, 0.27, 1.15, 1.29}) {
+    TaskVector a(3), b(3), d(3);
+    at(ramp, t - 1e-6, a, d);
+    at(ramp, t + 1e-6, b, d);
+    at(ramp, t, x, v);
+    EXPECT_NEAR((b(0) - a(0)) / 2e-6, v(0), 1e-6) << t;
+  }
 }
 
 TEST(PandaWall, KdlAndMujocoGiveTheSameRun) {

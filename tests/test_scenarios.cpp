@@ -3,9 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <numbers>
 #include <nlohmann/json.hpp>
 
 #include "impctl/control/commanded_trajectory.hpp"
+#include "impctl/control/im_ic.hpp"
+#include "impctl/control/pb_ic.hpp"
+#include "impctl/robot/planar_two_link.hpp"
+#include "impctl/robot/planar_two_link_model.hpp"
 #include "impctl/yaml/scenario_config.hpp"
 #include "tolerances.hpp"
 
@@ -178,6 +183,164 @@ TEST(Scenarios, RegressionAgainstGoldenMetrics) {
     }
   }
   EXPECT_EQ(checked, 15);  // five scenarios, three controllers
+}
+
+// pb.model_integration and im.predictor (exact in every shipped config but the 1-D one) reach the
+// controllers: for each scheme, the scenario's PB-IC and IM-IC command what controllers built by
+// hand on an ImpedanceModel of that scheme command, cycle for cycle, and the four schemes command
+// four different references (so a key that did not arrive, or arrived as another scheme, fails).
+// (IM-IC at Delta t = 4 ms, where the schemes differ by more than 1e-9 rad.)
+TEST(ScenarioConfig, TheIntegrationKeysReachTheControllers) {
+  ControllerInput in(2, 2);
+  in.q = Eigen::Vector2d(0.3, 1.4);
+  in.qdot = Eigen::Vector2d(0.5, -0.8);
+  in.F_int_W = Eigen::Vector2d(40.0, -7.0);
+  in.t = 0.7;
+  const auto three_cycles = [&](const ImpedanceController& c) {
+    ControllerData data = c.make_data();
+    ControllerOutput out = c.make_output();
+    c.reset(in, data);
+    ControllerInput next = in;
+    for (int k = 0; k < 3; ++k, next.t += 1e-3) c.update(next, data, out);
+    return Eigen::Vector2d(out.q_d);
+  };
+  std::vector<Eigen::Vector2d> pb_refs, im_refs;
+  for (const char* key : {"exact", "rk4", "semi_implicit_euler", "euler"}) {
+    const PlanarScenario s = load("paper-2d-nominal.yaml", {{"pb.model_integration", key}, {"im.predictor", key},
+                                                            {"im.integration_step", "0.004"}});
+    const IntegrationScheme scheme = *scheme_from_key(key);
+    const PlanarController pb(s, Method::kPositionBased), im(s, Method::kInstantaneousModel);
+    const PlanarTwoLinkModel belief(s.controller_model);
+    const TaskAxes axes = PlanarScenario::task_axes();
+    const ContactTaskTrajectory task(s.task);
+    const PdInverseDynamicsLoop pb_loop(s.pb_loop), im_loop(s.im_loop);
+    const ImpedanceModel pb_model(s.impedance, s.simulation.control_period, scheme), im_model(s.impedance, 0.004, scheme);
+    const PositionBasedController pb_hand(belief, axes, pb_model, task, pb_loop, s.jacobian_damping);
+    const InstantaneousModelController im_hand(belief, axes, im_model, task, im_loop, s.jacobian_damping);
+    pb_refs.push_back(three_cycles(pb.method()));
+    im_refs.push_back(three_cycles(im.method()));
+    EXPECT_EQ(pb_refs.back(), three_cycles(pb_hand)) << key;  // the same arithmetic: bit for bit
+    EXPECT_EQ(im_refs.back(), three_cycles(im_hand)) << key;
+  }
+  for (std::size_t a = 0; a < pb_refs.size(); ++a) {
+    for (std::size_t b = a + 1; b < pb_refs.size(); ++b) {
+      // (PB-IC's rk4 and exact differ by 1e-11 rad after three 1 ms steps: RK4's local error)
+      EXPECT_NE(pb_refs[a], pb_refs[b]) << a << " " << b;
+      EXPECT_GT((im_refs[a] - im_refs[b]).norm(), 1e-9) << a << " " << b;
+    }
+  }
+}
+
+// The planar controller_model.* keys (none set by a shipped config but end_mass): each sets its
+// own parameter of the controllers' belief to its value and leaves the true arm's alone
+TEST(ScenarioConfig, EachControllerModelKeySetsTheBeliefAlone) {
+  const PlanarScenario base = load("paper-2d-nominal.yaml");
+  struct Key {
+    const char* name;
+    double PlanarTwoLinkParams::*field;
+    double value;
+  };
+  const Key keys[] = {{"link1_length", &PlanarTwoLinkParams::link1_length, 0.41},
+                      {"link2_length", &PlanarTwoLinkParams::link2_length, 0.31},
+                      {"link1_mass", &PlanarTwoLinkParams::link1_mass, 8.5},
+                      {"link2_mass", &PlanarTwoLinkParams::link2_mass, 5.5},
+                      {"end_mass", &PlanarTwoLinkParams::end_mass, 4.5},
+                      {"link1_com_ratio", &PlanarTwoLinkParams::link1_com_ratio, 0.45},
+                      {"link2_com_ratio", &PlanarTwoLinkParams::link2_com_ratio, 0.55},
+                      {"link1_gyration_ratio", &PlanarTwoLinkParams::link1_gyration_ratio, 0.3},
+                      {"link2_gyration_ratio", &PlanarTwoLinkParams::link2_gyration_ratio, 0.25}};
+  for (const Key& k : keys) {
+    const PlanarScenario s = load("paper-2d-nominal.yaml", {{std::string("controller_model.") + k.name, format_number(k.value)}});
+    EXPECT_EQ(s.controller_model.*k.field, k.value) << k.name;
+    EXPECT_EQ(s.robot.*k.field, base.robot.*k.field) << k.name;
+    for (const Key& other : keys) {
+      if (other.field != k.field) {
+        EXPECT_EQ(s.controller_model.*other.field, base.controller_model.*other.field) << k.name;
+      }
+    }
+  }
+  const PlanarScenario g = load("paper-2d-nominal.yaml", {{"controller_model.gravity", "[0, -9.81]"}});
+  EXPECT_EQ(g.controller_model.gravity, Eigen::Vector2d(0.0, -9.81));
+  EXPECT_EQ(g.robot.gravity, base.robot.gravity);
+  // robot.gravity sets the true arm's, and the belief starts as the true arm
+  const PlanarScenario r = load("paper-2d-nominal.yaml", {{"robot.gravity", "[0, -9.81]"}});
+  EXPECT_EQ(r.robot.gravity, Eigen::Vector2d(0.0, -9.81));
+  EXPECT_EQ(r.controller_model.gravity, Eigen::Vector2d(0.0, -9.81));
+}
+
+// The sensor keys (off in every shipped config) reach the run's sensor, checked on the run's own
+// samples against the sensor's definition (force_sensor.hpp): the measurement is the true force
+// delayed by sensor.delay_samples, low-passed by y += alpha (u - y) with alpha = 1 - exp(-2 pi f_c
+// dt) at sensor.cutoff_hz, and noisy by sensor.noise_std (the sample standard deviation, seeded
+// by sensor.seed)
+TEST(ScenarioConfig, TheSensorKeysReachTheRunsSensor) {
+  const auto run = [](const std::vector<yaml::Override>& o) {
+    return run_planar(load("paper-2d-nominal.yaml", o), Method::kDynamicsBased).samples;
+  };
+  const auto delayed = run({{"sensor.delay_samples", "3"}});
+  ASSERT_GT(delayed.size(), 1000u);
+  for (std::size_t k = 3; k < delayed.size(); ++k) ASSERT_EQ(delayed[k].force_measured, delayed[k - 3].force) << k;
+
+  const auto filtered = run({{"sensor.cutoff_hz", "50"}});
+  const double alpha = 1.0 - std::exp(-2.0 * std::numbers::pi * 50.0 * 1e-3);
+  for (std::size_t k = 1; k < filtered.size(); ++k) {
+    const Eigen::Vector2d y = filtered[k - 1].force_measured + alpha * (filtered[k].force - filtered[k - 1].force_measured);
+    ASSERT_LT((filtered[k].force_measured - y).norm(), 1e-9 * (1.0 + filtered[k].force.norm())) << k;
+  }
+
+  const auto noisy = run({{"sensor.noise_std", "2"}, {"sensor.seed", "7"}});
+  double sum = 0.0, sum2 = 0.0;
+  int n = 0;
+  for (const auto& x : noisy) {
+    for (int i = 0; i < 2; ++i, ++n) {
+      const double e = x.force_measured(i) - x.force(i);
+      sum += e;
+      sum2 += e * e;
+    }
+  }
+  const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+  EXPECT_NEAR(sd, 2.0, 0.1) << n;  // 8002 draws: the estimate's own spread is 2 / sqrt(2 n) = 0.016
+  EXPECT_NEAR(mean, 0.0, 0.1);
+  const auto other_seed = run({{"sensor.noise_std", "2"}, {"sensor.seed", "8"}});
+  EXPECT_NE(other_seed[500].force_measured - other_seed[500].force, noisy[500].force_measured - noisy[500].force);
+}
+
+// task.y_low (0 in every shipped config): x_0 rests at (x_outside, y_low), slides from y_low to
+// y_high at (y_high - y_low) / (period / 2) inside the wall, and back outside (Fig. 4)
+TEST(ScenarioConfig, TheTasksLowestYIsTaskYLow) {
+  const PlanarScenario s = load("paper-2d-nominal.yaml", {{"task.y_low", "0.05"}});
+  const ContactTaskTrajectory task(s.task);
+  TaskVector x0, xd0;
+  task.sample(0.0, x0, xd0);
+  EXPECT_EQ(x0, Eigen::Vector2d(0.45, 0.05));
+  task.sample(0.1 + 0.5, x0, xd0);  // half-way up: speed 0.15 m/s
+  EXPECT_NEAR(x0(1), 0.05 + 0.15 * 0.5, 1e-12);
+  EXPECT_NEAR(xd0(1), 0.15, 1e-12);
+  EXPECT_EQ(x0(0), 0.505);
+  task.sample(0.1 + 2.0 - 1e-9, x0, xd0);  // the end of the way down
+  EXPECT_NEAR(x0(1), 0.05, 1e-9);
+  EXPECT_NEAR(xd0(1), -0.15, 1e-12);
+  const IkResult start = planar_start(s);
+  ASSERT_EQ(start.status, IkStatus::kOk);
+  EXPECT_LT((PlanarTwoLink(s.robot).forward_kinematics(start.q) - Eigen::Vector2d(0.45, 0.05)).norm(), 1e-9);
+}
+
+// start.elbow (up in every shipped config): down starts the arm on the other branch at the same
+// end-effector position, x_0(0) (the closed-form forward kinematics, independent of the IK)
+TEST(ScenarioConfig, TheElbowDownStartIsTheOtherBranchAtTheSamePoint) {
+  const PlanarScenario up = load("paper-2d-nominal.yaml"), down = load("paper-2d-nominal.yaml", {{"start.elbow", "down"}});
+  const IkResult a = planar_start(up), b = planar_start(down);
+  ASSERT_EQ(a.status, IkStatus::kOk);
+  ASSERT_EQ(b.status, IkStatus::kOk);
+  EXPECT_LT(a.q(1), 0.0);
+  EXPECT_GT(b.q(1), 0.0);
+  const PlanarTwoLink arm(up.robot);
+  EXPECT_LT((arm.forward_kinematics(a.q) - arm.forward_kinematics(b.q)).norm(), 1e-9);
+  EXPECT_NEAR((arm.forward_kinematics(b.q) - Eigen::Vector2d(up.task.x_outside, up.task.y_low)).norm(), 0.0, 1e-9);
+  // the two branches are mirror images about the line from the base to the point, at phi:
+  // q1 + q1' = 2 phi and q2' = -q2
+  EXPECT_NEAR(a.q(0) + b.q(0), 2.0 * std::atan2(up.task.y_low, up.task.x_outside), 1e-9);
+  EXPECT_NEAR(a.q(1), -b.q(1), 1e-9);
 }
 
 TEST(ScenarioConfig, EveryProblemNamedAtOnce) {

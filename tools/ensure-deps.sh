@@ -18,6 +18,7 @@ packages=(
   libbenchmark-dev       # bench
   pybind11-dev python3-dev python3-numpy   # python/
   python3-matplotlib python3-pytest        # the report, the Python tests
+  python3-yaml                             # docs.every_option_pinned reads configs/ (tests/tools/test_options_pinned.py)
   python3-distributed                      # impctl.sweep_scenarios on a Dask cluster (tested on a LocalCluster)
   chromium               # the report's headless-browser screenshot test (never skipped: tests/allowed-skips.txt)
   strace                 # the CLI's test that an output is synced before it replaces the old one (and a failed sync)

@@ -2,10 +2,18 @@
 """Mutation check: does the test suite catch each deliberate fault of tests/mutants/mutants.ini?
 
   tools/mutants.py --check                 each mutant applies (its `find` occurs exactly once)
-  tools/mutants.py [--only a,b] [--jobs N] make mutants: copy the tree to build/mutants/src,
+  tools/mutants.py [--only a,b] [--jobs N] [--fresh]
+                                           make mutants: copy the tree to build/mutants/src,
                                            build once and run the tests (they must pass), then for
                                            each mutant apply it, rebuild, run the tests until the
                                            first failure, restore it. Exit 1 if any survives.
+
+Each mutant's test runs first: the CTest entry that caught it last time (build/mutants/journal.json),
+or else the one docs/reliability.md's table names; if it fails the mutant is caught, otherwise every
+test runs. A run is resumable: the journal keeps each verdict with a fingerprint of the tree (every
+tracked file's path and content but the Markdown docs', whose checks can only catch more), and a
+run on the same tree skips the mutants it has a verdict for (--fresh: none), so that the whole list
+can be run in parts.
 
 The scratch build is Release at -O1 through ccache, without the Python module and the benchmarks (what the mutants
 touch is C++ and its C++ tests, the CLI tests and the tools' tests). Results go to
@@ -14,7 +22,10 @@ mutants so far, goes to standard error.
 """
 import argparse
 import configparser
+import hashlib
+import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -68,14 +79,68 @@ def tracked_files():
 
 
 def copy_tree(dest):
+    """Copies the tracked files; returns the tree's fingerprint (their paths and contents)."""
     if os.path.isdir(dest):
         shutil.rmtree(dest)
-    for rel in tracked_files():
+    digest = hashlib.sha256()
+    for rel in sorted(tracked_files()):
         target = os.path.join(dest, rel)
         os.makedirs(os.path.dirname(target), exist_ok=True)
         # new times, not the originals: an object built from a mutant of an interrupted run must
         # never look newer than its restored source (ccache makes the full rebuild cheap)
         shutil.copy(os.path.join(SRC, rel), target)
+        if rel.endswith(".md"):
+            continue  # prose: a verdict stands across an edit of the docs (their checks only catch more)
+        with open(target, "rb") as f:
+            digest.update(rel.encode() + b"\0" + hashlib.sha256(f.read()).digest())
+    return digest.hexdigest()
+
+
+JOURNAL = os.path.join(WORK, "journal.json")
+
+
+def read_journal():
+    """{"fingerprint": the tree's, "results": {name: result}, "caught_by": {name: CTest entry}}"""
+    try:
+        with open(JOURNAL, encoding="utf-8") as f:
+            journal = json.load(f)
+        if isinstance(journal.get("results"), dict) and isinstance(journal.get("caught_by"), dict):
+            return journal
+    except (OSError, ValueError):
+        pass
+    return {"fingerprint": "", "results": {}, "caught_by": {}}
+
+
+def write_journal(journal):
+    temporary = JOURNAL + ".part"
+    with open(temporary, "w", encoding="utf-8") as f:
+        json.dump(journal, f, indent=1, sort_keys=True)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(temporary, JOURNAL)
+
+
+def documented_catchers():
+    """{mutant: the first failing test} from docs/reliability.md's table of the mutation check"""
+    found = {}
+    try:
+        with open(os.path.join(SRC, "docs", "reliability.md"), encoding="utf-8") as f:
+            for line in f:
+                # | `name` | what it breaks | `Test` [(by hand ...)] | seconds |
+                m = re.match(r"^\| `([\w.-]+)` \|.*\| `([^`]+)`[^|`]* \| [^|]*\|\s*$", line)
+                if m:
+                    found.setdefault(m.group(1), m.group(2))
+    except OSError:
+        pass
+    return found
+
+
+def ctest_entry(test, entries):
+    """The CTest entry that runs `test`: itself, or its GoogleTest suite (Suite.Case, Prefix/Suite.Case/param)"""
+    if test in entries:
+        return test
+    suite = test.split(".", 1)[0]
+    return suite if suite in entries else None
 
 
 def run(cmd, cwd, log):
@@ -100,15 +165,38 @@ TARGETS = ["impctl_tests", "impctl_cli_tests", "impctl_no_allocation_tests", "im
 EXCLUDED_TESTS = "^(tools[.]mutants_apply|fuzz[.]replay[.].*|examples[.].*)$"
 
 
-def build_and_test(build, jobs, log_prefix):
+def build_and_test(build, jobs, log_prefix, first=None):
+    """"passed", "failed" or "build-failed", and the entry that failed first when it is `first`"""
     if run(["cmake", "--build", build, "-j", str(jobs), "--target"] + TARGETS, build, log_prefix + ".build.log") != 0:
-        return "build-failed"
+        return "build-failed", None
+    # every program is rebuilt, so that a test that runs another (the CLI's) never runs a stale one
+    if first is not None:
+        if run(["ctest", "--test-dir", build, "--timeout", "300", "-R", "^" + re.escape(first) + "$"], build,
+               log_prefix + ".first.log") != 0:
+            return "failed", first
     # -j: parallel; --stop-on-failure: the first failing test kills the mutant. tools.mutants_apply
     # is left out: in the scratch copy it fails for every mutant (its `find` is gone), which
     # would count every mutant as caught
     rc = run(["ctest", "--test-dir", build, "-j", str(jobs), "--stop-on-failure", "--timeout", "300",
               "-E", EXCLUDED_TESTS], build, log_prefix + ".test.log")
-    return "passed" if rc == 0 else "failed"
+    return ("passed", None) if rc == 0 else ("failed", None)
+
+
+def write_report(results, total):
+    """build/mutants/report.md: the verdicts so far; returns it and whether any mutant survived or did not build"""
+    survived = [r for r in results if r["outcome"] == "passed"]
+    broken = [r for r in results if r["outcome"] == "build-failed"]
+    lines = ["| mutant | what it breaks | first failing test | s |", "|---|---|---|---|"]
+    for r in results:
+        first = {"failed": f"`{r['caught_by']}`", "passed": "**survived**", "build-failed": "**does not build**"}[r["outcome"]]
+        lines.append(f"| `{r['name']}` | {r['why']} | {first} | {r['seconds']:.0f} |")
+    summary = (f"{len(results) - len(survived) - len(broken)} of {len(results)} mutants caught, "
+               f"{len(survived)} survived, {len(broken)} do not build"
+               + (f"; {total - len(results)} not yet run" if len(results) < total else ""))
+    report = "\n".join(lines) + "\n\n" + summary + "\n"
+    with open(os.path.join(WORK, "report.md"), "w", encoding="utf-8") as f:
+        f.write(report)
+    return report, bool(survived or broken)
 
 
 def main():
@@ -116,6 +204,7 @@ def main():
     ap.add_argument("--check", action="store_true", help="only check that every mutant applies")
     ap.add_argument("--only", default="", help="comma-separated mutant names")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
+    ap.add_argument("--fresh", action="store_true", help="forget the verdicts of earlier runs on the same tree")
     args = ap.parse_args()
 
     mutants, problems = load(SRC)
@@ -138,7 +227,14 @@ def main():
 
     src, build, logs = os.path.join(WORK, "src"), os.path.join(WORK, "build"), os.path.join(WORK, "logs")
     print(f"mutants: copying the tree to {os.path.relpath(src, SRC)}", file=sys.stderr)
-    copy_tree(src)
+    fingerprint = copy_tree(src)
+    journal = read_journal()
+    if journal["fingerprint"] != fingerprint or args.fresh:
+        journal["fingerprint"], journal["results"] = fingerprint, {}
+    done = journal["results"]
+    if done:
+        print(f"mutants: {sum(m['name'] in done for m in mutants)} of these have a verdict on this tree "
+              f"(build/mutants/journal.json; --fresh to run them again)", file=sys.stderr)
     # a fresh build directory each run: an interrupted run can leave a half-linked executable
     # behind that make then takes as up to date (ccache makes the rebuild cheap)
     if os.path.isdir(build):
@@ -157,45 +253,53 @@ def main():
     if run(configure, src, os.path.join(logs, "configure.log")) != 0:
         fail(f"configure failed: {os.path.join(logs, 'configure.log')}")
     print("mutants: building and testing the unmutated tree", file=sys.stderr)
-    baseline = build_and_test(build, args.jobs, os.path.join(logs, "baseline"))
+    baseline, _ = build_and_test(build, args.jobs, os.path.join(logs, "baseline"))
     if baseline != "passed":
         fail(f"the unmutated tree does not pass its tests ({baseline}): see {logs}/baseline.*.log")
 
+    listed = subprocess.run(["ctest", "--test-dir", build, "--show-only=json-v1"], check=True, capture_output=True).stdout
+    entries = {t["name"] for t in json.loads(listed)["tests"]}
+    documented = documented_catchers()
     results = []
     started = time.monotonic()
+    ran = 0
+    todo = sum(m["name"] not in done for m in mutants)
     for i, m in enumerate(mutants):
+        if m["name"] in done:
+            results.append(done[m["name"]])
+            continue
+        hint = journal["caught_by"].get(m["name"]) or documented.get(m["name"])
+        first = ctest_entry(hint, entries) if hint else None
         path = os.path.join(src, m["file"])
         with open(path, encoding="utf-8") as f:
             original = f.read()
         with open(path, "w", encoding="utf-8") as f:
             f.write(original.replace(m["find"], m["replace"], 1))
         t0 = time.monotonic()
-        outcome = build_and_test(build, args.jobs, os.path.join(logs, m["name"]))
+        outcome, first_failed = build_and_test(build, args.jobs, os.path.join(logs, m["name"]), first)
         seconds = time.monotonic() - t0
         with open(path, "w", encoding="utf-8") as f:
             f.write(original)
-        caught_by = first_failure(os.path.join(logs, m["name"] + ".test.log")) if outcome == "failed" else ""
-        results.append({**m, "outcome": outcome, "caught_by": caught_by, "seconds": seconds})
+        caught_by = ""
+        if outcome == "failed":
+            caught_by = first_failed or first_failure(os.path.join(logs, m["name"] + ".test.log"))
+            if caught_by in entries:
+                journal["caught_by"][m["name"]] = caught_by
+        result = {**m, "outcome": outcome, "caught_by": caught_by, "seconds": seconds}
+        results.append(result)
+        done[m["name"]] = result
+        write_journal(journal)  # after each mutant: an interrupted run resumes here
+        write_report(results, len(mutants))
+        ran += 1
         elapsed = time.monotonic() - started
-        left = elapsed / (i + 1) * (len(mutants) - i - 1)
+        left = elapsed / ran * (todo - ran)
         verdict = {"failed": f"caught by {caught_by}", "passed": "SURVIVED", "build-failed": "DOES NOT BUILD"}[outcome]
         print(f"mutants: {i + 1}/{len(mutants)} {m['name']}: {verdict} ({seconds:.0f} s; about {left / 60:.0f} min left)",
               file=sys.stderr)
 
-    survived = [r for r in results if r["outcome"] == "passed"]
-    broken = [r for r in results if r["outcome"] == "build-failed"]
-    lines = ["| mutant | what it breaks | first failing test | s |", "|---|---|---|---|"]
-    for r in results:
-        first = {"failed": f"`{r['caught_by']}`", "passed": "**survived**", "build-failed": "**does not build**"}[r["outcome"]]
-        lines.append(f"| `{r['name']}` | {r['why']} | {first} | {r['seconds']:.0f} |")
-    summary = (f"{len(results) - len(survived) - len(broken)} of {len(results)} mutants caught, "
-               f"{len(survived)} survived, {len(broken)} do not build")
-    report = "\n".join(lines) + "\n\n" + summary + "\n"
-    with open(os.path.join(WORK, "report.md"), "w", encoding="utf-8") as f:
-        f.write(report)
+    report, bad = write_report(results, len(mutants))
     print(report)
-    return 1 if survived or broken else 0
-
+    return 1 if bad else 0
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -56,6 +56,7 @@ struct MujocoPlant::Impl {
   int force_adr = -1, torque_adr = -1;
   double wall_damping = 0.0;  // B_e [N s/m], applied to the end effector in contact
   Eigen::Vector3d wall_normal = Eigen::Vector3d::UnitX();
+  Wall wall{WallParams{}};    // its friction law, applied to the end effector in contact
   ~Impl() {
     if (m != nullptr) mj_deleteModel(m);
   }
@@ -72,7 +73,7 @@ struct MujocoPlant::Data final : PlantData {
   bool sensed = false;
   // of the last mj_step2: the contact wrench F_int_W at E, its being, the wrist load
   SpatialVector contact_W = SpatialVector::Zero();
-  SpatialVector damping_W = SpatialVector::Zero();  // the wall's damping, applied this step
+  SpatialVector applied_W = SpatialVector::Zero();  // the wall's damping and friction, applied this step
   bool in_contact = false;
   SpatialVector wrist_W = SpatialVector::Zero();
   bool wrist_valid = false;
@@ -202,13 +203,12 @@ std::unique_ptr<MujocoPlant> MujocoPlant::make(const MujocoPlantSpec& spec, Para
   tinyxml2::XMLElement* ft = child(doc, tool, "site");
   ft->SetAttribute("name", "impctl_ft");
   const std::string solref = text_of(2.0 * spec.step) + " 1";
-  const bool friction = spec.wall.friction > 0.0;
-  // the sphere and the plate: the only pair that collides (contype 2), hard, with the wall's mu
+  // the sphere and the plate: the only pair that collides (contype 2), hard and frictionless (the
+  // wall's friction is applied at E in advance(); the header says why)
   const auto touching = [&](tinyxml2::XMLElement* g) {
     g->SetAttribute("contype", 2);
     g->SetAttribute("conaffinity", 2);
-    g->SetAttribute("condim", friction ? 3 : 1);
-    g->SetAttribute("friction", (text_of(spec.wall.friction) + " 0 0").c_str());
+    g->SetAttribute("condim", 1);
     g->SetAttribute("solref", solref.c_str());
     g->SetAttribute("solimp", "0.9999 0.9999 0.001");
     g->SetAttribute("margin", 0);
@@ -316,6 +316,9 @@ std::unique_ptr<MujocoPlant> MujocoPlant::make(const MujocoPlantSpec& spec, Para
   impl->plate_qpos = m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "impctl_wall_slide")];
   impl->wall_damping = spec.wall.damping;
   impl->wall_normal = n;
+  WallParams law = spec.wall;
+  law.normal = n;
+  impl->wall = Wall(law);
   impl->force_adr = m->sensor_adr[mj_name2id(m, mjOBJ_SENSOR, "impctl_force")];
   impl->torque_adr = m->sensor_adr[mj_name2id(m, mjOBJ_SENSOR, "impctl_torque")];
   return std::unique_ptr<MujocoPlant>(new MujocoPlant(std::move(impl)));
@@ -343,7 +346,7 @@ void MujocoPlant::reset(const JointVector& q, const JointVector& qdot, PlantData
   }
   w.sensed = false;
   w.contact_W.setZero();
-  w.damping_W.setZero();
+  w.applied_W.setZero();
   w.in_contact = false;
   w.wrist_valid = false;
 }
@@ -387,22 +390,25 @@ void MujocoPlant::advance(const JointVector& tau, const SpatialVector& F_ext_W, 
   mjData* d = w.d;
   if (!w.sensed) mj_step1(m, d);
   for (std::size_t i = 0; i < impl_->actuators.size(); ++i) d->ctrl[impl_->actuators[i]] = tau(static_cast<Eigen::Index>(i));
-  // the wall's damping while the end effector touches it: B_e (v_E . n) n on the environment at E,
-  // never making the wall's normal force pull (the built-in wall's max(0, K_e d + B_e ddot)); the
-  // plate's push is the last step's
-  w.damping_W.setZero();
-  if (impl_->wall_damping > 0.0 && w.in_contact) {
+  // while the end effector touches the wall, on the environment at E (the plate's push is the
+  // last step's):
+  //   the damping  B_e (v_E . n) n, never making the normal force pull (the built-in wall's
+  //                max(0, K_e d + B_e ddot))
+  //   the friction mu F_n v_t / sqrt(|v_t|^2 + v_s^2), F_n the push and the damping (Wall::friction)
+  w.applied_W.setZero();
+  if ((impl_->wall_damping > 0.0 || impl_->wall.params().friction > 0.0) && w.in_contact) {
     mjtNum v[6];
     mj_objectVelocity(m, d, mjOBJ_SITE, impl_->site, v, 0);
+    const Eigen::Vector3d v_E(v[3], v[4], v[5]);
     const Eigen::Vector3d& normal = impl_->wall_normal;
     const double push = w.contact_W.head<3>().dot(normal);
-    const double damping = std::max(-push, impl_->wall_damping * Eigen::Vector3d(v[3], v[4], v[5]).dot(normal));
-    w.damping_W.head<3>() = damping * normal;
+    const double damping = std::max(-push, impl_->wall_damping * v_E.dot(normal));
+    w.applied_W.head<3>() = damping * normal + impl_->wall.friction(push + damping, v_E);
   }
   // the end effector exerts F_ext (and the damping) on the environment: the tool receives their
   // opposite at E (a Cartesian force on the tool's body, at its centre of mass, so that the
   // wrist sensor sees it)
-  const SpatialVector on_environment = F_ext_W + w.damping_W;
+  const SpatialVector on_environment = F_ext_W + w.applied_W;
   const int b = impl_->tool_body;
   const Eigen::Vector3d f = -on_environment.head<3>();
   const Eigen::Vector3d arm = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * impl_->site) -
@@ -415,7 +421,7 @@ void MujocoPlant::advance(const JointVector& tau, const SpatialVector& F_ext_W, 
   mj_step2(m, d);  // actuation, acceleration, constraints, acceleration sensors; then Euler
   w.sensed = false;
   record(w);
-  w.contact_W += w.damping_W;  // F_int: the plate's push and the wall's damping
+  w.contact_W += w.applied_W;  // F_int: the plate's push, the wall's damping and its friction
 }
 
 std::string planar_two_link_mjcf(double l1, double l2, double m1, double m2, double end_mass, double c1, double c2,

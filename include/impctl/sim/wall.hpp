@@ -61,12 +61,16 @@ class Wall {
     const double normal_speed = v_WE.dot(p_.normal);
     const double magnitude = p_.stiffness * d + p_.damping * normal_speed;
     if (!(magnitude > 0.0)) return Eigen::Vector3d::Zero();  // a wall only pushes
-    Eigen::Vector3d f = magnitude * p_.normal;
-    if (p_.friction > 0.0) {
-      const Eigen::Vector3d v_t = v_WE - normal_speed * p_.normal;
-      f += (p_.friction * magnitude / std::sqrt(v_t.squaredNorm() + p_.friction_speed * p_.friction_speed)) * v_t;
-    }
-    return f;
+    return magnitude * p_.normal + friction(magnitude, v_WE);
+  }
+  /// the friction the end effector exerts on the wall along its surface [N], in W, when it
+  /// presses with the normal force F_n >= 0 [N] moving at v_WE [m/s]:
+  ///   mu F_n v_t / sqrt(|v_t|^2 + v_s^2),  v_t = v - (v . n) n
+  /// (the MuJoCo plant applies the same law at E; its header says why)
+  Eigen::Vector3d friction(double normal_force, const Eigen::Vector3d& v_WE) const noexcept {
+    if (!(p_.friction > 0.0) || !(normal_force > 0.0)) return Eigen::Vector3d::Zero();
+    const Eigen::Vector3d v_t = v_WE - v_WE.dot(p_.normal) * p_.normal;
+    return (p_.friction * normal_force / std::sqrt(v_t.squaredNorm() + p_.friction_speed * p_.friction_speed)) * v_t;
   }
 
  private:

@@ -25,8 +25,14 @@
 //     the sphere touches it when E reaches the plane. The sphere-plate contact is hard (solref time
 //     constant 2 h, solimp 0.9999): a static press (tests/test_plants.cpp) gives force over
 //     penetration equal to K_e to 1e-4 at 2e4, 1e5 and 2e5 N/m, the contact's own penetration
-//     1e-7 m at 150 N. Friction: condim 3 with
-//     the wall's mu (MuJoCo's pyramidal cone), or frictionless (condim 1) when mu = 0.
+//     1e-7 m at 150 N. The contact is frictionless (condim 1). The wall's friction acts on the end
+//     effector at E while it touches the plate, as the built-in wall's law (Wall::friction: Coulomb's,
+//     regularised below friction_speed, from the plate's push and the damping), not as MuJoCo's
+//     frictional contact: with condim 3 at this contact's stiffness, a tip sliding at 0.2 m/s under
+//     mu = 0.01 made 2.2.2's normal force chatter (67 contact losses and a peak of 597 N on the
+//     paper's task with DB-IC, against none and 475 N frictionless), with the pyramidal cone and
+//     the elliptic alike, and softer time constants (4 h, 10 h), noslip iterations and impratio
+//     did not cure it (docs/plants.md).
 //
 // Measurements: the contact force (mj_contactForce on the sphere-plate contacts, as the force the
 // end effector exerts on the plate, with its moment about E) and the sensors' readings are those
