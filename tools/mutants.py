@@ -11,12 +11,12 @@
 Each mutant's test runs first: the CTest entry that caught it last time (build/mutants/journal.json),
 or else the one docs/reliability.md's table names; if it fails the mutant is caught, otherwise every
 test runs. A run is resumable: the journal keeps each verdict with a fingerprint of the tree (every
-tracked file's path and content but the Markdown docs', whose checks can only catch more), and a
-run on the same tree skips the mutants it has a verdict for (--fresh: none), so that the whole list
-can be run in parts.
+tracked file's path and content, but the Markdown docs', whose checks can only catch more, and this
+tool's and its list's), and a run on the same tree skips each mutant it has a verdict for as the
+mutant is defined now (--fresh: none), so that the whole list can be run in parts.
 
-The scratch build is Release at -O1 through ccache, without the Python module and the benchmarks (what the mutants
-touch is C++ and its C++ tests, the CLI tests and the tools' tests). Results go to
+The scratch build is Release at -O1 through ccache, with the Python module (python/'s mutants are
+caught by python.pytest) and without the benchmarks. Results go to
 build/mutants/report.md and standard output; progress with the time left, estimated from the
 mutants so far, goes to standard error.
 """
@@ -82,16 +82,27 @@ def copy_tree(dest):
     """Copies the tracked files; returns the tree's fingerprint (their paths and contents)."""
     if os.path.isdir(dest):
         shutil.rmtree(dest)
-    digest = hashlib.sha256()
     for rel in sorted(tracked_files()):
         target = os.path.join(dest, rel)
         os.makedirs(os.path.dirname(target), exist_ok=True)
         # new times, not the originals: an object built from a mutant of an interrupted run must
         # never look newer than its restored source (ccache makes the full rebuild cheap)
         shutil.copy(os.path.join(SRC, rel), target)
-        if rel.endswith(".md"):
-            continue  # prose: a verdict stands across an edit of the docs (their checks only catch more)
-        with open(target, "rb") as f:
+    return fingerprint(dest)
+
+
+# what a verdict does not depend on: prose (the docs' checks can only catch more), this tool and
+# its list (each verdict keeps its mutant's own file, find and replace)
+UNFINGERPRINTED = (os.path.join("tools", "mutants.py"), os.path.join("tests", "mutants", "mutants.ini"))
+
+
+def fingerprint(tree):
+    """sha256 over the paths and contents of the tree's files under test (tracked in SRC)"""
+    digest = hashlib.sha256()
+    for rel in sorted(tracked_files()):
+        if rel.endswith(".md") or rel in UNFINGERPRINTED or not os.path.isfile(os.path.join(tree, rel)):
+            continue
+        with open(os.path.join(tree, rel), "rb") as f:
             digest.update(rel.encode() + b"\0" + hashlib.sha256(f.read()).digest())
     return digest.hexdigest()
 
@@ -160,8 +171,9 @@ def first_failure(log):
 # replays and the examples are left out (they would rebuild the guarded controllers three times
 # more for each mutant, and the unit tests test the same code), and so are their tests.
 # impctl_cli_extras: the man page and the completion, which install.staged installs
+# _impctl: the Python module, for the mutants of python/ (python.pytest catches them)
 TARGETS = ["impctl_tests", "impctl_cli_tests", "impctl_no_allocation_tests", "impctl_robot_model_tests",
-           "impctl_plant_tests", "impctl_thread_tests", "impctl_soak", "impctl", "impctl_cli_extras"]
+           "impctl_plant_tests", "impctl_thread_tests", "impctl_soak", "impctl", "impctl_cli_extras", "_impctl"]
 EXCLUDED_TESTS = "^(tools[.]mutants_apply|fuzz[.]replay[.].*|examples[.].*)$"
 
 
@@ -231,7 +243,9 @@ def main():
     journal = read_journal()
     if journal["fingerprint"] != fingerprint or args.fresh:
         journal["fingerprint"], journal["results"] = fingerprint, {}
-    done = journal["results"]
+    # a mutant caught stays caught, as it was defined then; one that survived or did not build runs again
+    done = {name: r for name, r in journal["results"].items() if r.get("outcome") == "failed" and
+            any(m["name"] == name and all(m[k] == r.get(k) for k in ("file", "find", "replace")) for m in mutants)}
     if done:
         print(f"mutants: {sum(m['name'] in done for m in mutants)} of these have a verdict on this tree "
               f"(build/mutants/journal.json; --fresh to run them again)", file=sys.stderr)
@@ -248,7 +262,7 @@ def main():
     # mutant costs one rebuild of what depends on its file, not two; no unity build, so that a
     # mutant recompiles its own file and not the seven batched with it
     configure = ["cmake", "-S", src, "-B", build, "-DCMAKE_BUILD_TYPE=Release", "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG",
-                 "-DIMPCTL_BUILD_PYTHON=OFF", "-DIMPCTL_BUILD_BENCH=OFF", "-DCMAKE_CXX_COMPILER_LAUNCHER=ccache",
+                 "-DIMPCTL_BUILD_PYTHON=ON", "-DIMPCTL_BUILD_BENCH=OFF", "-DCMAKE_CXX_COMPILER_LAUNCHER=ccache",
                  "-DIMPCTL_UNITY_BUILD=OFF", "-DIMPCTL_TESTS_OPTIMIZATION=-O0"]
     if run(configure, src, os.path.join(logs, "configure.log")) != 0:
         fail(f"configure failed: {os.path.join(logs, 'configure.log')}")
