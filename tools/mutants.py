@@ -284,6 +284,8 @@ def main():
             continue
         hint = journal["caught_by"].get(m["name"]) or documented.get(m["name"])
         first = ctest_entry(hint, entries) if hint else None
+        if first is not None and re.match(EXCLUDED_TESTS, first):
+            first = None  # an excluded entry (tools.mutants_apply fails for every mutant) never decides
         path = os.path.join(src, m["file"])
         with open(path, encoding="utf-8") as f:
             original = f.read()
