@@ -19,6 +19,7 @@
 #include "impctl/json/tune_json.hpp"
 #include "impctl/mujoco/scenario_plant.hpp"
 #include "impctl/robot_files/robot_query.hpp"
+#include "impctl/sim/run_metrics.hpp"
 #include "impctl/version.hpp"
 #include "impctl/yaml/analysis_config.hpp"
 #include "impctl/yaml/robot_scenario_config.hpp"
@@ -392,6 +393,8 @@ PYBIND11_MODULE(_impctl, m) {
   m.attr("git_commit") = kGitCommit;
   m.def("analyze_json", &analyze_json, py::arg("config"), py::arg("sets"));
   m.def("paper_json", [] { return io::paper_json().dump(); });
+  m.def("ran_to_the_end", &ran_to_the_end, py::arg("status"),
+        "True when a run with this status went to its end (ok, a latched fault, far from the model).");
   m.def("analyze_sampled_json", &analyze_sampled_json, py::arg("config"), py::arg("sets"), py::arg("period"),
         py::arg("delay"));
   m.def("tune_json", &tune_json, py::arg("config"), py::arg("sets"), py::arg("box"), py::arg("methods"),

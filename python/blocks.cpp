@@ -161,6 +161,8 @@ class PyRobotModel {
     return data_;
   }
 
+  Busy busy;  // compute, kinematics: one thread at a time (common.hpp)
+
  private:
   std::shared_ptr<const RobotModel> model_;
   std::string backend_;
@@ -292,6 +294,7 @@ class PyController {
 
   // the next cycles' x_0, xdot_0 (a commanded controller only)
   void command(const py::handle& x0, const py::handle& xdot0) {
+    const InUse use(busy, "Controller");
     const int m = controller_->task_size();
     const std::string what = "one per task axis " + controller_->task_axes().to_string();
     if (!commanded_) {
@@ -328,10 +331,18 @@ class PyController {
     controller_->reset(in_, *data_);
   }
   const ControllerOutput& update() {
-    py::gil_scoped_release release;
-    controller_->update(in_, *data_, out_);
+    {
+      py::gil_scoped_release release;
+      controller_->update(in_, *data_, out_);
+    }
+    if (out_.not_reset) {
+      throw std::runtime_error("impctl.Controller.update: called before reset(); reset(q, qdot, f_int) at the measured "
+                               "state activates the controller (its internal model starts there)");
+    }
     return out_;
   }
+
+  Busy busy;  // command, reset, update: one thread at a time (common.hpp)
 
  private:
   std::shared_ptr<const ScenarioParts> parts_;
@@ -391,11 +402,13 @@ class PyPlant {
     const JointVector q_ = vector_arg<JointVector>(q, n, "q", "one per joint [rad or m]");
     const JointVector qdot_ = qdot.is_none() ? JointVector(JointVector::Zero(n))
                                              : vector_arg<JointVector>(qdot, n, "qdot", "one per joint [rad/s or m/s]");
+    const InUse use(busy, "Plant");
     py::gil_scoped_release release;
     plant_->reset(q_, qdot_, *data_);
     time_ = 0.0;
   }
-  const PlantState& sense() {
+  PlantState sense() {  // a copy, taken while in use
+    const InUse use(busy, "Plant");
     py::gil_scoped_release release;
     plant_->sense(*data_, *state_);
     return *state_;
@@ -409,10 +422,13 @@ class PyPlant {
     if (steps < 1 || steps > 100000000) {
       fail({{"steps", std::to_string(steps), "must be an integer in [1, 1e8]"}});
     }
+    const InUse use(busy, "Plant");
     py::gil_scoped_release release;
     for (int i = 0; i < steps; ++i) plant_->advance(tau_, f, *data_);
     time_ += steps * plant_->step();
   }
+
+  Busy busy;  // reset, sense, advance: one thread at a time (common.hpp)
 
  private:
   std::shared_ptr<const ScenarioParts> parts_;
@@ -431,7 +447,11 @@ class PyReference {
       : parts_(std::move(parts)), axes_(parts_->axes()), wall_(parts_->wall()), trajectory_(parts_->trajectory()),
         reference_(axes_, wall_, parts_->impedance(), *trajectory_, parts_->simulation().plant_step) {}
 
-  void start(const py::handle& X_WE) { state_ = reference_.start(pose_arg(X_WE, "X_WE")); }
+  void start(const py::handle& X_WE) {
+    const Eigen::Isometry3d X = pose_arg(X_WE, "X_WE");
+    const InUse use(busy, "IdealReference");
+    state_ = reference_.start(X);
+  }
   const IdealReferenceState& state() const {
     if (!state_) throw py::value_error("IdealReference: start(X_WE) first, at the end effector's start pose");
     return *state_;
@@ -442,6 +462,7 @@ class PyReference {
     finite_arg(t, "t", "s");
     if (steps < 1 || steps > 100000000) fail({{"steps", std::to_string(steps), "must be an integer in [1, 1e8]"}});
     const double h = parts_->simulation().plant_step;
+    const InUse use(busy, "IdealReference");
     py::gil_scoped_release release;
     for (int i = 0; i < steps; ++i) reference_.step(*state_, t + i * h);
   }
@@ -453,6 +474,8 @@ class PyReference {
   const IdealReference& reference() const { return reference_; }
   const TaskAxes& axes() const { return axes_; }
   const ScenarioParts& parts() const { return *parts_; }
+
+  Busy busy;  // start, advance and the reads of its state: one thread at a time (common.hpp)
 
  private:
   std::shared_ptr<const ScenarioParts> parts_;
@@ -469,6 +492,8 @@ class PyMetrics {
  public:
   explicit PyMetrics(const PyReference& r)
       : axes_(r.axes()), dt_(r.parts().simulation().control_period),
+        max_error_(r.parts().simulation().max_model_error),
+        max_orientation_error_(r.parts().simulation().max_model_orientation_error),
         acc_(dt_, &axes_, r.reference().inside_phases(r.state().p_rest_WE, dt_, r.parts().samples())),
         sample_(make_sample(r.parts())) {}
 
@@ -500,7 +525,9 @@ class PyMetrics {
     known.diverged = diverged;
     known.diverged_at = diverged_at;
     known.status = status;
-    return io::to_json(acc_.finish(known)).dump();
+    RunMetrics m = acc_.finish(known);
+    settle_status(m, max_error_, max_orientation_error_);  // as impctl simulate's runs
+    return io::to_json(m).dump();
   }
   long samples() const { return acc_.samples(); }
 
@@ -512,6 +539,7 @@ class PyMetrics {
   }
   TaskAxes axes_;
   double dt_;
+  double max_error_, max_orientation_error_;
   RunMetricsAccumulator acc_;
   SimulationSample sample_;
 };
@@ -584,9 +612,18 @@ void bind_blocks(py::module_& m) {
                                return mat(l);
                              })
       .def_property_readonly("gravity_W", [](const PyRobotModel& r) { return vec(r.model().gravity_W()); })
-      .def("compute", [](PyRobotModel& r, const py::handle& q, const py::handle& qdot) { return terms(r.compute(q, qdot), true); },
+      .def("compute",
+           [](PyRobotModel& r, const py::handle& q, const py::handle& qdot) {
+             const InUse use(r.busy, "RobotModel");  // until the terms are copied out
+             return terms(r.compute(q, qdot), true);
+           },
            py::arg("q"), py::arg("qdot"))
-      .def("kinematics", [](PyRobotModel& r, const py::handle& q) { return terms(r.kinematics(q), false); }, py::arg("q"));
+      .def("kinematics",
+           [](PyRobotModel& r, const py::handle& q) {
+             const InUse use(r.busy, "RobotModel");
+             return terms(r.kinematics(q), false);
+           },
+           py::arg("q"));
 
   // ---- ImpedanceModel
   py::class_<ImpedanceModel>(m, "ImpedanceModel", "M xddot = K (x_0 (-) x) + B (xdot_0 - xdot) - F_int, and its step.")
@@ -677,6 +714,7 @@ void bind_blocks(py::module_& m) {
       .def("reset",
            [](PyController& c, const py::handle& q, const py::handle& qdot, const py::handle& f_int, double t,
               const py::handle& tau_measured) {
+             const InUse use(c.busy, "Controller");
              c.set_input(q, qdot, f_int, t, 0.0, tau_measured);
              c.reset();
            },
@@ -685,8 +723,9 @@ void bind_blocks(py::module_& m) {
       .def("update",
            [](PyController& c, const py::handle& q, const py::handle& qdot, const py::handle& f_int, double t,
               double measurement_age, const py::handle& tau_measured) {
+             const InUse use(c.busy, "Controller");
              c.set_input(q, qdot, f_int, t, measurement_age, tau_measured);
-             return c.update();  // copied into the returned object
+             return c.update();  // copied into the returned object, while in use
            },
            py::arg("q"), py::arg("qdot"), py::arg("f_int"), py::arg("t"), py::arg("measurement_age") = 0.0,
            py::arg("tau_measured") = py::none(), "One control cycle: a ControllerOutput.");
@@ -721,14 +760,39 @@ void bind_blocks(py::module_& m) {
                           "The desired impedance itself against the scenario's wall, driven by its x_0(t).")
       .def("start", &PyReference::start, py::arg("X_WE"))
       .def("advance", &PyReference::advance, py::arg("t"), py::arg("steps") = 1)
-      .def_property_readonly("x", [](const PyReference& r) { return vec(r.state().x); })
-      .def_property_readonly("xdot", [](const PyReference& r) { return vec(r.state().xdot); })
-      .def("force", [](const PyReference& r, double t) { return vec(r.reference().force(r.state(), t)); }, py::arg("t"))
-      .def_property_readonly("in_contact", [](const PyReference& r) { return r.reference().in_contact(r.state()); })
-      .def("x0_inside", [](const PyReference& r, double t) { return r.reference().x0_inside(t, r.state().p_rest_WE); },
+      .def_property_readonly("x",
+                             [](PyReference& r) {
+                               const InUse use(r.busy, "IdealReference");
+                               return vec(r.state().x);
+                             })
+      .def_property_readonly("xdot",
+                             [](PyReference& r) {
+                               const InUse use(r.busy, "IdealReference");
+                               return vec(r.state().xdot);
+                             })
+      .def("force",
+           [](PyReference& r, double t) {
+             const InUse use(r.busy, "IdealReference");
+             return vec(r.reference().force(r.state(), t));
+           },
+           py::arg("t"))
+      .def_property_readonly("in_contact",
+                             [](PyReference& r) {
+                               const InUse use(r.busy, "IdealReference");
+                               return r.reference().in_contact(r.state());
+                             })
+      .def("x0_inside",
+           [](PyReference& r, double t) {
+             const InUse use(r.busy, "IdealReference");
+             return r.reference().x0_inside(t, r.state().p_rest_WE);
+           },
            py::arg("t"))
       .def("x0", &PyReference::x0, py::arg("t"), "The virtual trajectory (x_0, xdot_0) at t.")
-      .def("metrics", [](const PyReference& r) { return std::make_unique<PyMetrics>(r); },
+      .def("metrics",
+           [](PyReference& r) {
+             const InUse use(r.busy, "IdealReference");
+             return std::make_unique<PyMetrics>(r);
+           },
            "A Metrics for a run from this start, of the scenario's duration and control period.");
 
   py::class_<PyMetrics>(m, "Metrics", "A run's metrics computed sample by sample, as impctl simulate computes them.")

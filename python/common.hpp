@@ -5,6 +5,7 @@
 
 #include <pybind11/pybind11.h>
 
+#include <atomic>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -48,6 +49,36 @@ inline yaml::ScenarioSource scenario_source(const std::string& scenario, bool is
   return is_text ? yaml::ScenarioSource::from_string(scenario, "<python scenario>")
                  : yaml::ScenarioSource::from_file(scenario);
 }
+
+/// One object serves one thread at a time. The building blocks that hold state (RobotModel's
+/// terms, a Controller's data, a Plant, an IdealReference, Metrics) release the GIL while C++
+/// computes, so two Python threads could be inside one object at once; each of their methods
+/// holds an InUse for its whole call instead, and a second caller meanwhile gets RuntimeError
+/// "impctl.<Class>: in use by another thread" (no wait, no lock taken: a shared object is a bug
+/// to be told, and one object per thread is the fix). Sequential use from several threads is fine.
+/// The flag an object's InUse sets; a moved-to object (pybind11 moves a new one into place) starts free.
+struct Busy {
+  std::atomic<bool> flag{false};
+  Busy() = default;
+  Busy(Busy&&) noexcept {}
+  Busy& operator=(Busy&&) noexcept { return *this; }
+};
+
+class InUse {
+ public:
+  InUse(Busy& busy, const char* object) : busy_(busy.flag) {
+    if (busy_.exchange(true, std::memory_order_acquire)) {
+      throw std::runtime_error(std::string("impctl.") + object +
+                               ": in use by another thread; an object serves one thread at a time (make one per thread)");
+    }
+  }
+  ~InUse() { busy_.store(false, std::memory_order_release); }
+  InUse(const InUse&) = delete;
+  InUse& operator=(const InUse&) = delete;
+
+ private:
+  std::atomic<bool>& busy_;
+};
 
 /// the building blocks' classes (blocks.cpp)
 void bind_blocks(pybind11::module_& m);

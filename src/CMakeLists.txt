@@ -23,6 +23,7 @@ add_library(impctl_core
   control/null_space.cpp
   control/reference_tracking.cpp
   robot/inverse_kinematics.cpp
+  robot/joint_info.cpp
   robot/model_file.cpp
   robot/payload.cpp
   robot/planar_two_link.cpp

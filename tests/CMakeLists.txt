@@ -191,11 +191,15 @@ if(TEST docs.quoted_outputs_are_current)
   set_tests_properties(docs.quoted_outputs_are_current PROPERTIES COST 27)
 endif()
 
-# every option the shipped configs leave off has a row in docs/reliability.md naming a test that exists
-add_test(NAME docs.every_option_pinned
-         COMMAND ${IMPCTL_DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_options_pinned.py ${PROJECT_SOURCE_DIR}
-                 $<TARGET_FILE:impctl_tests> $<TARGET_FILE:impctl_cli_tests> $<TARGET_FILE:impctl_robot_model_tests>
-                 $<TARGET_FILE:impctl_plant_tests> $<TARGET_FILE:impctl_thread_tests> $<TARGET_FILE:impctl_no_allocation_tests>)
+# every option the shipped configs leave off has a row in docs/reliability.md naming a test that
+# exists; in the release build only, which compiles every test (the sanitizer builds leave out the
+# Panda's cases that take minutes under ASan, and several rows name those)
+if(NOT IMPCTL_SANITIZE AND NOT IMPCTL_TSAN AND NOT IMPCTL_FUZZ)
+  add_test(NAME docs.every_option_pinned
+           COMMAND ${IMPCTL_DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_options_pinned.py ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE:impctl_tests> $<TARGET_FILE:impctl_cli_tests> $<TARGET_FILE:impctl_robot_model_tests>
+                   $<TARGET_FILE:impctl_plant_tests> $<TARGET_FILE:impctl_thread_tests> $<TARGET_FILE:impctl_no_allocation_tests>)
+endif()
 
 # every GoogleTest suite of these programs is one CTest entry (impctl_add_gtest_suites)
 add_test(NAME tests.every_suite_registered

@@ -28,6 +28,12 @@ TEST(BenchFloor, TheHandWrittenDbIcIsImpctlsLaw) {
                                      x0);
   ControllerData data = db.make_data();
   ControllerOutput out = db.make_output();
+  {
+    ControllerInput start(2, 2);
+    start.q = run.samples.front().q;
+    start.qdot = run.samples.front().qdot;
+    db.reset(start, data);  // DB-IC keeps no state; reset activates it
+  }
   int in_contact = 0;
   for (const auto& x : run.samples) {
     ControllerInput in(2, 2);

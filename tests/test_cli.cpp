@@ -1217,7 +1217,7 @@ TEST_F(Cli, AHostileConfigIsRefusedAtOnce) {
       {"simulate '" + bomb_file.string() + "'", "must have at most 100000 nodes once its aliases are expanded"},
       {"analyze --config '" + deep_file.string() + "'", "must nest at most 32 levels"},
       {"analyze --config '" + big_file.string() + "'", "must be at most 1048576 bytes"},
-      {"analyze --config /dev/zero", "--config = '/dev/zero': must be at most 1048576 bytes"},
+      {"analyze --config /dev/zero", "--config = '/dev/zero': must be a YAML file; this is a character device"},
       {"analyze --set 'plant.mass=" + std::string(40, '[') + "1" + std::string(40, ']') + "'",
        "plant.mass = (--set value): must nest at most 32 levels"},
   };
@@ -1231,4 +1231,207 @@ TEST_F(Cli, AHostileConfigIsRefusedAtOnce) {
     // a bound, not a benchmark: refused at once rather than expanded (the bomb ran until killed)
     EXPECT_LT(seconds, 5.0) << c.args;
   }
+}
+
+// No silent nonsense: what would otherwise run something other than what the user named, or
+// replace one of their files, is an error naming the field and what was expected (exit 2), and
+// nothing is written.
+TEST_F(Cli, AScenarioThatIsNotAFileIsAnErrorInEveryCommand) {
+  const fs::path empty = dir_ / "empty.yaml", comments = dir_ / "comments.yaml", out = dir_ / "out.csv";
+  std::ofstream(empty) << "";
+  std::ofstream(comments) << "# a scenario to come\n\n   # nothing yet\n";
+  const struct {
+    std::string path, message;
+  } inputs[] = {
+      {dir_.string(), "must be a YAML file; this is a folder"},
+      {"/dev/null", "must be a YAML file; this is a character device"},
+      {empty.string(), "must hold a YAML document; the file is empty"},
+      {comments.string(), "must hold a YAML document; the file is empty (or only comments)"},
+  };
+  for (const auto& in : inputs) {
+    const std::string q = "'" + in.path + "'";
+    for (const std::string& args :
+         {"simulate " + q, "sweep " + q + " --grid wall.stiffness=1e5:2e5:2 --csv '" + out.string() + "'",
+          "tune --scenario " + q + " --uncertainty eps_M=-0.2:0.2", "analyze --config " + q}) {
+      const CliRun r = run(args);
+      EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+      EXPECT_NE(r.err.find(in.message), std::string::npos) << args << "\n" << r.err;
+      EXPECT_FALSE(fs::exists(out)) << args;
+    }
+  }
+}
+
+TEST_F(Cli, AnOutputThatIsOneOfTheInputsIsRefusedAndTheInputKept) {
+  const fs::path mine = dir_ / "mine.yaml", alias = dir_ / "alias.yaml", config = dir_ / "config.yaml";
+  fs::copy_file(IMPCTL_SOURCE_DIR "/configs/paper-2d-nominal.yaml", mine);
+  fs::create_hard_link(mine, alias);  // a second name of the same file
+  std::ofstream(config) << "plant:\n  mass: 1\n";
+  const std::string scenario = slurp(mine), analysis = slurp(config);
+  const auto q = [](const fs::path& p) { return "'" + p.string() + "'"; };
+  const struct {
+    std::string args, message;
+  } cases[] = {
+      {"simulate " + q(mine) + " --csv " + q(mine), "--csv = '" + mine.string() + "': must not be the run's input scenario"},
+      {"simulate " + q(mine) + " --csv " + q(alias), "--csv = '" + alias.string() + "': must not be the run's input scenario"},
+      {"simulate configs/panda-wall.yaml --csv models/panda.xml", "must not be the run's input robot.mjcf"},
+      {"simulate configs/panda-wall.yaml --csv models/panda.urdf", "must not be the run's input robot.model"},
+      {"analyze --config " + q(config) + " --sweep eps_M=0:1:3 --csv " + q(config), "must not be the run's input --config"},
+      {"tune --config " + q(config) + " --csv " + q(config), "must not be the run's input --config"},
+      {"tune --scenario " + q(mine) + " --validation-csv " + q(mine), "must not be the run's input --scenario"},
+      {"sweep " + q(mine) + " --grid wall.stiffness=1e5:2e5:2 --csv " + q(alias), "must not be the run's input scenario"},
+  };
+  const std::string panda_xml = slurp(IMPCTL_SOURCE_DIR "/models/panda.xml");
+  for (const auto& c : cases) {
+    const CliRun r = run(c.args);
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
+  }
+  EXPECT_EQ(slurp(mine), scenario);
+  EXPECT_EQ(slurp(config), analysis);
+  EXPECT_EQ(slurp(IMPCTL_SOURCE_DIR "/models/panda.xml"), panda_xml);
+}
+
+TEST_F(Cli, AKeyGivenTwiceOrASecondDocumentIsAnError) {
+  const auto file = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+    return "'" + (dir_ / name).string() + "'";
+  };
+  const std::string nominal = slurp(IMPCTL_SOURCE_DIR "/configs/paper-2d-nominal.yaml");
+  const struct {
+    std::string args, message;
+  } cases[] = {
+      // an edit appended at the end of a file: YAML keeps the first, so it would be ignored
+      {"simulate " + file("section.yaml", nominal + "\nwall:\n  stiffness: 2e5\n"), "wall = '"},
+      {"simulate " + file("section.yaml", nominal + "\nwall:\n  stiffness: 2e5\n"), "must be given once; YAML keeps the first"},
+      {"simulate " + file("key.yaml", "wall:\n  stiffness: 1e5\n  damping: 0\n  stiffness: 2e5\n"),
+       "wall.stiffness = '" + (dir_ / "key.yaml").string() + "' lines 2 and 4: must be given once"},
+      {"analyze --config " + file("analysis.yaml", "plant:\n  mass: 1\n  mass: 2\n"), "plant.mass = '"},
+      {"simulate " + file("two.yaml", nominal + "---\nwall:\n  stiffness: 2e5\n"),
+       "must hold one YAML document; it holds more (a line '---' starts another, at line 67)"},
+      {"sweep configs/paper-2d-nominal.yaml --points " + file("points.yaml", "- {wall.stiffness: 1e5, wall.stiffness: 2e5}\n") +
+           " --csv '" + (dir_ / "out.csv").string() + "'",
+       "point 1 key wall.stiffness: is given twice in the point"},
+  };
+  for (const auto& c : cases) {
+    const CliRun r = run(c.args);
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "out.csv"));
+}
+
+TEST_F(Cli, ALookAlikeCharacterInAKeyIsNamed) {
+  // a Cyrillic es (U+0441) for the Latin c, and a non-breaking space (U+00A0) after the key
+  const CliRun cyrillic = run("simulate configs/paper-2d-nominal.yaml --set 'wall.stiffne\xd1\x81s=1'");
+  EXPECT_EQ(cyrillic.status, 2) << cyrillic.err;
+  EXPECT_NE(cyrillic.err.find("did you mean wall.stiffness?); it holds U+0441 at character 13"), std::string::npos) << cyrillic.err;
+  const CliRun nbsp = run("simulate configs/paper-2d-nominal.yaml --set 'wall.stiffness\xc2\xa0=1'");
+  EXPECT_EQ(nbsp.status, 2) << nbsp.err;
+  EXPECT_NE(nbsp.err.find("it holds U+00A0 at character 15"), std::string::npos) << nbsp.err;
+  // in a file too, and a plain typo names no character
+  std::ofstream(dir_ / "s.yaml") << "wall:\n  stiff\xd0\xb5ss: 1e5\n";  // a Cyrillic ie for the e
+  const CliRun in_file = run("simulate '" + (dir_ / "s.yaml").string() + "'");
+  EXPECT_EQ(in_file.status, 2);
+  EXPECT_NE(in_file.err.find("it holds U+0435 at character 11"), std::string::npos) << in_file.err;
+  const CliRun typo = run("simulate configs/paper-2d-nominal.yaml --set wall.stifness=1");
+  EXPECT_EQ(typo.err.find("it holds"), std::string::npos) << typo.err;
+}
+
+TEST_F(Cli, ASweepAxisGivenTwiceAndAnEditedResumeAreErrors) {
+  const std::string csv = (dir_ / "s.csv").string();
+  const std::string base = "sweep configs/paper-2d-nominal.yaml --controller db --set simulation.duration=0.3 --csv '" + csv + "' ";
+  const CliRun twice = run(base + "--grid wall.stiffness=1e5:2e5:2 --grid wall.stiffness=3e5:4e5:2");
+  EXPECT_EQ(twice.status, 2);
+  EXPECT_NE(twice.err.find("--grid = 'wall.stiffness': sets wall.stiffness, which axis 1 already sweeps"), std::string::npos)
+      << twice.err;
+  EXPECT_FALSE(fs::exists(csv));
+  const CliRun done = run(base + "--grid wall.stiffness=1e5:2e5:2 --jobs 1000");
+  ASSERT_EQ(done.status, 0) << done.err;
+  EXPECT_NE(done.out.find(" on 2 threads "), std::string::npos) << done.out;  // one per point, not 1000
+  const std::string full = slurp(csv);
+  // a whole row whose swept value was edited by hand, or with a column added, is not this sweep's
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"\n1,db,2e+05,", "\n1,db,2.5e+05,"},
+                                 {"\n1,db,2e+05,ok,", "\n1,db,2e+05,ok,0,"}}) {
+    std::string edited = full;
+    ASSERT_NE(edited.find(from), std::string::npos) << full;
+    edited.replace(edited.find(from), from.size(), to);
+    std::ofstream(csv, std::ios::binary | std::ios::trunc) << edited;
+    const CliRun r = run(base + "--grid wall.stiffness=1e5:2e5:2");
+    EXPECT_EQ(r.status, 2) << to;
+    EXPECT_NE(r.err.find("line 4: must be row 2 of this sweep, starting '1,db,2e+05,'"), std::string::npos) << r.err;
+    EXPECT_EQ(slurp(csv), edited);  // refused, not cut
+  }
+}
+
+TEST_F(Cli, TheMuJoCoPlantMustBeTheArmOfTheModel) {
+  // the Panda's URDF with one joint renamed, as another 7-joint arm would be: robot.mjcf left at the Panda
+  std::string urdf = slurp(IMPCTL_SOURCE_DIR "/models/panda.urdf");
+  for (std::size_t at; (at = urdf.find("panda_joint3")) != std::string::npos;) urdf.replace(at, 12, "other_joint3");
+  std::ofstream(dir_ / "other.urdf") << urdf;
+  const std::string other = (dir_ / "other.urdf").string();
+  const CliRun r = run("simulate configs/panda-wall.yaml --plant mujoco --controller db --set robot.model='" + other + "'");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.err.find("robot.mjcf = 'models/panda.xml': must be the MJCF of robot.model's arm, joint for joint"),
+            std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("joint 3 is 'panda_joint3' (revolute) in robot.mjcf ('models/panda.xml') and 'other_joint3' "
+                       "(revolute) in robot.model ('" + other + "')"),
+            std::string::npos) << r.err;
+  // the controllers' arm must be the true arm's too
+  const CliRun belief = run("simulate configs/panda-wall.yaml --controller db --set controller_model.model='" + other +
+                             "' --set controller_model.tip=panda_link8");
+  EXPECT_EQ(belief.status, 2);
+  EXPECT_NE(belief.err.find("controller_model.model = " + other + ": must be the same arm as robot.model, joint for joint"),
+            std::string::npos) << belief.err;
+}
+
+TEST_F(Cli, MuJoCoWritesNoLogFileIntoTheWorkingFolder) {
+  // a NaN in an MJCF: MuJoCo 2.2.2 warns, by default into MUJOCO_LOG.TXT where it runs
+  std::ofstream(dir_ / "nan.xml") << "<mujoco><worldbody><body name=\"a\"><joint name=\"j\" type=\"hinge\"/>"
+                                     "<geom size=\"0.1\" mass=\"nan\"/><site name=\"tip\"/></body></worldbody></mujoco>";
+  const fs::path err = dir_ / "stderr";
+  const std::string cmd = "cd '" + dir_.string() + "' && '" + cli_under_test() + "' robot nan.xml --site tip >/dev/null 2>'" +
+                          err.string() + "' </dev/null";
+  const int raw = std::system(cmd.c_str());
+  EXPECT_TRUE(WIFEXITED(raw)) << raw;
+  EXPECT_FALSE(fs::exists(dir_ / "MUJOCO_LOG.TXT"));
+  EXPECT_NE(slurp(err).find("impctl: warning: MuJoCo, loading nan.xml: XML contains a 'NaN'"), std::string::npos) << slurp(err);
+}
+
+TEST_F(Cli, ASingularArmIsAnErrorInAnalyzeAndTune) {
+  // the planar two-link arm cannot move along z: its apparent mass there is no number (rounding
+  // gave 6.7e31 kg and "stable: yes"; tune an eps_M box of [-1, 5.7e15])
+  const CliRun analyze = run("analyze --robot models/two_link.urdf --tip tip --axis z");
+  EXPECT_EQ(analyze.status, 2) << analyze.out;
+  EXPECT_NE(analyze.err.find("--axis = z: the arm cannot move along z at q = [0, 0]"), std::string::npos) << analyze.err;
+  const CliRun rx = run("analyze --robot models/two_link.urdf --tip tip --axis rx");
+  EXPECT_EQ(rx.status, 2) << rx.out;
+  EXPECT_NE(rx.err.find("the arm cannot move along rx"), std::string::npos) << rx.err;
+  const CliRun ok = run("analyze --robot models/two_link.urdf --tip tip --axis x --at 0.3,1.2");
+  EXPECT_EQ(ok.status, 0) << ok.err;
+  const CliRun tune = run("tune --robot models/two_link.urdf --tip tip --axis z");
+  EXPECT_EQ(tune.status, 2) << tune.out;
+  EXPECT_NE(tune.err.find("--axis = z: the arm cannot move along it anywhere"), std::string::npos) << tune.err;
+  // the Panda with its seventh link massless and no tool: H is singular at the start
+  std::string urdf = slurp(IMPCTL_SOURCE_DIR "/models/panda.urdf");
+  const std::string inertia = "ixx=\"0.012516\" iyy=\"0.010027\" izz=\"0.004815\" ixy=\"-0.000428\" ixz=\"-0.001196\" iyz=\"-0.000741\"";
+  ASSERT_NE(urdf.find("<mass value=\"0.735522\"/>"), std::string::npos);
+  ASSERT_NE(urdf.find(inertia), std::string::npos);
+  urdf.replace(urdf.find("<mass value=\"0.735522\"/>"), 24, "<mass value=\"0\"/>");
+  urdf.replace(urdf.find(inertia), inertia.size(), "ixx=\"0\" iyy=\"0\" izz=\"0\" ixy=\"0\" ixz=\"0\" iyz=\"0\"");
+  std::ofstream(dir_ / "massless.urdf") << urdf;
+  const std::string massless = (dir_ / "massless.urdf").string();
+  const CliRun sim = run("simulate configs/panda-wall.yaml --controller db --set tool.mass=0 --set robot.model='" + massless + "'");
+  EXPECT_EQ(sim.status, 2) << sim.out;
+  EXPECT_NE(sim.err.find("robot.model = " + massless + ": has a singular joint-space inertia H at start.q"), std::string::npos)
+      << sim.err;
+  // a <mimic> joint is refused, not taken as a joint of its own
+  std::string two_link = slurp(IMPCTL_SOURCE_DIR "/models/two_link.urdf");
+  const std::string joint2 = "<joint name=\"joint2\" type=\"continuous\">";
+  ASSERT_NE(two_link.find(joint2), std::string::npos);
+  two_link.insert(two_link.find(joint2) + joint2.size(), "<mimic joint=\"joint1\"/>");
+  std::ofstream(dir_ / "mimic.urdf") << two_link;
+  const CliRun mimic = run("robot '" + (dir_ / "mimic.urdf").string() + "' --tip tip");
+  EXPECT_EQ(mimic.status, 2) << mimic.out;
+  EXPECT_NE(mimic.err.find("joint 'joint2' mimics joint 'joint1' (<mimic>): impctl models independent joints only"),
+            std::string::npos) << mimic.err;
 }

@@ -6,6 +6,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "impctl/control/db_ic.hpp"
+#include "impctl/control/guarded_controller.hpp"
 #include "impctl/control/im_ic.hpp"
 #include "impctl/control/pb_ic.hpp"
 #include "impctl/robot/planar_two_link_model.hpp"
@@ -127,6 +128,40 @@ TEST(Controllers, InstantaneousModelTorqueByHand) {
                    f.arm.inertia(f.in.q) * (qddd + d_gain * (qdd - f.in.qdot) + p_gain * (qd - f.in.q));
   EXPECT_LT((out.x_d - x_im).norm(), test::kRoundoffTol);
   EXPECT_LT((out.tau - tau).norm(), test::kHandLawViaIkRelTol * tau.norm()) << out.tau.transpose() << " vs " << tau.transpose();
+}
+
+// reset() activates: a cycle on data that was never reset (PB-IC's model state at make_data()'s
+// zeros commanded 24 kN m) commands tau = 0, computes no reference and says so, for every
+// method bare and guarded; once reset, the same data runs as usual.
+TEST(Controllers, AnUpdateBeforeResetCommandsNothingAndSaysSo) {
+  Fixture f;
+  const ImpedanceModel model(f.s.impedance, 1e-3, IntegrationScheme::kExact);
+  const PdInverseDynamicsLoop loop(f.s.pb_loop);
+  const DynamicsBasedController db(f.model, f.axes, model, f.trajectory);
+  const PositionBasedController pb(f.model, f.axes, model, f.trajectory, loop);
+  const InstantaneousModelController im(f.model, f.axes, model, f.trajectory, loop);
+  GuardParams limits = GuardParams::for_model(f.model);
+  limits.control_period = 1e-3;
+  const GuardedController guarded_pb(pb, limits);
+  const GuardedController guarded_db(db, limits);
+  for (const ImpedanceController* c : {static_cast<const ImpedanceController*>(&db), static_cast<const ImpedanceController*>(&pb),
+                                       static_cast<const ImpedanceController*>(&im),
+                                       static_cast<const ImpedanceController*>(&guarded_pb),
+                                       static_cast<const ImpedanceController*>(&guarded_db)}) {
+    ControllerData data = c->make_data();
+    ControllerOutput out = c->make_output();
+    out.tau.setConstant(7.0);
+    c->update(f.in, data, out);
+    EXPECT_TRUE(out.not_reset) << method_key(c->method());
+    EXPECT_EQ(out.tau, JointVector::Zero(2)) << method_key(c->method());
+    EXPECT_FALSE(out.has_reference);
+    c->reset(f.in, data);
+    c->update(f.in, data, out);
+    EXPECT_FALSE(out.not_reset) << method_key(c->method());
+    EXPECT_TRUE(out.tau.allFinite());
+    EXPECT_GT(out.tau.norm(), 0.0) << method_key(c->method());
+    EXPECT_EQ(out.tau, f.cycle(*c).tau) << method_key(c->method());  // as from a fresh, reset data
+  }
 }
 
 TEST(Controllers, WithoutFeedforwardTheInnerLoopDropsQddotD) {

@@ -30,8 +30,8 @@ class Probe final : public ImpedanceController {
   Method method() const noexcept override { return inner_.method(); }
   const RobotModel& model() const noexcept override { return inner_.model(); }
   const TaskAxes& task_axes() const noexcept override { return inner_.task_axes(); }
-  void reset(const ControllerInput& in, ControllerData& data) const noexcept override { inner_.reset(in, data); }
-  void update(const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept override {
+  void do_reset(const ControllerInput& in, ControllerData& data) const noexcept override { inner_.reset(in, data); }
+  void do_update(const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept override {
     ++calls;
     last_t = in.t;
     const bool good = in.q.allFinite() && in.qdot.allFinite() && in.F_int_W.allFinite() && std::isfinite(in.t) &&

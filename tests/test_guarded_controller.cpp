@@ -198,8 +198,8 @@ class Scripted final : public ImpedanceController {
   Method method() const noexcept override { return Method::kPositionBased; }
   const RobotModel& model() const noexcept override { return arm; }
   const TaskAxes& task_axes() const noexcept override { return axes; }
-  void reset(const ControllerInput&, ControllerData&) const noexcept override {}
-  void update(const ControllerInput&, ControllerData&, ControllerOutput& out) const noexcept override {
+  void do_reset(const ControllerInput&, ControllerData&) const noexcept override {}
+  void do_update(const ControllerInput&, ControllerData&, ControllerOutput& out) const noexcept override {
     out.tau = tau;
     out.has_reference = reference;
     out.q_d = q_d;

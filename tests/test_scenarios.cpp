@@ -2,6 +2,8 @@
 // them (docs/reproduction.md states the same), and regression of every metric.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <fstream>
 #include <numbers>
 #include <nlohmann/json.hpp>
@@ -36,11 +38,11 @@ class Commanding final : public ImpedanceController {
   Method method() const noexcept override { return inner_.method(); }
   const RobotModel& model() const noexcept override { return inner_.model(); }
   const TaskAxes& task_axes() const noexcept override { return inner_.task_axes(); }
-  void reset(const ControllerInput& in, ControllerData& data) const noexcept override {
+  void do_reset(const ControllerInput& in, ControllerData& data) const noexcept override {
     command(in.t);
     inner_.reset(in, data);
   }
-  void update(const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept override {
+  void do_update(const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept override {
     command(in.t);
     inner_.update(in, data, out);
   }
@@ -341,6 +343,66 @@ TEST(ScenarioConfig, TheElbowDownStartIsTheOtherBranchAtTheSamePoint) {
   // q1 + q1' = 2 phi and q2' = -q2
   EXPECT_NEAR(a.q(0) + b.q(0), 2.0 * std::atan2(up.task.y_low, up.task.x_outside), 1e-9);
   EXPECT_NEAR(a.q(1), -b.q(1), 1e-9);
+}
+
+// A run's status is "ok" only when it is: a latched guard fault and a run far from the ideal
+// impedance say so, with the number and the bound (simulation.max_model_error); the metrics are
+// the same whatever the bound (it only names what they show).
+TEST(RunStatus, OkOnlyWithoutAFaultAndNearTheModel) {
+  const PlanarScenario nominal = load("paper-2d-nominal.yaml");
+  for (Method m : kAllMethods) {
+    const RunMetrics ok = metrics(nominal, m);
+    EXPECT_EQ(ok.status, "ok") << method_key(m);
+    // a bound below this run's peak error: the same run, far from the model
+    PlanarScenario tight = nominal;
+    tight.simulation.max_model_error = 0.5 * ok.peak_impedance_error;
+    const RunMetrics far = metrics(tight, m);
+    EXPECT_EQ(far.status, "far from the model: peak error " + format_number(ok.peak_impedance_error) +
+                              " m above simulation.max_model_error = " + format_number(tight.simulation.max_model_error) + " m")
+        << method_key(m);
+    EXPECT_EQ(far.rms_impedance_error, ok.rms_impedance_error);
+    EXPECT_TRUE(ran_to_the_end(far.status));
+    // at the bound exactly: still ok (the bound is the largest peak that is)
+    tight.simulation.max_model_error = ok.peak_impedance_error;
+    EXPECT_EQ(metrics(tight, m).status, "ok") << method_key(m);
+  }
+  // the guard holds on a NaN force injected at 1 s: the fault, not "ok"
+  const PlanarScenario faulted =
+      load("guarded-nominal.yaml", {{"fault.kind", "nan_force"}, {"fault.time", "1"}, {"simulation.duration", "1.5"}});
+  const RunMetrics f = metrics(faulted, Method::kPositionBased);
+  EXPECT_EQ(f.fault, "non_finite_force");
+  EXPECT_EQ(f.status, "fault: non_finite_force at " + format_number(f.fault_at) + " s");
+  EXPECT_TRUE(ran_to_the_end(f.status));
+  EXPECT_NEAR(f.fault_at, 1.0, 1e-9);
+}
+
+TEST(RunStatus, SettleStatusKeepsWhatTheRunKnewAndOrdersTheRest) {
+  RunMetrics m;
+  m.peak_impedance_error = 0.2;
+  m.peak_orientation_error = 0.9;
+  m.status = "diverged: non-finite state or torque";
+  settle_status(m, 0.05, 0.5);
+  EXPECT_EQ(m.status, "diverged: non-finite state or torque");
+  EXPECT_FALSE(ran_to_the_end(m.status));
+  EXPECT_FALSE(ran_to_the_end("stopped at t = 1 s"));
+  m.status = "ok";
+  m.fault = "torque_rate";
+  m.fault_at = 0.25;
+  settle_status(m, 0.05, 0.5);
+  EXPECT_EQ(m.status, "fault: torque_rate at 0.25 s");  // the fault explains the error
+  m.status = "ok";
+  m.fault = "none";
+  m.peak_impedance_error = 0.01;
+  settle_status(m, 0.05, 0.5);
+  EXPECT_EQ(m.status, "far from the model: peak orientation error 0.9 rad above "
+                      "simulation.max_model_orientation_error = 0.5 rad");
+  m.status = "ok";
+  m.peak_orientation_error = 0.5;
+  settle_status(m, 0.05, 0.5);
+  EXPECT_EQ(m.status, "ok");
+  m.peak_impedance_error = std::numeric_limits<double>::quiet_NaN();
+  settle_status(m, 0.05, 0.5);
+  EXPECT_NE(m.status, "ok");  // an error that is not a number is not within the bound
 }
 
 TEST(ScenarioConfig, EveryProblemNamedAtOnce) {

@@ -105,8 +105,8 @@ class CountingController final : public ImpedanceController {
   Method method() const noexcept override { return Method::kDynamicsBased; }
   const RobotModel& model() const noexcept override { return axis_; }
   const TaskAxes& task_axes() const noexcept override { return x_; }
-  void reset(const ControllerInput&, ControllerData& d) const noexcept override { d.guard.stuck_count = 0; }
-  void update(const ControllerInput&, ControllerData& d, ControllerOutput& out) const noexcept override {
+  void do_reset(const ControllerInput&, ControllerData& d) const noexcept override { d.guard.stuck_count = 0; }
+  void do_update(const ControllerInput&, ControllerData& d, ControllerOutput& out) const noexcept override {
     out.tau(0) = static_cast<double>(++d.guard.stuck_count);
   }
 

@@ -8,6 +8,7 @@
 #include "impctl/analysis1d/sampled_loop.hpp"
 #include "impctl/analysis1d/sweep.hpp"
 #include "impctl/json/tune_json.hpp"
+#include "impctl/robot/task_space_inertia.hpp"
 #include "impctl/robot_files/robot_query.hpp"
 #include "impctl/version.hpp"
 #include "impctl/yaml/analysis_config.hpp"
@@ -177,6 +178,7 @@ int run_analyze(const AnalyzeOptions& o) {
   if (!o.csv_path.empty() && o.sweep.empty()) {
     errors.push_back({"--csv", "'" + o.csv_path + "'", "needs --sweep (the CSV holds the sweep)"});
   }
+  refuse_outputs_over_inputs({{"--csv", o.csv_path}}, {{"--config", o.config_path}, {"--robot", o.robot}}, errors);
 
   // a real arm: its apparent mass along the axis at q, as the plant's mass (the config's
   // damping and stiffness kept)
@@ -205,9 +207,17 @@ int run_analyze(const AnalyzeOptions& o) {
       // 1 / (u^T J H^-1 J^T u): the mass a force along u meets, every other direction free
       const TaskJacobian j = arm.axes.select_rows(d.J_WE);
       const double mobility = (j * d.H.ldlt().solve(JointVector(j.transpose().col(0)))).value();
-      if (!(mobility > 0.0)) {
-        errors.push_back({"--at", o.at.empty() ? "(mid-range)" : o.at,
-                          "the arm cannot move along " + o.axis + " there (a singular configuration)"});
+      std::string at = "q = [";
+      for (int i = 0; i < arm.q.size(); ++i) at += (i ? ", " : "") + format_number(arm.q(i));
+      at += "]";
+      if (const double ratio = inertia_pivot_ratio(d); !(ratio >= kMinInertiaPivotRatio)) {
+        errors.push_back({"--robot", "'" + o.robot + "'",
+                          "has a singular joint-space inertia H at " + at + " (pivot ratio " + format_number(ratio) +
+                              "): a joint moves no mass or inertia; give its links mass, or an armature"});
+      } else if (const double along = axis_mobility(d, arm.axes.axis(0)); !(along >= kMinAxisMobility) || !(mobility > 0.0)) {
+        errors.push_back({"--axis", o.axis,
+                          "the arm cannot move along " + o.axis + " at " + at + " (its Jacobian's row for " + o.axis +
+                              " is " + format_number(along) + " of the rows of its kind): choose another axis or --at"});
       } else {
         overrides.push_back({"plant.mass", format_number(1.0 / mobility)});
         std::ostringstream line;

@@ -27,6 +27,23 @@ bool is_special_file(const std::string& path) {
 
 }  // namespace
 
+void refuse_outputs_over_inputs(const NamedPaths& outputs, const NamedPaths& inputs, ParamErrors& errors) {
+  for (const auto& [out_field, out_path] : outputs) {
+    struct stat out{};
+    if (out_path.empty() || ::stat(out_path.c_str(), &out) != 0 || !S_ISREG(out.st_mode)) continue;
+    for (const auto& [in_field, in_path] : inputs) {
+      struct stat in{};
+      if (in_path.empty() || ::stat(in_path.c_str(), &in) != 0) continue;
+      if (in.st_dev == out.st_dev && in.st_ino == out.st_ino) {
+        errors.push_back({out_field, "'" + out_path + "'",
+                          "must not be the run's input " + in_field + " ('" + in_path +
+                              "'): writing it would replace that file; name another output"});
+        break;
+      }
+    }
+  }
+}
+
 OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
   buffer_.reserve(kBufferBytes);
   if (is_special_file(path_)) {

@@ -10,6 +10,10 @@
 
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
+
+#include "impctl/param_error.hpp"
 
 namespace impctl::app {
 
@@ -41,6 +45,12 @@ class OutputFile {
   std::string error_;
   bool committed_ = false;
 };
+
+/// An output (field, path) that is the same file as one of the run's inputs (field, path), by
+/// device and inode (a second name or a link is the same file), is an error naming both: writing
+/// it would replace the user's config, model or points with the output. Empty paths are skipped.
+using NamedPaths = std::vector<std::pair<std::string, std::string>>;
+void refuse_outputs_over_inputs(const NamedPaths& outputs, const NamedPaths& inputs, ParamErrors& errors);
 
 /// Writes `content` to `path` through an OutputFile; "" or why not.
 std::string write_whole_file(const std::string& path, std::string_view content);

@@ -150,6 +150,11 @@ int run_simulate_robot(const SimulateOptions& o, const std::string& text, const 
     return kExitOk;
   }
   ParamErrors errors;
+  refuse_outputs_over_inputs({{"--csv", o.csv_path}},
+                             {{"scenario", o.scenario_path}, {"robot.model", s.robot_file.model},
+                              {"robot.mjcf", s.mujoco_file.model}, {"controller_model.model", s.controller_file.model}},
+                             errors);
+  if (!errors.empty()) return report_errors(errors);
   std::unique_ptr<Plant> plant;
   if (o.plant == "mujoco" && !(plant = make_mujoco_plant(nullptr, &s, errors))) return report_errors(errors);
   std::vector<std::string> joints, axes;
@@ -269,6 +274,11 @@ int run_simulate(const SimulateOptions& o) {
     return kExitOk;
   }
 
+  refuse_outputs_over_inputs({{"--csv", o.csv_path}},
+                             {{"scenario", o.scenario_path}, {"robot.model", s.robot_file.model},
+                              {"controller_model.model", s.controller_file.model}},
+                             errors);
+  if (!errors.empty()) return report_errors(errors);
   std::unique_ptr<Plant> plant;
   if (o.plant == "mujoco" && !(plant = make_mujoco_plant(&s, nullptr, errors))) return report_errors(errors);
   CsvSeries csv(o.csv_path, csv_header(scene_json(s)));

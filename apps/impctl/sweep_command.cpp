@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <chrono>
@@ -16,6 +17,7 @@
 #include "commands.hpp"
 #include "impctl/yaml/scenario_sweep.hpp"
 #include "output.hpp"
+#include "output_file.hpp"
 #include "plants.hpp"
 #include "run_control.hpp"
 
@@ -49,16 +51,41 @@ std::optional<long> resume_point(const std::string& path, const yaml::ScenarioSw
     return std::nullopt;
   }
   const long methods = static_cast<long>(sweep.spec().methods.size());
-  long rows = 0, whole_rows = 0;
+  const auto columns = [](const std::string& line) {  // fields of a CSV line ("" quotes a comma)
+    long n = 1;
+    bool quoted = false;
+    for (const char c : line) {
+      if (c == '"') quoted = !quoted;
+      if (c == ',' && !quoted) ++n;
+    }
+    return n;
+  };
+  const long header_columns = columns(sweep.header().substr(0, sweep.header().size() - 1));
+  long rows = 0, whole_rows = 0, line_number = static_cast<long>(std::count(head.begin(), head.end(), '\n'));
   std::size_t end = head.size(), kept_end = head.size();
   for (;;) {
     const std::size_t nl = text.find('\n', end);
-    if (nl == std::string::npos) break;  // a row cut short
+    if (nl == std::string::npos) break;  // a row cut short by a kill: dropped, and computed again
     const std::string row = text.substr(end, nl - end);
+    ++line_number;
     const long point = rows / methods;
-    const std::string expected = std::to_string(point) + "," +
-                                 std::string(method_key(sweep.spec().methods[static_cast<std::size_t>(rows % methods)])) + ",";
-    if (row.compare(0, expected.size(), expected) != 0) break;
+    // a whole row claims a point: it must be that point of this sweep, with its swept values
+    // as this sweep gives them, and every column; else it was edited or comes from elsewhere
+    if (point >= sweep.points()) {
+      errors.push_back({"--csv", "'" + path + "' line " + std::to_string(line_number),
+                        "is a row beyond the sweep's " + std::to_string(sweep.points()) +
+                            " points; remove the file or choose another"});
+      return std::nullopt;
+    }
+    const std::string expected = sweep.row_prefix(point, sweep.spec().methods[static_cast<std::size_t>(rows % methods)]);
+    if (row.compare(0, expected.size(), expected) != 0 || columns(row) != header_columns) {
+      errors.push_back({"--csv", "'" + path + "' line " + std::to_string(line_number),
+                        "must be row " + std::to_string(rows + 1) + " of this sweep, starting '" + expected + "' with " +
+                            std::to_string(header_columns) + " columns; it starts '" + row.substr(0, expected.size()) +
+                            "' with " + std::to_string(columns(row)) +
+                            " (edited by hand, or another sweep's): remove the file or choose another"});
+      return std::nullopt;
+    }
     ++rows;
     end = nl + 1;
     if (rows % methods == 0) {
@@ -104,6 +131,7 @@ int run_sweep_command(const SweepOptions& o) {
   spec.plant = o.plant;
   if (!plant_engine_known(o.plant)) errors.push_back({"--plant", "'" + o.plant + "'", "must be builtin or mujoco"});
   spec.plant_maker = plant_maker(o.plant);
+  refuse_outputs_over_inputs({{"--csv", o.csv_path}}, {{"scenario", o.scenario_path}, {"--points", o.points_path}}, errors);
   if (!errors.empty()) return report_errors(errors);
   const std::unique_ptr<yaml::ScenarioSweep> sweep = yaml::ScenarioSweep::make(spec, errors);
   if (!sweep) return report_errors(errors);
@@ -123,7 +151,11 @@ int run_sweep_command(const SweepOptions& o) {
     }
   };
   if (*first == 0) put(sweep->signature() + sweep->header());
-  const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int jobs = yaml::sweep_threads(o.jobs, sweep->points() - *first);
+  if (const unsigned cores = std::thread::hardware_concurrency(); cores > 0 && jobs > static_cast<int>(cores)) {
+    std::cerr << "impctl: warning: --jobs " << o.jobs << ": the sweep runs " << jobs << " threads (at most one per "
+              << "point) on " << cores << " cores, which they share\n";
+  }
 
   std::atomic<bool>& stop = stop_requested();
   yaml::SweepProgress progress;

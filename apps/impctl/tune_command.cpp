@@ -137,8 +137,12 @@ std::string design_table(const std::vector<Design>& designs) {
 }  // namespace tune_text
 
 int run_tune(const TuneOptions& o) {
-  if (!o.scenario.empty()) return run_tune_scenario(o);
   ParamErrors errors;
+  refuse_outputs_over_inputs({{"--csv", o.csv_path}, {"--validation-csv", o.validation_csv}},
+                             {{"--config", o.config_path}, {"--robot", o.robot}, {"--scenario", o.scenario}, {"--along", o.along}},
+                             errors);
+  if (!errors.empty()) return report_errors(errors);
+  if (!o.scenario.empty()) return run_tune_scenario(o);
   std::vector<yaml::Override> overrides;
   for (const auto& text : o.sets) {
     if (auto parsed = yaml::parse_override(text, "--set", errors)) overrides.push_back(*parsed);
@@ -297,8 +301,11 @@ int run_tune(const TuneOptions& o) {
       int used = 0;
       for (const JointVector& q : configurations) {
         model.compute(q, zero, d);
+        // a configuration with a singular H, or where the arm cannot move along the axis, has no
+        // apparent mass along it (rounding would give 1e31 kg and an eps_M box of 1e15)
+        if (!(inertia_pivot_ratio(d) >= kMinInertiaPivotRatio) || !(axis_mobility(d, axis.axis(0)) >= kMinAxisMobility)) continue;
         const double lambda = task_space_inertia(d, axis).lambda(0, 0);  // 1 / (u^T J H^-1 J^T u)
-        if (!(std::isfinite(lambda) && lambda > 0.0)) continue;          // a singular configuration
+        if (!(std::isfinite(lambda) && lambda > 0.0)) continue;
         lo = std::min(lo, lambda);
         hi = std::max(hi, lambda);
         ++used;

@@ -300,7 +300,7 @@ int run_tune_scenario(const TuneOptions& o) {
   std::vector<double> nominal_configured, nominal_tuned;  // rms per method (NaN: not ok)
   bool interrupted = false;
   long next = 0;
-  const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int jobs = yaml::sweep_threads(o.jobs, o.validate);
   std::atomic<bool>& stop = stop_requested();
   // the rows of a sweep over mass_scale, in point order, as far as it got (`done` points)
   const auto sweep_rows = [&](const std::vector<yaml::Override>& sets, double lo, double hi, int count,
@@ -351,7 +351,8 @@ int run_tune_scenario(const TuneOptions& o) {
           continue;
         }
         std::map<std::string, std::string> c = csv_cells(one->header().substr(0, one->header().size() - 1), r[m]);
-        rms.push_back(c["status"] == "ok" ? std::stod(c["rms_impedance_error"]) : std::numeric_limits<double>::quiet_NaN());
+        rms.push_back(ran_to_the_end(c["status"]) && c["diverged"] == "0" ? std::stod(c["rms_impedance_error"])
+                                                                          : std::numeric_limits<double>::quiet_NaN());
       }
       return rms;
     };
@@ -367,7 +368,7 @@ int run_tune_scenario(const TuneOptions& o) {
       std::map<std::string, std::string> c = csv_cells(header, rows[static_cast<std::size_t>(i)]);
       MethodVerdict& v = verdicts[static_cast<std::size_t>(i % 3)];
       ++v.runs;
-      const bool stable = c["status"] == "ok" && c["diverged"] == "0";
+      const bool stable = ran_to_the_end(c["status"]) && c["diverged"] == "0";  // a far or faulted run still stayed
       const double model_time = stable ? std::stod(c["model_contact_time"]) : 0.0;
       const double miss = stable ? std::stod(c["time_out_of_model_contact"]) / std::max(model_time, 1e-300) : 1.0;
       const bool contact = stable && model_time > 0.0 && miss <= o.contact_tolerance;

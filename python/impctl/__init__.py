@@ -42,6 +42,9 @@ Overrides = Union[None, Mapping[str, object], Sequence[str]]
 # Bad input, from the whole runs and the building blocks alike: the C++ module's exception (a
 # ValueError), with its lines as ``errors``.
 ConfigError = _impctl.ConfigError
+#: True when a run's status says it went to its end: "ok", "fault: ..." or "far from the model:
+#: ..." (its metrics are whole); False when it was stopped, diverged or never ran
+ran_to_the_end = _impctl.ran_to_the_end
 ConfigError.__module__ = "impctl"
 ConfigError.__doc__ = """Bad input. ``str(e)`` is what the command line prints; ``e.errors`` lists its lines,
 each ``FIELD = VALUE: CONSTRAINT``."""

@@ -26,6 +26,8 @@ import time
 from dataclasses import dataclass
 from typing import Callable, Dict, List, Optional, Sequence, Tuple
 
+from ._impctl import ran_to_the_end as _ran_to_the_end
+
 SCENARIOS = {
     "nominal": "paper-2d-nominal.yaml",
     "double_load": "paper-2d-double-load.yaml",
@@ -230,7 +232,9 @@ def _mm(x: float) -> str:
 
 
 def _ok(m) -> bool:
-    return m["status"] == "ok"
+    # the run went to its end: "ok", or a status that names its fault or its distance from the
+    # model (the claims judge those by their numbers)
+    return _ran_to_the_end(m["status"])
 
 
 def _diverged(name: str, m) -> str:

@@ -335,6 +335,101 @@ def test_a_plants_steps_release_the_gil():
     assert sum(during) > 50, during
 
 
+# ---- one object, one thread at a time -------------------------------------------------------------
+
+def from_threads(threads, calls, work):
+    """Each of `threads` threads calls work() `calls` times, all starting together: (the results,
+    the calls refused as in use). Any other exception fails the test."""
+    results, refused, lock = [], [0], threading.Lock()
+    start, failures = threading.Barrier(threads), []
+
+    def run():
+        mine, busy = [], 0
+        start.wait()
+        try:
+            for _ in range(calls):
+                try:
+                    mine.append(work())
+                except RuntimeError as e:
+                    if "in use by another thread" not in str(e):
+                        raise
+                    busy += 1
+        except Exception as e:  # noqa: BLE001  (reported below)
+            failures.append(e)
+        with lock:
+            results.extend(mine)
+            refused[0] += busy
+
+    pool = [threading.Thread(target=run) for _ in range(threads)]
+    for t in pool:
+        t.start()
+    for t in pool:
+        t.join()
+    assert not failures, failures
+    assert len(results) + refused[0] == threads * calls
+    return results, refused[0]
+
+
+def test_an_object_shared_by_two_threads_gives_right_answers_or_says_it_is_in_use():
+    """One controller, one robot model, one plant from two threads at once: every answer is the one
+    a single thread gets (a DB-IC shared this way gave 35 443 wrong torques in 40 000), and the
+    calls that met the other thread inside the object are refused, naming it."""
+    parts = impctl.load_scenario(path("configs", "panda-wall.yaml"))
+    q, qdot, f = parts.q_start, np.full(7, 0.1), np.array([5.0, -2.0, 1.0, 0.1, 0.0, -0.1])
+    controller = parts.controller("db", guarded=False)
+    controller.reset(q, qdot, f)
+    tau = controller.update(q, qdot, f, 0.5).tau
+    torques, _ = from_threads(2, 3000, lambda: controller.update(q, qdot, f, 0.5).tau)
+    assert torques and all(np.array_equal(t, tau) for t in torques)
+
+    model = parts.belief()
+    h = model.compute(q, qdot)["H"]
+    inertias, _ = from_threads(2, 3000, lambda: model.compute(q, qdot)["H"])
+    assert inertias and all(np.array_equal(x, h) for x in inertias)
+
+    for engine in ("mujoco", "builtin"):
+        plant = parts.plant(engine)
+        plant.reset(q)
+        bias = plant.sense().bias
+        # no crash (the MuJoCo plant stepped from two threads segfaulted) and the steps all taken
+        done, _ = from_threads(2, 300, lambda: plant.advance(bias, steps=5))
+        assert plant.time == pytest.approx(len(done) * 5 * plant.step)
+
+
+def test_a_second_thread_inside_a_busy_object_is_refused_by_name():
+    """While one thread is inside a plant's long advance, another's call is refused at once with the
+    object's name; once the first is out, the second thread's calls go through."""
+    parts = impctl.load_scenario(path("configs", "paper-2d-nominal.yaml"))
+    plant = parts.plant()
+    plant.reset(parts.q_start)
+    bias = plant.sense().bias
+    inside = threading.Thread(target=lambda: plant.advance(bias, steps=400000))  # about 0.5 s of RK4
+    inside.start()
+    refusals = []
+    while inside.is_alive() and not refusals:
+        try:
+            plant.sense()
+        except RuntimeError as e:
+            refusals.append(str(e))
+    inside.join()
+    assert refusals and refusals[0].startswith("impctl.Plant: in use by another thread"), refusals
+    assert plant.sense().q.shape == (2,)  # free again, from this thread
+
+
+@pytest.mark.parametrize("guarded", [False, True])
+@pytest.mark.parametrize("method", ["db", "pb", "im"])
+def test_an_update_before_reset_is_an_error(method, guarded):
+    """A bare PB-IC updated before reset commanded 24 kN m: every method, bare or guarded, refuses."""
+    parts = impctl.load_scenario(path("configs", "paper-2d-nominal.yaml"))
+    c = parts.controller(method, guarded=guarded)
+    q, qdot, f = parts.q_start, np.zeros(2), np.zeros(2)
+    with pytest.raises(RuntimeError, match=r"impctl.Controller.update: called before reset\(\)"):
+        c.update(q, qdot, f, 0.0)
+    c.reset(q, qdot, f)
+    out = c.update(q, qdot, f, 0.0)
+    assert np.isfinite(out.tau).all() and np.abs(out.tau).max() < 1e3
+
+
 def test_the_loop_in_docs_python_md_runs_and_gives_the_commands_metrics():
     with open(path("docs", "python.md"), encoding="utf-8") as f:
         text = f.read()

@@ -17,7 +17,7 @@ DynamicsBasedController::DynamicsBasedController(const RobotModel& model, const 
   }
 }
 
-void DynamicsBasedController::update(const ControllerInput& in, ControllerData& data,
+void DynamicsBasedController::do_update(const ControllerInput& in, ControllerData& data,
                                      ControllerOutput& out) const noexcept {
   TaskVector x0, xdot0;
   trajectory_.sample(in.t, x0, xdot0);

@@ -86,7 +86,7 @@ GuardedController::GuardedController(const ImpedanceController& inner, const Gua
   }
 }
 
-void GuardedController::reset(const ControllerInput& in, ControllerData& data) const noexcept {
+void GuardedController::do_reset(const ControllerInput& in, ControllerData& data) const noexcept {
   GuardState& g = data.guard;
   g.fault = Fault::kNone;
   g.last_t = GuardState::kNaN;
@@ -107,7 +107,7 @@ void GuardedController::reset(const ControllerInput& in, ControllerData& data) c
   if (in.q.allFinite() && in.qdot.allFinite() && in.F_int_W.allFinite()) inner_.reset(in, data);
 }
 
-void GuardedController::update(const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept {
+void GuardedController::do_update(const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept {
   GuardState& g = data.guard;
   GuardDiagnostics d;
   Fault found = check_input(in, g, d);

@@ -41,14 +41,14 @@ void ReferenceTrackingController::track(const TaskVector& x_d, const TaskVector&
 }
 
 // PB-IC: the model starts at the robot's state
-void PositionBasedController::reset(const ControllerInput& in, ControllerData& data) const noexcept {
+void PositionBasedController::do_reset(const ControllerInput& in, ControllerData& data) const noexcept {
   model_.compute_kinematics(in.q, data.robot);
   data.x_m = axes_.coordinates(data.robot.X_WE);
   data.xdot_m = axes_.select_rows(data.robot.J_WE) * in.qdot;
   data.q_d = in.q;
 }
 
-void PositionBasedController::update(const ControllerInput& in, ControllerData& data,
+void PositionBasedController::do_update(const ControllerInput& in, ControllerData& data,
                                      ControllerOutput& out) const noexcept {
   TaskVector x0, xdot0;
   trajectory_.sample(in.t, x0, xdot0);
@@ -62,7 +62,7 @@ void PositionBasedController::update(const ControllerInput& in, ControllerData& 
   impedance_.step(data.x_m, data.xdot_m, x0, xdot0, in.F_int_W);
 }
 
-void InstantaneousModelController::update(const ControllerInput& in, ControllerData& data,
+void InstantaneousModelController::do_update(const ControllerInput& in, ControllerData& data,
                                           ControllerOutput& out) const noexcept {
   TaskVector x0, xdot0;
   trajectory_.sample(in.t, x0, xdot0);

@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cmath>
 
 namespace impctl {
 
@@ -27,6 +28,20 @@ TaskSpaceInertia task_space_inertia(const RobotData& data, const TaskAxes& axes)
   }
   out.lambda = out.principal_axes * out.principal_values.asDiagonal() * out.principal_axes.transpose();
   return out;
+}
+
+double axis_mobility(const RobotData& data, TaskAxis axis) noexcept {
+  const int row = static_cast<int>(axis);
+  const int first = row < 3 ? 0 : 3;
+  const double block = data.J_WE.middleRows(first, 3).norm();
+  return block > 0.0 ? data.J_WE.row(row).norm() / block : 0.0;
+}
+
+double inertia_pivot_ratio(const RobotData& data) noexcept {
+  const Eigen::LDLT<JointMatrix> ldlt(data.H);
+  const auto d = ldlt.vectorD();
+  const double largest = d.maxCoeff();
+  return largest > 0.0 && std::isfinite(largest) ? d.minCoeff() / largest : 0.0;
 }
 
 }  // namespace impctl

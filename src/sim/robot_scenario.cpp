@@ -1,5 +1,9 @@
 #include "impctl/sim/robot_scenario.hpp"
 
+#include <tuple>
+
+#include "impctl/robot/task_space_inertia.hpp"
+
 #include <stdexcept>
 
 #include "impctl/control/make_method.hpp"
@@ -38,10 +42,11 @@ ParamErrors RobotScenario::validate() const {
     return errors;
   }
   const int n = robot_model->joint_count();
-  if (controller_robot_model && controller_robot_model->joint_count() != n) {
-    check.fail("controller_model.model", controller_file.model,
-               "has " + std::to_string(controller_robot_model->joint_count()) + " joints; robot.model has " +
-                   std::to_string(n));
+  // the controllers' arm is the true arm as believed: the same joints, in the same order
+  if (controller_robot_model) {
+    const std::string why = joint_mismatch(controller_robot_model->joints(), "controller_model.model ('" + controller_file.model + "')",
+                                           robot_model->joints(), "robot.model ('" + robot_file.model + "')");
+    if (!why.empty()) check.fail("controller_model.model", controller_file.model, "must be the same arm as robot.model, joint for joint: " + why);
   }
   if (const std::string why = axes.unsupported_reason(); !why.empty()) check.fail("task.axes", axes.to_string(), why);
   add(tool.validate("tool."));
@@ -73,6 +78,23 @@ ParamErrors RobotScenario::validate() const {
         check.fail("start.q[" + std::to_string(i) + "]", format_number(q_start(i)),
                    "must be within joint " + j.name + "'s range [" + format_number(j.position_min) + ", " +
                        format_number(j.position_max) + "]");
+      }
+    }
+  }
+  // H invertible at the start, for the true arm and the believed one: a joint that moves no mass
+  // (massless links, no armature) makes H singular, and the plant's qddot = H^-1 (...) nonsense
+  if (errors.empty()) {
+    for (const auto& [field, model, file] :
+         {std::tuple{"robot.model", robot_model.get(), &robot_file}, std::tuple{"controller_model.model", controller_robot_model.get(), &controller_file}}) {
+      if (model == nullptr) continue;
+      RobotData d = model->make_data();
+      model->compute(q_start, JointVector::Zero(n), d);
+      if (const double ratio = inertia_pivot_ratio(d); !(ratio >= kMinInertiaPivotRatio)) {
+        std::string at;
+        for (int i = 0; i < n; ++i) at += (i ? ", " : "") + format_number(q_start(i));
+        check.fail(field, file->model,
+                   "has a singular joint-space inertia H at start.q = [" + at + "] (LDL^T pivot ratio " + format_number(ratio) +
+                       "): a joint moves no mass or inertia; give its links mass and inertia, or an armature");
       }
     }
   }

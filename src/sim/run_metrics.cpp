@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "impctl/param_error.hpp"
+
 namespace impctl {
 
 RunMetricsAccumulator::RunMetricsAccumulator(double control_period, const TaskAxes* axes,
@@ -120,6 +122,23 @@ RunMetrics RunMetricsAccumulator::finish(RunMetrics known) const {
     m.model_steady_force = model_sum_ / static_cast<double>(force_count_);
   }
   return m;
+}
+
+void settle_status(RunMetrics& m, double max_error, double max_orientation_error) {
+  if (m.status != "ok") return;
+  if (m.fault != "none") {
+    m.status = "fault: " + m.fault + " at " + format_number(m.fault_at) + " s";
+  } else if (!(m.peak_impedance_error <= max_error)) {
+    m.status = "far from the model: peak error " + format_number(m.peak_impedance_error) +
+               " m above simulation.max_model_error = " + format_number(max_error) + " m";
+  } else if (!(m.peak_orientation_error <= max_orientation_error)) {
+    m.status = "far from the model: peak orientation error " + format_number(m.peak_orientation_error) +
+               " rad above simulation.max_model_orientation_error = " + format_number(max_orientation_error) + " rad";
+  }
+}
+
+bool ran_to_the_end(const std::string& status) {
+  return status == "ok" || status.rfind("fault: ", 0) == 0 || status.rfind("far from the model", 0) == 0;
 }
 
 std::vector<InsidePhase> inside_phases(const std::vector<SimulationSample>& samples) {

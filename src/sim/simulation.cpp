@@ -211,6 +211,7 @@ SimulationResult Simulation::run(const ImpedanceController& controller, const Jo
     if (options.plant_steps_done != nullptr) options.plant_steps_done->fetch_add(substeps, std::memory_order_relaxed);
   }
   result.metrics = metrics.finish(known);
+  settle_status(result.metrics, s_.max_model_error, s_.max_model_orientation_error);
   result.sample_count = metrics.samples();
   return result;
 }

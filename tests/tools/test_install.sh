@@ -91,7 +91,9 @@ r = impctl.analyze()
 assert [m['method'] for m in r['methods']] == ['DB-IC', 'PB-IC', 'IM-IC'], r['methods']
 # the building blocks, on the shipped configs and models
 parts = impctl.load_scenario('$prefix/share/impctl/configs/paper-2d-nominal.yaml')
-out = parts.controller('im').update(parts.q_start, [0, 0], [0, 0], 0.0)
+im = parts.controller('im')
+im.reset(parts.q_start, [0, 0], [0, 0])
+out = im.update(parts.q_start, [0, 0], [0, 0], 0.0)
 assert out.has_reference and len(out.tau) == 2, out.tau
 panda = impctl.RobotModel('$prefix/share/impctl/models/panda.urdf', tip='panda_link8')
 assert panda.compute([0] * 7, [0] * 7)['H'].shape == (7, 7)

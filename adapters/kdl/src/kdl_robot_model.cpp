@@ -240,6 +240,14 @@ KdlLoadResult load(const urdf::ModelInterfaceSharedPtr& urdf_model, const std::s
         if (urdf_joint->limits->velocity > 0.0) info.velocity_max = urdf_joint->limits->velocity;
         if (urdf_joint->limits->effort > 0.0) info.effort_max = urdf_joint->limits->effort;
       }
+      // a <mimic> joint is another joint's position times a factor: KDL's chain (and so impctl)
+      // would treat it as a joint of its own, with its own torque, which the robot does not have
+      if (urdf_joint && urdf_joint->mimic) {
+        check.fail(prefix + "model", origin,
+                   "joint '" + joint.getName() + "' mimics joint '" + urdf_joint->mimic->joint_name +
+                       "' (<mimic>): impctl models independent joints only; end the chain (" + prefix +
+                       "tip) before it, or make it fixed");
+      }
       joints.push_back(info);
     }
     const KDL::RigidBodyInertia& inertia = segment.getInertia();

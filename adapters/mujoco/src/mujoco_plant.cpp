@@ -6,16 +6,21 @@
 #include <optional>
 
 #include "impctl/robot/model_file.hpp"
+#include "mujoco_messages.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <sstream>
 #include <vector>
 
 namespace impctl::mujoco {
+
+using detail::route_mujoco_messages;
+using detail::WarningCollector;
 
 namespace {
 
@@ -52,6 +57,7 @@ struct MujocoPlant::Impl {
   mjModel* m = nullptr;
   std::string xml;
   std::vector<int> qpos, dof, actuators;  // the robot's joints' addresses, their motors
+  std::vector<JointInfo> joints;          // their names and kinds
   int site = -1, ft_site = -1, tool_body = -1, tip_geom = -1, plate_geom = -1, plate_qpos = -1;
   int force_adr = -1, torque_adr = -1;
   double wall_damping = 0.0;  // B_e [N s/m], applied to the end effector in contact
@@ -289,16 +295,26 @@ std::unique_ptr<MujocoPlant> MujocoPlant::make(const MujocoPlantSpec& spec, Para
   const int file = mj_findFileVFS(vfs.get(), name);
   std::memcpy(vfs->filedata[file], impl->xml.data(), impl->xml.size());
   char error[1000] = "";
-  impl->m = mj_loadXML(name, vfs.get(), error, sizeof error);
+  route_mujoco_messages();
+  std::string warned;
+  {
+    const WarningCollector collector;
+    impl->m = mj_loadXML(name, vfs.get(), error, sizeof error);
+    warned = collector.text();
+  }
   mj_deleteVFS(vfs.get());
   if (impl->m == nullptr) {
-    errors.push_back({prefix + "model", "'" + origin + "'", std::string("MuJoCo cannot compile the plant: ") + error});
+    errors.push_back({prefix + "model", "'" + origin + "'",
+                      std::string("MuJoCo cannot compile the plant: ") + error +
+                          (warned.empty() ? "" : " (MuJoCo warned: " + warned + ")")});
     return nullptr;
   }
+  if (!warned.empty()) std::fprintf(stderr, "impctl: warning: MuJoCo, compiling the plant of %s: %s\n", origin.c_str(), warned.c_str());
   const mjModel* m = impl->m;
   for (auto* j : joints) {
     const int id = mj_name2id(m, mjOBJ_JOINT, j->Attribute("name"));
     if (id < 0 || (m->jnt_type[id] != mjJNT_HINGE && m->jnt_type[id] != mjJNT_SLIDE)) continue;
+    impl->joints.push_back({j->Attribute("name"), m->jnt_type[id] == mjJNT_HINGE ? JointType::kRevolute : JointType::kPrismatic});
     impl->qpos.push_back(m->jnt_qposadr[id]);
     impl->dof.push_back(m->jnt_dofadr[id]);
     impl->actuators.push_back(mj_name2id(m, mjOBJ_ACTUATOR, (std::string("impctl_motor_") + j->Attribute("name")).c_str()));
@@ -330,6 +346,7 @@ Eigen::Vector3d MujocoPlant::gravity_W() const noexcept {
   return Eigen::Vector3d(impl_->m->opt.gravity[0], impl_->m->opt.gravity[1], impl_->m->opt.gravity[2]);
 }
 const std::string& MujocoPlant::xml() const noexcept { return impl_->xml; }
+const std::vector<JointInfo>& MujocoPlant::joints() const noexcept { return impl_->joints; }
 
 std::unique_ptr<PlantData> MujocoPlant::make_data() const { return std::make_unique<Data>(impl_->m); }
 

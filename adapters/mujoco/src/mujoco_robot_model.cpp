@@ -5,14 +5,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <string_view>
 #include <vector>
 
 #include "impctl/robot/model_file.hpp"
+#include "mujoco_messages.hpp"
 
 namespace impctl::mujoco {
+
+using detail::route_mujoco_messages;
+using detail::WarningCollector;
 
 namespace {
 
@@ -253,11 +258,21 @@ MujocoLoadResult load_mjcf(const std::string& path, const MujocoLoadOptions& opt
     if (!check_mjcf_files(path, folder, stack, bodies, prefix + "model", r.errors)) return r;
   }
   char error[1000] = "";
-  std::unique_ptr<mjModel, ModelDeleter> m(mj_loadXML(path.c_str(), nullptr, error, sizeof error));
+  route_mujoco_messages();
+  std::string warned;
+  std::unique_ptr<mjModel, ModelDeleter> m;
+  {
+    const WarningCollector collector;
+    m.reset(mj_loadXML(path.c_str(), nullptr, error, sizeof error));
+    warned = collector.text();
+  }
   if (!m) {
-    check.fail(prefix + "model", path, std::string("must be an MJCF that MuJoCo ") + mj_versionString() + " loads: " + error);
+    check.fail(prefix + "model", path,
+               std::string("must be an MJCF that MuJoCo ") + mj_versionString() + " loads: " + error +
+                   (warned.empty() ? "" : " (MuJoCo warned: " + warned + ")"));
     return r;
   }
+  if (!warned.empty()) std::fprintf(stderr, "impctl: warning: MuJoCo, loading %s: %s\n", path.c_str(), warned.c_str());
   std::vector<JointInfo> joints;
   for (int j = 0; j < m->njnt; ++j) {
     const std::string name = name_of(m.get(), mjOBJ_JOINT, j, "joint");

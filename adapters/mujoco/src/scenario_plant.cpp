@@ -51,11 +51,25 @@ std::unique_ptr<Plant> make_mujoco_plant(const PlanarScenario* planar, const Rob
                                              : s.robot_file.tip;
   }
   std::unique_ptr<MujocoPlant> plant = MujocoPlant::make(spec, errors, "robot.");
-  const int joints = planar != nullptr ? PlanarScenario::kJoints : robot->robot_model->joint_count();
-  if (plant && plant->joint_count() != joints) {
-    errors.push_back({"robot.mjcf", "'" + spec.mjcf_path + "'",
-                      "has " + std::to_string(plant->joint_count()) + " joints; the scenario's arm has " +
-                          std::to_string(joints)});
+  if (!plant) return nullptr;
+  // the plant is the arm the controllers were made for: the same joints in the same order
+  // (a robot.model overridden with robot.mjcf left at another arm's file would otherwise run
+  // that other arm under controllers that believe it is this one)
+  if (planar != nullptr) {
+    if (plant->joint_count() != PlanarScenario::kJoints) {
+      errors.push_back({"robot.model", "'" + spec.mjcf_path + "'",
+                        "has " + std::to_string(plant->joint_count()) + " joints; the planar task's arm has 2"});
+      return nullptr;
+    }
+    return plant;
+  }
+  const std::string plant_key = robot->mujoco_file.model.empty() ? "robot.model" : "robot.mjcf";
+  const std::string why = joint_mismatch(plant->joints(), plant_key + " ('" + spec.mjcf_path + "')",
+                                         robot->robot_model->joints(), "robot.model ('" + robot->robot_file.model + "')");
+  if (!why.empty()) {
+    errors.push_back({plant_key, "'" + spec.mjcf_path + "'",
+                      "must be the MJCF of robot.model's arm, joint for joint (the MuJoCo plant simulates it): " + why +
+                          "; set robot.mjcf to that arm's MJCF"});
     return nullptr;
   }
   return plant;

@@ -174,6 +174,11 @@ const std::vector<Field>& fields() {
     sim("plant_step", "s", "RK4 step of the arm and of the ideal reference", "> 0", &SimulationSettings::plant_step);
     sim("control_period", "s", "controller sample time dt, a multiple of plant_step", "> 0",
         &SimulationSettings::control_period);
+    sim("max_model_error", "m", "peak distance from the ideal impedance beyond which a run's status is \"far from the model\"",
+        "> 0", &SimulationSettings::max_model_error);
+    sim("max_model_orientation_error", "rad",
+        "peak orientation error from the ideal impedance beyond which a run's status is \"far from the model\"", "> 0",
+        &SimulationSettings::max_model_orientation_error);
     sim("max_plant_steps", "", "bound on one run's plant steps (duration / plant_step), checked before it starts", "> 0",
         &SimulationSettings::max_plant_steps);
     sim("max_memory_mb", "MB", "bound on the memory of one run's samples, checked before it starts", "> 0",
@@ -419,6 +424,8 @@ std::string to_yaml(const RobotScenario& s) {
   os << "simulation:\n  duration: " << n(s.simulation.duration) << "\n  plant_step: " << n(s.simulation.plant_step)
      << "\n  control_period: " << n(s.simulation.control_period)
      << "\n  computation_delay: " << s.simulation.computation_delay
+     << "\n  max_model_error: " << n(s.simulation.max_model_error)
+     << "\n  max_model_orientation_error: " << n(s.simulation.max_model_orientation_error)
      << "\n  max_plant_steps: " << n(s.simulation.max_plant_steps) << "\n  max_memory_mb: " << n(s.simulation.max_memory_mb)
      << "\n";
   const auto loop = [&](const char* section, const InnerLoopParams& l) {

@@ -146,6 +146,8 @@ const std::vector<Field>& fields() {
                  [](Ctx& c, const YAML::Node& n) { c.integer(n, c.s.simulation.computation_delay); }});
     f.push_back({{"simulation.divergence_speed", "m/s", "end-effector speed that stops a run as diverged", false, "number", "> 0"},
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.simulation.divergence_speed); }});
+    f.push_back({{"simulation.max_model_error", "m", "peak distance from the ideal impedance beyond which a run's status is \"far from the model\"", false, "number", "> 0"},
+                 [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.simulation.max_model_error); }});
     f.push_back({{"simulation.max_plant_steps", "", "bound on one run's plant steps (duration / plant_step), checked before it starts", false, "number", "> 0"},
                  [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.simulation.max_plant_steps); }});
     f.push_back({{"simulation.max_memory_mb", "MB", "bound on the memory of one run's samples, checked before it starts", false, "number", "> 0"},
@@ -418,6 +420,7 @@ std::string to_yaml(const PlanarScenario& s) {
      << "\n  control_period: " << n(s.simulation.control_period)
      << "\n  computation_delay: " << s.simulation.computation_delay
      << "\n  divergence_speed: " << n(s.simulation.divergence_speed)
+     << "\n  max_model_error: " << n(s.simulation.max_model_error)
      << "\n  max_plant_steps: " << n(s.simulation.max_plant_steps) << "\n  max_memory_mb: " << n(s.simulation.max_memory_mb)
      << "\n";
   const auto loop = [&](const char* name, const InnerLoopParams& l) {

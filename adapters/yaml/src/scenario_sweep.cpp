@@ -126,6 +126,17 @@ std::unique_ptr<ScenarioSweep> ScenarioSweep::make(const ScenarioSweepSpec& spec
     errors.push_back({"--grid", "(none)", "required: one or more KEY=START:STOP:COUNT (or --points FILE)"});
   }
   if (spec.methods.empty()) errors.push_back({"--controller", "(none)", "must name one or more methods"});
+  // each key one axis: a key twice would make two columns of which only the last is run
+  for (std::size_t i = 0; i < spec.grid.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (spec.grid[j].key == spec.grid[i].key) {
+        errors.push_back({"--grid", "'" + spec.grid[i].name + "'",
+                          "sets " + spec.grid[i].key + ", which axis " + std::to_string(j + 1) +
+                              " already sweeps: each key is one axis (give it once, with all its values)"});
+        break;
+      }
+    }
+  }
   const std::optional<std::string> text = read_scenario_text(spec.scenario_path, errors);
   if (!text || errors.size() > before) return nullptr;
   s->text_ = *text;
@@ -224,7 +235,7 @@ std::vector<std::string> ScenarioSweep::point_rows(long index, const std::atomic
   options.stop = stop;
   options.plant_steps_done = plant_steps_done;
   for (Method m : spec_.methods) {
-    std::string row = std::to_string(index) + "," + std::string(method_key(m)) + prefix_values + ",";
+    std::string row = std::to_string(index) + "," + std::string(method_key(m)) + prefix_values + ",";  // row_prefix
     if (!invalid.empty()) {
       RunMetrics none;
       none.status = invalid;
@@ -238,6 +249,15 @@ std::vector<std::string> ScenarioSweep::point_rows(long index, const std::atomic
     rows.push_back(row + "\n");
   }
   return rows;
+}
+
+std::string ScenarioSweep::row_prefix(long index, Method m) const {
+  return std::to_string(index) + "," + std::string(method_key(m)) + point_fields(index) + ",";
+}
+
+int sweep_threads(int jobs, long points) {
+  const long asked = jobs > 0 ? jobs : static_cast<long>(std::max(1u, std::thread::hardware_concurrency()));
+  return static_cast<int>(std::max<long>(1, std::min<long>(asked, points)));
 }
 
 long run_sweep(const ScenarioSweep& sweep, long first, long last, int jobs,
@@ -265,7 +285,7 @@ long run_sweep(const ScenarioSweep& sweep, long first, long last, int jobs,
       if (progress != nullptr) progress->points_done.fetch_add(1);
     }
   };
-  const int threads = static_cast<int>(std::max<long>(1, std::min<long>(jobs, last - first)));
+  const int threads = sweep_threads(jobs, last - first);
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
   worker();

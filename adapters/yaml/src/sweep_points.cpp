@@ -31,17 +31,9 @@ std::string value_text(const YAML::Node& n) {
 
 std::optional<SweepPoints> parse_sweep_points(const std::string& text, const std::string& path, ParamErrors& errors) {
   const std::size_t before = errors.size();
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    errors.push_back({"--points", "'" + path + "'", detail::syntax_error(e)});
-    return std::nullopt;
-  }
-  if (const std::string too_big = detail::check_config_size(root); !too_big.empty()) {
-    errors.push_back({"--points", "'" + path + "'", too_big});
-    return std::nullopt;
-  }
+  const std::optional<YAML::Node> document = detail::load_document(text, "--points", "'" + path + "'", path, errors);
+  if (!document) return std::nullopt;
+  const YAML::Node root = *document;
   if (!root.IsSequence() || root.size() == 0) {
     errors.push_back({"--points", "'" + path + "'",
                       "must be a non-empty YAML sequence of points, each a mapping of scenario keys to values "

@@ -1,9 +1,15 @@
 #include "yaml_util.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <algorithm>
 #include <charconv>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
+#include <set>
 #include <sstream>
 
 namespace impctl::yaml::detail {
@@ -74,7 +80,50 @@ std::string check_config_size(const YAML::Node& root) {
          " nodes once its aliases are expanded (a config's limit: aliases that nest aliases multiply)";
 }
 
+namespace {
+
+// what kind of thing `path` is, when it is neither a regular file nor a pipe (else "")
+std::string not_a_file(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec) return "";  // missing or unreadable: the open below says so
+  switch (st.type()) {
+    case fs::file_type::regular:
+    case fs::file_type::fifo:  // a pipe: `impctl simulate <(...)`
+      return "";
+    case fs::file_type::directory: return "a folder";
+    case fs::file_type::character: return "a character device";
+    case fs::file_type::block: return "a block device";
+    case fs::file_type::socket: return "a socket";
+    default: return "not a regular file";
+  }
+}
+
+// true when every line is blank or a comment (YAML reads such a text as no document)
+bool holds_nothing(const std::string& text) {
+  bool in_comment = false;
+  for (const char c : text) {
+    if (c == '\n') {
+      in_comment = false;
+    } else if (!in_comment) {
+      if (c == '#') {
+        in_comment = true;
+      } else if (c != ' ' && c != '\t' && c != '\r') {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
 std::optional<std::string> read_text_file(const std::string& path, const std::string& field, ParamErrors& errors) {
+  if (const std::string kind = not_a_file(path); !kind.empty()) {
+    errors.push_back({field, "'" + path + "'", "must be a YAML file; this is " + kind});
+    return std::nullopt;
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     errors.push_back({field, "'" + path + "'", "must be a readable YAML file"});
@@ -89,12 +138,135 @@ std::optional<std::string> read_text_file(const std::string& path, const std::st
                       "must be at most " + std::to_string(kMaxConfigBytes) + " bytes (a config's size limit)"});
     return std::nullopt;
   }
+  if (holds_nothing(text)) {
+    errors.push_back({field, "'" + path + "'",
+                      "must hold a YAML document; the file is empty (or only comments), which would run the "
+                      "built-in defaults as if they were this file"});
+    return std::nullopt;
+  }
   return text;
 }
+
+namespace {
+
+std::string at_line(const YAML::Mark& mark) {
+  return mark.is_null() ? std::string("?") : std::to_string(mark.line + 1);
+}
+
+// a key given twice in one mapping, anywhere in the document: each reported once (an alias
+// visits its mapping again), at most `budget` nodes visited (the document is within its limits)
+void find_duplicate_keys(const YAML::Node& node, const std::string& path, const std::string& field,
+                         const std::string& origin, std::set<std::pair<int, int>>& reported, ParamErrors& errors) {
+  // mappings in mappings: a config's sections and keys (a points file's items, in its sequence,
+  // are checked by its loader, which names the point)
+  if (!node.IsMap()) return;
+  std::map<std::string, YAML::Mark> first_seen;
+  for (const auto& item : node) {
+    const std::string name = key_name(item.first);
+    const std::string key = path.empty() ? name : path + "." + name;
+    if (!name.empty()) {
+      const YAML::Mark mark = item.first.Mark();
+      const auto [it, fresh] = first_seen.emplace(name, mark);
+      if (!fresh && reported.insert({mark.line, mark.column}).second) {
+        errors.push_back({key.empty() ? field : key, "'" + origin + "' lines " + at_line(it->second) + " and " + at_line(mark),
+                          "must be given once; YAML keeps the first and would ignore the one at line " +
+                              at_line(mark)});
+      }
+    }
+    find_duplicate_keys(item.second, key, field, origin, reported, errors);
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// the parser's events, ignored: only whether a document follows, and where it starts
+struct DocumentCounter final : YAML::EventHandler {
+  YAML::Mark start;
+  void OnDocumentStart(const YAML::Mark& mark) override { start = mark; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+}  // namespace
+
+std::optional<YAML::Node> load_document(const std::string& text, const std::string& field, const std::string& value,
+                                        const std::string& origin, ParamErrors& errors) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+    // a second document: the parser asked for two documents, no more (yaml-cpp 0.7's LoadAll
+    // can loop for ever on a malformed text, as one of the fuzzer's inputs showed)
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentCounter counter;
+    if (parser.HandleNextDocument(counter) && parser.HandleNextDocument(counter)) {
+      errors.push_back({field, value,
+                        "must hold one YAML document; it holds more (a line '---' starts another, at line " +
+                            at_line(counter.start) + "), and only the first would be read"});
+      return std::nullopt;
+    }
+  } catch (const YAML::Exception& e) {
+    errors.push_back({field, value, syntax_error(e)});
+    return std::nullopt;
+  }
+  if (const std::string why = check_config_size(root); !why.empty()) {
+    errors.push_back({field, value, why});
+    return std::nullopt;
+  }
+  const std::size_t before = errors.size();
+  std::set<std::pair<int, int>> reported;
+  find_duplicate_keys(root, "", field, origin, reported, errors);
+  if (errors.size() > before) return std::nullopt;
+  return root;
+}
+
+namespace {
+
+// the first character of `text` that is not printable ASCII, as "U+XXXX at character N"
+// (N from 1, counting UTF-8 characters), or ""
+std::string first_unusual_character(const std::string& text) {
+  std::size_t index = 0;
+  for (std::size_t i = 0; i < text.size(); ++index) {
+    const auto byte = static_cast<unsigned char>(text[i]);
+    if (byte >= 0x20 && byte < 0x7f) {
+      ++i;
+      continue;
+    }
+    // decode one UTF-8 sequence (a malformed one is shown as its first byte)
+    unsigned long code = byte;
+    std::size_t length = 1;
+    if ((byte & 0xe0) == 0xc0) code = byte & 0x1f, length = 2;
+    else if ((byte & 0xf0) == 0xe0) code = byte & 0x0f, length = 3;
+    else if ((byte & 0xf8) == 0xf0) code = byte & 0x07, length = 4;
+    if (length > 1 && i + length <= text.size()) {
+      for (std::size_t k = 1; k < length; ++k) code = (code << 6) | (static_cast<unsigned char>(text[i + k]) & 0x3f);
+    } else {
+      code = byte;
+    }
+    char hex[16];
+    std::snprintf(hex, sizeof hex, "U+%04lX", code);
+    return std::string(hex) + " at character " + std::to_string(index + 1);
+  }
+  return "";
+}
+
+}  // namespace
 
 std::string unknown_key_message(const std::string& key, const std::vector<std::string>& keys) {
   std::string msg = "unknown key";
   if (auto guess = nearest(key, keys)) msg += " (did you mean " + *guess + "?)";
+  if (const std::string unusual = first_unusual_character(key); !unusual.empty()) {
+    msg += "; it holds " + unusual + ", which is not a printable ASCII character (every key is plain ASCII: "
+           "a look-alike letter or a non-breaking space reads the same and is a different key)";
+  }
   return msg;
 }
 
@@ -114,16 +286,9 @@ YAML::Node parse_with_overrides(const std::string& text, const std::string& orig
                       "must be at most " + std::to_string(kMaxConfigBytes) + " bytes (a config's size limit)"});
     return root;
   }
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    errors.push_back({origin, "(file)", syntax_error(e)});
-    return root;
-  }
-  if (const std::string why = check_config_size(root); !why.empty()) {
-    errors.push_back({origin, "(file)", why});
-    return YAML::Node();
-  }
+  std::optional<YAML::Node> document = load_document(text, origin, "(file)", origin, errors);
+  if (!document) return root;
+  root = *document;
   parsed = true;
   if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
 

@@ -26,7 +26,9 @@ inline constexpr const char* kNotAPlainKey = "must be a plain key name, not a se
 /// A YAML or C++ number: "1e5", "-0.5", ".nan", ".inf", "nan", "inf".
 bool scalar_to_double(const std::string& text, double& value);
 
-/// "did you mean" text for an unknown key among `keys`.
+/// "did you mean" text for an unknown key among `keys`; when the key holds a character that is
+/// not printable ASCII (a Cyrillic letter, a non-breaking space: it looks like the key it is
+/// not), the text names that character, its code point and its place.
 std::string unknown_key_message(const std::string& key, const std::vector<std::string>& keys);
 
 /// "must be valid YAML (line L, column C: ...)"
@@ -44,8 +46,19 @@ inline constexpr long kMaxConfigNodes = 100000;          ///< nodes, each alias 
 std::string check_config_size(const YAML::Node& root);
 
 /// The whole file, or nullopt after appending an error naming `field` and the path. A file
-/// larger than kMaxConfigBytes is an error (read no further than that).
+/// larger than kMaxConfigBytes is an error (read no further than that); so are a path that is
+/// not a regular file or a pipe (a folder, /dev/null, a device) and a file that holds nothing
+/// but blanks and comments: either would otherwise read as an empty document, and an empty
+/// document is the built-in defaults, a run that looks like the user's and is not.
 std::optional<std::string> read_text_file(const std::string& path, const std::string& field, ParamErrors& errors);
+
+/// `text` as one YAML document (an empty text is a null node), or nullopt after appending an
+/// error {field, value, why} (a duplicate key: {the key, `origin` and its lines, why}, in the
+/// mappings reached through mappings from the root): a syntax error, a second document ("---"), a document over
+/// the size limits, or a key given twice in one mapping (yaml-cpp keeps the first, so an edit
+/// appended at the end of a file would be ignored).
+std::optional<YAML::Node> load_document(const std::string& text, const std::string& field, const std::string& value,
+                                        const std::string& origin, ParamErrors& errors);
 
 /// Parses `text` (an empty document is an empty mapping) and applies `overrides`, each of whose
 /// keys must be in `keys` (dotted section.name). Problems go to `errors`; the root is returned

@@ -67,9 +67,28 @@ class ImpedanceController {
 
   /// Activation at the measured state: internal models start where the robot is, so that
   /// nothing jumps. Preconditions: `data` from make_data(), `in` sized as make_input().
-  virtual void reset(const ControllerInput& in, ControllerData& data) const noexcept = 0;
-  /// One control cycle; `out` sized as make_output(). Preconditions as reset().
-  virtual void update(const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept = 0;
+  void reset(const ControllerInput& in, ControllerData& data) const noexcept {
+    do_reset(in, data);
+    data.reset_done = true;
+  }
+  /// One control cycle; `out` sized as make_output(). Preconditions as reset(), and reset()
+  /// on this `data` first: a cycle on data never reset (PB-IC's model state would be
+  /// make_data()'s zeros, kilonewtons of command on a real arm) commands tau = 0, computes
+  /// nothing else and says so in out.not_reset, for every method and wrapper alike.
+  void update(const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept {
+    out.not_reset = !data.reset_done;
+    if (out.not_reset) {
+      out.tau.setZero();
+      out.has_reference = false;
+      return;
+    }
+    do_update(in, data, out);
+  }
+
+ private:
+  /// what reset() and update() do for each method (data reset, for do_update)
+  virtual void do_reset(const ControllerInput& in, ControllerData& data) const noexcept = 0;
+  virtual void do_update(const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept = 0;
 };
 
 }  // namespace impctl

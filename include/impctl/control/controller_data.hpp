@@ -25,6 +25,7 @@ struct ControllerData {
   TaskVector xdot_m;    ///< PB-IC's model velocity [m/s]
   JointVector q_d;      ///< PB-IC: the last joint reference, the next IK's seed [rad]
   GuardState guard;     ///< GuardedController's memory
+  bool reset_done = false;  ///< set by ImpedanceController::reset(); update() needs it
 };
 
 }  // namespace impctl

@@ -28,11 +28,11 @@ class DynamicsBasedController final : public ImpedanceController {
   Method method() const noexcept override { return Method::kDynamicsBased; }
   const RobotModel& model() const noexcept override { return model_; }
   const TaskAxes& task_axes() const noexcept override { return axes_; }
-  void reset(const ControllerInput&, ControllerData&) const noexcept override {}
-
-  void update(const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept override;
 
  private:
+  void do_reset(const ControllerInput&, ControllerData&) const noexcept override {}
+  void do_update(const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept override;
+
   const RobotModel& model_;
   TaskAxes axes_;
   const ImpedanceModel& impedance_;

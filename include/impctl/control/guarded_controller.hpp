@@ -107,13 +107,11 @@ class GuardedController final : public ImpedanceController {
   const ImpedanceController& inner() const noexcept { return inner_; }
   const GuardParams& params() const noexcept { return p_; }
 
-  /// Activation, or recovery from a fault: clears the fault; the torque-rate limit starts from
-  /// zero torque. The wrapped controller is reset at the measured state when it is finite.
-  void reset(const ControllerInput& in, ControllerData& data) const noexcept override;
-
-  void update(const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept override;
-
  private:
+  /// reset(): activation, or recovery from a fault: clears the fault; the torque-rate limit
+  /// starts from zero torque. The wrapped controller is reset at the measured state when it is finite.
+  void do_reset(const ControllerInput& in, ControllerData& data) const noexcept override;
+  void do_update(const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept override;
   Fault check_input(const ControllerInput& in, GuardState& g, GuardDiagnostics& d) const noexcept;
 
   // the documented safe output: damping, or a spring to the last safe configuration

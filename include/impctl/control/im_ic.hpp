@@ -23,9 +23,10 @@ class InstantaneousModelController final : public ReferenceTrackingController {
       : ReferenceTrackingController(model, axes, instantaneous_model, trajectory, loop, jacobian_damping, ik) {}
 
   Method method() const noexcept override { return Method::kInstantaneousModel; }
-  void reset(const ControllerInput&, ControllerData&) const noexcept override {}
 
-  void update(const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept override;
+ private:
+  void do_reset(const ControllerInput&, ControllerData&) const noexcept override {}
+  void do_update(const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept override;
 };
 
 }  // namespace impctl

@@ -25,8 +25,9 @@ class PositionBasedController final : public ReferenceTrackingController {
 
   Method method() const noexcept override { return Method::kPositionBased; }
 
-  void reset(const ControllerInput& in, ControllerData& data) const noexcept override;
-  void update(const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept override;
+ private:
+  void do_reset(const ControllerInput& in, ControllerData& data) const noexcept override;
+  void do_update(const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept override;
 };
 
 }  // namespace impctl

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace impctl {
 
@@ -24,6 +25,12 @@ struct JointInfo {
   double velocity_max = kInf;   ///< [rad/s] or [m/s]; inf: not given
   double effort_max = kInf;     ///< [N m] or [N]; inf: not given
 };
+
+/// "" when `a` and `b` are the same joints in the same order (names and types), else the first
+/// difference, "joint 3 is 'j3' (revolute) in <a_name> and 'k3' (prismatic) in <b_name>" or a
+/// difference in count. Limits are not compared (a plant may drop them).
+std::string joint_mismatch(const std::vector<JointInfo>& a, const std::string& a_name, const std::vector<JointInfo>& b,
+                           const std::string& b_name);
 
 /// A body that moves with the joints (the fixed base is not one).
 struct BodyInfo {

@@ -25,4 +25,19 @@ struct TaskSpaceInertia {
 /// Preconditions: data.dynamics_valid (H is for data.q); axes not wider than the robot can move.
 TaskSpaceInertia task_space_inertia(const RobotData& data, const TaskAxes& axes) noexcept;
 
+/// How well the arm moves along task axis `axis` at data's pose: the norm of J_WE's row for the
+/// axis over the Frobenius norm of J_WE's rows of the same kind (translation x, y, z or rotation
+/// rx, ry, rz). 0 where no joint moves the end effector along it (a planar arm along z, an
+/// arm at a singular pose along the lost direction); rounding leaves about 1e-16 there, which
+/// would make its apparent mass 1e31 kg. Precondition: data.kinematics_valid.
+double axis_mobility(const RobotData& data, TaskAxis axis) noexcept;
+/// the arm is taken to have no mobility along an axis below this axis_mobility
+inline constexpr double kMinAxisMobility = 1e-9;
+
+/// H's smallest LDL^T pivot over its largest: 0 (or less) when H is singular, as when a joint's
+/// links have neither mass nor inertia (nor an armature). Precondition: data.dynamics_valid.
+double inertia_pivot_ratio(const RobotData& data) noexcept;
+/// H is taken to be singular below this ratio (a massless link's pivot is rounding, ~1e-17)
+inline constexpr double kMinInertiaPivotRatio = 1e-12;
+
 }  // namespace impctl

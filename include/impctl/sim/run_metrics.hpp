@@ -78,6 +78,17 @@ struct RunMetrics {
   int ik_failed_cycles = 0;           ///< samples whose IK status was not ok
 };
 
+/// A run's status once its metrics are known: "ok" only when the run went to its end (not
+/// stopped, not diverged: those statuses stay), no guard latched a fault, and the end effector
+/// kept within `max_error` [m] (and `max_orientation_error` [rad]) of the ideal impedance;
+/// otherwise "fault: <fault> at <t> s" or "far from the model: peak error <e> m above <max> m"
+/// (or the orientation's, in rad). The fault comes first: the guard's hold explains the error.
+void settle_status(RunMetrics& m, double max_error, double max_orientation_error);
+
+/// true when a run with this status went to its end (ok, a latched fault, far from the model):
+/// its metrics are whole; false when it was stopped, diverged or never ran
+bool ran_to_the_end(const std::string& status);
+
 /// An inside phase: samples [begin, end) with x_0 inside the wall, `end` the first sample after.
 struct InsidePhase {
   long begin = 0, end = 0;

@@ -44,6 +44,12 @@ struct SimulationSettings {
   double control_period = 1e-3;  ///< [s], a whole multiple of plant_step
   int computation_delay = 0;     ///< the torque computed at sample k is applied from sample k + delay
   double divergence_speed = 100.0;  ///< |xdot| [m/s] beyond which a run counts as diverged
+  /// A run whose end effector was farther than these from the ideal impedance (its peak
+  /// impedance error) has not realised the impedance: its status says "far from the model", not
+  /// "ok" (run_metrics.hpp, settle_status). 5 cm and 0.5 rad: the paper's cases peak at 32 mm
+  /// (PB-IC, doubled stiffness with the servo), the Panda's at millimetres and milliradians.
+  double max_model_error = 0.05;              ///< [m]
+  double max_model_orientation_error = 0.5;   ///< [rad], a task with orientation
   /// Bounds on one run, checked before it starts (validate(), and Simulation::run): the plant
   /// steps it will take (duration / plant_step) and, for a run that keeps its samples
   /// (validate_memory()), the memory they hold ((duration / control_period + 1) samples).
@@ -75,6 +81,8 @@ struct SimulationSettings {
       check.fail(prefix + "computation_delay", std::to_string(computation_delay), "must be an integer in [0, 1000]");
     }
     check.positive(prefix + "divergence_speed", divergence_speed, "m/s");
+    check.positive(prefix + "max_model_error", max_model_error, "m");
+    check.positive(prefix + "max_model_orientation_error", max_model_orientation_error, "rad");
     // the work, estimated before anything runs: the field named is the factor out of its usual
     // range (more than 1000 plant steps per control period: the step; otherwise the duration)
     if (errors.empty() && !(plant_steps() <= max_plant_steps)) {

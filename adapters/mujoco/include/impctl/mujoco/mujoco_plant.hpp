@@ -48,6 +48,7 @@
 
 #include "impctl/param_error.hpp"
 #include "impctl/robot/payload.hpp"
+#include "impctl/robot/joint_info.hpp"
 #include "impctl/sim/plant.hpp"
 #include "impctl/sim/wall.hpp"
 
@@ -80,6 +81,9 @@ class MujocoPlant final : public Plant {
   void sense(PlantData& data, PlantState& state) const override;
   void advance(const JointVector& tau, const SpatialVector& F_ext_W, PlantData& data) const override;
 
+  /// the arm's joints as the plant has them (name, hinge: revolute, slide: prismatic), in the
+  /// order of q; the wall's plate joint is not one
+  const std::vector<JointInfo>& joints() const noexcept;
   /// the MJCF MuJoCo compiled (the robot's with the additions above)
   const std::string& xml() const noexcept;
   /// the wall plate's displacement into the wall [m] (tests)

@@ -62,6 +62,9 @@ class ScenarioSweep {
   /// the CSV fields that say which point `index` is, each after a comma: the grid's values, or the
   /// point's label and its value of every key of the points file ("" where it keeps the scenario's)
   std::string point_fields(long index) const;
+  /// the start of each of point `index`'s rows for method `m`: "index,method" and its
+  /// point_fields, then ","; a resumed file's rows must start so
+  std::string row_prefix(long index, Method m) const;
   /// "# impctl sweep: ..." : the arguments that give these rows (a resumed file must show the same)
   std::string signature() const;
   std::string header() const;  ///< the CSV's column names, with "\n"
@@ -86,7 +89,11 @@ struct SweepProgress {
   std::atomic<std::int64_t> plant_steps_done{0};
 };
 
-/// Computes points [first, last) on `jobs` threads (a pool of std::thread, each taking the next
+/// The threads that run_sweep starts for `points` points when asked for `jobs` (0: every core):
+/// never more than the points, at least one.
+int sweep_threads(int jobs, long points);
+
+/// Computes points [first, last) on sweep_threads(jobs, last - first) threads (a pool of std::thread, each taking the next
 /// point), handing each point's rows to `sink` in index order as soon as they and all before them
 /// are done (sink runs under a lock, one call at a time). Stops taking points once `stop` is true;
 /// returns the index of the first point not handed to sink.

@@ -1,0 +1,51 @@
+#include "mujoco_messages.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <mutex>
+
+namespace impctl::mujoco::detail {
+
+namespace {
+
+thread_local WarningCollector* t_collector = nullptr;
+constexpr std::size_t kMaxCollected = 2000;
+
+void on_warning(const char* message) {
+  if (t_collector != nullptr) {
+    t_collector->add(message);
+    return;
+  }
+  std::fprintf(stderr, "impctl: warning: MuJoCo: %s\n", message != nullptr ? message : "(no message)");
+}
+
+[[noreturn]] void on_error(const char* message) {
+  std::fprintf(stderr, "impctl: error: MuJoCo: %s\n", message != nullptr ? message : "(no message)");
+  std::fflush(stderr);
+  std::exit(EXIT_FAILURE);
+}
+
+}  // namespace
+
+void route_mujoco_messages() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mju_user_warning = on_warning;
+    mju_user_error = on_error;
+  });
+}
+
+WarningCollector::WarningCollector() : outer_(t_collector) { t_collector = this; }
+
+WarningCollector::~WarningCollector() { t_collector = outer_; }
+
+void WarningCollector::add(const char* message) {
+  if (text_.size() >= kMaxCollected) return;
+  if (!text_.empty()) text_ += "; ";
+  text_ += message != nullptr ? message : "(no message)";
+  if (text_.size() > kMaxCollected) text_.resize(kMaxCollected);
+}
+
+}  // namespace impctl::mujoco::detail
