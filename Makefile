@@ -72,18 +72,27 @@ test-sanitize: build-sanitize
 # plants) and impctl sweep --jobs through the command line, TSan halting on the first report.
 # The command-line tests only start processes: the release build's test program runs them
 # against the ThreadSanitizer build's impctl (IMPCTL_CLI_UNDER_TEST), not compiled a third time.
+# The Python blocks' thread tests run against the ThreadSanitizer build's module, in a python3
+# linked with TSan (python/CMakeLists.txt): the interpreter is not instrumented, so the module's
+# own accesses are what is checked, and the GIL's pthread calls are seen as synchronisation
+# (-s: a report is printed before TSan ends the process, not kept by pytest's capture).
 TSAN_TESTS := ^Threads$$
 TSAN_CLI_TESTS := Cli.Sweep*:Cli.CtrlC*
+TSAN_PYTHON_TESTS := two_threads or busy_object or release_the_gil
 build-tsan: deps
 	@CC=clang CXX=clang++ $(CONFIGURE) $(TSAN) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DIMPCTL_TSAN=ON
-	@cmake --build $(TSAN) -j $(JOBS) --target impctl impctl_thread_tests
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DIMPCTL_TSAN=ON -DIMPCTL_BUILD_PYTHON=ON
+	@cmake --build $(TSAN) -j $(JOBS) --target impctl impctl_thread_tests _impctl impctl_tsan_python
 
 test-tsan: build-tsan build
 	@TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
 	  ctest --test-dir $(TSAN) -j $(JOBS) --output-on-failure --no-tests=error -R '$(TSAN_TESTS)'
 	@TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 IMPCTL_CLI_UNDER_TEST=$(CURDIR)/$(TSAN)/apps/impctl/impctl \
 	  $(RELEASE)/tests/impctl_cli_tests --gtest_filter='$(TSAN_CLI_TESTS)'
+	@TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
+	  PYTHONPATH=$(CURDIR)/$(TSAN)/python IMPCTL_CLI=$(CURDIR)/$(TSAN)/apps/impctl/impctl IMPCTL_SOURCE_DIR=$(CURDIR) \
+	  PYTHONDONTWRITEBYTECODE=1 $(TSAN)/python/impctl_tsan_python -m pytest -s -q -p no:cacheprovider \
+	  python/tests/test_blocks.py -k '$(TSAN_PYTHON_TESTS)'
 
 # every stage timed; the table is printed at the end, whether the stages passed or not.
 # make test: the release tree and its tests; make check: the same stages, then the sanitizers'

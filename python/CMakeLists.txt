@@ -25,3 +25,13 @@ endforeach()
 set(IMPCTL_PY_SOURCES ${IMPCTL_PY_SOURCES} PARENT_SCOPE)  # cmake/install.cmake installs them
 set(IMPCTL_PYTHON_PATH ${CMAKE_BINARY_DIR}/python PARENT_SCOPE)
 set(IMPCTL_PYTHON_EXECUTABLE ${Python_EXECUTABLE} PARENT_SCOPE)
+
+# Under ThreadSanitizer: a python3 of our own, the interpreter (libpython, not instrumented)
+# inside an executable linked with TSan, so that the instrumented module finds TSan's runtime in
+# the process (Debian's python3 with the runtime preloaded crashes at start, as any program here
+# does: TSan's dynamic runtime). make test-tsan runs the blocks' thread tests with it.
+if(IMPCTL_TSAN)
+  find_package(Python COMPONENTS Development.Embed REQUIRED)
+  add_executable(impctl_tsan_python tsan_python_main.cpp)
+  target_link_libraries(impctl_tsan_python PRIVATE Python::Python)
+endif()

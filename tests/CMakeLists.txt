@@ -52,6 +52,9 @@ function(impctl_add_gtest_suites target)
     COMMAND ${CMAKE_COMMAND} -D EXECUTABLE=$<TARGET_FILE:${target}> -D OUTPUT=${listing} -D TIMEOUT=60
             "-D LONG=${long}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/gtest_suites.cmake
     VERBATIM)
+  # the listing is written after a link: a change to its script relinks the program, so that the
+  # listing follows the script (a mutant of the script once went unseen: the old listing stayed)
+  set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/gtest_suites.cmake)
   # a program not built (the ThreadSanitizer tree builds one) is one test that says so when run
   set(include_file "${CMAKE_CURRENT_BINARY_DIR}/${target}_include.cmake")
   file(WRITE "${include_file}"

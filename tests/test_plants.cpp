@@ -144,6 +144,7 @@ TEST(MujocoPlant, RobotMjcfSiteIsTheSiteOfE) {
   EXPECT_EQ(mujoco::make_mujoco_plant(nullptr, &wrong, errors), nullptr);
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_NE(errors.front().message().find("'no_such_site'"), std::string::npos) << errors.front().message();
+  EXPECT_EQ(errors.front().field, "robot.mjcf_site");  // the key the user gave, not the plant's own name for it
 }
 
 // The same task on both plants. Tolerances: contact losses equal; steady force within 1 %; peak

@@ -50,7 +50,16 @@ std::unique_ptr<Plant> make_mujoco_plant(const PlanarScenario* planar, const Rob
                 : !s.robot_file.site.empty() ? s.robot_file.site
                                              : s.robot_file.tip;
   }
+  const std::size_t before = errors.size();
   std::unique_ptr<MujocoPlant> plant = MujocoPlant::make(spec, errors, "robot.");
+  // the plant's errors name the keys the user gave: robot.mjcf and robot.mjcf_site when the MJCF
+  // and its site came from them (MujocoPlant names its own fields model and site)
+  if (robot != nullptr) {
+    for (std::size_t i = before; i < errors.size(); ++i) {
+      if (errors[i].field == "robot.model" && !robot->mujoco_file.model.empty()) errors[i].field = "robot.mjcf";
+      if (errors[i].field == "robot.site" && !robot->mujoco_file.site.empty()) errors[i].field = "robot.mjcf_site";
+    }
+  }
   if (!plant) return nullptr;
   // the plant is the arm the controllers were made for: the same joints in the same order
   // (a robot.model overridden with robot.mjcf left at another arm's file would otherwise run
