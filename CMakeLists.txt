@@ -23,7 +23,8 @@ if(IMPCTL_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "IMPCTL_FUZZ needs Clang (CXX=clang++): libFuzzer is part of Clang")
 endif()
 # The Python package is a shared module loaded by the system Python; under the sanitizers it
-# would need the ASan runtime preloaded into python3, so the sanitizer build leaves it out.
+# would need the ASan runtime preloaded into python3, so the sanitizer build leaves it out. The
+# ThreadSanitizer build of make test-tsan turns it on, with a python3 of its own (python/).
 if(IMPCTL_SANITIZE OR IMPCTL_TSAN)
   set(_python_default OFF)
 else()
