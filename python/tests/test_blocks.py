@@ -305,6 +305,19 @@ def test_a_bad_scenario_is_named_as_the_command_line_names_it():
     assert str(e.value).splitlines() == cli.stderr.strip().splitlines()
 
 
+def test_a_scenario_that_is_not_a_file_is_an_error_not_the_defaults(tmp_path):
+    """A folder, /dev/null or an empty file read as an empty document ran the built-in defaults."""
+    empty = tmp_path / "empty.yaml"
+    empty.write_text("# nothing yet\n")
+    for scenario, why in ((str(tmp_path), "must be a YAML file; this is a folder"),
+                          ("/dev/null", "must be a YAML file; this is a character device"),
+                          (str(empty), "must hold a YAML document; the file is empty")):
+        with pytest.raises(impctl.ConfigError, match=why):
+            impctl.load_scenario(scenario)
+        with pytest.raises(impctl.ConfigError, match=why):
+            impctl.simulate(scenario)
+
+
 # ---- the GIL ---------------------------------------------------------------------------------------
 
 def test_a_plants_steps_release_the_gil():
