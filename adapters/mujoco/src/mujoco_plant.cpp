@@ -60,9 +60,8 @@ struct MujocoPlant::Impl {
   std::vector<JointInfo> joints;          // their names and kinds
   int site = -1, ft_site = -1, tool_body = -1, tip_geom = -1, plate_geom = -1, plate_qpos = -1;
   int force_adr = -1, torque_adr = -1;
-  double wall_damping = 0.0;  // B_e [N s/m], applied to the end effector in contact
   Eigen::Vector3d wall_normal = Eigen::Vector3d::UnitX();
-  Wall wall{WallParams{}};    // its friction law, applied to the end effector in contact
+  Wall wall{WallParams{}};    // its damping B_e and friction law, applied to the end effector in contact
   ~Impl() {
     if (m != nullptr) mj_deleteModel(m);
   }
@@ -330,7 +329,6 @@ std::unique_ptr<MujocoPlant> MujocoPlant::make(const MujocoPlantSpec& spec, Para
   impl->tip_geom = mj_name2id(m, mjOBJ_GEOM, "impctl_tip");
   impl->plate_geom = mj_name2id(m, mjOBJ_GEOM, "impctl_plate");
   impl->plate_qpos = m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "impctl_wall_slide")];
-  impl->wall_damping = spec.wall.damping;
   impl->wall_normal = n;
   WallParams law = spec.wall;
   law.normal = n;
@@ -413,18 +411,19 @@ void MujocoPlant::advance(const JointVector& tau, const SpatialVector& F_ext_W, 
   //                max(0, K_e d + B_e ddot))
   //   the friction mu F_n v_t / sqrt(|v_t|^2 + v_s^2), F_n the push and the damping (Wall::friction)
   w.applied_W.setZero();
-  if ((impl_->wall_damping > 0.0 || impl_->wall.params().friction > 0.0) && w.in_contact) {
+  const WallParams& wall = impl_->wall.params();
+  if ((wall.damping > 0.0 || wall.friction > 0.0) && w.in_contact) {
     mjtNum v[6];
     mj_objectVelocity(m, d, mjOBJ_SITE, impl_->site, v, 0);
     const Eigen::Vector3d v_E(v[3], v[4], v[5]);
     const Eigen::Vector3d& normal = impl_->wall_normal;
     const double push = w.contact_W.head<3>().dot(normal);
-    const double damping = std::max(-push, impl_->wall_damping * v_E.dot(normal));
+    const double damping = std::max(-push, wall.damping * v_E.dot(normal));
     w.applied_W.head<3>() = damping * normal + impl_->wall.friction(push + damping, v_E);
   }
-  // the end effector exerts F_ext (and the damping) on the environment: the tool receives their
-  // opposite at E (a Cartesian force on the tool's body, at its centre of mass, so that the
-  // wrist sensor sees it)
+  // the end effector exerts F_ext (and the wall's damping and friction) on the environment: the
+  // tool receives their opposite at E (a Cartesian force on the tool's body, at its centre of
+  // mass, so that the wrist sensor sees it)
   const SpatialVector on_environment = F_ext_W + w.applied_W;
   const int b = impl_->tool_body;
   const Eigen::Vector3d f = -on_environment.head<3>();
