@@ -1262,8 +1262,15 @@ TEST_F(Cli, AScenarioThatIsNotAFileIsAnErrorInEveryCommand) {
 }
 
 TEST_F(Cli, AnOutputThatIsOneOfTheInputsIsRefusedAndTheInputKept) {
+  // every file that a broken check would overwrite is a copy in the test's folder, never the
+  // repository's (a mutant of the check once wrote a CSV over models/panda.urdf)
   const fs::path mine = dir_ / "mine.yaml", alias = dir_ / "alias.yaml", config = dir_ / "config.yaml";
+  const fs::path urdf = dir_ / "panda.urdf", mjcf = dir_ / "panda.xml";
   fs::copy_file(IMPCTL_SOURCE_DIR "/configs/paper-2d-nominal.yaml", mine);
+  fs::copy_file(IMPCTL_SOURCE_DIR "/models/panda.urdf", urdf);
+  fs::copy_file(IMPCTL_SOURCE_DIR "/models/panda.xml", mjcf);
+  const std::string panda = "simulate configs/panda-wall.yaml --set robot.model='" + urdf.string() + "' --set robot.mjcf='" +
+                            mjcf.string() + "' --csv ";
   fs::create_hard_link(mine, alias);  // a second name of the same file
   std::ofstream(config) << "plant:\n  mass: 1\n";
   const std::string scenario = slurp(mine), analysis = slurp(config);
@@ -1273,14 +1280,14 @@ TEST_F(Cli, AnOutputThatIsOneOfTheInputsIsRefusedAndTheInputKept) {
   } cases[] = {
       {"simulate " + q(mine) + " --csv " + q(mine), "--csv = '" + mine.string() + "': must not be the run's input scenario"},
       {"simulate " + q(mine) + " --csv " + q(alias), "--csv = '" + alias.string() + "': must not be the run's input scenario"},
-      {"simulate configs/panda-wall.yaml --csv models/panda.xml", "must not be the run's input robot.mjcf"},
-      {"simulate configs/panda-wall.yaml --csv models/panda.urdf", "must not be the run's input robot.model"},
+      {panda + q(mjcf), "must not be the run's input robot.mjcf"},
+      {panda + q(urdf), "must not be the run's input robot.model"},
       {"analyze --config " + q(config) + " --sweep eps_M=0:1:3 --csv " + q(config), "must not be the run's input --config"},
       {"tune --config " + q(config) + " --csv " + q(config), "must not be the run's input --config"},
       {"tune --scenario " + q(mine) + " --validation-csv " + q(mine), "must not be the run's input --scenario"},
       {"sweep " + q(mine) + " --grid wall.stiffness=1e5:2e5:2 --csv " + q(alias), "must not be the run's input scenario"},
   };
-  const std::string panda_xml = slurp(IMPCTL_SOURCE_DIR "/models/panda.xml");
+  const std::string urdf_text = slurp(urdf), mjcf_text = slurp(mjcf);
   for (const auto& c : cases) {
     const CliRun r = run(c.args);
     EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
@@ -1288,7 +1295,8 @@ TEST_F(Cli, AnOutputThatIsOneOfTheInputsIsRefusedAndTheInputKept) {
   }
   EXPECT_EQ(slurp(mine), scenario);
   EXPECT_EQ(slurp(config), analysis);
-  EXPECT_EQ(slurp(IMPCTL_SOURCE_DIR "/models/panda.xml"), panda_xml);
+  EXPECT_EQ(slurp(urdf), urdf_text);
+  EXPECT_EQ(slurp(mjcf), mjcf_text);
 }
 
 TEST_F(Cli, AKeyGivenTwiceOrASecondDocumentIsAnError) {
