@@ -1416,6 +1416,17 @@ TEST_F(Cli, ASingularArmIsAnErrorInAnalyzeAndTune) {
   EXPECT_NE(rx.err.find("the arm cannot move along rx"), std::string::npos) << rx.err;
   const CliRun ok = run("analyze --robot models/two_link.urdf --tip tip --axis x --at 0.3,1.2");
   EXPECT_EQ(ok.status, 0) << ok.err;
+  // the same arm turned a quarter about x (rpy as a URDF writes it): its plane is x-z, and its
+  // Jacobian's y row is rounding (1.4e-16), not zero, so that u^T J H^-1 J^T u > 0 would pass
+  std::string tilted = slurp(IMPCTL_SOURCE_DIR "/models/two_link.urdf");
+  const std::string level = "<origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>";
+  ASSERT_NE(tilted.find(level), std::string::npos);
+  tilted.replace(tilted.find(level), level.size(), "<origin xyz=\"0 0 0\" rpy=\"1.5707963267948966 0 0\"/>");
+  std::ofstream(dir_ / "tilted.urdf") << tilted;
+  const CliRun y = run("analyze --robot '" + (dir_ / "tilted.urdf").string() + "' --tip tip --axis y --at 0.3,1.2");
+  EXPECT_EQ(y.status, 2) << y.out;
+  EXPECT_NE(y.err.find("--axis = y: the arm cannot move along y at q = [0.3, 1.2]"), std::string::npos) << y.err;
+  EXPECT_EQ(y.out.find("plant.mass"), std::string::npos) << y.out;
   const CliRun tune = run("tune --robot models/two_link.urdf --tip tip --axis z");
   EXPECT_EQ(tune.status, 2) << tune.out;
   EXPECT_NE(tune.err.find("--axis = z: the arm cannot move along it anywhere"), std::string::npos) << tune.err;
