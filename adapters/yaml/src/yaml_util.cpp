@@ -154,7 +154,7 @@ std::string at_line(const YAML::Mark& mark) {
 }
 
 // a key given twice in one mapping, anywhere in the document: each reported once (an alias
-// visits its mapping again), at most `budget` nodes visited (the document is within its limits)
+// visits its mapping again); bounded because check_config_size has passed (aliases expanded)
 void find_duplicate_keys(const YAML::Node& node, const std::string& path, const std::string& field,
                          const std::string& origin, std::set<std::pair<int, int>>& reported, ParamErrors& errors) {
   // mappings in mappings: a config's sections and keys (a points file's items, in its sequence,
