@@ -2,7 +2,7 @@
 # load, on the tool): 2 kg on the flange, 1 kg in every controller's model.
 #
 # The task of Fig. 4 on a 7-joint arm in 6-D: the Franka Emika Panda (models/panda.urdf, KDL)
-# approaches a vertical wall 3 cm in front of its end effector, presses 1 cm beyond it, slides
+# approaches a vertical wall 3.1 cm in front of its flange, presses 1 cm beyond it, slides
 # 15 cm along it and back, with the end effector's orientation held (impedance on SE(3)). The
 # nominal variant: the controllers' belief is the plant, a 1 kg tool on the flange.
 # Variants: panda-wall-heavy-tool.yaml (the tool twice as heavy as believed),
@@ -25,13 +25,15 @@ task:
   depth: 0.01             # x_0 beyond the wall [m]
   period: 2.0
   start_time: 0.1
-  approach_time: 0.2      # s: a 4 cm ramp in and out, not Fig. 4's step (the Panda's 1000 N m/s torque rate)
+  approach_time: 0.2      # s: x_0 ramps 4.1 cm in and out (3.1 cm to the wall and 1 cm beyond it), not
+                          # Fig. 4's step (the Panda's 1000 N m/s torque rate); the metrics count in the hold
+                          # between the ramps (docs/simulation.md)
 impedance:                # translation: 20 rad/s free; rotation: 32 rad/s, zeta 0.63
   mass: [5, 5, 5, 0.05, 0.05, 0.05]              # kg, kg m^2
   damping: [300, 300, 300, 2, 2, 2]               # N s/m, N m s/rad
   stiffness: [2000, 2000, 2000, 50, 50, 50]       # N/m, N m/rad
 wall:
-  point: [0.338, 0.0, 0.0]   # 3 cm in front of the start (p_WE x = 0.308 m)
+  point: [0.338, 0.0, 0.0]   # 3.1 cm in front of the start (the ready pose's flange: p_WE x = 0.3070 m)
   normal: [1, 0, 0]
   stiffness: 2.0e4           # N/m
 simulation:
@@ -50,8 +52,8 @@ null_space:                  # the elbow held in the task's one-dimensional null
   enabled: true
   stiffness: 10              # N m/rad
   damping: 2                 # N m s/rad
-guard:
-  enabled: true              # the Panda's torque limits from the URDF (87 N m, 12 N m)
+guard:                       # as on the real arm: the URDF's torque limits (87 N m, 12 N m) and
+  enabled: true              # libfranka's 1000 N m/s torque rate; --set guard.enabled=false: the method alone
 start:
   q: [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785]   # franka_ros's ready pose [rad]
 ik:

@@ -266,6 +266,20 @@ py::list simulate(const std::string& scenario, bool is_text, const std::vector<s
     run["tau"] = series([](const S& s) { return Eigen::VectorXd(s.tau); }, joints);
     run["reference"] = series([](const S& s) { return Eigen::VectorXd(s.reference); }, task);
     run["in_contact"] = contact;
+    py::array_t<double> depth(n);
+    auto dv = depth.mutable_unchecked<1>();
+    for (py::ssize_t i = 0; i < n; ++i) dv(i) = r.samples[static_cast<std::size_t>(i)].x0_depth;
+    run["x0_depth"] = depth;
+    py::list phases;
+    for (const InsidePhase& p : r.phases) {
+      py::dict d;
+      d["begin"] = p.begin;
+      d["end"] = p.end;
+      d["hold_begin"] = p.hold_begin;
+      d["hold_end"] = p.hold_end;
+      phases.append(d);
+    }
+    run["phases"] = phases;
     run["holding"] = holding;
     run["fault_injected"] = injected;
     runs.append(run);

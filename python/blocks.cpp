@@ -502,6 +502,20 @@ class PyMetrics {
            bool x0_inside, const ControllerOutput* out) {
     const int m = axes_.size(), n = static_cast<int>(sample_.tau.size());
     const std::string task = "one per task axis " + axes_.to_string();
+    // the samples must be the scenario's control instants, in order: the phases of x_0 (every
+    // count's) are known by index, and a loop that skips or repeats one would be counted wrong
+    const long k = acc_.samples();
+    const double t_k = static_cast<double>(k) * dt_;
+    if (!(std::abs(t - t_k) <= 1e-6 * dt_)) {
+      throw py::value_error("t = " + format_number(t) + ": this Metrics' sample " + std::to_string(k) +
+                            " is at k dt = " + format_number(t_k) +
+                            " s; add one sample per control instant, in order, from t = 0");
+    }
+    if (x0_inside != acc_.inside_at(k)) {
+      throw py::value_error(std::string("x0_inside = ") + (x0_inside ? "True" : "False") + " at t = " +
+                            format_number(t) + " s: this reference's x_0 is " + (x0_inside ? "outside" : "inside") +
+                            " the wall there; pass reference.x0_inside(t) of the reference that made this Metrics");
+    }
     sample_.t = t;
     sample_.x = vector_arg<TaskVector>(x, m, "x", task);
     sample_.x_model = vector_arg<TaskVector>(x_model, m, "x_model", task);
@@ -510,7 +524,6 @@ class PyMetrics {
     sample_.tau = vector_arg<JointVector>(tau, n, "tau", "one per joint [N m]");
     sample_.in_contact = in_contact;
     sample_.model_in_contact = model_in_contact;
-    sample_.x0_inside = x0_inside;
     // what the controller did, as Simulation records it; no output: a bare sample, nothing carried over
     const ControllerOutput none;
     const ControllerOutput& o = out != nullptr ? *out : none;
@@ -787,6 +800,12 @@ void bind_blocks(py::module_& m) {
              return r.reference().x0_inside(t, r.state().p_rest_WE);
            },
            py::arg("t"))
+      .def("x0_depth",
+           [](PyReference& r, double t) {
+             const InUse use(r.busy, "IdealReference");
+             return r.reference().x0_depth(t, r.state().p_rest_WE);
+           },
+           py::arg("t"), "x_0(t)'s depth beyond the wall [m] (> 0: inside).")
       .def("x0", &PyReference::x0, py::arg("t"), "The virtual trajectory (x_0, xdot_0) at t.")
       .def("metrics",
            [](PyReference& r) {

@@ -134,7 +134,35 @@ TEST_F(Cli, SimulateAnyArm) {
   const CliRun bad = run("simulate configs/panda-wall.yaml --set impedance.mass=[1,2]");
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("impedance.mass = [1, 2]: must be a 6 x 6 matrix"), std::string::npos) << bad.err;
+  // a bad option beside a robot scenario: the option and the scenario's own errors, not the planar
+  // loader's verdict on every key of a file that is not planar
+  const CliRun both = run("simulate configs/panda-wall.yaml --plant kdl --set wall.stiffness=-1");
+  EXPECT_EQ(both.status, 2);
+  EXPECT_EQ(both.err, "impctl: error: --plant = 'kdl': must be builtin or mujoco\n"
+                      "impctl: error: wall.stiffness = -1: must be a finite number > 0 [N/m]\n");
 }
+
+#ifndef IMPCTL_SANITIZED_BUILD  // the Panda's 4 s on MuJoCo: in the release build (PandaWallMetrics has the library's)
+// issue 34's command: the nominal Panda, DB-IC alone on MuJoCo, leaves the wall on each ramp out
+// (no loss) and presses with the springs in series in the hold; the heavy tool's rebounds are losses
+TEST_F(Cli, ThePandasContactMetricsAreTheHolds) {
+  const CliRun r = run("simulate configs/panda-wall.yaml --controller db --plant mujoco --set guard.enabled=false --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto m = nlohmann::json::parse(r.out)["runs"][0]["metrics"];
+  EXPECT_EQ(m["status"], "ok");
+  EXPECT_EQ(m["contact_losses"], 0);
+  const double series = 2000.0 * 2.0e4 / (2000.0 + 2.0e4) * 0.01;  // K_m K_e / (K_m + K_e) x the depth
+  EXPECT_NEAR(m["steady_force"].get<double>(), series, 0.01 * series);
+  const CliRun heavy = run("simulate configs/panda-wall-heavy-tool.yaml --controller db --plant mujoco "
+                           "--set guard.enabled=false --json");
+  ASSERT_EQ(heavy.status, 0) << heavy.err;
+  const auto h = nlohmann::json::parse(heavy.out)["runs"][0]["metrics"];
+  EXPECT_EQ(h["contact_losses"], 2);
+  EXPECT_EQ(h["model_contact_losses"], 0);
+  EXPECT_GT(h["first_contact_loss_at"].get<double>(), 0.3);  // in the first hold, from 0.3 s
+  EXPECT_LT(h["first_contact_loss_at"].get<double>(), 0.4);
+}
+#endif
 
 // A run beyond its bounds is refused before it starts, naming the field and the estimate, exit 2:
 // not std::bad_alloc after storing 1e8 samples, not hours of 4e9 plant steps (a run that keeps
@@ -333,6 +361,32 @@ TEST_F(Cli, HelpDocumentsEveryOption) {
   EXPECT_EQ(r.status, 0);
   for (const char* opt : {"--tip", "--site", "--base", "--at", "--task", "--gravity", "--armature", "--json"}) {
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
+  }
+}
+
+// each --help ends with the docs that explain what its command prints, and they exist
+TEST_F(Cli, EachHelpNamesItsDocsAndTheyExist) {
+  const std::vector<std::pair<std::string, std::string>> want = {
+      {"", "README.md"},           {"analyze ", "docs/analysis-1d.md"}, {"simulate ", "docs/simulation.md"},
+      {"sweep ", "docs/sweeps.md"}, {"tune ", "docs/tuning.md"},        {"paper ", "docs/paper-errata.md"},
+      {"robot ", "docs/robots.md"}, {"parameters ", "docs/parameters.md"}};
+  for (const auto& [command, page] : want) {
+    const CliRun h = run(command + "--help");
+    ASSERT_EQ(h.status, 0) << command;
+    const std::size_t at = h.out.rfind("Docs: ");
+    ASSERT_NE(at, std::string::npos) << command;
+    const std::string line = h.out.substr(at, h.out.find('\n', at) - at);
+    EXPECT_NE(line.find(page), std::string::npos) << command << line;
+    for (std::size_t p = line.find_first_not_of(' ', 6); p < line.size();) {  // each path named
+      const std::size_t end = line.find_first_of(" ,", p);
+      const std::string name = line.substr(p, end - p);
+      if (name.find(".md") != std::string::npos) {
+        const std::string file = name.substr(0, name.find(".md") + 3);
+        EXPECT_TRUE(fs::exists(fs::path(IMPCTL_SOURCE_DIR) / file)) << command << file;
+      }
+      if (end == std::string::npos) break;
+      p = line.find_first_not_of(" ,", end);
+    }
   }
 }
 

@@ -338,7 +338,7 @@ TEST(ClosedLoop, TheWallPushesTheModelBack) {
   const PlanarScenario s = short_nominal(1e-3);
   const auto r = run_planar(s, Method::kDynamicsBased);
   const auto& inside = r.samples[static_cast<std::size_t>(0.9 / 1e-3)];  // late in the first inside phase
-  ASSERT_TRUE(inside.x0_inside);
+  ASSERT_TRUE(inside.x0_inside());
   EXPECT_GT(inside.x_model.x(), s.wall.point.x());
   EXPECT_LT(inside.x_model.x(), s.task.x_inside);
   EXPECT_GT(inside.force.x(), 0.0);

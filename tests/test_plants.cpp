@@ -6,12 +6,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "impctl/mujoco/mujoco_plant.hpp"
 #include "impctl/mujoco/scenario_plant.hpp"
 #include "impctl/robot/planar_two_link_model.hpp"
 #include "impctl/sim/planar_scenario.hpp"
 #include "impctl/sim/robot_scenario.hpp"
+#include "impctl/sim/wall_slide_trajectory.hpp"
 #include "impctl/yaml/robot_scenario_config.hpp"
 #include "impctl/yaml/scenario_config.hpp"
 
@@ -273,6 +275,74 @@ TEST(PlantCrossCheck, ThePandaWallWithFrictionOnBothPlants) {
   stream.keep_samples = false;
   expect_same_metrics(run_robot_scenario(s, Method::kDynamicsBased, stream).metrics,
                       run_robot_scenario(s, Method::kDynamicsBased, stream, plant.get()).metrics, "Panda DB-IC, mu 0.3");
+}
+
+// The Panda's task ramps x_0 in and out (task.approach_time). Its holds, from the config's own
+// numbers: x_0 at full depth from start_time + approach_time to start_time + period / 2 of each
+// cycle, the ramp out for approach_time after. The contact's transitions counted here by time,
+// from the kept samples, apart from the metrics' own count by the phases' sample indices.
+struct ContactTransitions {
+  int in_holds = 0, on_ramps_out = 0;
+  double first_in_hold_after_hold_start = -1.0;  // [s] into its hold
+};
+ContactTransitions transitions(const RobotScenario& s, const SimulationResult& r) {
+  ContactTransitions c;
+  const WallSlideTaskParams& t = s.task;
+  for (std::size_t k = 1; k < r.samples.size(); ++k) {
+    if (!(r.samples[k - 1].in_contact && !r.samples[k].in_contact)) continue;
+    const double into = std::fmod(r.samples[k].t - t.start_time, t.period);  // time into the cycle
+    if (into >= t.approach_time - 1e-9 && into < 0.5 * t.period - 1e-9) {
+      if (c.in_holds++ == 0) c.first_in_hold_after_hold_start = into - t.approach_time;
+    } else if (into >= 0.5 * t.period - 1e-9 && into < 0.5 * t.period + t.approach_time - 1e-9) {
+      ++c.on_ramps_out;
+    }
+  }
+  return c;
+}
+
+TEST(PandaWallMetrics, ADepartureOnTheRampOutIsNoLossAndTheHoldPressesWithTheSpringsInSeries) {
+  RobotScenario s = robot("panda-wall.yaml");
+  s.guard_enabled = false;  // the method alone
+  const double k_m = s.impedance.stiffness(0, 0), k_e = s.wall.stiffness;
+  const double series = k_m * k_e / (k_m + k_e) * s.task.depth;  // 18.18 N
+  const std::unique_ptr<Plant> mujoco = mujoco_plant(nullptr, &s);
+  for (const Plant* plant : {static_cast<const Plant*>(nullptr), static_cast<const Plant*>(mujoco.get())}) {
+    const std::string what = plant == nullptr ? "builtin" : "mujoco";
+    const SimulationResult r = run_robot_scenario(s, Method::kDynamicsBased, {}, plant);
+    ASSERT_EQ(r.metrics.status, "ok") << what;
+    const ContactTransitions c = transitions(s, r);
+    EXPECT_EQ(c.on_ramps_out, 2) << what;  // the robot does leave before x_0 crosses the wall: twice
+    EXPECT_EQ(c.in_holds, 0) << what;
+    EXPECT_EQ(r.metrics.contact_losses, 0) << what;
+    EXPECT_EQ(r.metrics.model_contact_losses, 0) << what;
+    EXPECT_DOUBLE_EQ(r.metrics.time_out_of_contact, 0.0) << what;
+    EXPECT_NEAR(r.metrics.steady_force, series, 0.01 * series) << what;
+    EXPECT_NEAR(r.metrics.model_steady_force, series, 0.01 * series) << what;
+    std::printf("[ measured ] %s: steady force %.4f N, the springs in series %.4f N\n", what.c_str(),
+                r.metrics.steady_force, series);
+  }
+}
+
+TEST(PandaWallMetrics, ImpactReboundsInTheHoldAreLosses) {
+  // the tool twice as heavy as believed (unguarded) and the guard's torque-rate limit (nominal
+  // tool) each make the robot rebound off the wall once per cycle, early in the hold; the ideal
+  // model does not
+  RobotScenario heavy = robot("panda-wall-heavy-tool.yaml");
+  heavy.guard_enabled = false;
+  RobotScenario guarded = robot("panda-wall.yaml");
+  for (const RobotScenario* s : {&heavy, &guarded}) {
+    const std::string what = s == &heavy ? "heavy tool" : "guarded";
+    const SimulationResult r = run_robot_scenario(*s, Method::kDynamicsBased);
+    ASSERT_EQ(r.metrics.status, "ok") << what;
+    const ContactTransitions c = transitions(*s, r);
+    EXPECT_EQ(r.metrics.contact_losses, 2) << what;
+    EXPECT_EQ(c.in_holds, r.metrics.contact_losses) << what;
+    EXPECT_EQ(r.metrics.max_phase_contact_losses, 1) << what;
+    EXPECT_GE(c.first_in_hold_after_hold_start, 0.0) << what;
+    EXPECT_LT(c.first_in_hold_after_hold_start, 0.1) << what;  // the impact's rebound
+    EXPECT_GT(r.metrics.time_out_of_contact, 0.0) << what;
+    EXPECT_EQ(r.metrics.model_contact_losses, 0) << what;
+  }
 }
 #endif
 

@@ -4,11 +4,13 @@
 // the redundant arm (posture, joint ranges).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 
 #include "impctl/robot/inverse_kinematics.hpp"
+#include "impctl/sim/ideal_reference.hpp"
 #include "impctl/sim/wall_slide_trajectory.hpp"
 #include "impctl/yaml/robot_scenario_config.hpp"
 #include "tolerances.hpp"
@@ -200,6 +202,46 @@ TEST(WallSlideTask, TheApproachIsAStepAtZeroAndARampOtherwise) {
     at(ramp, t + 1e-6, b, d);
     at(ramp, t, x, v);
     EXPECT_NEAR((b(0) - a(0)) / 2e-6, v(0), 1e-6) << t;
+  }
+}
+
+// configs/panda-wall.yaml's comments state its geometry; they are checked against the arm's
+// forward kinematics and the trajectory, and its phases against their definition
+// (run_metrics.hpp): x_0 crosses the wall 3.1/4.1 of the way through the 0.2 s ramp in, holds its
+// depth from the ramp's end (0.3 s) to the start of the ramp out (1.1 s), and leaves the wall
+// 1/4.1 of the way through it
+TEST(PandaWall, TheConfigsCommentsAreItsGeometryAndItsHoldsAreBetweenTheRamps) {
+  const RobotScenario s = load("configs/panda-wall.yaml");
+  const auto arm = scenario_plant(s);
+  RobotData d = arm->make_data();
+  arm->compute_kinematics(s.q_start, d);
+  const double flange_x = d.X_WE.translation().x(), gap = s.wall.point.x() - flange_x;
+  const WallSlideTrajectory x0 = scenario_trajectory(s);
+  const std::string text = read("configs/panda-wall.yaml");
+  char said[128];
+  std::snprintf(said, sizeof(said), "p_WE x = %.4f m", flange_x);
+  EXPECT_NE(text.find(said), std::string::npos) << said;
+  std::snprintf(said, sizeof(said), "%.1f cm in front of the start", 100.0 * gap);
+  EXPECT_NE(text.find(said), std::string::npos) << said;
+  std::snprintf(said, sizeof(said), "ramps %.1f cm in and out (%.1f cm to the wall", 100.0 * x0.inside_distance(),
+                100.0 * gap);
+  EXPECT_NE(text.find(said), std::string::npos) << said;
+  EXPECT_NEAR(x0.inside_distance(), gap + s.task.depth, 1e-15);
+  // the phases, from x_0 alone
+  const Wall wall(s.wall);
+  const IdealReference reference(s.axes, wall, s.impedance, x0, s.simulation.plant_step);
+  const double dt = s.simulation.control_period;
+  const long samples = std::lround(s.simulation.duration / dt) + 1;
+  const auto phases = reference.inside_phases(d.X_WE.translation(), dt, samples);
+  ASSERT_EQ(phases.size(), 2u);
+  const double ramp = s.task.approach_time, d_in = x0.inside_distance();
+  for (std::size_t c = 0; c < 2; ++c) {
+    const double cycle = s.task.start_time + s.task.period * static_cast<double>(c);
+    const double half = cycle + 0.5 * s.task.period;
+    EXPECT_EQ(phases[c].begin, static_cast<long>(std::ceil((cycle + ramp * gap / d_in) / dt + 1e-9))) << c;
+    EXPECT_EQ(phases[c].hold_begin, std::lround((cycle + ramp) / dt)) << c;
+    EXPECT_EQ(phases[c].hold_end, std::lround(half / dt) + 1) << c;  // x_0 is still at full depth at t = half
+    EXPECT_EQ(phases[c].end, static_cast<long>(std::ceil((half + ramp * s.task.depth / d_in) / dt - 1e-9))) << c;
   }
 }
 

@@ -19,7 +19,8 @@ using Vec1 = Eigen::Matrix<double, 1, 1>;
 constexpr double kMetricsDt = 0.01;
 
 // A run written as strings, one character a sample:
-//   x0:      'i' x_0 inside the wall, '.' outside
+//   x0:      'i' x_0 at its full depth beyond the wall (1 cm), 'r' beyond it on a ramp (half
+//            way), '.' outside
 //   contact: 'c' the robot in contact, '.' not
 std::vector<Sample> run(const std::string& x0, const std::string& contact) {
   EXPECT_EQ(x0.size(), contact.size());
@@ -30,7 +31,7 @@ std::vector<Sample> run(const std::string& x0, const std::string& contact) {
     s.q = s.qdot = s.tau = s.q_d = Vec1::Zero();
     s.x = s.xdot = s.x_model = s.xdot_model = s.x0 = s.reference = Vec1::Zero();
     s.force = s.force_model = s.force_measured = Vec1::Zero();
-    s.x0_inside = x0[k] == 'i';
+    s.x0_depth = x0[k] == 'i' ? 0.01 : x0[k] == 'r' ? 0.005 : -0.01;
     s.in_contact = contact[k] == 'c';
     s.model_in_contact = false;
     v.push_back(s);
@@ -191,6 +192,83 @@ TEST(RunMetrics, ARunThatDivergesMidwayCountsOnlyItsCompletedPhases) {
   EXPECT_TRUE(m.diverged);
   EXPECT_DOUBLE_EQ(m.diverged_at, 0.17);
   EXPECT_EQ(m.status, known.status);
+}
+
+// ---------------------------------------------------------------- holds: x_0 at its full depth
+// A ramped approach (configs/panda-wall.yaml's): x_0 crosses the wall on its way in ('r'), holds
+// its depth ('i'), and crosses it again on its way out ('r'). The counts are over the hold.
+
+TEST(RunMetrics, APhasesHoldIsFromItsFirstToItsLastSampleAtFullDepth) {
+  //                                  0123456789012345
+  const auto phases = inside_phases(run("..rriiiiiirr....", "................"));
+  ASSERT_EQ(phases.size(), 1u);
+  EXPECT_EQ(phases[0].begin, 2);
+  EXPECT_EQ(phases[0].end, 12);
+  EXPECT_EQ(phases[0].hold_begin, 4);
+  EXPECT_EQ(phases[0].hold_end, 10);
+  // a step (the paper's task): the hold is the whole phase; a dip in the middle stays in the hold
+  //                                   012345678901
+  const auto step = inside_phases(run("..iiiriii...", "............"));
+  ASSERT_EQ(step.size(), 1u);
+  EXPECT_EQ(step[0].hold_begin, 2);
+  EXPECT_EQ(step[0].hold_end, 9);
+  // within kHoldTolerance of the deepest is at full depth; twice it is not
+  auto near = run("..iiii...", ".........");
+  near[2].x0_depth -= 0.5 * kHoldTolerance;
+  near[5].x0_depth -= 2.0 * kHoldTolerance;
+  const auto n = inside_phases(near);
+  ASSERT_EQ(n.size(), 1u);
+  EXPECT_EQ(n[0].hold_begin, 2);
+  EXPECT_EQ(n[0].hold_end, 5);
+  // a run that ends with x_0 inside: its phase ends with the run
+  const auto open = inside_phases(run("..rriii", "......."));
+  ASSERT_EQ(open.size(), 1u);
+  EXPECT_EQ(open[0].end, 7);
+  EXPECT_EQ(open[0].hold_begin, 4);
+  EXPECT_EQ(open[0].hold_end, 7);
+}
+
+TEST(RunMetrics, LeavingTheWallOnTheRampOutIsNoLoss) {
+  // the robot touches on the ramp in (3), presses through the hold (4-9) and leaves on the ramp
+  // out (10), x_0 still beyond the wall: a planned departure. The ideal model does the same.
+  //                 0123456789012345
+  auto v = run("..rriiiiiirr....", "...ccccccc......");
+  for (std::size_t k = 0; k < v.size(); ++k) v[k].model_in_contact = v[k].in_contact;
+  const auto m = metrics(v);
+  EXPECT_EQ(m.contact_losses, 0);
+  EXPECT_EQ(m.model_contact_losses, 0);
+  EXPECT_DOUBLE_EQ(m.time_out_of_contact, 0.0);  // 10 and 11 are out of contact, not in the hold
+  EXPECT_DOUBLE_EQ(m.first_contact_loss_at, 0.0);
+}
+
+TEST(RunMetrics, AReboundInTheHoldIsALoss) {
+  // touched on the ramp in (3): out at 4, the hold's first sample (an impact's rebound), back at
+  // 5, out at 7 for two samples; then the planned departure on the ramp out (10)
+  //                 0123456789012345
+  auto v = run("..rriiiiiirr....", "...c.cc..cc.....");
+  const auto m = metrics(v);
+  EXPECT_EQ(m.contact_losses, 2);  // 4 and 7
+  EXPECT_EQ(m.max_phase_contact_losses, 2);
+  EXPECT_DOUBLE_EQ(m.first_contact_loss_at, 4 * kMetricsDt);
+  EXPECT_DOUBLE_EQ(m.time_out_of_contact, 3 * kMetricsDt);  // 4, 7, 8
+}
+
+TEST(RunMetrics, SteadyForceIsOverTheLastQuarterOfTheHold) {
+  // hold 4-11 (n = 8, window 2: samples 10, 11); the ramp out (12, 13) is not in it
+  //                 0123456789012345
+  auto v = run("..rriiiiiiiirr..", "................");
+  for (std::size_t k = 0; k < v.size(); ++k) v[k].force(0) = static_cast<double>(k);
+  EXPECT_DOUBLE_EQ(metrics(v).steady_force, (10.0 + 11.0) / 2.0);
+}
+
+TEST(RunMetrics, TheLeastForceAfterTheImpactIsTakenInTheHold) {
+  // the impact peaks on the ramp in (3 -> 4 falls); on the ramp out the force falls to 5: not a
+  // margin to a loss, x_0 is leaving
+  //                 0123456789012345
+  auto v = run("..rriiiiiirr....", "...cccccccc.....");
+  const double force[] = {0, 0, 0, 90, 60, 40, 30, 35, 35, 35, 5, 0, 0, 0, 0, 0};
+  for (std::size_t k = 0; k < v.size(); ++k) v[k].force(0) = force[k];
+  EXPECT_DOUBLE_EQ(metrics(v).min_force_after_impact, 30.0);
 }
 
 TEST(RunMetrics, ImpedanceErrorRmsAndPeak) {

@@ -17,9 +17,12 @@ namespace impctl::app {
 int run_cli(int argc, char** argv) {  CLI::App app{"impctl: impedance control of robot manipulators (DB-IC, PB-IC, IM-IC after Valency & Zacksenhouse 2003)"};
   app.set_version_flag("--version", std::string(impctl::kVersion) + " (" + impctl::kGitCommit + ")");
   app.require_subcommand(1);
-  app.footer("Exit status: 0 success, 2 bad input (every problem is printed, one per line), 3 an output could not be "
-             "written (nothing partial is left under its name), 1 internal error.\n"
-             "Docs: docs/analysis-1d.md, docs/notation.md, docs/paper-errata.md.");
+  const std::string exit_status =
+      "Exit status: 0 success, 2 bad input (every problem is printed, one per line), 3 an output could not be "
+      "written (nothing partial is left under its name), 1 internal error.\n";
+  // each subcommand's footer: the exit status and the docs that explain what it prints
+  const auto docs = [&](const std::string& pages) { return exit_status + "Docs: " + pages + "."; };
+  app.footer(docs("README.md (the docs' index), docs/notation.md"));
 
   AnalyzeOptions analyze;
   CLI::App* a = app.add_subcommand("analyze", "The paper's 1-D accuracy/robustness analysis (Sec. 3, 4.3)");
@@ -50,18 +53,21 @@ int run_cli(int argc, char** argv) {  CLI::App app{"impctl: impedance control of
   a->footer("Config keys (all in configs/paper-1d.yaml): plant.{mass,damping,stiffness} or plant.{zeta,omega,gain}; "
             "impedance.{...} likewise; pb.{p_gain,d_gain}; im.{p_gain,d_gain,integration_step,predictor}; "
             "errors.{eps_M,eps_B,eps_K}; robustness.{range,tolerance,scan_points}; "
-            "accuracy.{force_step,x0_step,offset,duration,samples}.");
+            "accuracy.{force_step,x0_step,offset,duration,samples}.\n" +
+            docs("docs/analysis-1d.md, docs/tuning.md (--sampled)"));
 
   SimulateOptions simulate;
-  CLI::App* sim = app.add_subcommand("simulate", "The planar contact task of Sec. 5 (Figs. 4-9) under DB-IC, PB-IC, IM-IC");
-  sim->add_option("scenario", simulate.scenario_path, "Scenario YAML (configs/paper-2d-*.yaml)");
+  CLI::App* sim = app.add_subcommand("simulate", "A contact task under DB-IC, PB-IC, IM-IC: the paper's planar task (Sec. 5, "
+                                                  "Figs. 4-9) or the wall-and-slide task on any arm (a scenario with task.axes)");
+  sim->footer(docs("docs/simulation.md (the metrics, the CSV), docs/robots.md (any arm), docs/plants.md (--plant)"));
+  sim->add_option("scenario", simulate.scenario_path, "Scenario YAML (configs/paper-2d-*.yaml, configs/panda-wall*.yaml)");
   sim->add_flag("--list-keys", simulate.list_keys, "List every scenario key with its unit and meaning, and exit");
   sim->add_option("--controller", simulate.controller, "db, pb, im or all (default: all)");
   sim->add_option("--set", simulate.sets, "Override one scenario value, KEY=VALUE (repeatable), e.g. --set wall.stiffness=2e5");
   sim->add_option("--csv", simulate.csv_path,
-                  "Write the time series: method,t,q_joint1,q_joint2,qdot_joint1,qdot_joint2,x,y,xdot,ydot,x_model,y_model,x0,y0,Fx,Fy,"
-                  "tau_joint1,tau_joint2,"
-                  "ref_x,ref_y,in_contact (docs/simulation.md)");
+                  "Write the time series, a row per control sample and method: method,t; q_J, qdot_J for each joint J "
+                  "of the arm; A, Adot, A_model, A0, FA for each task axis A; tau_J; ref_A; in_contact; FA_measured; "
+                  "holding,fault. The planar task: joints joint1, joint2, axes x, y (docs/simulation.md)");
   sim->add_flag("--json", simulate.json, "Print the metrics as JSON (schema impctl.simulate/1)");
   sim->add_flag("--print-config", simulate.print_config, "Print the resolved scenario as YAML and exit");
   sim->add_option("--plant", simulate.plant,
@@ -71,6 +77,7 @@ int run_cli(int argc, char** argv) {  CLI::App app{"impctl: impedance control of
   SweepOptions sweep;
   CLI::App* sw = app.add_subcommand("sweep", "A contact scenario over a grid of its keys (or a list of variants), every method, on a thread "
                                              "pool, into a CSV that the same command resumes (docs/sweeps.md)");
+  sw->footer(docs("docs/sweeps.md"));
   sw->add_option("scenario", sweep.scenario_path, "Scenario YAML (configs/paper-2d-*.yaml, configs/panda-wall*.yaml)");
   sw->add_option("--grid", sweep.grid,
                  "An axis of the grid, KEY=START:STOP:COUNT (repeatable; any numeric scenario key), e.g. "
@@ -87,6 +94,7 @@ int run_cli(int argc, char** argv) {  CLI::App app{"impctl: impedance control of
   TuneOptions tune;
   CLI::App* tu = app.add_subcommand("tune", "The most accurate design of each method proven stable over a box of model "
                                             "errors, continuous or sampled (docs/tuning.md)");
+  tu->footer(docs("docs/tuning.md"));
   tu->add_option("--config", tune.config_path, "YAML configuration as for analyze (default: the paper's example)");
   tu->add_option("--set", tune.sets, "Override one config value, KEY=VALUE (repeatable)");
   tu->add_option("--uncertainty", tune.uncertainty,
@@ -133,11 +141,13 @@ int run_cli(int argc, char** argv) {  CLI::App app{"impctl: impedance control of
 
   PaperOptions paper;
   CLI::App* p = app.add_subcommand("paper", "The paper's printed 1-D numbers (Eqs. 11-15, 24, Table 1) beside impctl's");
+  p->footer(docs("docs/analysis-1d.md, docs/paper-errata.md"));
   p->add_flag("--json", paper.json, "Print as JSON (schema impctl.paper/1)");
 
   RobotOptions robot;
   CLI::App* r = app.add_subcommand("robot", "A robot model (URDF, MJCF) as impctl reads it: joints, limits, masses, "
                                             "and the pose, J, H and task-space inertia at a configuration");
+  r->footer(docs("docs/robots.md"));
   r->add_option("model", robot.model, "A URDF (.urdf, through KDL), an MJCF (.xml, through MuJoCo) or paper-two-link")
       ->required();
   r->add_option("--tip", robot.tip, "URDF: the end-effector link (e.g. panda_link8)");
@@ -150,6 +160,7 @@ int run_cli(int argc, char** argv) {  CLI::App app{"impctl: impedance control of
   r->add_flag("--json", robot.json, "Print as JSON (schema impctl.robot/1)");
 
   CLI::App* params = app.add_subcommand("parameters", "Every configurable value as Markdown: docs/parameters.md");
+  params->footer(docs("docs/parameters.md"));
 
   // an unknown command gets a message that names it (CLI11 would only say one is required)
   if (argc > 1 && argv[1][0] != '-' && std::string(argv[1]) != "analyze" && std::string(argv[1]) != "paper" &&

@@ -23,6 +23,9 @@ namespace impctl::app {
 
 namespace {
 
+// what a loss is, under every table (run_metrics.hpp, docs/simulation.md)
+constexpr const char* kLossesLegend = "losses: contact -> free while x_0 holds its full depth in the wall";
+
 // the columns: q_<joint>, qdot_<joint>, tau_<joint> for each joint of the true arm, and for each
 // task axis a: a, adot, a_model, a0, Fa, ref_a, Fa_measured (a rotational axis' a is its
 // component of the rotation vector log(R_WE) [rad], Fa a moment [N m])
@@ -190,7 +193,8 @@ int run_simulate_robot(const SimulateOptions& o, const std::string& text, const 
      << " (" << s.robot_model->joint_count() << " joints), task " << s.axes.to_string() << "\n";
   os << "scenario: " << o.scenario_path << "   wall K_e = " << format_number(s.wall.stiffness) << " N/m   tool "
      << format_number(s.tool.mass) << " kg (controllers believe " << format_number(s.controller_tool.mass)
-     << " kg)   dt = " << format_number(s.simulation.control_period) << " s\n";
+     << " kg)   dt = " << format_number(s.simulation.control_period) << " s   guard "
+     << (s.guard_enabled ? "on" : "off") << "\n";
   if (plant) os << "plant: " << plant->description() << "\n";
   os << "\n";
   os << "method  rms err [mm]  peak err [mm]  rms rot [mrad] losses  peak F [N] steady F [N] status\n";
@@ -211,15 +215,20 @@ int run_simulate_robot(const SimulateOptions& o, const std::string& text, const 
                   fixed(g.peak_force, 1).c_str(), fixed(g.steady_force, 1).c_str(), g.status.c_str());
     os << line;
   }
-  os << "  err: |p - p_model|;  rot: |log(R R_model^T)|;  F: |F_int| on the task's axes (the wall's force, at E)\n";
+  os << "  err: |p - p_model|;  rot: |log(R R_model^T)|;  F: |F_int| on the task's axes (the wall's force, at E)\n"
+     << "  " << kLossesLegend << "\n";
   for (const auto& [m, r] : runs) {
     const RunMetrics& g = r.metrics;
-    if (m == Method::kDynamicsBased) continue;
-    os << "  " << method_name(m) << " Eq. 19 IK: " << fixed(g.mean_ik_iterations, 2) << " DLS iterations per cycle (max "
-       << g.max_ik_iterations << "), " << g.ik_failed_cycles << " cycles not converged";
-    os << (s.guard_enabled ? ";  guard: fault " + g.fault + ", " + std::to_string(g.rate_limited_cycles) +
-                                 " cycles torque-rate limited\n"
-                           : "\n");
+    std::string line;
+    if (m != Method::kDynamicsBased) {
+      line = "Eq. 19 IK: " + fixed(g.mean_ik_iterations, 2) + " DLS iterations per cycle (max " +
+             std::to_string(g.max_ik_iterations) + "), " + std::to_string(g.ik_failed_cycles) + " cycles not converged";
+    }
+    if (s.guard_enabled) {
+      line += (line.empty() ? "" : ";  ") + std::string("guard: fault ") + g.fault + ", " +
+              std::to_string(g.rate_limited_cycles) + " cycles torque-rate limited";
+    }
+    if (!line.empty()) os << "  " << method_name(m) << " " << line << "\n";
   }
   if (!o.csv_path.empty()) os << "time series: " << o.csv_path << "\n";
   std::cout << os.str();
@@ -257,11 +266,17 @@ int run_simulate(const SimulateOptions& o) {
     errors.push_back({"--controller", "'" + o.controller + "'", "must be one of db, pb, im, all"});
   }
   if (!plant_engine_known(o.plant)) errors.push_back({"--plant", "'" + o.plant + "'", "must be builtin or mujoco"});
-  if (errors.empty()) {
-    // a file that gives task.axes is a contact task for any arm
+  {
+    // a file that gives task.axes is a contact task for any arm: its own loader's errors join the
+    // options' (not the planar loader's, which would call every key of it unknown)
     ParamErrors read_errors;
     const std::optional<std::string> text = yaml::read_scenario_text(o.scenario_path, read_errors);
-    if (text && yaml::is_robot_scenario(*text)) return run_simulate_robot(o, *text, overrides, methods);
+    if (text && yaml::is_robot_scenario(*text)) {
+      if (errors.empty()) return run_simulate_robot(o, *text, overrides, methods);
+      const yaml::RobotScenarioLoadResult loaded = yaml::load_robot_scenario(*text, o.scenario_path, overrides);
+      errors.insert(errors.end(), loaded.errors.begin(), loaded.errors.end());
+      return report_errors(errors);
+    }
   }
   const yaml::ScenarioLoadResult loaded = yaml::ScenarioSource::from_file(o.scenario_path).load(overrides);
   errors.insert(errors.end(), loaded.errors.begin(), loaded.errors.end());
@@ -331,7 +346,7 @@ int run_simulate(const SimulateOptions& o) {
     os << line;
   }
   for (const auto& [m, r] : runs) os << row(std::string(method_name(m)), r.metrics);
-  os << "  err: |x - x_model| of the end effector;  losses: contact -> free while x_0 is inside the wall\n";
+  os << "  err: |x - x_model| of the end effector;  " << kLossesLegend << "\n";
   if (s.guard_enabled || s.fault.kind != SensorFaultKind::kNone) {
     os << "guard " << (s.guard_enabled ? "on" : "off") << ", injected fault: " << sensor_fault_key(s.fault.kind);
     if (s.fault.kind != SensorFaultKind::kNone) os << " at " << format_number(s.fault.time) << " s";

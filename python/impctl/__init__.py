@@ -172,24 +172,28 @@ def closed_loop(method: str, config: Optional[str] = None, set: Overrides = None
 
 @dataclass
 class SimulationResult:
-    """One controller's run of a planar scenario; arrays have one row per control sample."""
+    """One controller's run of a contact scenario; arrays have one row per control sample, and a column
+    per joint of the arm (the planar task: 2) or per task axis (the planar task: x, y; a rotational
+    axis' column is its component of the rotation vector [rad], its force a moment [N m])."""
 
     method: str                  #: "DB-IC", "PB-IC" or "IM-IC"
     key: str                     #: "db", "pb" or "im"
     metrics: dict                #: as in ``impctl simulate --json`` (docs/simulation.md)
     t: np.ndarray                #: (n,) [s]
-    q: np.ndarray                #: (n, 2) [rad]
-    qdot: np.ndarray             #: (n, 2) [rad/s]
-    x: np.ndarray                #: (n, 2) end effector [m]
-    xdot: np.ndarray             #: (n, 2) [m/s]
-    x_model: np.ndarray          #: (n, 2) the ideal impedance against the same wall [m]
-    x0: np.ndarray               #: (n, 2) the virtual trajectory [m]
-    force: np.ndarray            #: (n, 2) true F_int, on the wall [N]
-    force_model: np.ndarray      #: (n, 2) the ideal impedance's F_int against the same wall [N]
-    force_measured: np.ndarray   #: (n, 2) as the controller saw it [N]
-    tau: np.ndarray              #: (n, 2) applied torque [N m]
-    reference: np.ndarray        #: (n, 2) the controller's task reference (NaN for DB-IC) [m]
+    q: np.ndarray                #: (n, joints) [rad]
+    qdot: np.ndarray             #: (n, joints) [rad/s]
+    x: np.ndarray                #: (n, axes) end effector [m]
+    xdot: np.ndarray             #: (n, axes) [m/s]
+    x_model: np.ndarray          #: (n, axes) the ideal impedance against the same wall [m]
+    x0: np.ndarray               #: (n, axes) the virtual trajectory [m]
+    force: np.ndarray            #: (n, axes) true F_int, on the wall [N]
+    force_model: np.ndarray      #: (n, axes) the ideal impedance's F_int against the same wall [N]
+    force_measured: np.ndarray   #: (n, axes) as the controller saw it [N]
+    tau: np.ndarray              #: (n, joints) applied torque [N m]
+    reference: np.ndarray        #: (n, axes) the controller's task reference (NaN for DB-IC) [m]
     in_contact: np.ndarray       #: (n,) bool
+    x0_depth: np.ndarray         #: (n,) x_0's depth beyond the wall [m] (> 0: inside)
+    phases: list                 #: x_0's inside phases: dicts of sample indices begin, end, hold_begin, hold_end
     holding: np.ndarray          #: (n,) bool: the guard's hold was applied (guard.enabled)
     fault_injected: np.ndarray   #: (n,) bool: an injected measurement fault acted (fault.kind)
 
@@ -233,7 +237,8 @@ def simulate(scenario: Scenario = None, controller: str = "all", set: Overrides 
     results = []
     for r in runs:
         fields = {k: r[k] for k in ("t", "q", "qdot", "x", "xdot", "x_model", "x0", "force", "force_model", "force_measured",
-                                    "tau", "reference", "in_contact", "holding", "fault_injected")}
+                                    "tau", "reference", "in_contact", "x0_depth", "phases", "holding",
+                                    "fault_injected")}
         results.append(SimulationResult(method=r["method"], key=r["key"], metrics=json.loads(r["metrics_json"]),
                                         **fields))
     return results if controller == "all" else results[0]

@@ -40,6 +40,62 @@ def _source_dir() -> str:
                      "or set IMPCTL_SOURCE_DIR")
 
 
+def draw_contact_phase(axes, run, title: str, phase: int = 0) -> None:
+    """One inside phase of a run along the wall's normal (task axis 0), as docs/simulation.md defines
+    the contact metrics: top, x_0, the robot and the ideal model against the wall; bottom, the force
+    on the wall. Shaded: the inside phase (x_0 beyond the wall), darker its hold (x_0 at full depth),
+    hatched the steady force's window (the hold's last quarter). Marked: each contact -> free
+    transition, a loss (x) in the hold, a planned departure (o) outside it. The phases are the
+    run's own (SimulationResult.phases), not re-derived here; the wall normal is task axis 0 (x)."""
+    top, bottom = axes
+    wall_x = float(np.median(run.x0[:, 0] - run.x0_depth))  # x_0's depth is (p_0 - p_wall) . n, n = x
+    p = run.phases[phase]
+    t = run.t
+    dt = t[1] - t[0]
+    margin = max(10, (p["end"] - p["begin"]) // 8)
+    lo, hi = max(0, p["begin"] - margin), min(len(t), p["end"] + margin)
+    w = slice(lo, hi)
+    for a in (top, bottom):
+        a.axvspan(t[p["begin"]], t[p["end"] - 1] + dt, color="#e8e8e8", lw=0, label="x₀ beyond the wall")
+        a.axvspan(t[p["hold_begin"]], t[p["hold_end"] - 1] + dt, color="#c8d8f0", lw=0, label="the hold (full depth)")
+        n = p["hold_end"] - p["hold_begin"]
+        a.axvspan(t[p["hold_end"] - n // 4], t[p["hold_end"] - 1] + dt, facecolor="none", edgecolor="#4a6fa5",
+                  hatch="///", lw=0, label="steady-force window")
+        a.grid(alpha=0.3)
+    mm = 1e3
+    top.plot(t[w], mm * (run.x0[w, 0] - wall_x), "k--", lw=1.2, label="x₀")
+    top.plot(t[w], mm * (run.x_model[w, 0] - wall_x), "-", color=COLORS["model"], lw=1.4, label="ideal model")
+    top.plot(t[w], mm * (run.x[w, 0] - wall_x), "-", color=COLORS[run.method], lw=1.0, label=run.method)
+    top.axhline(0.0, color="k", lw=0.8)
+    depth = mm * float(np.max(run.x0_depth[p["begin"]:p["end"]]))
+    top.set_ylim(-0.8 * depth, 1.25 * depth)  # the wall's neighbourhood: x_0's depth, the robot's penetration
+    top.set_ylabel("along the normal, beyond the wall [mm]")
+    top.set_title(title, fontsize=9)
+    bottom.plot(t[w], run.force_model[w, 0], "-", color=COLORS["model"], lw=1.4, label="ideal model")
+    bottom.plot(t[w], run.force[w, 0], "-", color=COLORS[run.method], lw=1.0, label=run.method)
+    left = np.flatnonzero(run.in_contact[lo:hi - 1] & ~run.in_contact[lo + 1:hi]) + lo + 1
+    hold = (left >= p["hold_begin"]) & (left < p["hold_end"])
+    bottom.plot(t[left[hold]], np.zeros(hold.sum()), "x", color="#b00", ms=9, mew=2, label="a loss (in the hold)")
+    bottom.plot(t[left[~hold]], np.zeros((~hold).sum()), "o", mfc="none", color="#333", ms=8,
+                label="a planned departure")
+    bottom.set_ylabel("force on the wall along its normal [N]")
+    bottom.set_xlabel("time [s]")
+
+
+def contact_phase_figure(nominal, heavy):
+    """docs/simulation.md's figure: the first phase of the Panda's nominal and heavy-tool runs
+    (DB-IC, unguarded): a departure on the ramp out, and a rebound in the hold."""
+    fig, axes = plt.subplots(2, 2, figsize=(12, 6.5), sharex=True)
+    draw_contact_phase(axes[:, 0], nominal, "nominal: it leaves on the ramp out, before x₀ crosses the wall (no loss)")
+    draw_contact_phase(axes[:, 1], heavy, "tool twice as heavy as believed: it rebounds in the hold (a loss)")
+    axes[0][0].legend(fontsize=7, loc="lower center", ncol=2)
+    axes[1][0].legend(fontsize=7, loc="upper right")
+    fig.suptitle("One contact phase of configs/panda-wall.yaml, DB-IC unguarded: what the contact metrics count",
+                 fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
 class Report:
     def __init__(self, out_dir: str, quick: bool, claims: str | None = None):
         self.out = out_dir
@@ -444,11 +500,16 @@ class Report:
         fig, axes = plt.subplots(2, 3, figsize=(13, 6.5), sharex=True)
         rows = []
         self.data["panda"] = {}
+        self.data["panda_unguarded"] = {}
+        bare = {}
         for col, (name, label) in enumerate(variants):
             runs = {r.method: r for r in impctl.simulate(self.config(name), set={"robot.model": model_file, **quick})}
+            bare[name] = {r.method: r for r in impctl.simulate(self.config(name), set={
+                "robot.model": model_file, "guard.enabled": False, **quick})}
             self.data["scenario_yaml"][name] = impctl.scenario_yaml(self.config(name),
                                                                     set={"robot.model": model_file, **quick})
             self.data["panda"][name] = {m: r.metrics for m, r in runs.items()}
+            self.data["panda_unguarded"][name] = {m: r.metrics for m, r in bare[name].items()}
             af, ar = axes[0][col], axes[1][col]
             ref = runs["DB-IC"]
             af.plot(ref.t, ref.force_model[:, 0], "--", color=COLORS["model"], lw=1.4, label="ideal model")
@@ -456,11 +517,15 @@ class Report:
                 r = runs[m]
                 af.plot(r.t, r.force[:, 0], "-", color=COLORS[m], lw=1.0, label=m)
                 ar.plot(r.t, 1e3 * _rotation_angle(r.x[:, 3:6], r.x0[:, 3:6]), "-", color=COLORS[m], lw=1.0, label=m)
-                g = r.metrics
-                rows.append([label, m, f"{1e3 * g['rms_impedance_error']:.3f}", f"{1e3 * g['peak_impedance_error']:.3f}",
-                             f"{1e3 * g['rms_orientation_error']:.3f}", g["contact_losses"], f"{g['peak_force']:.1f}",
-                             f"{g['steady_force']:.1f}", f"{g['ik']['mean_iterations']:.2f}" if m != "DB-IC" else "-",
-                             g["guard"]["fault"], g["guard"]["rate_limited_cycles"]])
+            for guard, these in (("on", runs), ("off", bare[name])):
+                for m in METHODS:
+                    g = these[m].metrics
+                    rows.append([label, guard, m, f"{1e3 * g['rms_impedance_error']:.3f}",
+                                 f"{1e3 * g['peak_impedance_error']:.3f}", f"{1e3 * g['rms_orientation_error']:.3f}",
+                                 f"{g['contact_losses']} ({g['model_contact_losses']})", f"{g['peak_force']:.1f}",
+                                 f"{g['steady_force']:.1f} ({g['model_steady_force']:.1f})",
+                                 f"{g['ik']['mean_iterations']:.2f}" if m != "DB-IC" else "-",
+                                 g["guard"]["fault"], g["guard"]["rate_limited_cycles"]])
             af.set_title(label, fontsize=9)
             af.set_ylabel("force on the wall, along its normal [N]" if col == 0 else "")
             ar.set_ylabel("orientation from x₀'s [mrad]" if col == 0 else "")
@@ -474,12 +539,27 @@ class Report:
                     "Top: the contact force along the wall normal, each method against the ideal impedance; bottom: "
                     "the end effector's orientation from the held one, |log(R R₀ᵀ)|. Columns: nominal, a tool twice "
                     "as heavy as believed, a wall twice as stiff.")
-        self.table(["variant", "method", "rms err [mm]", "peak err [mm]", "rms rot [mrad]", "losses", "peak F [N]",
-                    "steady F [N]", "IK iterations / cycle", "guard fault", "rate-limited cycles"], rows)
-        self.para("err: |p − p<sub>model</sub>| against the ideal impedance; rot: |log(R R<sub>model</sub><sup>T</sup>)|. "
+        self.table(["variant", "guard", "method", "rms err [mm]", "peak err [mm]", "rms rot [mrad]",
+                    "losses (model)", "peak F [N]", "steady F [N] (model)", "IK iterations / cycle", "guard fault",
+                    "rate-limited cycles"], rows)
+        nominal_on, nominal_off = self.data["panda"]["panda-wall.yaml"], self.data["panda_unguarded"]["panda-wall.yaml"]
+        ratio = nominal_on["DB-IC"]["rms_impedance_error"] / nominal_off["DB-IC"]["rms_impedance_error"]
+        rot_ratio = nominal_on["DB-IC"]["rms_orientation_error"] / nominal_off["DB-IC"]["rms_orientation_error"]
+        self.para("err: |p − p<sub>model</sub>| against the ideal impedance; rot: |log(R R<sub>model</sub><sup>T</sup>)|; "
+                  "losses: contact → free while x<sub>0</sub> holds its full depth (docs/simulation.md), the ideal "
+                  "model's in brackets. Guard on is the scenario as shipped, with the Panda's real limits; off, the "
+                  "method alone. The guard's 1000 N m/s torque-rate limit acts at each impact (the rate-limited "
+                  "cycles): the impedance's torque step is spread over tens of milliseconds, the arm rebounds once "
+                  f"per cycle, and DB-IC's error is {ratio:.0f} times the unguarded one in translation and "
+                  f"{rot_ratio:.0f} times in orientation. "
                   "The heavier tool costs DB-IC, whose torque lacks the extra weight, a static error whose closed "
                   "form K<sup>−1</sup> M J H<sup>−1</sup> Δg the tests check (tests/test_robot_scenario.cpp); "
                   "PB-IC's inner loop takes most of it back, as the paper's Sec. 5.3 finds on the planar arm.")
+        self.figure(contact_phase_figure(bare["panda-wall.yaml"]["DB-IC"], bare["panda-wall-heavy-tool.yaml"]["DB-IC"]),
+                    "contact-phase",
+                    "What the contact metrics count, on the first contact phase of the unguarded DB-IC runs. Losses, "
+                    "time out of contact and the steady force are counted in the hold, where x₀ is at its full depth; "
+                    "a departure on the ramp out is planned, not a loss (docs/simulation.md).")
 
     def guard(self) -> None:
         self.heading("4. Beyond the paper: the controllers under bad input")
@@ -547,7 +627,8 @@ class Report:
         self._map_figure(table, "robot.end_mass", "true end load [kg] (believed: 4 kg)", "map-planar",
                          "The paper's planar task (paper-2d-nominal.yaml) over the true end load and the wall "
                          f"stiffness, {n} x {n} points per method. Contact losses count contact-to-free transitions "
-                         "while x_0 is inside the wall; the error is |x - x_model| against the ideal impedance.")
+                         "while x_0 holds its full depth in the wall; the error is |x - x_model| against the ideal "
+                         "impedance.")
         m = 2 if self.quick else 6
         self.progress(f"the Panda map ({m} x {m} x 3 runs)")
         panda = impctl.sweep_scenarios(

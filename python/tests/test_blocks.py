@@ -202,6 +202,7 @@ def test_the_ideal_reference_starts_where_the_end_effector_is_and_settles_on_the
     # the wall are two springs in series, K (x_0 - x) = K_e (x - x_wall)
     x0, _ = reference.x0(1.0)
     assert reference.in_contact and reference.x0_inside(1.0) and not reference.x0_inside(1.5)
+    assert reference.x0_depth(1.0) == pytest.approx(x0[0] - 0.5, abs=1e-15) and reference.x0_depth(1.5) < 0
     k = parts.impedance_model().stiffness[0, 0]
     k_e = parts.wall["stiffness"]
     assert k_e == impctl.scene(path("configs", "paper-2d-nominal.yaml"))["wall"]["stiffness"]
@@ -478,3 +479,42 @@ def test_metrics_without_an_output_carry_nothing_over_from_the_sample_before():
     then_none.add(0.001, *args)
     assert with_output.finish()["guard"]["held_cycles"] == 2
     assert then_none.finish()["guard"]["held_cycles"] == 1
+
+
+def test_metrics_refuse_a_sample_off_the_control_instants_or_off_the_references_phases():
+    # the counts are over x_0's phases, known by sample index: a loop that skips a control instant
+    # or passes an x0_inside that is not its reference's would be counted wrong, so it is refused
+    parts = impctl.load_scenario(path("configs", "paper-2d-nominal.yaml"))
+    plant, reference = parts.plant(), parts.reference()
+    plant.reset(parts.q_start)
+    s = plant.sense()
+    reference.start(s.X_WE)
+    x, f, tau = parts.task_axes.coordinates(s.X_WE), np.zeros(2), np.zeros(2)
+    m = reference.metrics()
+    m.add(0.0, x, reference.x, f, f, tau, False, False, reference.x0_inside(0.0))
+    dt = parts.control_period
+    with pytest.raises(ValueError, match=r"t = 0\.002: this Metrics' sample 1 is at k dt = 0\.001"):
+        m.add(2 * dt, x, reference.x, f, f, tau, False, False, reference.x0_inside(2 * dt))
+    with pytest.raises(ValueError, match=r"x0_inside = True at t = 0\.001 s: this reference's x_0 is outside"):
+        m.add(dt, x, reference.x, f, f, tau, False, False, True)
+    assert m.samples == 1  # nothing half-added
+    m.add(dt, x, reference.x, f, f, tau, False, False, reference.x0_inside(dt))
+    assert m.samples == 2
+
+
+def test_a_runs_phases_and_x0_depth_are_the_ones_its_metrics_count_in():
+    # the heavy tool rebounds in the hold (a loss); the departures on the ramp out are not losses.
+    # Counted here from the run's arrays and phases, apart from the library's own count
+    model = {"robot.model": path("models", "panda.urdf"), "guard.enabled": False}
+    r = impctl.simulate(path("configs", "panda-wall-heavy-tool.yaml"), controller="db", set=model)
+    assert [(p["hold_begin"], p["hold_end"]) for p in r.phases] == [(300, 1101), (2300, 3101)]
+    inside = np.flatnonzero(r.x0_depth > 0)
+    assert inside[0] == r.phases[0]["begin"] and inside[-1] == r.phases[-1]["end"] - 1
+    deepest = r.x0_depth.max()
+    assert deepest == pytest.approx(0.01, abs=1e-12)  # task.depth
+    left = np.flatnonzero(r.in_contact[:-1] & ~r.in_contact[1:]) + 1
+    in_holds = [k for k in left if any(p["hold_begin"] <= k < p["hold_end"] for p in r.phases)]
+    on_ramps = [k for k in left if any(p["hold_end"] <= k < p["end"] for p in r.phases)]
+    assert len(in_holds) == r.metrics["contact_losses"] == 2
+    assert len(on_ramps) == 2  # the planned departures
+    assert all(np.all(r.x0_depth[p["hold_begin"]:p["hold_end"]] >= deepest - 1e-9) for p in r.phases)

@@ -143,3 +143,28 @@ def test_headless_browser_screenshot(report, tmp_path):
     with open(shot, "rb") as f:
         assert f.read(8) == b"\x89PNG\r\n\x1a\n"
     assert shot.stat().st_size > 20000  # a rendered page, not a blank one
+
+
+def test_the_panda_section_shows_guarded_and_unguarded_runs(report):
+    # issue 34: every Panda table says whether the guard was on, and shows both
+    out, data, page = report
+    model = os.path.join(SOURCE, "models", "panda.urdf")
+    for name in ("panda-wall.yaml", "panda-wall-heavy-tool.yaml", "panda-wall-stiff.yaml"):
+        for key, guard in (("panda", "true"), ("panda_unguarded", "false")):
+            theirs = cli("simulate", os.path.join("configs", name), "--json", "--set", "simulation.duration=2.2",
+                         "--set", f"robot.model={model}", "--set", f"guard.enabled={guard}")
+            for run in theirs["runs"]:
+                assert data[key][name][run["method"]] == run["metrics"], (name, guard, run["method"])
+    assert data["panda_unguarded"]["panda-wall.yaml"]["DB-IC"]["guard"]["rate_limited_cycles"] == 0
+    assert data["panda"]["panda-wall.yaml"]["DB-IC"]["guard"]["rate_limited_cycles"] > 0
+    assert "<th>guard</th>" in page and "contact-phase.png" in data["figures"]
+
+
+def test_the_contact_phase_figure_of_docs_simulation_md_is_made_by_its_tool(tmp_path):
+    png = tmp_path / "contact-phase.png"
+    subprocess.run([sys.executable, os.path.join(SOURCE, "tools", "contact-phase-figure.py"), str(png)], cwd=SOURCE,
+                   check=True, capture_output=True, text=True)
+    with open(png, "rb") as f:
+        head = f.read(24)
+    assert head[:8] == b"\x89PNG\r\n\x1a\n"
+    assert struct.unpack(">II", head[16:24])[0] > 800

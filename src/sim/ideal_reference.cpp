@@ -35,24 +35,17 @@ bool IdealReference::in_contact(const IdealReferenceState& s) const noexcept {
   return wall_.in_contact(axes_.position(s.x, s.p_rest_WE));
 }
 
-bool IdealReference::x0_inside(double t, const Eigen::Vector3d& p_rest_WE) const noexcept {
+double IdealReference::x0_depth(double t, const Eigen::Vector3d& p_rest_WE) const noexcept {
   TaskVector x0, xd0;
   trajectory_.sample(t, x0, xd0);
-  return wall_.in_contact(axes_.position(x0, p_rest_WE));
+  return wall_.penetration(axes_.position(x0, p_rest_WE));
 }
 
 std::vector<InsidePhase> IdealReference::inside_phases(const Eigen::Vector3d& p_rest_WE, double control_period,
                                                        long samples) const {
-  std::vector<InsidePhase> phases;
-  bool inside_before = false;
-  long begin = 0;
-  for (long k = 0; k < samples; ++k) {
-    const bool inside = x0_inside(static_cast<double>(k) * control_period, p_rest_WE);
-    if (inside && !inside_before) begin = k;
-    if (!inside && inside_before) phases.push_back({begin, k});
-    inside_before = inside;
-  }
-  return phases;
+  InsidePhaseFinder finder;
+  for (long k = 0; k < samples; ++k) finder.add(x0_depth(static_cast<double>(k) * control_period, p_rest_WE));
+  return finder.phases();
 }
 
 // M xddot = K (x_0 (-) x) + B (xdot_0 - xdot) - F_wall(x, xdot) - F_ext: RK4 in the chart at x

@@ -30,24 +30,29 @@ void RunMetricsAccumulator::add(const SimulationSample& s) {
   m.peak_impedance_error = std::max(m.peak_impedance_error, e);
   m.peak_force = std::max(m.peak_force, s.force.norm());
   m.model_peak_force = std::max(m.model_peak_force, s.force_model.norm());
-  if (!s.x0_inside) {
+  // where sample i lies: in an inside phase of x_0 (phase_), in its hold
+  while (phase_ < phases_.size() && i >= phases_[phase_].end) ++phase_;
+  const InsidePhase* phase = phase_ < phases_.size() && i >= phases_[phase_].begin ? &phases_[phase_] : nullptr;
+  const bool hold = phase != nullptr && i >= phase->hold_begin && i < phase->hold_end;
+  if (phase == nullptr) {
     robot_touched_ = model_touched_ = false;
     phase_losses_ = 0;
     impact_peaked_ = false;
     prev_force_ = 0.0;
   } else {
-    if (prev_robot_ && !s.in_contact && robot_touched_) {
+    // a loss: contact at k-1, none at k, in the hold, after the phase's first contact
+    if (hold && prev_robot_ && !s.in_contact && robot_touched_) {
       if (m.contact_losses++ == 0) m.first_contact_loss_at = s.t;
       m.max_phase_contact_losses = std::max(m.max_phase_contact_losses, ++phase_losses_);
     }
-    if (prev_model_ && !s.model_in_contact && model_touched_) ++m.model_contact_losses;
+    if (hold && prev_model_ && !s.model_in_contact && model_touched_) ++m.model_contact_losses;
     robot_touched_ |= s.in_contact;
     model_touched_ |= s.model_in_contact;
-    if (robot_touched_ && !s.in_contact) m.time_out_of_contact += dt_;
+    if (hold && robot_touched_ && !s.in_contact) m.time_out_of_contact += dt_;
     const double f = s.force.norm();
     if (robot_touched_) {
       impact_peaked_ |= f < prev_force_;
-      if (impact_peaked_) {
+      if (impact_peaked_ && hold) {
         m.min_force_after_impact = after_impact_seen_ ? std::min(m.min_force_after_impact, f) : f;
         after_impact_seen_ = true;
       }
@@ -57,7 +62,7 @@ void RunMetricsAccumulator::add(const SimulationSample& s) {
   if (s.model_in_contact) {
     m.model_contact_time += dt_;
     // after the robot's first contact of the phase: a late first touch is the impedance error's
-    if (s.x0_inside && robot_touched_ && !s.in_contact) m.time_out_of_model_contact += dt_;
+    if (hold && robot_touched_ && !s.in_contact) m.time_out_of_model_contact += dt_;
   }
   prev_robot_ = s.in_contact;
   prev_model_ = s.model_in_contact;
@@ -82,18 +87,19 @@ void RunMetricsAccumulator::add(const SimulationSample& s) {
     m.peak_torque_rate = std::max(m.peak_torque_rate, rate);
   }
   prev_tau_ = s.tau;
-  // the steady force: the last floor(n/4) samples of each phase, counted when the phase completes
-  if (phase_ < phases_.size()) {
-    const InsidePhase& p = phases_[phase_];
-    if (i == p.end) {
+  // the steady force: the last floor(n/4) samples of each hold, counted when the hold completes
+  if (window_ < phases_.size()) {
+    const InsidePhase& p = phases_[window_];
+    const long n = p.hold_end - p.hold_begin;
+    if (i == p.hold_end) {
       if (pending_) {
         force_sum_ = pending_force_;
         model_sum_ = pending_model_;
         force_count_ = pending_count_;
       }
       pending_ = false;
-      ++phase_;
-    } else if (i >= p.end - (p.end - p.begin) / 4 && i < p.end) {
+      ++window_;
+    } else if (i >= p.hold_end - n / 4 && i < p.hold_end) {
       if (!pending_) {
         pending_force_ = force_sum_;
         pending_model_ = model_sum_;
@@ -105,6 +111,10 @@ void RunMetricsAccumulator::add(const SimulationSample& s) {
       ++pending_count_;
     }
   }
+}
+
+bool RunMetricsAccumulator::inside_at(long k) const noexcept {
+  return std::any_of(phases_.begin(), phases_.end(), [k](const InsidePhase& p) { return k >= p.begin && k < p.end; });
 }
 
 RunMetrics RunMetricsAccumulator::finish(RunMetrics known) const {
@@ -141,16 +151,37 @@ bool ran_to_the_end(const std::string& status) {
   return status == "ok" || status.rfind("fault: ", 0) == 0 || status.rfind("far from the model", 0) == 0;
 }
 
-std::vector<InsidePhase> inside_phases(const std::vector<SimulationSample>& samples) {
-  std::vector<InsidePhase> phases;
-  for (std::size_t i = 1; i < samples.size(); ++i) {
-    if (!samples[i].x0_inside && samples[i - 1].x0_inside) {
-      long begin = static_cast<long>(i);
-      while (begin > 0 && samples[static_cast<std::size_t>(begin) - 1].x0_inside) --begin;
-      phases.push_back({begin, static_cast<long>(i)});
-    }
+void InsidePhaseFinder::add(double x0_depth) {
+  const long k = count_++;
+  if (x0_depth > 0.0) {
+    if (depth_.empty()) begin_ = k;
+    depth_.push_back(x0_depth);
+  } else if (!depth_.empty()) {
+    close(done_, k);
+    depth_.clear();
   }
-  return phases;
+}
+
+// the phase [begin_, end) whose depths are depth_: its hold, from the first to the last sample
+// within kHoldTolerance of its deepest
+void InsidePhaseFinder::close(std::vector<InsidePhase>& out, long end) const {
+  const double deepest = *std::max_element(depth_.begin(), depth_.end());
+  const auto full = [deepest](double d) { return d >= deepest - kHoldTolerance; };
+  const long first = std::find_if(depth_.begin(), depth_.end(), full) - depth_.begin();
+  const long last = std::find_if(depth_.rbegin(), depth_.rend(), full).base() - depth_.begin();
+  out.push_back({begin_, end, begin_ + first, begin_ + last});
+}
+
+std::vector<InsidePhase> InsidePhaseFinder::phases() const {
+  std::vector<InsidePhase> out = done_;
+  if (!depth_.empty()) close(out, count_);  // x_0 still inside at the end
+  return out;
+}
+
+std::vector<InsidePhase> inside_phases(const std::vector<SimulationSample>& samples) {
+  InsidePhaseFinder finder;
+  for (const auto& s : samples) finder.add(s.x0_depth);
+  return finder.phases();
 }
 
 RunMetrics run_metrics(const std::vector<SimulationSample>& samples, double control_period, RunMetrics m,

@@ -115,9 +115,9 @@ SimulationResult Simulation::run(const ImpedanceController& controller, const Jo
   std::vector<JointVector> pending(static_cast<std::size_t>(s_.computation_delay) + 1,
                                    state.bias);  // torque queue; starts holding gravity
 
-  // x_0 depends on time alone: its inside phases are known before the run (the steady force's windows)
-  std::vector<InsidePhase> phases = reference_.inside_phases(model.p_rest_WE, s_.control_period, samples);
-  RunMetricsAccumulator metrics(s_.control_period, &axes_, std::move(phases));
+  // x_0 depends on time alone: its inside phases and holds are known before the run (every count's)
+  result.phases = reference_.inside_phases(model.p_rest_WE, s_.control_period, samples);
+  RunMetricsAccumulator metrics(s_.control_period, &axes_, result.phases);
 
   ControllerInput in = controller.make_input();
   ControllerOutput out = controller.make_output();
@@ -190,7 +190,7 @@ SimulationResult Simulation::run(const ImpedanceController& controller, const Jo
     sample.force_model = reference_.force(model, t);
     sample.in_contact = state.in_contact;
     sample.model_in_contact = reference_.in_contact(model);
-    sample.x0_inside = reference_.x0_inside(t, model.p_rest_WE);
+    sample.x0_depth = reference_.x0_depth(t, model.p_rest_WE);
     const bool finite = state.q.allFinite() && state.qdot.allFinite() && tau.allFinite();
     if (!finite || !(sample.xdot.norm() < s_.divergence_speed)) {
       known.diverged = true;

@@ -53,10 +53,12 @@ class IdealReference {
   TaskVector external(double t) const noexcept;
   /// the reference penetrates the wall
   bool in_contact(const IdealReferenceState& s) const noexcept;
-  /// x_0(t) is inside the wall
-  bool x0_inside(double t, const Eigen::Vector3d& p_rest_WE) const noexcept;
-  /// The completed inside phases of x_0 over `samples` control instants k dt (x_0 depends on time
-  /// alone: known before a run; RunMetricsAccumulator needs them).
+  /// x_0(t)'s depth beyond the wall: its position's penetration (Wall::penetration) [m]
+  double x0_depth(double t, const Eigen::Vector3d& p_rest_WE) const noexcept;
+  /// x_0(t) is inside the wall: x0_depth > 0
+  bool x0_inside(double t, const Eigen::Vector3d& p_rest_WE) const noexcept { return x0_depth(t, p_rest_WE) > 0.0; }
+  /// The inside phases of x_0 and their holds (run_metrics.hpp) over `samples` control instants
+  /// k dt (x_0 depends on time alone: known before a run; RunMetricsAccumulator needs them).
   std::vector<InsidePhase> inside_phases(const Eigen::Vector3d& p_rest_WE, double control_period, long samples) const;
 
   double step_size() const noexcept { return impedance_.step(); }

@@ -4,34 +4,42 @@
 //
 // Every metric is a function of the samples alone, taken at the control instants t_k = k dt:
 // what happens between two samples is not seen (a bounce shorter than a period that starts and
-// ends between samples is no loss). An "inside phase" is a maximal run of samples with x_0
-// inside the wall (x0_inside); it is completed when a sample with x_0 outside follows it.
+// ends between samples is no loss).
+//
+// The contact phases come from x_0 alone (its depth d_0,k beyond the wall, x0_depth), known before
+// the run: an "inside phase" is a maximal run of samples with d_0 > 0, and its "hold" the samples
+// from the first to the last at the phase's full depth (d_0 within kHoldTolerance of the phase's
+// deepest). For a step of x_0 into the wall (the paper's task) the hold is the whole phase; for a
+// ramp it leaves out the ramp in and the ramp out, where x_0 is still on its way and a departure
+// is planned (the damping on the ramp's velocity pulls the robot off the wall before x_0 crosses
+// it). A hold is completed when a sample follows it (one not at full depth).
 //
 //   rms_impedance_error   sqrt(mean_k |x_k - x_model,k|^2), over every sample; on a task with
 //                         orientation, of the translational part of x_k (-) x_model,k [m]
 //   peak_impedance_error  max_k |x_k - x_model,k|, the same way
 //   *_orientation_error   the same for |log(R_k R_model,k^T)|, the rotational part [rad]
-//   contact_losses        samples k inside a phase with in_contact[k-1] and !in_contact[k], after
-//                         the phase's first contact; a loss in the sample where x_0 leaves the
-//                         wall is no loss (x_0 itself pulls the robot out)
-//   max_phase_contact_losses  the most contact_losses in one inside phase: 2 or more is a
-//                         phase that made and broke contact repeatedly (contact instability)
+//   contact_losses        samples k in a hold with in_contact[k-1] and !in_contact[k], after the
+//                         phase's first contact (made in the ramp in or the hold); a departure in
+//                         the sample after the hold (x_0 pulls the robot out) or in the ramp out is
+//                         no loss
+//   max_phase_contact_losses  the most contact_losses in one hold: 2 or more is a hold that made
+//                         and broke contact repeatedly (contact instability)
 //   first_contact_loss_at the time of the first of contact_losses [s] (none: 0)
-//   min_force_after_impact  the least |F_int| inside a phase after its impact's peak (from the
+//   min_force_after_impact  the least |F_int| in a hold after its phase's impact peak (from the
 //                         first sample, after the phase's first contact, at which |F_int| falls),
 //                         the least over the phases: how near the robot came to losing contact
-//                         (0 if it did; no phase with contact: 0) [N]
-//   time_out_of_contact   dt times the samples inside a phase, after its first contact, out of
+//                         (0 if it did; no hold with contact: 0) [N]
+//   time_out_of_contact   dt times the samples in a hold, after the phase's first contact, out of
 //                         contact (contact never made in a phase: 0)
 //   model_contact_time    dt times the samples with the ideal reference in contact
-//   time_out_of_model_contact  dt times the samples inside a phase, after the robot's first
-//                         contact in it, with the ideal reference in contact and the robot not:
-//                         "in contact where the ideal model is" fails for this long (a first touch
+//   time_out_of_model_contact  dt times the samples in a hold, after the robot's first contact in
+//                         its phase, with the ideal reference in contact and the robot not: "in
+//                         contact where the ideal model is" fails for this long (a first touch
 //                         later than the model's is not counted: that is the impedance error)
 //   peak_force            max_k |F_int,k|
-//   steady_force          mean |F_int| over the last floor(n/4) samples of each completed inside
-//                         phase of n samples (an unfinished phase, as when a run diverges
-//                         midway, does not count; none completed: 0)
+//   steady_force          mean |F_int| over the last floor(n/4) samples of each completed hold of
+//                         n samples (an unfinished hold, as when a run diverges midway, does not
+//                         count; none completed: 0)
 //   model_*               the same for the ideal reference (model_in_contact, force_model)
 
 #include <algorithm>
@@ -48,13 +56,13 @@ struct RunMetrics {
   double peak_impedance_error = 0.0;  ///< [m]
   double rms_orientation_error = 0.0;   ///< a task with orientation: RMS of |log(R R_model^T)| [rad]
   double peak_orientation_error = 0.0;  ///< [rad]
-  int contact_losses = 0;             ///< contact -> free transitions while x_0 is inside the wall
-  int max_phase_contact_losses = 0;   ///< the most of them in one inside phase
+  int contact_losses = 0;             ///< contact -> free transitions while x_0 holds its full depth
+  int max_phase_contact_losses = 0;   ///< the most of them in one hold
   double first_contact_loss_at = 0.0; ///< [s], the first of them (none: 0)
   double min_force_after_impact = 0.0; ///< [N], the least |F_int| after an impact's peak
-  double time_out_of_contact = 0.0;   ///< while x_0 is inside, after the phase's first contact [s]
+  double time_out_of_contact = 0.0;   ///< in the holds, after the phase's first contact [s]
   double peak_force = 0.0;            ///< max |F_int| [N]
-  double steady_force = 0.0;          ///< mean |F_int| over the last quarter of the inside phases [N]
+  double steady_force = 0.0;          ///< mean |F_int| over the last quarter of the holds [N]
   double model_peak_force = 0.0;      ///< the same for the ideal reference [N]
   double model_steady_force = 0.0;    ///< [N]
   int model_contact_losses = 0;
@@ -89,21 +97,45 @@ void settle_status(RunMetrics& m, double max_error, double max_orientation_error
 /// its metrics are whole; false when it was stopped, diverged or never ran
 bool ran_to_the_end(const std::string& status);
 
-/// An inside phase: samples [begin, end) with x_0 inside the wall, `end` the first sample after.
+/// An inside phase of x_0: samples [begin, end) with x_0 beyond the wall, `end` the first sample
+/// after (or the run's length, if x_0 is still inside at its end), and its hold [hold_begin,
+/// hold_end): from the first to the last sample at the phase's full depth.
 struct InsidePhase {
   long begin = 0, end = 0;
+  long hold_begin = 0, hold_end = 0;
+};
+
+/// x_0 at its phase's full depth: d_0 within this of the phase's deepest [m]. A ramp's last step
+/// is far larger (the Panda's: 0.2 mm a period); the rounding of a step's depth far smaller.
+constexpr double kHoldTolerance = 1e-9;
+
+/// The inside phases and their holds from x_0's depth beyond the wall at each sample k = 0, 1, ...
+/// (d_0 > 0: inside), added in order; phases() when all are added.
+class InsidePhaseFinder {
+ public:
+  void add(double x0_depth);
+  std::vector<InsidePhase> phases() const;
+
+ private:
+  void close(std::vector<InsidePhase>& out, long end) const;
+  std::vector<InsidePhase> done_;
+  std::vector<double> depth_;  // the current phase's d_0, from begin_
+  long begin_ = 0, count_ = 0;
 };
 
 /// The metrics computed sample by sample, in constant memory (a run's observer): add() each
-/// sample in order, then finish(). The inside phases must be known beforehand (the simulation
-/// samples x_0 ahead of the run: x_0 depends on time alone), because the steady force is over the
-/// last quarter of each; a phase counts once the sample at its `end` has been added. The numbers
-/// are those of run_metrics() on the same samples, bit for bit (the same sums in the same order).
+/// sample in order, then finish(). The inside phases and their holds must be known beforehand (the
+/// simulation samples x_0 ahead of the run: x_0 depends on time alone): every count is over the
+/// holds, and the steady force over the last quarter of each; a hold's window counts once the
+/// sample at its `hold_end` has been added. The numbers are those of run_metrics() on the same
+/// samples, bit for bit (the same sums in the same order).
 class RunMetricsAccumulator {
  public:
   RunMetricsAccumulator(double control_period, const TaskAxes* axes, std::vector<InsidePhase> phases);
   void add(const SimulationSample& s);
   long samples() const noexcept { return count_; }
+  /// whether the phases put sample k inside the wall (a caller's loop can check its own x_0)
+  bool inside_at(long k) const noexcept;
   /// `m` carries what the run knows (diverged, diverged_at, status)
   RunMetrics finish(RunMetrics m) const;
 
@@ -111,13 +143,14 @@ class RunMetricsAccumulator {
   double dt_;
   const TaskAxes* axes_;
   std::vector<InsidePhase> phases_;
-  std::size_t phase_ = 0;  // the phase whose end is next
+  std::size_t phase_ = 0;   // the first phase whose end is after the last sample added
+  std::size_t window_ = 0;  // the first phase whose hold_end is not yet reached
   RunMetrics m_;
   long count_ = 0;
   double sum_sq_ = 0.0, sum_sq_rotation_ = 0.0, ik_sum_ = 0.0;
   bool robot_touched_ = false, model_touched_ = false, prev_robot_ = false, prev_model_ = false;
   bool sigma_seen_ = false;
-  int phase_losses_ = 0;  // contact_losses in the current inside phase
+  int phase_losses_ = 0;  // contact_losses in the current phase's hold
   bool impact_peaked_ = false, after_impact_seen_ = false;  // this phase's impact peak passed; any phase's
   double prev_force_ = 0.0;
   JointVector prev_tau_;
@@ -129,7 +162,9 @@ class RunMetricsAccumulator {
   bool pending_ = false;
 };
 
-/// The inside phases of stored samples (completed ones: followed by a sample outside).
+/// The inside phases of stored samples, from their x0_depth. A run cut short inside a phase
+/// (diverged, stopped) has only its first samples: that phase's hold is from its deepest of them,
+/// where the simulation, knowing x_0 ahead, has the whole phase's.
 std::vector<InsidePhase> inside_phases(const std::vector<SimulationSample>& samples);
 
 /// The metrics of `samples`, taken every `control_period` [s]. `m` carries what the run itself

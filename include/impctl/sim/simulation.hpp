@@ -115,6 +115,8 @@ struct SimulationResult {
   std::vector<SimulationSample> samples;  ///< empty unless RunOptions::keep_samples
   RunMetrics metrics;
   long sample_count = 0;  ///< the samples the run took (kept or not)
+  /// x_0's inside phases and their holds over the planned samples, the metrics' (run_metrics.hpp)
+  std::vector<InsidePhase> phases;
   bool stopped = false;   ///< RunOptions::stop ended the run early
 };
 

@@ -21,13 +21,16 @@ struct SimulationSample {
   JointVector q_d;               ///< its joint reference, as output (NaN for DB-IC) [rad]
   bool in_contact = false;        ///< the robot's end effector penetrates the wall
   bool model_in_contact = false;  ///< the ideal reference penetrates the wall
-  bool x0_inside = false;         ///< the virtual trajectory is inside the wall
+  double x0_depth = 0.0;          ///< the virtual trajectory's depth beyond the wall [m] (> 0: inside)
   bool fault_injected = false;    ///< an injected measurement fault acted on this sample
   bool controller_called = true;  ///< false while cycles are dropped (the last torque is held)
   GuardDiagnostics guard;         ///< what a GuardedController did (default for a bare one)
   JacobianConditioning jacobian;  ///< of the Jacobian the controller inverted
   int ik_iterations = 0;          ///< of the controller's IK this sample (PB-IC, IM-IC)
   IkStatus ik_status = IkStatus::kOk;
+
+  /// the virtual trajectory is inside the wall
+  bool x0_inside() const noexcept { return x0_depth > 0.0; }
 };
 
 }  // namespace impctl

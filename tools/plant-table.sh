@@ -1,0 +1,6 @@
+#!/usr/bin/env bash
+# The table of docs/plants.md (tools/contact_tables.py plants). Usage: tools/plant-table.sh IMPCTL
+set -euo pipefail
+impctl=$(realpath "$1")
+cd "$(dirname "$0")/.."
+exec /usr/bin/python3 tools/contact_tables.py "$impctl" plants
