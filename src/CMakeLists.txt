@@ -28,6 +28,7 @@ add_library(impctl_core
   robot/payload.cpp
   robot/planar_two_link.cpp
   robot/planar_two_link_model.cpp
+  robot/robot_model_wrapper.cpp
   robot/task_axes.cpp
   robot/task_space_inertia.cpp
   sim/builtin_plant.cpp

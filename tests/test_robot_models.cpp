@@ -317,6 +317,11 @@ TEST(RobotModels, ComputeMotionIsComputeWithoutTheDynamics) {
   tool.com_E = Eigen::Vector3d(0.01, -0.02, 0.05);
   tool.inertia_E = 0.003 * Eigen::Matrix3d::Identity();
   models.push_back({"KDL Panda with a tool", std::make_shared<RobotWithPayload>(models[3].model, tool)});
+  models.push_back({"KDL Panda believed 1.3 times as heavy",
+                    std::make_shared<RobotWithScaledDynamics>(models[3].model, 1.3)});
+  models.push_back({"KDL Panda with a tool, its inertia believed 0.8 times",
+                    std::make_shared<RobotWithScaledDynamics>(models.end()[-2].model, 0.8,
+                                                              RobotWithScaledDynamics::Terms::kInertial)});
   for (const NamedModel& m : models) {
     ASSERT_TRUE(m.model) << m.name;
     RobotData full = m.model->make_data(), motion = m.model->make_data();
@@ -408,6 +413,48 @@ TEST(RobotModels, ScaledDynamicsIsTheArmWithEveryMassScaled) {
   }
   EXPECT_THROW(RobotWithScaledDynamics(panda, 0.0), std::invalid_argument);
   EXPECT_THROW(RobotWithScaledDynamics(panda, std::nan("")), std::invalid_argument);
+}
+
+// the wrappers (robot_model_wrapper.hpp): a null base is named by the wrapper that was given it;
+// the kinematics, frames, gravity and joints are the base's, bit for bit
+TEST(RobotModels, AWrapperHasItsBasesKinematicsAndNamesANullBase) {
+  const auto named = [](auto make) {
+    try {
+      make();
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no exception");
+  };
+  EXPECT_EQ(named([] { RobotWithPayload(nullptr, PayloadParams{}); }), "RobotWithPayload: no base model");
+  EXPECT_EQ(named([] { RobotWithScaledDynamics(nullptr, 2.0); }), "RobotWithScaledDynamics: no base model");
+  const std::shared_ptr<const RobotModel> panda = kdl_model(model_path("panda.urdf"), "panda_link8");
+  ASSERT_TRUE(panda);
+  PayloadParams tool;
+  tool.mass = 2.0;
+  const RobotWithPayload with_tool(panda, tool);
+  const RobotWithScaledDynamics scaled(panda, 1.5);
+  for (const RobotModelWrapper* w : {static_cast<const RobotModelWrapper*>(&with_tool),
+                                     static_cast<const RobotModelWrapper*>(&scaled)}) {
+    EXPECT_EQ(&w->base(), panda.get());
+    EXPECT_EQ(w->joints().size(), panda->joints().size());
+    EXPECT_EQ(w->tip_frame(), panda->tip_frame());
+    EXPECT_EQ(w->gravity_W(), panda->gravity_W());
+    RobotData a = w->make_data(), b = panda->make_data();
+    for (const State& st : random_states(*panda, 5, 17)) {
+      w->compute_kinematics(st.q, a);
+      panda->compute_kinematics(st.q, b);
+      EXPECT_EQ(a.X_WE.matrix(), b.X_WE.matrix());
+      EXPECT_EQ(a.J_WE, b.J_WE);
+      w->compute(st.q, st.qdot, a);
+      panda->compute(st.q, st.qdot, b);
+      EXPECT_EQ(a.V_WE, b.V_WE);
+      EXPECT_EQ(a.Jdot_qdot_WE, b.Jdot_qdot_WE);
+      EXPECT_GT(max_abs(a.H - b.H), 1e-3);  // and the dynamics are its own
+    }
+  }
+  EXPECT_EQ(with_tool.source(), panda->source() + " with a payload");
+  EXPECT_EQ(scaled.source(), panda->source() + " with its masses scaled");
 }
 
 TEST(RobotModels, InertiaIsSymmetricPositiveDefinite) {

@@ -22,62 +22,22 @@ ParamErrors PayloadParams::validate(const std::string& prefix) const {
   return errors;
 }
 
-struct RobotWithPayload::Workspace final : RobotWorkspace {
-  explicit Workspace(const RobotModel& base) : base(base.make_data()) {}
-  RobotData base;
-};
-
 namespace {
-std::vector<BodyInfo> with_tool(std::vector<BodyInfo> bodies, const PayloadParams& p) {
-  bodies.push_back({"payload", p.mass, p.com_E});
-  return bodies;
-}
-const RobotModel& checked(const std::shared_ptr<const RobotModel>& base, const PayloadParams& p) {
-  if (!base) throw std::invalid_argument("RobotWithPayload: no base model");
+std::vector<BodyInfo> with_tool(const std::shared_ptr<const RobotModel>& base, const PayloadParams& p) {
+  std::vector<BodyInfo> bodies = RobotModelWrapper::non_null(base, "RobotWithPayload").bodies();
   if (const ParamErrors e = p.validate("payload."); !e.empty()) {
     throw std::invalid_argument("RobotWithPayload: " + e.front().message());
   }
-  return *base;
+  bodies.push_back({"payload", p.mass, p.com_E});
+  return bodies;
 }
 }  // namespace
 
 RobotWithPayload::RobotWithPayload(std::shared_ptr<const RobotModel> base, const PayloadParams& payload)
-    : RobotModel(checked(base, payload).joints(), with_tool(base->bodies(), payload), base->base_frame(),
-                 base->tip_frame(), base->gravity_W(), base->source() + " with a payload"),
-      base_(std::move(base)),
-      payload_(payload) {}
+    : RobotModelWrapper(base, with_tool(base, payload), "with a payload"), payload_(payload) {}
 
-std::unique_ptr<RobotWorkspace> RobotWithPayload::make_workspace() const {
-  return std::make_unique<Workspace>(*base_);
-}
-
-void RobotWithPayload::do_compute_kinematics(RobotData& data) const noexcept {
-  RobotData& b = static_cast<Workspace&>(*data.workspace).base;
-  base_->compute_kinematics(data.q, b);
-  data.X_WE = b.X_WE;
-  data.J_WE = b.J_WE;
-}
-
-namespace {
-// the tool changes no kinematics: E's pose, J, V and Jdot qdot are the base's
-void copy_motion(const RobotData& base, RobotData& data) noexcept {
-  data.X_WE = base.X_WE;
-  data.J_WE = base.J_WE;
-  data.V_WE = base.V_WE;
-  data.Jdot_qdot_WE = base.Jdot_qdot_WE;
-}
-}  // namespace
-
-void RobotWithPayload::do_compute_motion(RobotData& data) const noexcept {
-  RobotData& b = static_cast<Workspace&>(*data.workspace).base;
-  base_->compute_motion(data.q, data.qdot, b);
-  copy_motion(b, data);
-}
-
-void RobotWithPayload::do_compute(RobotData& data) const noexcept {
-  RobotData& b = static_cast<Workspace&>(*data.workspace).base;
-  base_->compute(data.q, data.qdot, b);
-  copy_motion(b, data);
+void RobotWithPayload::add_dynamics(RobotData& data) const noexcept {
+  const RobotData& b = base_data(data);
   const double m = payload_.mass;
   const Eigen::Matrix3d& R = b.X_WE.linear();
   const Eigen::Vector3d r = R * payload_.com_E;

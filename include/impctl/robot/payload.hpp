@@ -13,14 +13,15 @@
 //   h    += J_c^T m (a_c - g_W) + J_w^T (I_W a_w + w x I_W w)
 //
 // (Newton for the mass, Euler for its rotation; tests/test_wrench.cpp checks them against KDL
-// with the tool as a URDF link). Kinematics (X_WE, J_WE) are the base's: E does not move.
-// Real-time safe: yes (compute() calls the base's, then fixed-size arithmetic).
+// with the tool as a URDF link). Kinematics (X_WE, J_WE) are the base's: E does not move
+// (robot_model_wrapper.hpp). Real-time safe: yes (compute() calls the base's, then fixed-size
+// arithmetic).
 
 #include <memory>
 #include <string>
 
 #include "impctl/param_error.hpp"
-#include "impctl/robot/robot_model.hpp"
+#include "impctl/robot/robot_model_wrapper.hpp"
 
 namespace impctl {
 
@@ -33,22 +34,16 @@ struct PayloadParams {
   ParamErrors validate(const std::string& prefix) const;
 };
 
-class RobotWithPayload final : public RobotModel {
+class RobotWithPayload final : public RobotModelWrapper {
  public:
   /// Precondition: payload.validate(...) is empty (else std::invalid_argument).
   RobotWithPayload(std::shared_ptr<const RobotModel> base, const PayloadParams& payload);
 
-  const RobotModel& base() const noexcept { return *base_; }
   const PayloadParams& payload() const noexcept { return payload_; }
 
  private:
-  struct Workspace;
-  void do_compute_kinematics(RobotData& data) const noexcept override;
-  void do_compute(RobotData& data) const noexcept override;
-  void do_compute_motion(RobotData& data) const noexcept override;
-  std::unique_ptr<RobotWorkspace> make_workspace() const override;
+  void add_dynamics(RobotData& data) const noexcept override;
 
-  std::shared_ptr<const RobotModel> base_;
   PayloadParams payload_;
 };
 

@@ -7,7 +7,7 @@
 //
 //   every term (kAll)        H_s = s H,   h_s = s h           (Coriolis, centrifugal and gravity)
 //   inertial (kInertial)     H_s = s H,   h_s = s (h - g) + g  (g = h(q, 0): gravity as the base's)
-//   X_WE, J_WE, V_WE, Jdot_qdot_WE: the base's
+//   X_WE, J_WE, V_WE, Jdot_qdot_WE: the base's (robot_model_wrapper.hpp)
 //
 // Either way the task-space inertia is Lambda_s = (J H_s^-1 J^T)^-1 = s Lambda, on every axis at
 // every pose: the 1-D analysis's eps_M = s - 1 exactly (docs/tuning.md, "On a contact scenario").
@@ -18,29 +18,25 @@
 
 #include <memory>
 
-#include "impctl/robot/robot_model.hpp"
+#include "impctl/robot/robot_model_wrapper.hpp"
 
 namespace impctl {
 
-class RobotWithScaledDynamics final : public RobotModel {
+class RobotWithScaledDynamics final : public RobotModelWrapper {
  public:
   enum class Terms { kAll, kInertial };
 
   /// Precondition: factor > 0 and finite (else std::invalid_argument).
   RobotWithScaledDynamics(std::shared_ptr<const RobotModel> base, double factor, Terms terms = Terms::kAll);
 
-  const RobotModel& base() const noexcept { return *base_; }
   double factor() const noexcept { return factor_; }
   Terms terms() const noexcept { return terms_; }
 
  private:
   struct Workspace;
-  void do_compute_kinematics(RobotData& data) const noexcept override;
-  void do_compute(RobotData& data) const noexcept override;
-  void do_compute_motion(RobotData& data) const noexcept override;
+  void add_dynamics(RobotData& data) const noexcept override;
   std::unique_ptr<RobotWorkspace> make_workspace() const override;
 
-  std::shared_ptr<const RobotModel> base_;
   double factor_;
   Terms terms_;
 };
