@@ -178,13 +178,18 @@ TEST(Controllers, WithoutFeedforwardTheInnerLoopDropsQddotD) {
   EXPECT_LT((Vec2(a.tau - b.tau) - f.arm.inertia(f.in.q) * qddot_d).norm(), test::kHandLawRelTol * a.tau.norm());
 }
 
-// a user's own inner loop plugs in: here one that commands a constant torque
+// a user's own inner loop plugs in: here one that commands a constant torque, and keeps the
+// joint reference it was given
 class ConstantTorqueLoop final : public InnerLoop {
  public:
-  void torque(const RobotData&, const TaskJacobian&, const ControllerInput&, const ControllerOutput&,
-              JointVector& tau) const noexcept override {
-    tau = Vec2(1.5, -2.5);
+  JointVector torque(const RobotData&, const TaskJacobian&, const ControllerInput&, const JointVector& q_d,
+                     const JointVector& qdot_d, const JointVector& qddot_d) const noexcept override {
+    seen_q_d = q_d;
+    seen_qdot_d = qdot_d;
+    seen_qddot_d = qddot_d;
+    return Vec2(1.5, -2.5);
   }
+  mutable JointVector seen_q_d, seen_qdot_d, seen_qddot_d;  // a test's record, not a loop's state
 };
 
 TEST(Controllers, TheInnerLoopIsReplaceable) {
@@ -196,6 +201,10 @@ TEST(Controllers, TheInnerLoopIsReplaceable) {
   EXPECT_EQ(Vec2(out.tau), Vec2(1.5, -2.5));
   EXPECT_TRUE(out.has_reference);  // the reference is still computed for the loop
   EXPECT_TRUE(out.q_d.allFinite());
+  // the loop was given the reference the controller outputs
+  EXPECT_EQ(loop.seen_q_d, out.q_d);
+  EXPECT_EQ(loop.seen_qdot_d, out.qdot_d);
+  EXPECT_EQ(loop.seen_qddot_d, out.qddot_d);
 }
 
 TEST(ImpedanceModel, StepSchemesAgreeWithTheExponential) {

@@ -20,12 +20,13 @@ ParamErrors InnerLoopParams::validate(const std::string& prefix, int joints) con
   return errors;
 }
 
-void PdInverseDynamicsLoop::torque(const RobotData& robot, const TaskJacobian& j, const ControllerInput& in,
-                                   const ControllerOutput& ref, JointVector& tau) const noexcept {
+JointVector PdInverseDynamicsLoop::torque(const RobotData& robot, const TaskJacobian& j, const ControllerInput& in,
+                                          const JointVector& q_d, const JointVector& qdot_d,
+                                          const JointVector& qddot_d) const noexcept {
   const double a = p_.acceleration_feedforward ? 1.0 : 0.0;
   // tau = J^T F_int + h(q, qdot) + H(q) [a qddot_d + D (qdot_d - qdot) + P (q_d - q)]
-  const JointVector command = a * ref.qddot_d + p_.d_gain * (ref.qdot_d - in.qdot) + p_.p_gain * (ref.q_d - in.q);
-  tau = j.transpose() * in.F_int_W + robot.h + robot.H * command;
+  const JointVector command = a * qddot_d + p_.d_gain * (qdot_d - in.qdot) + p_.p_gain * (q_d - in.q);
+  return j.transpose() * in.F_int_W + robot.h + robot.H * command;
 }
 
 }  // namespace impctl

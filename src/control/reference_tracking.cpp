@@ -37,7 +37,7 @@ void ReferenceTrackingController::track(const TaskVector& x_d, const TaskVector&
                                         ControllerOutput& out) const noexcept {
   // Eq. 19 at the desired configuration, then the inner loop at the measured state
   joint_reference(model_, axes_, x_d, xdot_d, xddot_d, seed, jacobian_damping_, ik_, data.reference, out);
-  loop_.torque(data.robot, axes_.select_rows(data.robot.J_WE), in, out, out.tau);
+  out.tau = loop_.torque(data.robot, axes_.select_rows(data.robot.J_WE), in, out.q_d, out.qdot_d, out.qddot_d);
 }
 
 // PB-IC: the model starts at the robot's state

@@ -30,14 +30,17 @@ struct InnerLoopParams {
   ParamErrors validate(const std::string& prefix, int joints) const;
 };
 
-/// From the joint reference (q_d, qdot_d, qddot_d in `ref`) and the measurement to a torque.
+/// From the joint reference (q_d, qdot_d, qddot_d of Eq. 19) and the measurement to a torque.
 /// Replaceable: a user's own position controller implements this. Real-time safe: torque() must be.
 class InnerLoop {
  public:
   virtual ~InnerLoop() = default;
-  /// `robot`: the controller's model at the measured (q, qdot); `j`: its task Jacobian there
-  virtual void torque(const RobotData& robot, const TaskJacobian& j, const ControllerInput& in,
-                      const ControllerOutput& ref, JointVector& tau) const noexcept = 0;
+  /// The joint torque [N m] that tracks the reference q_d [rad], qdot_d [rad/s], qddot_d
+  /// [rad/s^2]. `robot`: the controller's model at the measured (q, qdot) of `in`; `j`: its task
+  /// Jacobian there.
+  virtual JointVector torque(const RobotData& robot, const TaskJacobian& j, const ControllerInput& in,
+                             const JointVector& q_d, const JointVector& qdot_d,
+                             const JointVector& qddot_d) const noexcept = 0;
 };
 
 /// PD with dynamic compensation (Eqs. 5 and 20), with or without the acceleration feed-forward.
@@ -47,8 +50,8 @@ class PdInverseDynamicsLoop final : public InnerLoop {
   explicit PdInverseDynamicsLoop(const InnerLoopParams& p) : p_(p) {}
   const InnerLoopParams& params() const noexcept { return p_; }
 
-  void torque(const RobotData& robot, const TaskJacobian& j, const ControllerInput& in, const ControllerOutput& ref,
-              JointVector& tau) const noexcept override;
+  JointVector torque(const RobotData& robot, const TaskJacobian& j, const ControllerInput& in, const JointVector& q_d,
+                     const JointVector& qdot_d, const JointVector& qddot_d) const noexcept override;
 
  private:
   InnerLoopParams p_;
