@@ -11,7 +11,7 @@ class Session {
   void reset(const ControllerInput& in) noexcept { c_->reset(in, data_); }
   void update(const ControllerInput& in, ControllerOutput& out) noexcept { c_->update(in, data_, out); }
   /// the guard's latched fault (kNone for a bare method)
-  Fault fault() const noexcept { return data_.guard.fault; }
+  Fault fault() const noexcept { return c_->latched_fault(data_); }
   ControllerData& data() noexcept { return data_; }
   const ImpedanceController& controller() const noexcept { return *c_; }
 

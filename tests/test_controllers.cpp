@@ -164,6 +164,41 @@ TEST(Controllers, AnUpdateBeforeResetCommandsNothingAndSaysSo) {
   }
 }
 
+// each controller's data is its own (controller_data.hpp): data another controller made (of
+// another method, or of the same method but another object, or a guard's around it) is neither
+// reset nor run, but refused as not reset, tau = 0; a guard reads no fault out of it
+TEST(Controllers, DataMadeByAnotherControllerIsRefused) {
+  Fixture f;
+  const ImpedanceModel model(f.s.impedance, 1e-3, IntegrationScheme::kExact);
+  const PdInverseDynamicsLoop loop(f.s.pb_loop);
+  const DynamicsBasedController db(f.model, f.axes, model, f.trajectory);
+  const PositionBasedController pb(f.model, f.axes, model, f.trajectory, loop);
+  const PositionBasedController pb_too(f.model, f.axes, model, f.trajectory, loop);
+  const InstantaneousModelController im(f.model, f.axes, model, f.trajectory, loop);
+  GuardParams limits = GuardParams::for_model(f.model);
+  limits.control_period = 1e-3;
+  const GuardedController guarded_pb(pb, limits);
+  const std::vector<const ImpedanceController*> all = {&db, &pb, &pb_too, &im, &guarded_pb};
+  for (const ImpedanceController* owner : all) {
+    for (const ImpedanceController* other : all) {
+      if (other == owner) continue;
+      ControllerData data = owner->make_data();
+      ControllerOutput out = other->make_output();
+      other->reset(f.in, data);
+      EXPECT_FALSE(data.reset_done) << method_key(owner->method()) << " reset by " << method_key(other->method());
+      owner->reset(f.in, data);  // reset by its own controller: still refused by another
+      out.tau.setConstant(7.0);
+      other->update(f.in, data, out);
+      EXPECT_TRUE(out.not_reset) << method_key(owner->method()) << " run by " << method_key(other->method());
+      EXPECT_EQ(out.tau, JointVector::Zero(2));
+      EXPECT_EQ(other->latched_fault(data), Fault::kNone);
+      owner->update(f.in, data, out);  // and its own runs it
+      EXPECT_FALSE(out.not_reset);
+      EXPECT_EQ(out.tau, f.cycle(*owner).tau) << method_key(owner->method());
+    }
+  }
+}
+
 TEST(Controllers, WithoutFeedforwardTheInnerLoopDropsQddotD) {
   Fixture f;
   const ImpedanceModel model(f.s.impedance, 0.01, IntegrationScheme::kEuler);

@@ -24,27 +24,25 @@ PlanarScenario guarded(const std::vector<yaml::Override>& overrides = {}) {
 
 // Sits between the guard and the method and records what the method was given (its record is
 // mutable: a probe serves one run, not many).
-class Probe final : public ImpedanceController {
+class Probe final : public ControllerWrapper {
  public:
-  Probe(const ImpedanceController& inner, const GuardParams& limits) : inner_(inner), limits_(limits) {}
-  Method method() const noexcept override { return inner_.method(); }
-  const RobotModel& model() const noexcept override { return inner_.model(); }
-  const TaskAxes& task_axes() const noexcept override { return inner_.task_axes(); }
-  void do_reset(const ControllerInput& in, ControllerData& data) const noexcept override { inner_.reset(in, data); }
+  Probe(const ImpedanceController& inner, const GuardParams& limits) : ControllerWrapper(inner), limits_(limits) {}
+  void do_reset(const ControllerInput& in, ControllerData& data) const noexcept override {
+    inner_.reset(in, inner_data(data));
+  }
   void do_update(const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept override {
     ++calls;
     last_t = in.t;
     const bool good = in.q.allFinite() && in.qdot.allFinite() && in.F_int_W.allFinite() && std::isfinite(in.t) &&
                       in.F_int_W.norm() <= limits_.force_range && in.measurement_age <= limits_.max_measurement_age;
     if (!good) ++bad_inputs;
-    inner_.update(in, data, out);
+    inner_.update(in, inner_data(data), out);
   }
   mutable int calls = 0;
   mutable int bad_inputs = 0;
   mutable double last_t = -1.0;
 
  private:
-  const ImpedanceController& inner_;
   GuardParams limits_;
 };
 

@@ -295,6 +295,37 @@ TEST(Guard, AMeasuredJointBeyondItsRangeIsAFault) {
 
 // Found by fuzzing: std::clamp(x, c - step, c + step) overshoots by an ulp of c when c is large,
 // so a joint reference at 1.5e5 rad moved by step + 3e-11. The limit now holds as computed.
+// any controller can be wrapped, a guard too: each keeps its own data. Two guards of the same
+// limits (libfranka's rate, which acts here) give one's output bit for bit: the limits are
+// idempotent; a fault latches in the outer, which holds
+TEST(Guard, AGuardAroundAGuardIsOneGuard) {
+  Stack st;
+  GuardParams limits = generous();
+  limits.max_torque_rate.setConstant(1000.0);
+  for (Method m : kAllMethods) {
+    auto method = st.make(m);
+    const GuardedController once(*method, limits), inner(*method, limits), twice(inner, limits);
+    test::Session a(once), b(twice);
+    a.reset(valid_input(0));
+    b.reset(valid_input(0));
+    int rate_limited = 0;
+    for (int k = 0; k < 400; ++k) {
+      Out x, y;
+      a.update(valid_input(k), x);
+      b.update(valid_input(k), y);
+      ASSERT_EQ(x.tau, y.tau) << method_name(m) << " " << k;
+      rate_limited += x.guard.rate_limited != 0u;
+    }
+    EXPECT_GT(rate_limited, 0) << method_name(m);  // the limit acted: the test can see a second one
+    In bad = valid_input(400);
+    bad.F_int_W(0) = kNaN;
+    Out y;
+    b.update(bad, y);
+    EXPECT_EQ(b.fault(), Fault::kNonFiniteForce) << method_name(m);
+    EXPECT_TRUE(y.guard.holding);
+  }
+}
+
 TEST(Guard, RateLimitsHoldExactlyInFloatingPoint) {
   const double c = 148704.36816797411, step = 2.5 * 1e-3;
   EXPECT_GT((c + step) - c, step);  // the naive bound overshoots

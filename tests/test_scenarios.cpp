@@ -31,20 +31,18 @@ RunMetrics metrics(const PlanarScenario& s, Method m) { return run_planar(s, m).
 
 // What a robot's planner does: before each cycle it commands x_0(t), xdot_0(t) into a
 // CommandedTrajectory. Fed the task's own x_0(t), a controller made on it is the scenario's.
-class Commanding final : public ImpedanceController {
+class Commanding final : public ControllerWrapper {
  public:
   Commanding(const ImpedanceController& inner, CommandedTrajectory& commanded, const VirtualTrajectory& source)
-      : inner_(inner), commanded_(commanded), source_(source) {}
-  Method method() const noexcept override { return inner_.method(); }
-  const RobotModel& model() const noexcept override { return inner_.model(); }
-  const TaskAxes& task_axes() const noexcept override { return inner_.task_axes(); }
+      : ControllerWrapper(inner), commanded_(commanded), source_(source) {}
+  // the wrapped controller's data is in this wrapper's (the inner refuses any other)
   void do_reset(const ControllerInput& in, ControllerData& data) const noexcept override {
     command(in.t);
-    inner_.reset(in, data);
+    inner_.reset(in, inner_data(data));
   }
   void do_update(const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept override {
     command(in.t);
-    inner_.update(in, data, out);
+    inner_.update(in, inner_data(data), out);
   }
 
  private:
@@ -53,7 +51,6 @@ class Commanding final : public ImpedanceController {
     source_.sample(t, x0, xdot0);
     commanded_.set(x0, xdot0);
   }
-  const ImpedanceController& inner_;
   CommandedTrajectory& commanded_;
   const VirtualTrajectory& source_;
 };

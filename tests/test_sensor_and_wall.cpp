@@ -99,15 +99,21 @@ TEST(ForceSensor, DelayIsExactToTheSample) {
 }
 
 // a controller whose torque is its own sample count: what the plant is given shows the delay
-// (its count is its run's state: the guard's last_t slot of the data, which no guard uses here)
+// (its count is its run's state: its own part of the data, as a user's own method keeps its own)
 class CountingController final : public ImpedanceController {
  public:
   Method method() const noexcept override { return Method::kDynamicsBased; }
   const RobotModel& model() const noexcept override { return axis_; }
   const TaskAxes& task_axes() const noexcept override { return x_; }
-  void do_reset(const ControllerInput&, ControllerData& d) const noexcept override { d.guard.stuck_count = 0; }
+
+ private:
+  struct Count final : ControllerState {
+    long n = 0;
+  };
+  std::unique_ptr<ControllerState> make_state() const override { return std::make_unique<Count>(); }
+  void do_reset(const ControllerInput&, ControllerData& d) const noexcept override { d.own<Count>().n = 0; }
   void do_update(const ControllerInput&, ControllerData& d, ControllerOutput& out) const noexcept override {
-    out.tau(0) = static_cast<double>(++d.guard.stuck_count);
+    out.tau(0) = static_cast<double>(++d.own<Count>().n);
   }
 
  private:

@@ -76,10 +76,7 @@ ParamErrors GuardParams::validate(const std::string& prefix, int joints) const {
 }
 
 GuardedController::GuardedController(const ImpedanceController& inner, const GuardParams& params)
-    : inner_(inner), p_(params) {
-  if (dynamic_cast<const GuardedController*>(&inner) != nullptr) {
-    throw std::invalid_argument("GuardedController: the wrapped controller is a guard already");
-  }
+    : ControllerWrapper(inner), p_(params) {
   if (params.max_torque.size() != inner.joint_count()) {
     throw std::invalid_argument("GuardedController: limits for " + std::to_string(params.max_torque.size()) +
                                 " joints around a controller of " + std::to_string(inner.joint_count()));
@@ -87,7 +84,8 @@ GuardedController::GuardedController(const ImpedanceController& inner, const Gua
 }
 
 void GuardedController::do_reset(const ControllerInput& in, ControllerData& data) const noexcept {
-  GuardState& g = data.guard;
+  GuardedState& own = data.own<GuardedState>();
+  GuardState& g = own.guard;
   g.fault = Fault::kNone;
   g.last_t = GuardState::kNaN;
   // the rate limit starts from the torque the robot applies, when known; else from zero
@@ -104,17 +102,18 @@ void GuardedController::do_reset(const ControllerInput& in, ControllerData& data
   g.last_force.setConstant(GuardState::kNaN);
   g.have_valid_q = in.q.allFinite();
   if (g.have_valid_q) g.last_valid_q = in.q;
-  if (in.q.allFinite() && in.qdot.allFinite() && in.F_int_W.allFinite()) inner_.reset(in, data);
+  if (in.q.allFinite() && in.qdot.allFinite() && in.F_int_W.allFinite()) inner_.reset(in, own.inner);
 }
 
 void GuardedController::do_update(const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept {
-  GuardState& g = data.guard;
+  GuardedState& own = data.own<GuardedState>();
+  GuardState& g = own.guard;
   GuardDiagnostics d;
   Fault found = check_input(in, g, d);
   if (g.fault == Fault::kNone && found == Fault::kNone) {
     g.last_valid_q = in.q;
     g.have_valid_q = true;
-    inner_.update(in, data, out);
+    inner_.update(in, own.inner, out);
     const bool finite = out.tau.allFinite() && (!out.has_reference || (out.q_d.allFinite() && out.qdot_d.allFinite() &&
                                                                         out.qddot_d.allFinite()));
     if (!finite) found = Fault::kNonFiniteCommand;

@@ -36,30 +36,33 @@ void ReferenceTrackingController::track(const TaskVector& x_d, const TaskVector&
                                         const JointVector& seed, const ControllerInput& in, ControllerData& data,
                                         ControllerOutput& out) const noexcept {
   // Eq. 19 at the desired configuration, then the inner loop at the measured state
-  joint_reference(model_, axes_, x_d, xdot_d, xddot_d, seed, jacobian_damping_, ik_, data.reference, out);
+  joint_reference(model_, axes_, x_d, xdot_d, xddot_d, seed, jacobian_damping_, ik_,
+                  data.own<TrackingState>().at_q_d, out);
   out.tau = loop_.torque(data.robot, axes_.select_rows(data.robot.J_WE), in, out.q_d, out.qdot_d, out.qddot_d);
 }
 
 // PB-IC: the model starts at the robot's state
 void PositionBasedController::do_reset(const ControllerInput& in, ControllerData& data) const noexcept {
+  PositionBasedState& m = data.own<PositionBasedState>();
   model_.compute_kinematics(in.q, data.robot);
-  data.x_m = axes_.coordinates(data.robot.X_WE);
-  data.xdot_m = axes_.select_rows(data.robot.J_WE) * in.qdot;
-  data.q_d = in.q;
+  m.x_m = axes_.coordinates(data.robot.X_WE);
+  m.xdot_m = axes_.select_rows(data.robot.J_WE) * in.qdot;
+  m.q_d = in.q;
 }
 
 void PositionBasedController::do_update(const ControllerInput& in, ControllerData& data,
                                      ControllerOutput& out) const noexcept {
+  PositionBasedState& m = data.own<PositionBasedState>();
   TaskVector x0, xdot0;
   trajectory_.sample(in.t, x0, xdot0);
   model_.compute(in.q, in.qdot, data.robot);  // for the inner loop
   // M xddot_m = K (x_0 - x_m) + B (xdot_0 - xdot_m) - F_int at the model's current state (Eq. 4)
-  const TaskVector xddot_m = impedance_.acceleration(data.x_m, data.xdot_m, x0, xdot0, in.F_int_W);
+  const TaskVector xddot_m = impedance_.acceleration(m.x_m, m.xdot_m, x0, xdot0, in.F_int_W);
   // Eq. 19 and the inner loop (Eq. 5), the IK seeded at the last reference
-  track(data.x_m, data.xdot_m, xddot_m, data.q_d, in, data, out);
-  data.q_d = out.q_d;
+  track(m.x_m, m.xdot_m, xddot_m, m.q_d, in, data, out);
+  m.q_d = out.q_d;
   // advance the model to the next control instant, force held
-  impedance_.step(data.x_m, data.xdot_m, x0, xdot0, in.F_int_W);
+  impedance_.step(m.x_m, m.xdot_m, x0, xdot0, in.F_int_W);
 }
 
 void InstantaneousModelController::do_update(const ControllerInput& in, ControllerData& data,

@@ -190,7 +190,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       have_q_d = in.q.allFinite();
       if (have_q_d) last_q_d = in.q;
     }
-    const Fault before = state.guard.fault;
+    const Fault before = guard.latched_fault(state);
     guard.update(in, state, out);
     g_in = &in;
     g_out = &out;

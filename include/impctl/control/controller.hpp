@@ -11,6 +11,7 @@
 // clock (the caller passes t).
 
 #include <initializer_list>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -58,25 +59,32 @@ class ImpedanceController {
   /// the end effector's coordinates the impedance acts on
   virtual const TaskAxes& task_axes() const noexcept = 0;
 
+  /// the fault a guard latched in this data, this controller's (Fault::kNone for a bare method,
+  /// or for data another controller made)
+  virtual Fault latched_fault(const ControllerData&) const noexcept { return Fault::kNone; }
+
   int joint_count() const noexcept { return model().joint_count(); }
   int task_size() const noexcept { return task_axes().size(); }
-  /// Sized for this controller. Not real-time: once per run.
-  ControllerData make_data() const { return ControllerData(model(), task_size()); }
+  /// Sized for this controller, with its own part (make_state). Not real-time: once per run.
+  ControllerData make_data() const { return ControllerData(model(), make_state(), this); }
   ControllerInput make_input() const { return ControllerInput(joint_count(), task_size()); }
   ControllerOutput make_output() const { return ControllerOutput(joint_count(), task_size()); }
 
   /// Activation at the measured state: internal models start where the robot is, so that
-  /// nothing jumps. Preconditions: `data` from make_data(), `in` sized as make_input().
+  /// nothing jumps. Preconditions: `in` sized as make_input(); `data` from this controller's
+  /// make_data() (another's is left as it was, not reset: update() then refuses it).
   void reset(const ControllerInput& in, ControllerData& data) const noexcept {
+    if (!data.made_by(this)) return;
     do_reset(in, data);
     data.reset_done = true;
   }
   /// One control cycle; `out` sized as make_output(). Preconditions as reset(), and reset()
   /// on this `data` first: a cycle on data never reset (PB-IC's model state would be
-  /// make_data()'s zeros, kilonewtons of command on a real arm) commands tau = 0, computes
-  /// nothing else and says so in out.not_reset, for every method and wrapper alike.
+  /// make_data()'s zeros, kilonewtons of command on a real arm), or on data another controller
+  /// made, commands tau = 0, computes nothing else and says so in out.not_reset, for every
+  /// method and wrapper alike.
   void update(const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept {
-    out.not_reset = !data.reset_done;
+    out.not_reset = !data.reset_done || !data.made_by(this);
     if (out.not_reset) {
       out.tau.setZero();
       out.has_reference = false;
@@ -86,9 +94,40 @@ class ImpedanceController {
   }
 
  private:
-  /// what reset() and update() do for each method (data reset, for do_update)
+  /// the controller's own part of its data (nullptr: none, as DB-IC's). Not real-time.
+  virtual std::unique_ptr<ControllerState> make_state() const { return nullptr; }
+  /// what reset() and update() do for each method (data made by this controller, and reset for
+  /// do_update)
   virtual void do_reset(const ControllerInput& in, ControllerData& data) const noexcept = 0;
   virtual void do_update(const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept = 0;
+};
+
+/// A controller that wraps another (the guard, a user's probe or command source): the method,
+/// the belief and the task are the wrapped one's, and the wrapped one's data lives in the
+/// wrapper's own (WrapperState), so that either can be wrapped again. A derived wrapper that
+/// keeps more makes a state derived from WrapperState.
+class ControllerWrapper : public ImpedanceController {
+ public:
+  Method method() const noexcept override { return inner_.method(); }
+  const RobotModel& model() const noexcept override { return inner_.model(); }
+  const TaskAxes& task_axes() const noexcept override { return inner_.task_axes(); }
+  const ImpedanceController& inner() const noexcept { return inner_; }
+
+ protected:
+  /// `inner` must outlive the wrapper.
+  explicit ControllerWrapper(const ImpedanceController& inner) : inner_(inner) {}
+
+  struct WrapperState : ControllerState {
+    explicit WrapperState(ControllerData inner_data) : inner(std::move(inner_data)) {}
+    ControllerData inner;  ///< the wrapped controller's, made by it
+  };
+  /// the wrapped controller's data inside this wrapper's
+  static ControllerData& inner_data(ControllerData& data) noexcept { return data.own<WrapperState>().inner; }
+  std::unique_ptr<ControllerState> make_state() const override {
+    return std::make_unique<WrapperState>(inner_.make_data());
+  }
+
+  const ImpedanceController& inner_;
 };
 
 }  // namespace impctl

@@ -59,7 +59,8 @@ struct ControllerOutput {
   int ik_iterations = 0;          ///< DLS iterations of Eq. 19's IK this cycle (PB-IC, IM-IC)
   JacobianConditioning jacobian;  ///< of the Jacobian the task-to-joint map inverted this cycle
   GuardDiagnostics guard;         ///< filled by GuardedController; default for a bare controller
-  /// update() on data that reset() never activated: tau is 0 and nothing else was computed
+  /// update() on data that this controller's reset() never activated (never reset, or made by
+  /// another controller): tau is 0 and nothing else was computed
   bool not_reset = false;
 };
 

@@ -42,6 +42,7 @@
 #include <utility>
 
 #include "impctl/control/controller.hpp"
+#include "impctl/control/guard_state.hpp"
 
 namespace impctl {
 
@@ -95,19 +96,26 @@ inline double clamp_to_step(double x, double center, double step) noexcept {
   return r;
 }
 
-class GuardedController final : public ImpedanceController {
+class GuardedController final : public ControllerWrapper {
  public:
   /// Precondition: params.validate(prefix, inner.joint_count()) is empty. `inner` must outlive
-  /// the guard, and is a method, not another guard (the two would share one GuardState).
+  /// the guard; it may be any controller, a guard too (each has its own data).
   GuardedController(const ImpedanceController& inner, const GuardParams& params);
 
-  Method method() const noexcept override { return inner_.method(); }
-  const RobotModel& model() const noexcept override { return inner_.model(); }
-  const TaskAxes& task_axes() const noexcept override { return inner_.task_axes(); }
-  const ImpedanceController& inner() const noexcept { return inner_; }
+  Fault latched_fault(const ControllerData& data) const noexcept override {
+    return data.made_by(this) ? data.own<GuardedState>().guard.fault : Fault::kNone;
+  }
   const GuardParams& params() const noexcept { return p_; }
 
  private:
+  /// a guard's own part of its data: its memory, beside the wrapped controller's data
+  struct GuardedState final : WrapperState {
+    GuardedState(int joints, int task_size, ControllerData inner) : WrapperState(std::move(inner)), guard(joints, task_size) {}
+    GuardState guard;
+  };
+  std::unique_ptr<ControllerState> make_state() const override {
+    return std::make_unique<GuardedState>(joint_count(), task_size(), inner_.make_data());
+  }
   /// reset(): activation, or recovery from a fault: clears the fault; the torque-rate limit
   /// starts from zero torque. The wrapped controller is reset at the measured state when it is finite.
   void do_reset(const ControllerInput& in, ControllerData& data) const noexcept override;
@@ -119,7 +127,6 @@ class GuardedController final : public ImpedanceController {
 
   void limit(GuardState& g, ControllerOutput& out, GuardDiagnostics& d) const noexcept;
 
-  const ImpedanceController& inner_;
   GuardParams p_;
 };
 

@@ -11,9 +11,20 @@
 
 namespace impctl {
 
+/// The own part of PB-IC's and IM-IC's data: the belief at the joint reference.
+struct TrackingState : ControllerState {
+  explicit TrackingState(const RobotModel& belief) : at_q_d(belief.make_data()) {}
+  RobotData at_q_d;  ///< the belief at the joint reference (q_d, qdot_d) of Eq. 19; the IK's scratch
+};
+
 class ReferenceTrackingController : public ImpedanceController {
  public:
   const RobotModel& model() const noexcept override { return model_; }
+
+ private:
+  std::unique_ptr<ControllerState> make_state() const override { return std::make_unique<TrackingState>(model_); }
+
+ public:
   const TaskAxes& task_axes() const noexcept override { return axes_; }
 
  protected:
@@ -31,7 +42,7 @@ class ReferenceTrackingController : public ImpedanceController {
  protected:
 
   /// Eq. 19 (IK seeded with `seed`), then the inner loop's torque at the measured state, whose
-  /// terms data.robot holds. Real-time safe: yes.
+  /// terms data.robot holds; data's own part a TrackingState. Real-time safe: yes.
   void track(const TaskVector& x_d, const TaskVector& xdot_d, const TaskVector& xddot_d, const JointVector& seed,
              const ControllerInput& in, ControllerData& data, ControllerOutput& out) const noexcept;
 
