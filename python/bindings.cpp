@@ -215,7 +215,8 @@ py::list simulate(const std::string& scenario, bool is_text, const std::vector<s
   if (!errors.empty()) fail(errors);
   if (!any_arm) warn(loaded.warnings);
   const int joints = any_arm ? loaded_arm.scenario.joint_count() : planar_arm(loaded.scenario)->joint_count();
-  const int task = any_arm ? loaded_arm.scenario.axes.size() : PlanarScenario::task_axes().size();
+  const TaskAxes& axes = any_arm ? loaded_arm.scenario.axes : PlanarScenario::task_axes();
+  const int task = axes.size();
 
   py::list runs;
   for (Method m : methods) {
@@ -266,6 +267,7 @@ py::list simulate(const std::string& scenario, bool is_text, const std::vector<s
     run["tau"] = series([](const S& s) { return Eigen::VectorXd(s.tau); }, joints);
     run["reference"] = series([](const S& s) { return Eigen::VectorXd(s.reference); }, task);
     run["in_contact"] = contact;
+    run["task_axes"] = axes.to_string();
     py::array_t<double> depth(n);
     auto dv = depth.mutable_unchecked<1>();
     for (py::ssize_t i = 0; i < n; ++i) dv(i) = r.samples[static_cast<std::size_t>(i)].x0_depth;

@@ -194,13 +194,18 @@ class SimulationResult:
     in_contact: np.ndarray       #: (n,) bool
     x0_depth: np.ndarray         #: (n,) x_0's depth beyond the wall [m] (> 0: inside)
     phases: list                 #: x_0's inside phases: dicts of sample indices begin, end, hold_begin, hold_end
+    task_axes: str               #: the columns' axes, "x,y" or as the scenario's task.axes ("x,y,z,rx,ry,rz")
     holding: np.ndarray          #: (n,) bool: the guard's hold was applied (guard.enabled)
     fault_injected: np.ndarray   #: (n,) bool: an injected measurement fault acted (fault.kind)
 
     @property
     def impedance_error(self) -> np.ndarray:
-        """|x - x_model| per sample [m]."""
-        return np.linalg.norm(self.x - self.x_model, axis=1)
+        """|p - p_model| per sample [m]: over the translational axes only, as the metrics'
+        rms_impedance_error and peak_impedance_error (a rotational column is in rad; the
+        orientation's error is metrics["rms_orientation_error"], on SO(3))."""
+        translational = [i for i, a in enumerate(self.task_axes.split(",")) if a in ("x", "y", "z")]
+        d = self.x[:, translational] - self.x_model[:, translational]
+        return np.sqrt(np.sum(d * d, axis=1))
 
 
 Scenario = Union[None, str, Mapping[str, object]]
@@ -237,8 +242,8 @@ def simulate(scenario: Scenario = None, controller: str = "all", set: Overrides 
     results = []
     for r in runs:
         fields = {k: r[k] for k in ("t", "q", "qdot", "x", "xdot", "x_model", "x0", "force", "force_model", "force_measured",
-                                    "tau", "reference", "in_contact", "x0_depth", "phases", "holding",
-                                    "fault_injected")}
+                                    "tau", "reference", "in_contact", "x0_depth", "phases", "task_axes",
+                                    "holding", "fault_injected")}
         results.append(SimulationResult(method=r["method"], key=r["key"], metrics=json.loads(r["metrics_json"]),
                                         **fields))
     return results if controller == "all" else results[0]

@@ -518,3 +518,17 @@ def test_a_runs_phases_and_x0_depth_are_the_ones_its_metrics_count_in():
     assert len(in_holds) == r.metrics["contact_losses"] == 2
     assert len(on_ramps) == 2  # the planned departures
     assert all(np.all(r.x0_depth[p["hold_begin"]:p["hold_end"]] >= deepest - 1e-9) for p in r.phases)
+
+
+def test_a_runs_impedance_error_is_the_translation_as_its_metrics():
+    # the Panda's columns mix m (x, y, z) and rad (rx, ry, rz): the error is over the first three,
+    # so that its RMS and peak are the metrics'
+    model = {"robot.model": path("models", "panda.urdf"), "simulation.duration": 0.6}
+    r = impctl.simulate(path("configs", "panda-wall.yaml"), controller="pb", set=model)
+    assert r.task_axes == "x,y,z,rx,ry,rz"
+    e = r.impedance_error
+    assert e.max() == pytest.approx(r.metrics["peak_impedance_error"], rel=1e-12)
+    assert np.sqrt(np.mean(e * e)) == pytest.approx(r.metrics["rms_impedance_error"], rel=1e-12)
+    planar = impctl.simulate(path("configs", "paper-2d-nominal.yaml"), controller="db", set={"simulation.duration": 0.6})
+    assert planar.task_axes == "x,y"
+    assert planar.impedance_error.max() == pytest.approx(planar.metrics["peak_impedance_error"], rel=1e-12)
