@@ -130,24 +130,40 @@ TEST(Controllers, InstantaneousModelTorqueByHand) {
   EXPECT_LT((out.tau - tau).norm(), test::kHandLawViaIkRelTol * tau.norm()) << out.tau.transpose() << " vs " << tau.transpose();
 }
 
+// every method, bare and guarded, on the fixture's arm at 1 kHz, with a second PB-IC object
+struct EveryController {
+  explicit EveryController(const Fixture& f)
+      : model(f.s.impedance, 1e-3, IntegrationScheme::kExact),
+        loop(f.s.pb_loop),
+        db(f.model, f.axes, model, f.trajectory),
+        pb(f.model, f.axes, model, f.trajectory, loop),
+        pb_too(f.model, f.axes, model, f.trajectory, loop),
+        im(f.model, f.axes, model, f.trajectory, loop),
+        limits(limits_of(f.model)),
+        guarded_pb(pb, limits),
+        guarded_db(db, limits) {}
+  static GuardParams limits_of(const RobotModel& m) {
+    GuardParams g = GuardParams::for_model(m);
+    g.control_period = 1e-3;
+    return g;
+  }
+  std::vector<const ImpedanceController*> all() const { return {&db, &pb, &pb_too, &im, &guarded_pb, &guarded_db}; }
+  ImpedanceModel model;
+  PdInverseDynamicsLoop loop;
+  DynamicsBasedController db;
+  PositionBasedController pb, pb_too;
+  InstantaneousModelController im;
+  GuardParams limits;
+  GuardedController guarded_pb, guarded_db;
+};
+
 // reset() activates: a cycle on data that was never reset (PB-IC's model state at make_data()'s
 // zeros commanded 24 kN m) commands tau = 0, computes no reference and says so, for every
 // method bare and guarded; once reset, the same data runs as usual.
 TEST(Controllers, AnUpdateBeforeResetCommandsNothingAndSaysSo) {
   Fixture f;
-  const ImpedanceModel model(f.s.impedance, 1e-3, IntegrationScheme::kExact);
-  const PdInverseDynamicsLoop loop(f.s.pb_loop);
-  const DynamicsBasedController db(f.model, f.axes, model, f.trajectory);
-  const PositionBasedController pb(f.model, f.axes, model, f.trajectory, loop);
-  const InstantaneousModelController im(f.model, f.axes, model, f.trajectory, loop);
-  GuardParams limits = GuardParams::for_model(f.model);
-  limits.control_period = 1e-3;
-  const GuardedController guarded_pb(pb, limits);
-  const GuardedController guarded_db(db, limits);
-  for (const ImpedanceController* c : {static_cast<const ImpedanceController*>(&db), static_cast<const ImpedanceController*>(&pb),
-                                       static_cast<const ImpedanceController*>(&im),
-                                       static_cast<const ImpedanceController*>(&guarded_pb),
-                                       static_cast<const ImpedanceController*>(&guarded_db)}) {
+  const EveryController every(f);
+  for (const ImpedanceController* c : every.all()) {
     ControllerData data = c->make_data();
     ControllerOutput out = c->make_output();
     out.tau.setConstant(7.0);
@@ -169,16 +185,8 @@ TEST(Controllers, AnUpdateBeforeResetCommandsNothingAndSaysSo) {
 // reset nor run, but refused as not reset, tau = 0; a guard reads no fault out of it
 TEST(Controllers, DataMadeByAnotherControllerIsRefused) {
   Fixture f;
-  const ImpedanceModel model(f.s.impedance, 1e-3, IntegrationScheme::kExact);
-  const PdInverseDynamicsLoop loop(f.s.pb_loop);
-  const DynamicsBasedController db(f.model, f.axes, model, f.trajectory);
-  const PositionBasedController pb(f.model, f.axes, model, f.trajectory, loop);
-  const PositionBasedController pb_too(f.model, f.axes, model, f.trajectory, loop);
-  const InstantaneousModelController im(f.model, f.axes, model, f.trajectory, loop);
-  GuardParams limits = GuardParams::for_model(f.model);
-  limits.control_period = 1e-3;
-  const GuardedController guarded_pb(pb, limits);
-  const std::vector<const ImpedanceController*> all = {&db, &pb, &pb_too, &im, &guarded_pb};
+  const EveryController every(f);
+  const std::vector<const ImpedanceController*> all = every.all();
   for (const ImpedanceController* owner : all) {
     for (const ImpedanceController* other : all) {
       if (other == owner) continue;
