@@ -43,9 +43,8 @@ double IdealReference::x0_depth(double t, const Eigen::Vector3d& p_rest_WE) cons
 
 std::vector<InsidePhase> IdealReference::inside_phases(const Eigen::Vector3d& p_rest_WE, double control_period,
                                                        long samples) const {
-  InsidePhaseFinder finder;
-  for (long k = 0; k < samples; ++k) finder.add(x0_depth(static_cast<double>(k) * control_period, p_rest_WE));
-  return finder.phases();
+  return impctl::inside_phases(
+      samples, [&](long k) { return x0_depth(static_cast<double>(k) * control_period, p_rest_WE); });
 }
 
 // M xddot = K (x_0 (-) x) + B (xdot_0 - xdot) - F_wall(x, xdot) - F_ext: RK4 in the chart at x

@@ -151,37 +151,37 @@ bool ran_to_the_end(const std::string& status) {
   return status == "ok" || status.rfind("fault: ", 0) == 0 || status.rfind("far from the model", 0) == 0;
 }
 
-void InsidePhaseFinder::add(double x0_depth) {
-  const long k = count_++;
-  if (x0_depth > 0.0) {
-    if (depth_.empty()) begin_ = k;
-    depth_.push_back(x0_depth);
-  } else if (!depth_.empty()) {
-    close(done_, k);
-    depth_.clear();
+std::vector<InsidePhase> inside_phases(long samples, const std::function<double(long)>& depth) {
+  // the phases [begin, end) and the deepest d_0 of each
+  std::vector<InsidePhase> phases;
+  std::vector<double> deepest;
+  for (long k = 0; k < samples; ++k) {
+    const double d = depth(k);
+    const bool inside = d > 0.0;
+    if (inside && (phases.empty() || phases.back().end != k)) {
+      phases.push_back({k, k + 1, 0, 0});
+      deepest.push_back(d);
+    } else if (inside) {
+      phases.back().end = k + 1;
+      deepest.back() = std::max(deepest.back(), d);
+    }
   }
-}
-
-// the phase [begin_, end) whose depths are depth_: its hold, from the first to the last sample
-// within kHoldTolerance of its deepest
-void InsidePhaseFinder::close(std::vector<InsidePhase>& out, long end) const {
-  const double deepest = *std::max_element(depth_.begin(), depth_.end());
-  const auto full = [deepest](double d) { return d >= deepest - kHoldTolerance; };
-  const long first = std::find_if(depth_.begin(), depth_.end(), full) - depth_.begin();
-  const long last = std::find_if(depth_.rbegin(), depth_.rend(), full).base() - depth_.begin();
-  out.push_back({begin_, end, begin_ + first, begin_ + last});
-}
-
-std::vector<InsidePhase> InsidePhaseFinder::phases() const {
-  std::vector<InsidePhase> out = done_;
-  if (!depth_.empty()) close(out, count_);  // x_0 still inside at the end
-  return out;
+  // each hold: from the first to the last sample within kHoldTolerance of its phase's deepest
+  for (std::size_t i = 0; i < phases.size(); ++i) {
+    InsidePhase& p = phases[i];
+    p.hold_begin = -1;
+    for (long k = p.begin; k < p.end; ++k) {
+      if (!(depth(k) >= deepest[i] - kHoldTolerance)) continue;
+      if (p.hold_begin < 0) p.hold_begin = k;
+      p.hold_end = k + 1;
+    }
+  }
+  return phases;
 }
 
 std::vector<InsidePhase> inside_phases(const std::vector<SimulationSample>& samples) {
-  InsidePhaseFinder finder;
-  for (const auto& s : samples) finder.add(s.x0_depth);
-  return finder.phases();
+  return inside_phases(static_cast<long>(samples.size()),
+                       [&samples](long k) { return samples[static_cast<std::size_t>(k)].x0_depth; });
 }
 
 RunMetrics run_metrics(const std::vector<SimulationSample>& samples, double control_period, RunMetrics m,

@@ -44,6 +44,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -109,19 +110,10 @@ struct InsidePhase {
 /// is far larger (the Panda's: 0.2 mm a period); the rounding of a step's depth far smaller.
 constexpr double kHoldTolerance = 1e-9;
 
-/// The inside phases and their holds from x_0's depth beyond the wall at each sample k = 0, 1, ...
-/// (d_0 > 0: inside), added in order; phases() when all are added.
-class InsidePhaseFinder {
- public:
-  void add(double x0_depth);
-  std::vector<InsidePhase> phases() const;
-
- private:
-  void close(std::vector<InsidePhase>& out, long end) const;
-  std::vector<InsidePhase> done_;
-  std::vector<double> depth_;  // the current phase's d_0, from begin_
-  long begin_ = 0, count_ = 0;
-};
+/// The inside phases and their holds of x_0's depth d_0(k) beyond the wall at the samples
+/// k = 0 ... samples - 1 (d_0 > 0: inside). In constant memory beside the phases: `depth` is
+/// called twice a sample (the phases and their deepest, then each hold's ends).
+std::vector<InsidePhase> inside_phases(long samples, const std::function<double(long)>& depth);
 
 /// The metrics computed sample by sample, in constant memory (a run's observer): add() each
 /// sample in order, then finish(). The inside phases and their holds must be known beforehand (the
