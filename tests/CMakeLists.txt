@@ -87,11 +87,13 @@ add_executable(impctl_tests
   test_sampled_loop.cpp
   test_tuner.cpp
   test_build_flags.cpp
+  test_simulate_json.cpp
 )
 find_package(nlohmann_json 3.10 REQUIRED)
-target_link_libraries(impctl_tests PRIVATE impctl::core impctl::yaml GTest::gtest_main nlohmann_json::nlohmann_json impctl_warnings)
+target_link_libraries(impctl_tests PRIVATE impctl::core impctl::yaml impctl::json GTest::gtest_main nlohmann_json::nlohmann_json
+                      impctl_warnings)
 target_compile_definitions(impctl_tests PRIVATE IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-impctl_test_program(impctl_tests impctl_core impctl_yaml impctl_robot_files impctl_kdl impctl_mujoco)
+impctl_test_program(impctl_tests impctl_core impctl_yaml impctl_json impctl_robot_files impctl_kdl impctl_mujoco)
 impctl_add_gtest_suites(impctl_tests LONG Paper/ScenarioFromFiles PandaWall)
 
 find_package(nlohmann_json 3.10 REQUIRED)

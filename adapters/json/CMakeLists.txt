@@ -4,6 +4,7 @@ add_library(impctl_json
   src/analysis_json.cpp
   src/paper_json.cpp
   src/scene_json.cpp
+  src/simulate_json.cpp
   src/robot_json.cpp
   src/tune_json.cpp
 )

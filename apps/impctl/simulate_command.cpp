@@ -13,6 +13,7 @@
 #include "plants.hpp"
 #include "run_control.hpp"
 #include "impctl/json/scene_json.hpp"
+#include "impctl/json/simulate_json.hpp"
 #include "impctl/version.hpp"
 #include "impctl/yaml/robot_scenario_config.hpp"
 #include "impctl/yaml/scenario_config.hpp"
@@ -170,20 +171,7 @@ int run_simulate_robot(const SimulateOptions& o, const std::string& text, const 
   if (!run_methods(methods, s.simulation.plant_steps(), csv, one, runs)) return interrupted_status();
   if (const std::string why = csv.commit(); !why.empty()) return report_write_failure("--csv", o.csv_path, why);
   if (o.json) {
-    nlohmann::json out_runs = nlohmann::json::array();
-    for (const auto& [m, r] : runs) {
-      out_runs.push_back({{"method", std::string(method_name(m))},
-                          {"key", std::string(method_key(m))},
-                          {"samples", r.sample_count},
-                          {"plant", o.plant},
-                          {"metrics", to_json(r.metrics)}});
-    }
-    std::cout << nlohmann::json{{"impctl", version_json()},
-                                {"schema", "impctl.simulate/1"},
-                                {"scenario_file", o.scenario_path},
-                                {"scenario_yaml", yaml::to_yaml(s)},
-                                {"task_axes", s.axes.to_string()},
-                                {"runs", out_runs}}
+    std::cout << simulate_json(o.scenario_path, yaml::to_yaml(s), {{"task_axes", s.axes.to_string()}}, runs, o.plant)
                      .dump(2)
               << "\n";
     return kExitOk;
@@ -304,21 +292,7 @@ int run_simulate(const SimulateOptions& o) {
   if (const std::string why = csv.commit(); !why.empty()) return report_write_failure("--csv", o.csv_path, why);
 
   if (o.json) {
-    nlohmann::json out_runs = nlohmann::json::array();
-    for (std::size_t i = 0; i < runs.size(); ++i) {
-      out_runs.push_back({{"method", std::string(method_name(runs[i].first))},
-                          {"key", std::string(method_key(runs[i].first))},
-                          {"samples", runs[i].second.sample_count},
-                          {"plant", o.plant},
-                          {"metrics", to_json(runs[i].second.metrics)}});
-    }
-    std::cout << nlohmann::json{{"impctl", version_json()},
-                                {"schema", "impctl.simulate/1"},
-                                {"scenario_file", o.scenario_path},
-                                {"scenario_yaml", yaml::to_yaml(s)},
-                                {"scene", scene_json(s)},
-                                {"runs", out_runs}}
-                     .dump(2)
+    std::cout << simulate_json(o.scenario_path, yaml::to_yaml(s), {{"scene", scene_json(s)}}, runs, o.plant).dump(2)
               << "\n";
     return kExitOk;
   }
