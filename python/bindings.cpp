@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
 #include <optional>
 #include <stdexcept>
 
@@ -25,6 +26,7 @@
 #include "impctl/yaml/robot_scenario_config.hpp"
 #include "impctl/yaml/scenario_config.hpp"
 #include "impctl/yaml/scenario_sweep.hpp"
+#include "impctl/yaml/scenario_tuning.hpp"
 #include "common.hpp"
 
 namespace py = pybind11;
@@ -81,11 +83,68 @@ std::string analyze_sampled_json(const std::string& config, const std::vector<st
   return io::to_json(r, s).dump();
 }
 
-// box: [m_lo, m_hi, b_lo, b_hi, k_lo, k_hi], NaN: held at the config's error
+// the search's ranges {"P": (a, b), "D": ..., "dt": ...}, the criterion and the grid into `s`
+void search_settings(const std::map<std::string, std::pair<double, double>>& ranges, const std::string& accuracy,
+                     int grid, analysis1d::TuneSettings& s, ParamErrors& errors) {
+  for (const auto& [name, range] : ranges) {
+    analysis1d::ParameterRange r{range.first, range.second};
+    if (name == "P") {
+      s.p_gain = r;
+    } else if (name == "D") {
+      s.d_gain = r;
+    } else if (name == "dt") {
+      s.im_step = r;
+    } else {
+      errors.push_back({"ranges", "'" + name + "'", "must be P, D or dt (IM-IC's Delta t)"});
+    }
+  }
+  s.grid = grid;
+  if (auto a = analysis1d::accuracy_criterion_from_key(accuracy)) {
+    s.accuracy = *a;
+  } else {
+    errors.push_back({"accuracy", "'" + accuracy + "'", "must be eigen, force_step, x0_step or offset"});
+  }
+}
+
+std::vector<Method> methods_of(const std::vector<std::string>& methods, ParamErrors& errors) {
+  std::vector<Method> chosen;
+  for (const auto& m : methods) {
+    if (auto k = method_from_key(m)) {
+      chosen.push_back(*k);
+    } else {
+      errors.push_back({"method", "'" + m + "'", "must be db, pb or im"});
+    }
+  }
+  return chosen;
+}
+
+// the Pareto front's factors: each in (0, 16] and below the box's limit (the estimated mass positive)
+void check_pareto(const std::vector<double>& pareto, const analysis1d::UncertaintyBox& box, ParamErrors& errors) {
+  for (double f : pareto) {
+    if (!(f > 0.0 && f <= 16.0)) errors.push_back({"pareto", format_number(f), "each factor must be in (0, 16]"});
+    if (!(f < analysis1d::pareto_limit(box))) {
+      errors.push_back({"pareto", format_number(f), "scales eps_M's range below -1 (the estimated mass must stay positive)"});
+    }
+  }
+}
+
+// The arm form of the request (robot or along): empty robot and along, the 1-D config's.
+struct ArmArgs {
+  std::string robot, tip, site;
+  std::vector<double> at;  // empty: mid-range
+  std::string along;
+  std::vector<std::string> axes;
+  double spread = 0.3;
+  int samples = 200;
+};
+
+// box: [m_lo, m_hi, b_lo, b_hi, k_lo, k_hi], NaN: held at the config's error. With a robot or a
+// scenario to go along, per axis of the arm (impctl tune --robot, --along).
 std::string tune_json(const std::string& config, const std::vector<std::string>& sets, std::vector<double> box,
                       const std::vector<std::string>& methods, bool sampled, double period, int delay,
                       const std::string& accuracy, double min_damping, double max_radius, int grid,
-                      const std::vector<double>& pareto) {
+                      const std::vector<double>& pareto, const std::map<std::string, std::pair<double, double>>& ranges,
+                      const ArmArgs& arm) {
   const auto c = load_analysis(config, sets);
   const analysis1d::Params& p = c.params;
   ParamErrors errors;
@@ -102,35 +161,76 @@ std::string tune_json(const std::string& config, const std::vector<std::string>&
   s.requirement.sampling.delay = delay;
   s.requirement.min_damping = min_damping;
   s.requirement.max_radius = max_radius;
-  s.grid = grid;
   s.response = c.accuracy;
-  if (auto a = analysis1d::accuracy_criterion_from_key(accuracy)) {
-    s.accuracy = *a;
-  } else {
-    errors.push_back({"accuracy", "'" + accuracy + "'", "must be eigen, force_step, x0_step or offset"});
-  }
-  std::vector<Method> chosen;
-  for (const auto& m : methods) {
-    if (auto k = method_from_key(m)) {
-      chosen.push_back(*k);
-    } else {
-      errors.push_back({"method", "'" + m + "'", "must be db, pb or im"});
-    }
-  }
-  for (double f : pareto) {
-    if (!(f > 0.0 && f <= 16.0)) errors.push_back({"pareto", format_number(f), "each factor must be in (0, 16]"});
-  }
+  search_settings(ranges, accuracy, grid, s, errors);
+  const std::vector<Method> chosen = methods_of(methods, errors);
   const ParamErrors bad = analysis1d::validate(s);
   errors.insert(errors.end(), bad.begin(), bad.end());
   if (!errors.empty()) fail(errors);
-  std::vector<analysis1d::Design> designs;
-  std::vector<analysis1d::ParetoPoint> front;
+  check_pareto(pareto, s.box, errors);
+  if (!errors.empty()) fail(errors);
+  const bool on_arm = !arm.robot.empty() || !arm.along.empty();
+  if (!on_arm) {
+    analysis1d::TuneResult r;
+    {
+      py::gil_scoped_release release;
+      r = analysis1d::tune_methods(p, s, chosen, pareto);
+    }
+    return io::tune_json(p, s, r.designs, r.front).dump();
+  }
+  yaml::ArmTuningRequest request{arm.robot, arm.tip, arm.site, std::nullopt, arm.along, arm.spread, arm.samples, {}};
+  if (!arm.at.empty()) request.at = arm.at;
+  for (const auto& name : arm.axes) {
+    const auto parsed = TaskAxes::parse(name);
+    if (!parsed || parsed->size() != 1) {
+      errors.push_back({"axis", "'" + name + "'", "each must be one of x, y, z, rx, ry, rz"});
+    } else {
+      request.axes.push_back(parsed->axis(0));
+    }
+  }
+  if (!errors.empty()) fail(errors);
+  yaml::ArmConfigurations configurations;
+  std::vector<analysis1d::ArmAxisTuning> axes;
   {
     py::gil_scoped_release release;
-    for (Method m : chosen) designs.push_back(analysis1d::tune(p, m, s));
-    if (!pareto.empty()) front = analysis1d::pareto_front(p, s, pareto);
+    axes = yaml::arm_tuning_problems(request, p, s, configurations, errors, "");
+    for (const auto& a : axes) check_pareto(pareto, a.settings.box, errors);
+    if (errors.empty()) {
+      for (auto& a : axes) {
+        analysis1d::TuneResult r = analysis1d::tune_methods(a.params, a.settings, chosen, pareto);
+        a.designs = std::move(r.designs);
+        a.front = std::move(r.front);
+      }
+    }
   }
-  return io::tune_json(p, s, designs, front).dump();
+  if (!errors.empty()) fail(errors);
+  return io::tune_arm_json(configurations.name, arm.along, axes).dump();
+}
+
+// impctl tune --scenario: eps_m [lo, hi] (empty: missing)
+std::string tune_scenario_json(const std::string& scenario, const std::vector<std::string>& sets,
+                               const std::vector<double>& eps_m, const std::vector<std::string>& methods,
+                               const std::string& accuracy, double max_radius, int grid,
+                               const std::map<std::string, std::pair<double, double>>& ranges, int validate, int jobs,
+                               double contact_tolerance) {
+  ParamErrors errors;
+  yaml::ContactTuningRequest r;
+  r.scenario_path = scenario;
+  r.sets = overrides_of(sets, errors);
+  if (eps_m.size() == 2) r.eps_m = analysis1d::ErrorRange{eps_m[0], eps_m[1]};
+  search_settings(ranges, accuracy, grid, r.search, errors);
+  r.methods = methods_of(methods, errors);
+  r.max_radius = max_radius;
+  r.validate = validate;
+  r.jobs = jobs;
+  r.contact_tolerance = contact_tolerance;
+  std::optional<analysis1d::ContactTuning> t;
+  if (errors.empty()) {
+    py::gil_scoped_release release;
+    t = yaml::tune_contact_scenario(r, errors);
+  }
+  if (!t) fail(errors);
+  return io::tune_scenario_json(*t).dump();
 }
 
 py::dict sweep(const std::string& config, const std::vector<std::string>& sets, const std::string& name, double start,
@@ -413,9 +513,22 @@ PYBIND11_MODULE(_impctl, m) {
         "True when a run with this status went to its end (ok, a latched fault, far from the model).");
   m.def("analyze_sampled_json", &analyze_sampled_json, py::arg("config"), py::arg("sets"), py::arg("period"),
         py::arg("delay"));
+  py::class_<ArmArgs>(m, "ArmArgs")
+      .def(py::init<>())
+      .def_readwrite("robot", &ArmArgs::robot)
+      .def_readwrite("tip", &ArmArgs::tip)
+      .def_readwrite("site", &ArmArgs::site)
+      .def_readwrite("at", &ArmArgs::at)
+      .def_readwrite("along", &ArmArgs::along)
+      .def_readwrite("axes", &ArmArgs::axes)
+      .def_readwrite("spread", &ArmArgs::spread)
+      .def_readwrite("samples", &ArmArgs::samples);
   m.def("tune_json", &tune_json, py::arg("config"), py::arg("sets"), py::arg("box"), py::arg("methods"),
         py::arg("sampled"), py::arg("period"), py::arg("delay"), py::arg("accuracy"), py::arg("min_damping"),
-        py::arg("max_radius"), py::arg("grid"), py::arg("pareto"));
+        py::arg("max_radius"), py::arg("grid"), py::arg("pareto"), py::arg("ranges"), py::arg("arm"));
+  m.def("tune_scenario_json", &tune_scenario_json, py::arg("scenario"), py::arg("sets"), py::arg("eps_m"),
+        py::arg("methods"), py::arg("accuracy"), py::arg("max_radius"), py::arg("grid"), py::arg("ranges"),
+        py::arg("validate"), py::arg("jobs"), py::arg("contact_tolerance"));
   m.def("sweep", &sweep, py::arg("config"), py::arg("sets"), py::arg("name"), py::arg("start"), py::arg("stop"),
         py::arg("count"));
   m.def("sweep_info", &sweep_info, py::arg("scenario"), py::arg("sets"), py::arg("grid"), py::arg("controller"),

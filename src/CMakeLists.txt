@@ -43,6 +43,8 @@ add_library(impctl_core
   analysis1d/sampled_loop.cpp
   analysis1d/robust_box.cpp
   analysis1d/tuner.cpp
+  analysis1d/arm_tuning.cpp
+  analysis1d/contact_tuning.cpp
   robot/scaled_dynamics.cpp
   sim/ideal_reference.cpp
   build_flags.cpp

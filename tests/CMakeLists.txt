@@ -88,6 +88,7 @@ add_executable(impctl_tests
   test_tuner.cpp
   test_build_flags.cpp
   test_simulate_json.cpp
+  test_arm_tuning.cpp
 )
 find_package(nlohmann_json 3.10 REQUIRED)
 target_link_libraries(impctl_tests PRIVATE impctl::core impctl::yaml impctl::json GTest::gtest_main nlohmann_json::nlohmann_json

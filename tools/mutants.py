@@ -34,7 +34,7 @@ import time
 SRC = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 LIST = os.path.join(SRC, "tests", "mutants", "mutants.ini")
 WORK = os.path.join(SRC, "build", "mutants")
-MAX_MUTANTS = 200  # a bound on the work: each mutant is a rebuild
+MAX_MUTANTS = 300  # a bound on the work: each mutant is a rebuild (a full run is hours; --only runs a part)
 
 
 def fail(message):

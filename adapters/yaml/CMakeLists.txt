@@ -9,6 +9,7 @@ add_library(impctl_yaml
   src/parameters_doc.cpp
   src/scenario_sweep.cpp
   src/sweep_points.cpp
+  src/scenario_tuning.cpp
 )
 find_package(Threads REQUIRED)
 add_library(impctl::yaml ALIAS impctl_yaml)

@@ -5,16 +5,17 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
-#include <random>
+#include <optional>
 #include <sstream>
 
 #include "commands.hpp"
+#include "impctl/analysis1d/arm_tuning.hpp"
 #include "impctl/analysis1d/tuner.hpp"
 #include "impctl/json/tune_json.hpp"
 #include "impctl/robot/task_space_inertia.hpp"
-#include "impctl/robot_files/robot_query.hpp"
 #include "impctl/version.hpp"
 #include "impctl/yaml/analysis_config.hpp"
+#include "impctl/yaml/scenario_tuning.hpp"
 #include "output.hpp"
 #include "output_file.hpp"
 #include "tune_scenario.hpp"
@@ -120,6 +121,42 @@ std::vector<Method> search_options(const TuneOptions& o, TuneSettings& s, ParamE
   return methods;
 }
 
+bool parse_uncertainty(const std::vector<std::string>& texts, bool scenario, UncertaintyBox& box, ParamErrors& errors) {
+  bool eps_m = false;
+  for (const auto& text : texts) {
+    std::string name;
+    double lo = 0.0, hi = 0.0;
+    if (!parse_range(text, "--uncertainty", name, lo, hi, errors)) continue;
+    if (name == "eps_M") {
+      box.eps_m = {lo, hi};
+      eps_m = true;
+    } else if (scenario && (name == "eps_B" || name == "eps_K")) {
+      errors.push_back({"--uncertainty", "'" + text + "'",
+                        "has no counterpart on the scenario's arm: its joints have no damping or stiffness (B_p = K_p = "
+                        "0), so " + name + " would scale zero; only eps_M (controller_model.inertia_scale - 1)"});
+    } else if (name == "eps_B" || name == "eps_K") {
+      (name == "eps_B" ? box.eps_b : box.eps_k) = {lo, hi};
+    } else if (scenario) {
+      errors.push_back({"--uncertainty", "'" + text + "'", "must be eps_M with --scenario"});
+    } else {
+      std::string hint = "must be eps_M, eps_B or eps_K";
+      if (auto guess = yaml::nearest(name, {"eps_M", "eps_B", "eps_K"})) hint += " (did you mean " + *guess + "?)";
+      errors.push_back({"--uncertainty", "'" + text + "'", hint});
+    }
+  }
+  return eps_m;
+}
+
+void check_pareto_box(const TuneOptions& o, const UncertaintyBox& box, const std::string& whose, ParamErrors& errors) {
+  // the Pareto front's largest box keeps the estimated mass positive
+  const double limit = pareto_limit(box);
+  if (o.pareto > 0 && !(o.pareto_max < limit)) {
+    errors.push_back({"--pareto-max", format_number(o.pareto_max),
+                      "scales " + whose + " range below -1 (the estimated mass must stay positive); at most " +
+                          format_number(limit * 0.999)});
+  }
+}
+
 std::string design_table(const std::vector<Design>& designs) {
   std::ostringstream os;
   os << pad("method", 8) << pad("robust", 8) << pad("P [1/s^2]", 11) << pad("D [1/s]", 10) << pad("Delta t [s]", 12)
@@ -136,43 +173,17 @@ std::string design_table(const std::vector<Design>& designs) {
 }
 }  // namespace tune_text
 
-int run_tune(const TuneOptions& o) {
-  ParamErrors errors;
-  refuse_outputs_over_inputs({{"--csv", o.csv_path}, {"--validation-csv", o.validation_csv}},
-                             {{"--config", o.config_path}, {"--robot", o.robot}, {"--scenario", o.scenario}, {"--along", o.along}},
-                             errors);
-  if (!errors.empty()) return report_errors(errors);
-  if (!o.scenario.empty()) return run_tune_scenario(o);
-  std::vector<yaml::Override> overrides;
-  for (const auto& text : o.sets) {
-    if (auto parsed = yaml::parse_override(text, "--set", errors)) overrides.push_back(*parsed);
-  }
-  const auto source = o.config_path.empty() ? yaml::AnalysisConfigSource::builtin()
-                                            : yaml::AnalysisConfigSource::from_file(o.config_path);
-  const std::string origin = o.config_path.empty() ? "built-in paper example (Sec. 3.5)" : o.config_path;
-  const yaml::LoadResult loaded = source.load(overrides);
-  errors.insert(errors.end(), loaded.errors.begin(), loaded.errors.end());
-  const Params& p = loaded.config.params;
+namespace {
 
+// the 1-D config's search: its box (the config's errors, widened by --uncertainty), the search
+// options, the stability requirement and the Pareto front's bounds
+TuneSettings config_settings(const TuneOptions& o, const yaml::LoadResult& loaded, std::vector<Method>& methods,
+                             ParamErrors& errors) {
+  const Params& p = loaded.config.params;
   TuneSettings s;
   s.box = {{p.errors.eps_m, p.errors.eps_m}, {p.errors.eps_b, p.errors.eps_b}, {p.errors.eps_k, p.errors.eps_k}};
-  for (const auto& text : o.uncertainty) {
-    std::string name;
-    double lo = 0.0, hi = 0.0;
-    if (!parse_range(text, "--uncertainty", name, lo, hi, errors)) continue;
-    if (name == "eps_M") {
-      s.box.eps_m = {lo, hi};
-    } else if (name == "eps_B") {
-      s.box.eps_b = {lo, hi};
-    } else if (name == "eps_K") {
-      s.box.eps_k = {lo, hi};
-    } else {
-      std::string hint = "must be eps_M, eps_B or eps_K";
-      if (auto guess = yaml::nearest(name, {"eps_M", "eps_B", "eps_K"})) hint += " (did you mean " + *guess + "?)";
-      errors.push_back({"--uncertainty", "'" + text + "'", hint});
-    }
-  }
-  std::vector<Method> methods = search_options(o, s, errors);
+  parse_uncertainty(o.uncertainty, false, s.box, errors);
+  methods = search_options(o, s, errors);
   s.requirement.sampled = o.sampled;
   s.requirement.sampling.period = o.period;
   s.requirement.sampling.delay = o.delay;
@@ -192,231 +203,109 @@ int run_tune(const TuneOptions& o) {
   if (loaded.errors.empty()) {
     const ParamErrors bad = validate(s);
     errors.insert(errors.end(), bad.begin(), bad.end());
-    // the Pareto front's largest box keeps the estimated mass positive
-    const double centre = 0.5 * (s.box.eps_m.lower + s.box.eps_m.upper), half = 0.5 * (s.box.eps_m.upper - s.box.eps_m.lower);
-    if (o.pareto > 0 && bad.empty() && !(centre - o.pareto_max * half > -1.0)) {
-      errors.push_back({"--pareto-max", format_number(o.pareto_max),
-                        "scales eps_M's range below -1 (the estimated mass must stay positive); at most " +
-                            format_number((centre + 1.0) / half * 0.999)});
+    if (bad.empty()) check_pareto_box(o, s.box, "eps_M's", errors);
+  }
+  return s;
+}
+
+// what --robot and --along conflict with here (the library checks the rest)
+void check_arm_options(const TuneOptions& o, const std::vector<yaml::Override>& overrides, ParamErrors& errors) {
+  const std::string view = o.along.empty() ? "--robot" : "--along";
+  for (const auto& ov : overrides) {
+    if (ov.key == "plant.mass" || ov.key == "plant.gain") {
+      errors.push_back({"--set " + ov.key, ov.value, "conflicts with " + view + ", which gives the plant's mass"});
     }
   }
-  // a real arm: per axis, its apparent mass over the region is the plant's mass, and the range
-  // of that mass there joins eps_M's uncertainty (a controller that believes the nominal mass)
-  struct Case {
-    std::string label;  // "" without --robot
-    std::string axis;
-    Params params;
-    TuneSettings settings;
-    double mass_min = 0.0, mass_max = 0.0;
-    int configurations = 0;
-  };
-  std::vector<Case> cases;
-  std::string along_arm_name;
-  const bool along = !o.along.empty();
-  if (o.robot.empty() && !along) {
-    cases.push_back({"", "", p, s});
-  } else if (errors.empty()) {
-    const std::string view = along ? "--along" : "--robot";
-    for (const auto& ov : overrides) {
-      if (ov.key == "plant.mass" || ov.key == "plant.gain") {
-        errors.push_back({"--set " + ov.key, ov.value, "conflicts with " + view + ", which gives the plant's mass"});
-      }
+}
+
+std::vector<TaskAxis> parse_axes(const std::string& text, ParamErrors& errors) {
+  std::vector<TaskAxis> axes;
+  std::istringstream list(text);
+  for (std::string name; std::getline(list, name, ',');) {
+    const auto parsed = TaskAxes::parse(name);
+    if (!parsed || parsed->size() != 1) {
+      errors.push_back({"--axis", "'" + name + "'", "each must be one of x, y, z, rx, ry, rz"});
+    } else {
+      axes.push_back(parsed->axis(0));
     }
-    if (along && !o.robot.empty()) errors.push_back({"--robot", o.robot, "conflicts with --along, whose arm is the scenario's"});
-    if (along && !o.at.empty()) errors.push_back({"--at", o.at, "is --robot's region; --along follows the scenario's run"});
-    if (!(std::isfinite(o.spread) && o.spread >= 0.0 && o.spread <= 10.0)) {
-      errors.push_back({"--spread", format_number(o.spread), "must be in [0, 10] [rad or m]"});
-    }
-    if (o.samples < 1 || o.samples > 100000) {
-      errors.push_back({"--samples", std::to_string(o.samples), "must be an integer in [1, 100000]"});
-    }
-    robot_files::RobotQuery query;
-    query.source.model = o.robot;
-    query.source.tip = o.tip;
-    query.source.site = o.site;
-    if (!o.at.empty()) query.at = parse_list(o.at, "--at", errors);
-    query.task = "x";
-    std::vector<std::pair<std::string, TaskAxes>> axes;
-    std::istringstream list(o.axis);
-    for (std::string name; std::getline(list, name, ',');) {
-      const auto parsed = TaskAxes::parse(name);
-      if (!parsed || parsed->size() != 1) {
-        errors.push_back({"--axis", "'" + name + "'", "each must be one of x, y, z, rx, ry, rz"});
-      } else {
-        axes.emplace_back(name, *parsed);
-      }
-    }
-    robot_files::RobotQueryResult arm;
-    TuningScenario along_run;
-    if (errors.empty() && !along) {
-      arm = robot_files::resolve_robot_query(query, "--");
-      errors.insert(errors.end(), arm.errors.begin(), arm.errors.end());
-    }
-    if (errors.empty() && along) {
-      std::cerr << "impctl: tune: the scenario's nominal DB-IC run, for the arm's configurations along the task\n";
-      load_tuning_scenario(o.along, {}, along_run, errors);
-    }
-    if (!errors.empty()) return report_errors(errors);
-    const RobotModel& model = along ? *along_run.plant : *arm.model;
-    // the configurations: --robot's region (the centre, then seeded draws within +-spread, in
-    // range), or --along's run (its samples, evenly thinned to --samples)
-    std::vector<JointVector> configurations;
-    if (along) {
-      const std::size_t n = along_run.q.size(), want = static_cast<std::size_t>(o.samples);
-      if (want >= n) {
-        configurations = along_run.q;
-      } else {
-        // the first and the last sample, and want - 2 evenly between
-        for (std::size_t k = 0; k < want; ++k) configurations.push_back(along_run.q[want == 1 ? 0 : k * (n - 1) / (want - 1)]);
+  }
+  return axes;
+}
+
+// --robot and --along: each axis's problem (arm_tuning.hpp, yaml/scenario_tuning.hpp)
+std::vector<ArmAxisTuning> arm_problems(const TuneOptions& o, const std::vector<yaml::Override>& overrides,
+                                        const Params& p, const TuneSettings& s, yaml::ArmConfigurations& arm,
+                                        ParamErrors& errors) {
+  check_arm_options(o, overrides, errors);
+  yaml::ArmTuningRequest r{o.robot, o.tip, o.site, std::nullopt, o.along, o.spread, o.samples, parse_axes(o.axis, errors)};
+  if (!o.at.empty()) r.at = parse_list(o.at, "--at", errors);
+  const bool axis_named = std::any_of(errors.begin(), errors.end(), [](const ParamError& e) { return e.field == "--axis"; });
+  for (const ParamError& e : yaml::validate(r)) {
+    if (!(axis_named && e.field == "--axis")) errors.push_back(e);  // "no axis" when each was refused
+  }
+  if (!errors.empty()) return {};
+  if (!o.along.empty()) std::cerr << "impctl: tune: the scenario's nominal DB-IC run, for the arm's configurations along the task\n";
+  std::vector<ArmAxisTuning> problems = yaml::arm_tuning_problems(r, p, s, arm, errors);
+  for (const ArmAxisTuning& a : problems) {
+    check_pareto_box(o, a.settings.box, std::string("axis ") + task_axis_name(a.axis) + "'s eps_M", errors);
+  }
+  return problems;
+}
+
+std::string pareto_csv_cells(const ParetoPoint& pt) {
+  return format_number(pt.factor) + "," + format_number(pt.box.eps_m.lower) + "," + format_number(pt.box.eps_m.upper) + "," +
+         format_number(pt.box.eps_b.lower) + "," + format_number(pt.box.eps_b.upper) + "," +
+         format_number(pt.box.eps_k.lower) + "," + format_number(pt.box.eps_k.upper) + ",";
+}
+
+// the designs, or the Pareto front, as CSV; an axis column for a real arm
+std::string designs_csv(const std::vector<ArmAxisTuning>& cases, bool arm, bool pareto) {
+  std::ostringstream csv;
+  csv << (arm ? "axis," : "");
+  if (pareto) csv << "factor,eps_M_lower,eps_M_upper,eps_B_lower,eps_B_upper,eps_K_lower,eps_K_upper,";
+  csv << "method,found,p_gain,d_gain,integration_step,accuracy,box_factor\n";
+  for (const ArmAxisTuning& c : cases) {
+    const std::string prefix = arm ? std::string(task_axis_name(c.axis)) + "," : "";
+    if (pareto) {
+      for (const ParetoPoint& pt : c.front) {
+        for (const Design& d : pt.designs) csv << prefix << pareto_csv_cells(pt) << design_csv_row(d) << "\n";
       }
     } else {
-      std::mt19937_64 rng(20031590685ULL);
-      std::uniform_real_distribution<double> u(-o.spread, o.spread);
-      for (int k = 0; k < o.samples; ++k) {
-        JointVector q = arm.q;
-        if (k > 0) {
-          for (int i = 0; i < q.size(); ++i) {
-            const JointInfo& j = model.joints()[static_cast<std::size_t>(i)];
-            q(i) = std::clamp(q(i) + u(rng), j.position_min, j.position_max);
-          }
-        }
-        configurations.push_back(q);
-      }
-    }
-    std::string where;
-    if (along) {
-      where = "along the nominal DB-IC run of " + o.along;
-    } else {
-      where = "within +-" + format_number(o.spread) + " of q = [";
-      for (int i = 0; i < arm.q.size(); ++i) where += (i ? ", " : "") + format_number(arm.q(i));
-      where += "]";
-    }
-    const std::string arm_name = along ? along_run.arm_name : o.robot;
-    along_arm_name = arm_name;
-    RobotData d = model.make_data();
-    const JointVector zero = JointVector::Zero(model.joint_count());
-    for (const auto& [name, axis] : axes) {
-      if (axis.size() > model.joint_count()) continue;
-      double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
-      int used = 0;
-      for (const JointVector& q : configurations) {
-        model.compute(q, zero, d);
-        // a configuration with a singular H, or where the arm cannot move along the axis, has no
-        // apparent mass along it (rounding would give 1e31 kg and an eps_M box of 1e15)
-        if (!(inertia_pivot_ratio(d) >= kMinInertiaPivotRatio) || !(axis_mobility(d, axis.axis(0)) >= kMinAxisMobility)) continue;
-        const double lambda = task_space_inertia(d, axis).lambda(0, 0);  // 1 / (u^T J H^-1 J^T u)
-        if (!(std::isfinite(lambda) && lambda > 0.0)) continue;
-        lo = std::min(lo, lambda);
-        hi = std::max(hi, lambda);
-        ++used;
-      }
-      if (used == 0) {
-        errors.push_back({"--axis", name, "the arm cannot move along it anywhere " + where + " (singular)"});
-        continue;
-      }
-      Case c{"", name, p, s, lo, hi, used};
-      // the controller believes the geometric mean: its relative error spans m_nom / m - 1 over
-      // the region, compounded with the given eps_M range
-      const double nominal = std::sqrt(lo * hi);
-      c.params.plant.mass = nominal;
-      c.settings.box.eps_m = {(1.0 + s.box.eps_m.lower) * nominal / hi - 1.0, (1.0 + s.box.eps_m.upper) * nominal / lo - 1.0};
-      std::ostringstream line;
-      const char* unit = name[0] == 'r' ? " kg m^2" : " kg";
-      line << "axis " << name << ": apparent mass of " << arm_name << " over " << used << " configurations " << where
-           << ": " << sci(lo) << " to " << sci(hi) << unit << "; plant.mass = " << sci(nominal) << unit
-           << " (their geometric mean), the config's damping and stiffness kept\n";
-      c.label = line.str();
-      cases.push_back(c);
-    }
-    if (cases.empty() && errors.empty()) {
-      errors.push_back({"--axis", o.axis, "no axis the arm can move along (it has " + std::to_string(model.joint_count()) + " joints)"});
-    }
-    for (const Case& c : cases) {
-      const ParamErrors bad = validate(c.settings);
-      errors.insert(errors.end(), bad.begin(), bad.end());
-      const ErrorRange& m = c.settings.box.eps_m;
-      const double centre = 0.5 * (m.lower + m.upper), half = 0.5 * (m.upper - m.lower);
-      if (o.pareto > 0 && !(centre - o.pareto_max * half > -1.0)) {
-        errors.push_back({"--pareto-max", format_number(o.pareto_max),
-                          "scales axis " + c.axis + "'s eps_M range below -1 (the estimated mass must stay positive); at most " +
-                              format_number((centre + 1.0) / half * 0.999)});
-      }
+      for (const Design& d : c.designs) csv << prefix << design_csv_row(d) << "\n";
     }
   }
-  if (!errors.empty()) return report_errors(errors);
-  report_warnings(loaded.warnings);
+  return csv.str();
+}
 
-  struct Result {
-    std::vector<Design> designs;
-    std::vector<ParetoPoint> front;
-  };
-  std::vector<Result> results;
-  for (const Case& c : cases) {
-    Result r;
-    for (Method m : methods) r.designs.push_back(tune(c.params, m, c.settings));
-    if (o.pareto > 0) {
-      std::vector<double> factors;
-      for (int k = 1; k <= o.pareto; ++k) factors.push_back(o.pareto_max * k / o.pareto);
-      std::cerr << "impctl: tune: the Pareto front, " << o.pareto << " boxes x 3 methods\n";
-      r.front = pareto_front(c.params, c.settings, factors);
+std::string arm_axis_label(const ArmAxisTuning& a, const std::string& arm_name, const std::string& where) {
+  std::ostringstream line;
+  const std::string name = task_axis_name(a.axis);
+  const char* unit = name[0] == 'r' ? " kg m^2" : " kg";
+  line << "axis " << name << ": apparent mass of " << arm_name << " over " << a.mass.count << " configurations " << where
+       << ": " << sci(a.mass.min) << " to " << sci(a.mass.max) << unit << "; plant.mass = " << sci(a.params.plant.mass)
+       << unit << " (their geometric mean), the config's damping and stiffness kept\n";
+  return line.str();
+}
+
+std::string pareto_table(const std::vector<ParetoPoint>& front, const std::string& unit) {
+  std::ostringstream os;
+  os << "\nPareto front: the best accuracy " << unit << " each method reaches as the box grows about its centre\n";
+  os << pad("factor", 8) << pad("DB-IC", 12) << pad("PB-IC", 12) << "IM-IC\n";
+  for (const ParetoPoint& pt : front) {
+    os << pad(fixed(pt.factor, 3), 8);
+    for (std::size_t m = 0; m < pt.designs.size(); ++m) {
+      const Design& d = pt.designs[m];
+      os << pad(d.found ? sci(d.accuracy) : "none", m + 1 < pt.designs.size() ? 12 : 0);
     }
-    results.push_back(std::move(r));
+    os << "\n";
   }
+  return os.str();
+}
 
-  const bool robot = !o.robot.empty() || along;
-  if (!o.csv_path.empty()) {
-    std::ostringstream csv;
-    const std::string axis_column = robot ? "axis," : "";
-    if (o.pareto > 0) {
-      csv << axis_column
-          << "factor,eps_M_lower,eps_M_upper,eps_B_lower,eps_B_upper,eps_K_lower,eps_K_upper,method,found,p_gain,d_gain,"
-             "integration_step,accuracy,box_factor\n";
-    } else {
-      csv << axis_column << "method,found,p_gain,d_gain,integration_step,accuracy,box_factor\n";
-    }
-    for (std::size_t i = 0; i < cases.size(); ++i) {
-      const std::string prefix = robot ? cases[i].axis + "," : "";
-      if (o.pareto > 0) {
-        for (const ParetoPoint& pt : results[i].front) {
-          for (const Design& d : pt.designs) {
-            csv << prefix << format_number(pt.factor) << "," << format_number(pt.box.eps_m.lower) << ","
-                << format_number(pt.box.eps_m.upper) << "," << format_number(pt.box.eps_b.lower) << ","
-                << format_number(pt.box.eps_b.upper) << "," << format_number(pt.box.eps_k.lower) << ","
-                << format_number(pt.box.eps_k.upper) << "," << design_csv_row(d) << "\n";
-          }
-        }
-      } else {
-        for (const Design& d : results[i].designs) csv << prefix << design_csv_row(d) << "\n";
-      }
-    }
-    if (const std::string why = write_whole_file(o.csv_path, csv.str()); !why.empty()) {
-      return report_write_failure("--csv", o.csv_path, why);
-    }
-  }
-
-  if (o.json) {
-    if (!robot) {
-      std::cout << tune_json(p, s, results[0].designs, results[0].front).dump(2) << "\n";
-      return kExitOk;
-    }
-    nlohmann::json j;
-    j["schema"] = "impctl.tune/1";
-    j["version"] = version_json();
-    j["robot"] = along ? along_arm_name : o.robot;
-    if (along) j["along"] = o.along;
-    for (std::size_t i = 0; i < cases.size(); ++i) {
-      const Case& c = cases[i];
-      j["axes"].push_back({{"axis", c.axis},
-                           {"mass_min", c.mass_min},
-                           {"mass_max", c.mass_max},
-                           {"mass_nominal", c.params.plant.mass},
-                           {"configurations", c.configurations},
-                           {"tune", tune_json(c.params, c.settings, results[i].designs, results[i].front)}});
-    }
-    std::cout << j.dump(2) << "\n";
-    return kExitOk;
-  }
-
+// the text: the settings, then per case (the config, or each axis of the arm) its box, designs
+// and Pareto front
+std::string tune_text_report(const std::string& origin, const Params& p, const TuneSettings& s,
+                             const std::vector<ArmAxisTuning>& cases, const std::vector<std::string>& labels) {
   std::ostringstream os;
   os << "impctl " << kVersion << " (" << kGitCommit << "): robust tuning of the 1-D loops (docs/tuning.md)\n";
   os << "config: " << origin << "\n";
@@ -432,26 +321,68 @@ int run_tune(const TuneOptions& o) {
   os << "accuracy: " << accuracy_criterion_key(s.accuracy) << " " << unit << " at eps = [" << format_number(p.errors.eps_m)
      << ", " << format_number(p.errors.eps_b) << ", " << format_number(p.errors.eps_k) << "] (smaller is better)\n";
   for (std::size_t i = 0; i < cases.size(); ++i) {
-    const TuneSettings& cs = cases[i].settings;
-    os << "\n" << cases[i].label;
-    os << "box: eps_M " << range_text(cs.box.eps_m) << "  eps_B " << range_text(cs.box.eps_b) << "  eps_K "
-       << range_text(cs.box.eps_k) << "\n\n";
-    os << design_table(results[i].designs);
+    const UncertaintyBox& b = cases[i].settings.box;
+    os << "\n" << labels[i];
+    os << "box: eps_M " << range_text(b.eps_m) << "  eps_B " << range_text(b.eps_b) << "  eps_K " << range_text(b.eps_k) << "\n\n";
+    os << design_table(cases[i].designs);
     os << "  box factor: the largest scaling of the box about its centre that keeps a proof; just past it stability is lost\n";
-    if (!results[i].front.empty()) {
-      os << "\nPareto front: the best accuracy " << unit << " each method reaches as the box grows about its centre\n";
-      os << pad("factor", 8) << pad("DB-IC", 12) << pad("PB-IC", 12) << "IM-IC\n";
-      for (const ParetoPoint& pt : results[i].front) {
-        os << pad(fixed(pt.factor, 3), 8);
-        for (std::size_t m = 0; m < pt.designs.size(); ++m) {
-          const Design& d = pt.designs[m];
-          os << pad(d.found ? sci(d.accuracy) : "none", m + 1 < pt.designs.size() ? 12 : 0);
-        }
-        os << "\n";
-      }
+    if (!cases[i].front.empty()) os << pareto_table(cases[i].front, unit);
+  }
+  return os.str();
+}
+
+}  // namespace
+
+int run_tune(const TuneOptions& o) {
+  ParamErrors errors;
+  refuse_outputs_over_inputs({{"--csv", o.csv_path}, {"--validation-csv", o.validation_csv}},
+                             {{"--config", o.config_path}, {"--robot", o.robot}, {"--scenario", o.scenario}, {"--along", o.along}},
+                             errors);
+  if (!errors.empty()) return report_errors(errors);
+  if (!o.scenario.empty()) return run_tune_scenario(o);
+  std::vector<yaml::Override> overrides;
+  for (const auto& text : o.sets) {
+    if (auto parsed = yaml::parse_override(text, "--set", errors)) overrides.push_back(*parsed);
+  }
+  const auto source = o.config_path.empty() ? yaml::AnalysisConfigSource::builtin()
+                                            : yaml::AnalysisConfigSource::from_file(o.config_path);
+  const yaml::LoadResult loaded = source.load(overrides);
+  errors.insert(errors.end(), loaded.errors.begin(), loaded.errors.end());
+  const Params& p = loaded.config.params;
+  std::vector<Method> methods;
+  const TuneSettings s = config_settings(o, loaded, methods, errors);
+  // the cases: the config's problem, or each axis of a real arm (arm_tuning.hpp)
+  const bool arm = !o.robot.empty() || !o.along.empty();
+  yaml::ArmConfigurations configurations;
+  std::vector<ArmAxisTuning> cases;
+  if (!arm) {
+    cases.push_back({TaskAxis::kX, {}, p, s, {}, {}});
+  } else if (errors.empty()) {
+    cases = arm_problems(o, overrides, p, s, configurations, errors);
+  }
+  if (!errors.empty()) return report_errors(errors);
+  report_warnings(loaded.warnings);
+  const std::vector<double> factors = pareto_factors(o.pareto, o.pareto_max);
+  for (ArmAxisTuning& c : cases) {
+    if (o.pareto > 0) std::cerr << "impctl: tune: the Pareto front, " << o.pareto << " boxes x 3 methods\n";
+    TuneResult r = tune_methods(c.params, c.settings, methods, factors);
+    c.designs = std::move(r.designs);
+    c.front = std::move(r.front);
+  }
+  if (!o.csv_path.empty()) {
+    if (const std::string why = write_whole_file(o.csv_path, designs_csv(cases, arm, o.pareto > 0)); !why.empty()) {
+      return report_write_failure("--csv", o.csv_path, why);
     }
   }
-  std::cout << os.str();
+  if (o.json) {
+    const nlohmann::json j = arm ? tune_arm_json(configurations.name, o.along, cases)
+                                 : tune_json(p, s, cases[0].designs, cases[0].front);
+    std::cout << j.dump(2) << "\n";
+    return kExitOk;
+  }
+  std::vector<std::string> labels;
+  for (const ArmAxisTuning& c : cases) labels.push_back(arm ? arm_axis_label(c, configurations.name, configurations.where) : "");
+  std::cout << tune_text_report(o.config_path.empty() ? "built-in paper example (Sec. 3.5)" : o.config_path, p, s, cases, labels);
   return kExitOk;
 }
 

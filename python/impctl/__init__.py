@@ -113,31 +113,67 @@ def analyze_sampled(config: Optional[str] = None, set: Overrides = None, period:
 
 def tune(uncertainty: dict, config: Optional[str] = None, set: Overrides = None, method: str = "all",
          sampled: bool = False, period: float = 0.01, delay: int = 0, accuracy: str = "eigen",
-         min_damping: float = 0.0, max_radius: float = 1.0, grid: int = 51, pareto=None) -> dict:
+         min_damping: float = 0.0, max_radius: float = 1.0, grid: int = 51, pareto=None, ranges: Optional[dict] = None,
+         robot: Optional[str] = None, tip: str = "", site: str = "", at=None, along: Optional[str] = None,
+         axis: str = "x", spread: float = 0.3, samples: int = 200, scenario: Optional[str] = None,
+         validate: int = 5, jobs: int = 0, contact_tolerance: float = 0.01) -> dict:
     """The most accurate design of each method proven stable over a box of model errors: the
-    document of ``impctl tune --json`` (schema ``impctl.tune/1``, docs/tuning.md).
+    document of ``impctl tune --json`` (schema ``impctl.tune/1``, docs/tuning.md), in the same
+    three forms and through the same library functions.
 
     Args:
         uncertainty: the box, ``{"eps_M": (-0.3, 0.3), "eps_B": (0, 0.2)}``; an axis left out is
-            held at the config's error.
+            held at the config's error. With ``scenario``, eps_M only (required).
+        config, set: the 1-D config and its overrides; with ``scenario``, ``set`` overrides the
+            scenario's keys instead.
         method: ``"db"``, ``"pb"``, ``"im"`` or ``"all"``.
-        sampled, period, delay: stability and accuracy in sampled data.
+        sampled, period, delay: stability and accuracy in sampled data (not with ``scenario``,
+            whose own control period and delay are used).
         accuracy: ``"eigen"``, ``"force_step"``, ``"x0_step"`` or ``"offset"``.
         min_damping: continuous margin; max_radius: sampled margin.
         pareto: factors by which to scale the box for the Pareto front (e.g. ``[0.5, 1, 1.5, 2]``).
+        ranges: the search's ranges, ``{"P": (1, 1e5), "D": (0.1, 1e3), "dt": (1e-4, 0.05)}``.
+        robot, tip, site, at, spread, samples: a real arm (``impctl tune --robot``): per ``axis``
+            (``"x,z"``), its apparent mass over the region around ``at`` is the plant's mass.
+        along: a scenario file whose nominal run gives the arm's configurations instead (``--along``).
+        scenario, validate, jobs, contact_tolerance: a contact scenario's own 1-D problem along
+            its wall's normal, validated by sweeping it (``impctl tune --scenario``).
     """
+    methods = ["db", "pb", "im"] if method == "all" else [method]
+    ranges = {str(k): (float(lo), float(hi)) for k, (lo, hi) in (ranges or {}).items()}
+    if scenario is not None:
+        given = {"config": config is not None, "robot": robot is not None, "along": along is not None,
+                 "sampled": bool(sampled), "pareto": bool(pareto)}
+        clash = [name for name, on in given.items() if on]
+        if clash:
+            raise ConfigError(f"impctl: error: {clash[0]} = given: conflicts with scenario, whose arm, period and "
+                              "problem are the scenario's")
+        unknown = sorted(k for k in uncertainty if k != "eps_M")
+        if unknown:
+            raise ConfigError(f"impctl: error: uncertainty = {unknown[0]!r}: must be eps_M with scenario "
+                              "(controller_model.inertia_scale - 1)")
+        eps_m = [float(v) for v in uncertainty["eps_M"]] if "eps_M" in uncertainty else []
+        return json.loads(_call(_impctl.tune_scenario_json, scenario, _sets(set), eps_m, methods, accuracy,
+                                float(max_radius), int(grid), ranges, int(validate), int(jobs),
+                                float(contact_tolerance)))
     nan = float("nan")
     box = []
     unknown = sorted(set_ for set_ in uncertainty if set_ not in ("eps_M", "eps_B", "eps_K"))
     if unknown:
         raise ConfigError(f"impctl: error: uncertainty = {unknown[0]!r}: must be eps_M, eps_B or eps_K")
-    for axis in ("eps_M", "eps_B", "eps_K"):
-        lo, hi = uncertainty.get(axis, (nan, nan))
+    for name in ("eps_M", "eps_B", "eps_K"):
+        lo, hi = uncertainty.get(name, (nan, nan))
         box += [float(lo), float(hi)]
-    methods = ["db", "pb", "im"] if method == "all" else [method]
+    arm = _impctl.ArmArgs()
+    arm.robot = robot or ""
+    arm.tip, arm.site = tip, site
+    arm.at = [float(v) for v in (at if at is not None else [])]
+    arm.along = along or ""
+    arm.axes = [a.strip() for a in axis.split(",")]
+    arm.spread, arm.samples = float(spread), int(samples)
     return json.loads(_call(_impctl.tune_json, config or "", _sets(set), box, methods, bool(sampled), float(period),
                             int(delay), accuracy, float(min_damping), float(max_radius), int(grid),
-                            [float(f) for f in (pareto or [])]))
+                            [float(f) for f in (pareto or [])], ranges, arm))
 
 
 def paper() -> dict:

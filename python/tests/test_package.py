@@ -58,6 +58,52 @@ def test_sampled_analysis_and_tune_equal_the_cli_json():
         impctl.tune(box, accuracy="fast")
 
 
+def without_version(document):
+    """A tune document less its version blocks (the module's and the binary's may differ in build)."""
+    if isinstance(document, dict):
+        return {k: without_version(v) for k, v in document.items() if k != "version"}
+    if isinstance(document, list):
+        return [without_version(v) for v in document]
+    return document
+
+
+def test_tune_on_an_arm_and_along_a_scenario_equal_the_cli_json():
+    mine = impctl.tune({"eps_M": (-0.1, 0.2)}, robot="paper-two-link", at=[0.3, 1.2], axis="x,y", spread=0.3,
+                       samples=50, grid=11, ranges={"P": (10, 1e5)})
+    theirs = json.loads(cli("tune", "--robot", "paper-two-link", "--at", "0.3,1.2", "--axis", "x,y", "--spread", "0.3",
+                            "--samples", "50", "--grid", "11", "--range", "P=10:1e5", "--uncertainty",
+                            "eps_M=-0.1:0.2", "--json"))
+    assert without_version(mine) == without_version(theirs)
+    assert [a["axis"] for a in mine["axes"]] == ["x", "y"]
+    scenario = config("paper-2d-nominal.yaml")
+    mine = impctl.tune({}, along=scenario, samples=30, axis="x", grid=9, method="pb")
+    theirs = json.loads(cli("tune", "--along", scenario, "--samples", "30", "--axis", "x", "--grid", "9", "--method",
+                            "pb", "--json"))
+    assert without_version(mine) == without_version(theirs)
+    assert mine["along"] == scenario
+    with pytest.raises(impctl.ConfigError, match="axis = 'q'"):
+        impctl.tune({}, robot="paper-two-link", axis="x,q")
+    with pytest.raises(impctl.ConfigError, match="robot = paper-two-link: conflicts with along"):
+        impctl.tune({}, robot="paper-two-link", along=scenario)
+
+
+def test_tune_on_a_scenario_equals_the_cli_json_with_its_validation():
+    scenario = config("paper-2d-nominal.yaml")
+    mine = impctl.tune({"eps_M": (-0.5, 1.0)}, scenario=scenario, set={"simulation.duration": 1.2}, validate=2, jobs=2,
+                       grid=9)
+    theirs = json.loads(cli("tune", "--scenario", scenario, "--set", "simulation.duration=1.2", "--uncertainty",
+                            "eps_M=-0.5:1", "--validate", "2", "--jobs", "2", "--grid", "9", "--json"))
+    assert without_version(mine) == without_version(theirs)
+    assert [m["runs"] for m in mine["validation"]["methods"]] == [2, 2, 2]
+    assert mine["scenario_keys"]["pb.p_gain"] == [d for d in mine["tune"]["designs"] if d["method"] == "PB-IC"][0]["p_gain"]
+    with pytest.raises(impctl.ConfigError, match="must be eps_M with scenario"):
+        impctl.tune({"eps_B": (0, 0.1)}, scenario=scenario)
+    with pytest.raises(impctl.ConfigError, match=r"uncertainty = \(missing\)"):
+        impctl.tune({}, scenario=scenario)
+    with pytest.raises(impctl.ConfigError, match="sampled = given: conflicts with scenario"):
+        impctl.tune({"eps_M": (0, 0.1)}, scenario=scenario, sampled=True)
+
+
 def test_paper_equals_the_cli():
     assert impctl.paper()["rows"] == json.loads(cli("paper", "--json"))["rows"]
 

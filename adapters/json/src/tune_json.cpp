@@ -91,4 +91,75 @@ nlohmann::json tune_json(const analysis1d::Params& p, const analysis1d::TuneSett
   return j;
 }
 
+nlohmann::json tune_arm_json(const std::string& arm, const std::string& along,
+                             const std::vector<analysis1d::ArmAxisTuning>& axes) {
+  nlohmann::json j;
+  j["schema"] = "impctl.tune/1";
+  j["version"] = version_json();
+  j["robot"] = arm;
+  if (!along.empty()) j["along"] = along;
+  j["axes"] = nlohmann::json::array();
+  for (const analysis1d::ArmAxisTuning& a : axes) {
+    j["axes"].push_back({{"axis", task_axis_name(a.axis)},
+                         {"mass_min", a.mass.min},
+                         {"mass_max", a.mass.max},
+                         {"mass_nominal", a.params.plant.mass},
+                         {"configurations", a.mass.count},
+                         {"tune", tune_json(a.params, a.settings, a.designs, a.front)}});
+  }
+  return j;
+}
+
+namespace {
+nlohmann::json validation_json(const analysis1d::ContactValidation& v) {
+  nlohmann::json j;
+  j["command"] = v.sweep_command;
+  j["complete"] = v.complete;
+  j["contact_tolerance"] = v.contact_tolerance;
+  for (std::size_t m = 0; m < v.nominal_tuned.size() && m < v.nominal_configured.size(); ++m) {
+    j["nominal"].push_back({{"method", std::string(method_name(kAllMethods[m]))},
+                            {"rms_impedance_error_configured", finite_or_null(v.nominal_configured[m])},
+                            {"rms_impedance_error_tuned", finite_or_null(v.nominal_tuned[m])}});
+  }
+  for (const analysis1d::ValidationVerdict& m : v.methods) {
+    j["methods"].push_back({{"method", std::string(method_name(m.method))},
+                            {"runs", m.runs},
+                            {"stable", m.stable},
+                            {"passed", m.passed},
+                            {"worst_time_out_of_model_contact_fraction", m.worst_miss},
+                            {"most_contact_losses", m.most_losses},
+                            {"model_contact_losses", m.model_losses},
+                            {"worst_rms_impedance_error", m.worst_rms},
+                            {"worst_peak_force", m.worst_peak_force},
+                            {"first_failure", m.first_failure}});
+  }
+  return j;
+}
+}  // namespace
+
+nlohmann::json tune_scenario_json(const analysis1d::ContactTuning& t) {
+  const analysis1d::NormalProblem& n = t.problem;
+  const analysis1d::Params& p = t.params;
+  nlohmann::json j;
+  j["schema"] = "impctl.tune/1";
+  j["version"] = version_json();
+  j["scenario"] = {{"file", n.scenario},
+                   {"arm", n.arm},
+                   {"normal", {n.normal(0), n.normal(1), n.normal(2)}},
+                   {"mass_min", n.mass.min},
+                   {"mass_max", n.mass.max},
+                   {"mass_nominal", n.mass.geometric_mean()},
+                   {"configurations", n.mass.count}};
+  j["problem"] = {{"plant", {{"mass", p.plant.mass}, {"damping", p.plant.damping}, {"stiffness", p.plant.stiffness}}},
+                  {"impedance", {{"mass", p.impedance.mass}, {"damping", p.impedance.damping}, {"stiffness", p.impedance.stiffness}}},
+                  {"im_predictor", std::string(scheme_key(p.im_predictor))},
+                  {"pb_scheme", std::string(scheme_key(n.pb_scheme))}};
+  j["tune"] = tune_json(p, t.settings, t.designs, {});
+  nlohmann::json keys = nlohmann::json::object();
+  for (const auto& [key, value] : t.keys) keys[key] = std::stod(value);
+  j["scenario_keys"] = keys;
+  if (t.validation) j["validation"] = validation_json(*t.validation);
+  return j;
+}
+
 }  // namespace impctl::io
