@@ -218,6 +218,8 @@ add_test(NAME tools.mutants_apply COMMAND ${IMPCTL_PYTHON3} ${PROJECT_SOURCE_DIR
 
 # the skip policy itself: an unlisted skip fails, a listed one passes
 add_test(NAME tools.check_skips COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_check_skips.sh ${PROJECT_SOURCE_DIR})
+# the commands only parse, call and print: no function in apps/ over 80 lines; and the counter itself
+add_test(NAME tools.apps_functions_short COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_function_lengths.sh ${PROJECT_SOURCE_DIR})
 add_subdirectory(fuzz)
 
 # the soak (make soak: an hour per method, opt-in); make test runs it for one simulated second,

@@ -6,6 +6,7 @@ A function is a definition that opens a brace at namespace level (outside any cl
 body) after a parameter list; its length is its lines from the signature's first to the closing
 brace. Braces in strings, characters and comments are skipped."""
 import re
+import signal
 import sys
 
 
@@ -105,4 +106,5 @@ def main(argv):
 
 
 if __name__ == "__main__":
+    signal.signal(signal.SIGPIPE, signal.SIG_DFL)  # a reader that stops early (head) ends it quietly
     sys.exit(main(sys.argv))

@@ -1,5 +1,6 @@
 // impctl analyze: the paper's 1-D accuracy/robustness analysis of one configuration.
 
+#include <cmath>
 #include <iostream>
 #include <limits>
 #include <sstream>
@@ -157,6 +158,52 @@ std::string sweep_csv(const yaml::SweepSpec& spec, const std::vector<std::pair<d
   }
   return os.str();
 }
+// --robot: the arm's apparent mass along --axis at --at (apparent_mass: 1 / (u^T J H^-1 J^T u),
+// the mass a force along u meets, every other direction free) as plant.mass, the config's
+// damping and stiffness kept; the line that says so into `line`. False with errors named.
+bool arm_plant_mass(const AnalyzeOptions& o, std::vector<yaml::Override>& overrides, std::string& line, ParamErrors& errors) {
+  robot_files::RobotQuery query;
+  query.source.model = o.robot;
+  query.source.tip = o.tip;
+  query.source.site = o.site;
+  if (!o.at.empty()) query.at = parse_list(o.at, "--at", errors);
+  query.task = o.axis;
+  const robot_files::RobotQueryResult arm = errors.empty() ? robot_files::resolve_robot_query(query, "--")
+                                                           : robot_files::RobotQueryResult{};
+  errors.insert(errors.end(), arm.errors.begin(), arm.errors.end());
+  if (errors.empty() && arm.axes.size() != 1) {
+    errors.push_back({"--axis", "'" + o.axis + "'", "must be one axis: x, y, z, rx, ry or rz"});
+  }
+  for (const auto& ov : overrides) {
+    if (ov.key == "plant.mass" || ov.key == "plant.gain") {
+      errors.push_back({"--set " + ov.key, ov.value, "conflicts with --robot, which gives the plant's mass"});
+    }
+  }
+  if (!errors.empty()) return false;
+  RobotData d = arm.model->make_data();
+  arm.model->compute(arm.q, JointVector::Zero(arm.model->joint_count()), d);
+  const double mass = apparent_mass(d, axis_direction(arm.axes.axis(0)));
+  std::string at = "q = [";
+  for (int i = 0; i < arm.q.size(); ++i) at += (i ? ", " : "") + format_number(arm.q(i));
+  at += "]";
+  if (const double ratio = inertia_pivot_ratio(d); !(ratio >= kMinInertiaPivotRatio)) {
+    errors.push_back({"--robot", "'" + o.robot + "'",
+                      "has a singular joint-space inertia H at " + at + " (pivot ratio " + format_number(ratio) +
+                          "): a joint moves no mass or inertia; give its links mass, or an armature"});
+    return false;
+  }
+  if (!std::isfinite(mass)) {
+    errors.push_back({"--axis", o.axis,
+                      "the arm cannot move along " + o.axis + " at " + at + " (its Jacobian's row for " + o.axis + " is " +
+                          format_number(axis_mobility(d, arm.axes.axis(0))) +
+                          " of the rows of its kind): choose another axis or --at"});
+    return false;
+  }
+  overrides.push_back({"plant.mass", format_number(mass)});
+  line = "plant: " + o.robot + " along " + o.axis + " at " + at + ": plant.mass = " + format_number(mass) +
+         (o.axis[0] == 'r' ? " kg m^2" : " kg") + " (1 / (u^T J H^-1 J^T u)); the config's plant damping and stiffness kept\n";
+  return true;
+}
 }  // namespace
 
 int run_analyze(const AnalyzeOptions& o) {
@@ -180,56 +227,9 @@ int run_analyze(const AnalyzeOptions& o) {
   }
   refuse_outputs_over_inputs({{"--csv", o.csv_path}}, {{"--config", o.config_path}, {"--robot", o.robot}}, errors);
 
-  // a real arm: its apparent mass along the axis at q, as the plant's mass (the config's
-  // damping and stiffness kept)
+  // a real arm: its apparent mass along the axis at q, as the plant's mass
   std::string robot_line;
-  if (!o.robot.empty()) {
-    robot_files::RobotQuery query;
-    query.source.model = o.robot;
-    query.source.tip = o.tip;
-    query.source.site = o.site;
-    if (!o.at.empty()) query.at = parse_list(o.at, "--at", errors);
-    query.task = o.axis;
-    const robot_files::RobotQueryResult arm = errors.empty() ? robot_files::resolve_robot_query(query, "--")
-                                                             : robot_files::RobotQueryResult{};
-    errors.insert(errors.end(), arm.errors.begin(), arm.errors.end());
-    if (errors.empty() && arm.axes.size() != 1) {
-      errors.push_back({"--axis", "'" + o.axis + "'", "must be one axis: x, y, z, rx, ry or rz"});
-    }
-    for (const auto& ov : overrides) {
-      if (ov.key == "plant.mass" || ov.key == "plant.gain") {
-        errors.push_back({"--set " + ov.key, ov.value, "conflicts with --robot, which gives the plant's mass"});
-      }
-    }
-    if (errors.empty()) {
-      RobotData d = arm.model->make_data();
-      arm.model->compute(arm.q, JointVector::Zero(arm.model->joint_count()), d);
-      // 1 / (u^T J H^-1 J^T u): the mass a force along u meets, every other direction free
-      const TaskJacobian j = arm.axes.select_rows(d.J_WE);
-      const double mobility = (j * d.H.ldlt().solve(JointVector(j.transpose().col(0)))).value();
-      std::string at = "q = [";
-      for (int i = 0; i < arm.q.size(); ++i) at += (i ? ", " : "") + format_number(arm.q(i));
-      at += "]";
-      if (const double ratio = inertia_pivot_ratio(d); !(ratio >= kMinInertiaPivotRatio)) {
-        errors.push_back({"--robot", "'" + o.robot + "'",
-                          "has a singular joint-space inertia H at " + at + " (pivot ratio " + format_number(ratio) +
-                              "): a joint moves no mass or inertia; give its links mass, or an armature"});
-      } else if (const double along = axis_mobility(d, arm.axes.axis(0)); !(along >= kMinAxisMobility) || !(mobility > 0.0)) {
-        errors.push_back({"--axis", o.axis,
-                          "the arm cannot move along " + o.axis + " at " + at + " (its Jacobian's row for " + o.axis +
-                              " is " + format_number(along) + " of the rows of its kind): choose another axis or --at"});
-      } else {
-        overrides.push_back({"plant.mass", format_number(1.0 / mobility)});
-        std::ostringstream line;
-        line << "plant: " << o.robot << " along " << o.axis << " at q = [";
-        for (int i = 0; i < arm.q.size(); ++i) line << (i ? ", " : "") << format_number(arm.q(i));
-        line << "]: plant.mass = " << format_number(1.0 / mobility) << (o.axis[0] == 'r' ? " kg m^2" : " kg")
-             << " (1 / (u^T J H^-1 J^T u)); the config's plant damping and stiffness kept\n";
-        robot_line = line.str();
-      }
-    }
-    if (!errors.empty()) return report_errors(errors);
-  }
+  if (!o.robot.empty() && !arm_plant_mass(o, overrides, robot_line, errors)) return report_errors(errors);
 
   const auto source = o.config_path.empty() ? yaml::AnalysisConfigSource::builtin()
                                             : yaml::AnalysisConfigSource::from_file(o.config_path);

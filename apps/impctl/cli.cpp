@@ -3,6 +3,7 @@
 #include "cli.hpp"
 
 #include <CLI/CLI.hpp>
+#include <functional>
 #include <iostream>
 #include <string>
 
@@ -14,17 +15,13 @@
 
 namespace impctl::app {
 
-int run_cli(int argc, char** argv) {  CLI::App app{"impctl: impedance control of robot manipulators (DB-IC, PB-IC, IM-IC after Valency & Zacksenhouse 2003)"};
-  app.set_version_flag("--version", std::string(impctl::kVersion) + " (" + impctl::kGitCommit + ")");
-  app.require_subcommand(1);
-  const std::string exit_status =
-      "Exit status: 0 success, 2 bad input (every problem is printed, one per line), 3 an output could not be "
-      "written (nothing partial is left under its name), 1 internal error.\n";
-  // each subcommand's footer: the exit status and the docs that explain what it prints
-  const auto docs = [&](const std::string& pages) { return exit_status + "Docs: " + pages + "."; };
-  app.footer(docs("README.md (the docs' index), docs/notation.md"));
+namespace {
 
-  AnalyzeOptions analyze;
+// a subcommand's footer: the exit status and the docs that explain what it prints
+using Docs = std::function<std::string(const std::string& pages)>;
+
+// impctl analyze
+CLI::App* add_analyze_command(CLI::App& app, AnalyzeOptions& analyze, const Docs& docs) {
   CLI::App* a = app.add_subcommand("analyze", "The paper's 1-D accuracy/robustness analysis (Sec. 3, 4.3)");
   a->add_option("--config", analyze.config_path,
                 "YAML configuration (layout: configs/paper-1d.yaml); default: the paper's example of Sec. 3.5");
@@ -55,8 +52,11 @@ int run_cli(int argc, char** argv) {  CLI::App app{"impctl: impedance control of
             "errors.{eps_M,eps_B,eps_K}; robustness.{range,tolerance,scan_points}; "
             "accuracy.{force_step,x0_step,offset,duration,samples}.\n" +
             docs("docs/analysis-1d.md, docs/tuning.md (--sampled)"));
+  return a;
+}
 
-  SimulateOptions simulate;
+// impctl simulate
+CLI::App* add_simulate_command(CLI::App& app, SimulateOptions& simulate, const Docs& docs) {
   CLI::App* sim = app.add_subcommand("simulate", "A contact task under DB-IC, PB-IC, IM-IC: the paper's planar task (Sec. 5, "
                                                   "Figs. 4-9) or the wall-and-slide task on any arm (a scenario with task.axes)");
   sim->footer(docs("docs/simulation.md (the metrics, the CSV), docs/robots.md (any arm), docs/plants.md (--plant)"));
@@ -73,8 +73,11 @@ int run_cli(int argc, char** argv) {  CLI::App app{"impctl: impedance control of
   sim->add_option("--plant", simulate.plant,
                   "builtin (RK4, default) or mujoco (MuJoCo 2.2.2's split step, a wall of stated stiffness; "
                   "docs/plants.md)");
+  return sim;
+}
 
-  SweepOptions sweep;
+// impctl sweep
+CLI::App* add_sweep_command(CLI::App& app, SweepOptions& sweep, const Docs& docs) {
   CLI::App* sw = app.add_subcommand("sweep", "A contact scenario over a grid of its keys (or a list of variants), every method, on a thread "
                                              "pool, into a CSV that the same command resumes (docs/sweeps.md)");
   sw->footer(docs("docs/sweeps.md"));
@@ -90,8 +93,11 @@ int run_cli(int argc, char** argv) {  CLI::App app{"impctl: impedance control of
   sw->add_option("--csv", sweep.csv_path, "The rows' file (required); a rerun of the same command resumes it");
   sw->add_option("--jobs", sweep.jobs, "Threads (default: every core)");
   sw->add_option("--plant", sweep.plant, "builtin (default) or mujoco");
+  return sw;
+}
 
-  TuneOptions tune;
+// impctl tune
+CLI::App* add_tune_command(CLI::App& app, TuneOptions& tune, const Docs& docs) {
   CLI::App* tu = app.add_subcommand("tune", "The most accurate design of each method proven stable over a box of model "
                                             "errors, continuous or sampled (docs/tuning.md)");
   tu->footer(docs("docs/tuning.md"));
@@ -102,8 +108,8 @@ int run_cli(int argc, char** argv) {  CLI::App app{"impctl: impedance control of
                  "config's error)");
   tu->add_option("--method", tune.method, "db, pb, im or all (default: all)");
   tu->add_flag("--sampled", tune.sampled, "Stability and accuracy in sampled data (--period, --delay)");
-  CLI::Option* tune_period = tu->add_option("--period", tune.period, "--sampled's control period [s] (default 0.01)");
-  CLI::Option* tune_delay = tu->add_option("--delay", tune.delay, "--sampled's computation delay [whole samples] (default 0)");
+  tu->add_option("--period", tune.period, "--sampled's control period [s] (default 0.01)");
+  tu->add_option("--delay", tune.delay, "--sampled's computation delay [whole samples] (default 0)");
   tu->add_option("--accuracy", tune.accuracy,
                  "eigen (distance of the controller pair from the impedance's, default), force_step, x0_step or offset "
                  "(RMS of the response against the ideal model)");
@@ -138,13 +144,19 @@ int run_cli(int argc, char** argv) {  CLI::App app{"impctl: impedance control of
                  "while the model is in it (default 0.01)");
   tu->add_flag("--json", tune.json, "Print as JSON (schema impctl.tune/1)");
   tu->add_option("--csv", tune.csv_path, "Write the designs (or, with --pareto, the front) as CSV");
+  return tu;
+}
 
-  PaperOptions paper;
+// impctl paper
+CLI::App* add_paper_command(CLI::App& app, PaperOptions& paper, const Docs& docs) {
   CLI::App* p = app.add_subcommand("paper", "The paper's printed 1-D numbers (Eqs. 11-15, 24, Table 1) beside impctl's");
   p->footer(docs("docs/analysis-1d.md, docs/paper-errata.md"));
   p->add_flag("--json", paper.json, "Print as JSON (schema impctl.paper/1)");
+  return p;
+}
 
-  RobotOptions robot;
+// impctl robot
+CLI::App* add_robot_command(CLI::App& app, RobotOptions& robot, const Docs& docs) {
   CLI::App* r = app.add_subcommand("robot", "A robot model (URDF, MJCF) as impctl reads it: joints, limits, masses, "
                                             "and the pose, J, H and task-space inertia at a configuration");
   r->footer(docs("docs/robots.md"));
@@ -158,7 +170,33 @@ int run_cli(int argc, char** argv) {  CLI::App app{"impctl: impedance control of
   r->add_option("--gravity", robot.gravity, "gx,gy,gz [m/s^2] in the base frame (default: the MJCF's, or 0,0,-9.81)");
   r->add_option("--armature", robot.armature, "URDF: rotor inertia per joint a1,...,an [kg m^2], added to H (a URDF has no field for it)");
   r->add_flag("--json", robot.json, "Print as JSON (schema impctl.robot/1)");
+  return r;
+}
 
+}  // namespace
+
+int run_cli(int argc, char** argv) {
+  CLI::App app{"impctl: impedance control of robot manipulators (DB-IC, PB-IC, IM-IC after Valency & Zacksenhouse 2003)"};
+  app.set_version_flag("--version", std::string(impctl::kVersion) + " (" + impctl::kGitCommit + ")");
+  app.require_subcommand(1);
+  const std::string exit_status =
+      "Exit status: 0 success, 2 bad input (every problem is printed, one per line), 3 an output could not be "
+      "written (nothing partial is left under its name), 1 internal error.\n";
+  const Docs docs = [&](const std::string& pages) { return exit_status + "Docs: " + pages + "."; };
+  app.footer(docs("README.md (the docs' index), docs/notation.md"));
+
+  AnalyzeOptions analyze;
+  SimulateOptions simulate;
+  SweepOptions sweep;
+  TuneOptions tune;
+  PaperOptions paper;
+  RobotOptions robot;
+  CLI::App* a = add_analyze_command(app, analyze, docs);
+  CLI::App* sim = add_simulate_command(app, simulate, docs);
+  CLI::App* sw = add_sweep_command(app, sweep, docs);
+  CLI::App* tu = add_tune_command(app, tune, docs);
+  CLI::App* p = add_paper_command(app, paper, docs);
+  CLI::App* r = add_robot_command(app, robot, docs);
   CLI::App* params = app.add_subcommand("parameters", "Every configurable value as Markdown: docs/parameters.md");
   params->footer(docs("docs/parameters.md"));
 
@@ -191,8 +229,8 @@ int run_cli(int argc, char** argv) {  CLI::App app{"impctl: impedance control of
     if (a->parsed()) status = run_analyze(analyze);
     if (p->parsed()) status = run_paper(paper);
     if (tu->parsed()) {
-      tune.period_given = tune_period->count() > 0;
-      tune.delay_given = tune_delay->count() > 0;
+      tune.period_given = tu->get_option("--period")->count() > 0;
+      tune.delay_given = tu->get_option("--delay")->count() > 0;
       status = run_tune(tune);
     }
     if (sim->parsed()) status = run_simulate(simulate);

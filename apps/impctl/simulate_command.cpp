@@ -223,17 +223,66 @@ int run_simulate_robot(const SimulateOptions& o, const std::string& text, const 
   return kExitOk;
 }
 
+// the planar task's table: the scenario's line, the ideal model's row and each method's, and the
+// guard's and the injected fault's counters
+std::string planar_text(const SimulateOptions& o, const PlanarScenario& s, const Plant* plant,
+                        const std::vector<std::pair<Method, SimulationResult>>& runs) {
+  std::ostringstream os;
+  os << "impctl " << kVersion << " (" << kGitCommit << "): planar contact task (Valency & Zacksenhouse 2003, Sec. 5)\n";
+  // the arm: the closed forms' end load, or the robot model files
+  const auto arm = [](const PlanarTwoLinkParams& p, const RobotFileName& f) {
+    return f.model.empty() ? format_number(p.end_mass) + " kg" : f.model;
+  };
+  const std::string label = s.robot_file.model.empty() ? "end load " : "arm ";
+  os << "scenario: " << o.scenario_path << "   wall K_e = " << format_number(s.wall.stiffness) << " N/m   " << label
+     << arm(s.robot, s.robot_file) << " (controllers believe " << arm(s.controller_model, s.controller_file)
+     << ")   dt = " << format_number(s.simulation.control_period) << " s   delay " << s.simulation.computation_delay
+     << "\n";
+  if (plant) os << "plant: " << plant->description() << "\n";
+  os << "\n";
+  os << "method  rms err [mm]  peak err [mm]  losses   time out [s] peak F [N] steady F [N] status\n";
+  if (!runs.empty()) {
+    const RunMetrics& first = runs.front().second.metrics;
+    char line[256];
+    std::snprintf(line, sizeof(line), "%-7s %-13s %-14s %-8d %-12s %-10s %-11s %s\n", "model", "-", "-",
+                  first.model_contact_losses, "-", fixed(first.model_peak_force, 1).c_str(),
+                  fixed(first.model_steady_force, 1).c_str(), "the ideal impedance against the wall (Fig. 5)");
+    os << line;
+  }
+  for (const auto& [m, r] : runs) os << row(std::string(method_name(m)), r.metrics);
+  os << "  err: |x - x_model| of the end effector;  " << kLossesLegend << "\n";
+  if (s.guard_enabled || s.fault.kind != SensorFaultKind::kNone) {
+    os << "guard " << (s.guard_enabled ? "on" : "off") << ", injected fault: " << sensor_fault_key(s.fault.kind);
+    if (s.fault.kind != SensorFaultKind::kNone) os << " at " << format_number(s.fault.time) << " s";
+    os << "\n";
+    for (const auto& [m, r] : runs) {
+      const RunMetrics& g = r.metrics;
+      char line[256];
+      std::snprintf(line, sizeof(line), "  %-6s fault %-26s held %5d cycles  torque-limited %5d  rate-limited %5d  peak |tau| %s N m\n",
+                    method_name(m).data(), g.fault == "none" ? "none" : (g.fault + " at " + fixed(g.fault_at, 3) + " s").c_str(),
+                    g.held_cycles, g.torque_limited_cycles, g.rate_limited_cycles, fixed(g.peak_torque, 1).c_str());
+      os << line;
+    }
+  }
+  if (!o.csv_path.empty()) os << "time series: " << o.csv_path << "\n";
+  return os.str();
+}
+
+void list_keys() {
+  for (const auto& f : yaml::scenario_fields()) {
+    std::cout << f.key << (f.unit.empty() ? "" : " [" + f.unit + "]") << ": " << f.description << "\n";
+  }
+  std::cout << "\n# a scenario that gives task.axes: the contact task for any arm (configs/panda-wall.yaml)\n";
+  for (const auto& f : yaml::robot_scenario_fields()) {
+    std::cout << f.key << (f.unit.empty() ? "" : " [" + f.unit + "]") << ": " << f.description << "\n";
+  }
+}
+
 }  // namespace
 
 int run_simulate(const SimulateOptions& o) {
   if (o.list_keys) {
-    for (const auto& f : yaml::scenario_fields()) {
-      std::cout << f.key << (f.unit.empty() ? "" : " [" + f.unit + "]") << ": " << f.description << "\n";
-    }
-    std::cout << "\n# a scenario that gives task.axes: the contact task for any arm (configs/panda-wall.yaml)\n";
-    for (const auto& f : yaml::robot_scenario_fields()) {
-      std::cout << f.key << (f.unit.empty() ? "" : " [" + f.unit + "]") << ": " << f.description << "\n";
-    }
+    list_keys();
     return kExitOk;
   }
   ParamErrors errors;
@@ -297,45 +346,7 @@ int run_simulate(const SimulateOptions& o) {
     return kExitOk;
   }
 
-  std::ostringstream os;
-  os << "impctl " << kVersion << " (" << kGitCommit << "): planar contact task (Valency & Zacksenhouse 2003, Sec. 5)\n";
-  // the arm: the closed forms' end load, or the robot model files
-  const auto arm = [](const PlanarTwoLinkParams& p, const RobotFileName& f) {
-    return f.model.empty() ? format_number(p.end_mass) + " kg" : f.model;
-  };
-  const std::string label = s.robot_file.model.empty() ? "end load " : "arm ";
-  os << "scenario: " << o.scenario_path << "   wall K_e = " << format_number(s.wall.stiffness) << " N/m   " << label
-     << arm(s.robot, s.robot_file) << " (controllers believe " << arm(s.controller_model, s.controller_file)
-     << ")   dt = " << format_number(s.simulation.control_period) << " s   delay " << s.simulation.computation_delay
-     << "\n";
-  if (plant) os << "plant: " << plant->description() << "\n";
-  os << "\n";
-  os << "method  rms err [mm]  peak err [mm]  losses   time out [s] peak F [N] steady F [N] status\n";
-  if (!runs.empty()) {
-    const RunMetrics& first = runs.front().second.metrics;
-    char line[256];
-    std::snprintf(line, sizeof(line), "%-7s %-13s %-14s %-8d %-12s %-10s %-11s %s\n", "model", "-", "-",
-                  first.model_contact_losses, "-", fixed(first.model_peak_force, 1).c_str(),
-                  fixed(first.model_steady_force, 1).c_str(), "the ideal impedance against the wall (Fig. 5)");
-    os << line;
-  }
-  for (const auto& [m, r] : runs) os << row(std::string(method_name(m)), r.metrics);
-  os << "  err: |x - x_model| of the end effector;  " << kLossesLegend << "\n";
-  if (s.guard_enabled || s.fault.kind != SensorFaultKind::kNone) {
-    os << "guard " << (s.guard_enabled ? "on" : "off") << ", injected fault: " << sensor_fault_key(s.fault.kind);
-    if (s.fault.kind != SensorFaultKind::kNone) os << " at " << format_number(s.fault.time) << " s";
-    os << "\n";
-    for (const auto& [m, r] : runs) {
-      const RunMetrics& g = r.metrics;
-      char line[256];
-      std::snprintf(line, sizeof(line), "  %-6s fault %-26s held %5d cycles  torque-limited %5d  rate-limited %5d  peak |tau| %s N m\n",
-                    method_name(m).data(), g.fault == "none" ? "none" : (g.fault + " at " + fixed(g.fault_at, 3) + " s").c_str(),
-                    g.held_cycles, g.torque_limited_cycles, g.rate_limited_cycles, fixed(g.peak_torque, 1).c_str());
-      os << line;
-    }
-  }
-  if (!o.csv_path.empty()) os << "time series: " << o.csv_path << "\n";
-  std::cout << os.str();
+  std::cout << planar_text(o, s, plant.get(), runs);
   return kExitOk;
 }
 

@@ -105,8 +105,9 @@ std::optional<long> resume_point(const std::string& path, const yaml::ScenarioSw
 
 }  // namespace
 
-int run_sweep_command(const SweepOptions& o) {
-  ParamErrors errors;
+namespace {
+// the options as the sweep's spec; errors named by option
+yaml::ScenarioSweepSpec sweep_spec(const SweepOptions& o, ParamErrors& errors) {
   yaml::ScenarioSweepSpec spec;
   spec.scenario_path = o.scenario_path;
   if (o.scenario_path.empty()) errors.push_back({"scenario", "(missing)", "required: a scenario YAML file"});
@@ -132,6 +133,13 @@ int run_sweep_command(const SweepOptions& o) {
   if (!plant_engine_known(o.plant)) errors.push_back({"--plant", "'" + o.plant + "'", "must be builtin or mujoco"});
   spec.plant_maker = plant_maker(o.plant);
   refuse_outputs_over_inputs({{"--csv", o.csv_path}}, {{"scenario", o.scenario_path}, {"--points", o.points_path}}, errors);
+  return spec;
+}
+}  // namespace
+
+int run_sweep_command(const SweepOptions& o) {
+  ParamErrors errors;
+  const yaml::ScenarioSweepSpec spec = sweep_spec(o, errors);
   if (!errors.empty()) return report_errors(errors);
   const std::unique_ptr<yaml::ScenarioSweep> sweep = yaml::ScenarioSweep::make(spec, errors);
   if (!sweep) return report_errors(errors);
