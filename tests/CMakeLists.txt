@@ -89,6 +89,7 @@ add_executable(impctl_tests
   test_build_flags.cpp
   test_simulate_json.cpp
   test_arm_tuning.cpp
+  test_scenario_features.cpp
 )
 find_package(nlohmann_json 3.10 REQUIRED)
 target_link_libraries(impctl_tests PRIVATE impctl::core impctl::yaml impctl::json GTest::gtest_main nlohmann_json::nlohmann_json

@@ -64,9 +64,10 @@ TEST(ApparentMass, IsNotANumberWhereTheArmCannotMoveAlongTheDirection) {
   model.compute((JointVector(2) << 0.3, 1.2).finished(), rest, d);
   EXPECT_TRUE(std::isnan(apparent_mass(d, axis_direction(TaskAxis::kZ))));  // out of its plane
   EXPECT_TRUE(std::isfinite(apparent_mass(d, axis_direction(TaskAxis::kRz))));
-  // stretched out (q2 = 0): no motion along the arm, though the rounding leaves ~1e-17 of it
+  // all but stretched out (q2 = 1e-12): the motion along the arm is 1e-12 of the rest, a mass of
+  // 1e24 kg, which is no mass the arm has (rounding leaves the same at q2 = 0 on other arms)
   const double q1 = 0.4;
-  model.compute((JointVector(2) << q1, 0.0).finished(), rest, d);
+  model.compute((JointVector(2) << q1, 1e-12).finished(), rest, d);
   SpatialVector radial = SpatialVector::Zero();
   radial.head<3>() = Eigen::Vector3d(std::cos(q1), std::sin(q1), 0.0);
   EXPECT_TRUE(std::isnan(apparent_mass(d, radial)));

@@ -11,7 +11,11 @@
 #include <cstdio>
 #include <limits>
 
+#include <fstream>
+#include <sstream>
+
 #include "impctl/yaml/analysis_config.hpp"
+#include "impctl/yaml/robot_scenario_config.hpp"
 #include "impctl/yaml/scenario_config.hpp"
 
 namespace impctl::yaml {
@@ -119,12 +123,15 @@ std::optional<std::vector<double>> outside_interval(const std::string& bounds, b
 }
 
 // the planar task's shapes: m = 2 task coordinates, n = 2 joints
+// the planar scenario's m x m and n x n matrices are 2 x 2 (the task x, y; two joints)
 bool is_matrix(const FieldInfo& f) {
-  return f.type.rfind("m x m matrix (m = 2", 0) == 0 || f.type.rfind("n x n matrix (n = 2", 0) == 0;
+  return f.type.rfind("m x m matrix (m", 0) == 0 || f.type.rfind("n x n matrix (n", 0) == 0;
 }
 bool is_world_vector(const FieldInfo& f) { return f.type == "[x, y, z]"; }
 bool is_per_joint(const FieldInfo& f) { return f.type.rfind("a number (each joint)", 0) == 0; }
-bool is_pair(const FieldInfo& f) { return f.type == "[a, b]"; }
+bool is_pair(const FieldInfo& f) { return f.type == "[a, b]" || f.type == "a list of m"; }  // m = 2 here
+bool is_3x3(const FieldInfo& f) { return f.type.rfind("3 x 3 matrix", 0) == 0; }
+bool is_wrench(const FieldInfo& f) { return f.type == "[fx, fy, fz, nx, ny, nz]"; }
 
 // Every value of `f` that must be rejected beyond the wrong type: just outside each bound, and
 // the wrong size for vectors and matrices. Empty: the bounds text is one this test does not
@@ -217,6 +224,18 @@ std::vector<BadCase> bad_cases(const FieldInfo& f) {
     } else {
       return {};
     }
+    return v;
+  }
+  if (is_wrench(f) && b == "finite") {
+    one("[1, 2, 3]", "three entries");
+    one("[0, 0, 0, 0, 0, .inf]", "infinite");
+    return v;
+  }
+  if (is_3x3(f) && b == "symmetric, positive semi-definite") {
+    one("[1, 2]", "two diagonal entries");
+    one("[[1, 2, 0], [0, 1, 0], [0, 0, 1]]", "not symmetric");
+    one("[1, 1, -1e-6]", "slightly negative");
+    one("[1, 1, .inf]", "infinite");
     return v;
   }
   if (is_matrix(f)) {
@@ -331,6 +350,59 @@ INSTANTIATE_TEST_SUITE_P(Fields, Schema, ::testing::ValuesIn(all_fields()),
                            std::replace(name.begin(), name.end(), '.', '_');
                            return name;
                          });
+
+// ---- every key of the arm's scenario table (robot_scenario_config.hpp), on configs/panda-wall.yaml:
+// documented in the table and in docs/parameters.md, and read by the loader (a value of the
+// wrong type is refused by its name). Its bounds are the shared keys' (scenario_fields.hpp),
+// checked above on the planar file, but for its own keys.
+
+std::string repository_text(const std::string& relative) {
+  std::ifstream in(std::string(IMPCTL_SOURCE_DIR) + "/" + relative);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string panda_text() {
+  std::string text = repository_text("configs/panda-wall.yaml");
+  const std::string from = "model: models/", to = std::string("model: ") + IMPCTL_SOURCE_DIR + "/models/";
+  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
+    text.replace(at, from.size(), to);
+  }
+  return text;
+}
+
+class RobotSchema : public ::testing::TestWithParam<FieldInfo> {};
+
+TEST_P(RobotSchema, TheKeyIsDocumentedInTheTableAndTheParametersPage) {
+  const FieldInfo& f = GetParam();
+  EXPECT_FALSE(f.description.empty()) << f.key;
+  EXPECT_FALSE(f.type.empty()) << f.key;
+  static const std::string page = repository_text("docs/parameters.md");
+  EXPECT_NE(page.find("| `" + f.key + "` |"), std::string::npos) << f.key << " is not in docs/parameters.md";
+}
+
+TEST_P(RobotSchema, TheLoaderReadsTheKey) {
+  const FieldInfo& f = GetParam();
+  const std::string bad = f.type == "axes" ? "x,q" : wrong_type(f);
+  const ParamErrors errors = load_robot_scenario(panda_text(), "panda-wall.yaml", {{f.key, bad}}).errors;
+  EXPECT_TRUE(names(errors, f.key)) << f.key << " = " << bad << ":\n" << all(errors);
+}
+
+INSTANTIATE_TEST_SUITE_P(Fields, RobotSchema, ::testing::ValuesIn(robot_scenario_fields()),
+                         [](const ::testing::TestParamInfo<FieldInfo>& info) {
+                           std::string name = "robot_" + info.param.key;
+                           std::replace(name.begin(), name.end(), '.', '_');
+                           return name;
+                         });
+
+// and the planar file's and the 1-D config's keys are on the parameters page too
+TEST(Schema, EveryKeyOfEveryTableIsOnTheParametersPage) {
+  const std::string page = repository_text("docs/parameters.md");
+  for (const SchemaField& f : all_fields()) {
+    EXPECT_NE(page.find("| `" + f.info.key + "` |"), std::string::npos) << f.info.key;
+  }
+}
 
 }  // namespace
 }  // namespace impctl::yaml

@@ -143,46 +143,21 @@ std::string row(const std::string& name, const RunMetrics& m) {
   return line;
 }
 
-// a contact task for any arm (robot_scenario.hpp): the same outputs, with the orientation's error
-int run_simulate_robot(const SimulateOptions& o, const std::string& text, const std::vector<yaml::Override>& overrides,
-                       const std::vector<Method>& methods) {
-  const yaml::RobotScenarioLoadResult loaded = yaml::load_robot_scenario(text, o.scenario_path, overrides);
-  if (!loaded.errors.empty()) return report_errors(loaded.errors);
-  const RobotScenario& s = loaded.scenario;
-  if (o.print_config) {
-    std::cout << yaml::to_yaml(s);
-    return kExitOk;
-  }
-  ParamErrors errors;
-  refuse_outputs_over_inputs({{"--csv", o.csv_path}},
-                             {{"scenario", o.scenario_path}, {"robot.model", s.robot_file.model},
-                              {"robot.mjcf", s.mujoco_file.model}, {"controller_model.model", s.controller_file.model}},
-                             errors);
-  if (!errors.empty()) return report_errors(errors);
-  std::unique_ptr<Plant> plant;
-  if (o.plant == "mujoco" && !(plant = make_mujoco_plant(nullptr, &s, errors))) return report_errors(errors);
-  std::vector<std::string> joints, axes;
-  for (const auto& j : s.robot_model->joints()) joints.push_back(j.name);
-  for (int i = 0; i < s.axes.size(); ++i) axes.emplace_back(task_axis_name(s.axes.axis(i)));
-  CsvSeries csv(o.csv_path, csv_header(joints, axes));
-  if (const std::string why = csv.open_error(); !why.empty()) return report_write_failure("--csv", o.csv_path, why);
-  std::vector<std::pair<Method, SimulationResult>> runs;
-  const auto one = [&](Method m, const RunOptions& options) { return run_robot_scenario(s, m, options, plant.get()); };
-  if (!run_methods(methods, s.simulation.plant_steps(), csv, one, runs)) return interrupted_status();
-  if (const std::string why = csv.commit(); !why.empty()) return report_write_failure("--csv", o.csv_path, why);
-  if (o.json) {
-    std::cout << simulate_json(o.scenario_path, yaml::to_yaml(s), {{"task_axes", s.axes.to_string()}}, runs, o.plant)
-                     .dump(2)
-              << "\n";
-    return kExitOk;
-  }
+// the arm's table: the scenario's line, the ideal model's row and each method's (with the
+// orientation's error), the IK's and the guard's counters
+std::string robot_text(const SimulateOptions& o, const RobotScenario& s, const Plant* plant,
+                       const std::vector<std::pair<Method, SimulationResult>>& runs) {
   std::ostringstream os;
   os << "impctl " << kVersion << " (" << kGitCommit << "): wall-and-slide contact task on " << s.robot_file.model
      << " (" << s.robot_model->joint_count() << " joints), task " << s.axes.to_string() << "\n";
   os << "scenario: " << o.scenario_path << "   wall K_e = " << format_number(s.wall.stiffness) << " N/m   tool "
      << format_number(s.tool.mass) << " kg (controllers believe " << format_number(s.controller_tool.mass)
      << " kg)   dt = " << format_number(s.simulation.control_period) << " s   guard "
-     << (s.guard_enabled ? "on" : "off") << "\n";
+     << (s.guard_enabled ? "on" : "off");
+  if (s.fault.kind != SensorFaultKind::kNone) {
+    os << "   injected fault: " << sensor_fault_key(s.fault.kind) << " at " << format_number(s.fault.time) << " s";
+  }
+  os << "\n";
   if (plant) os << "plant: " << plant->description() << "\n";
   os << "\n";
   os << "method  rms err [mm]  peak err [mm]  rms rot [mrad] losses  peak F [N] steady F [N] status\n";
@@ -219,7 +194,43 @@ int run_simulate_robot(const SimulateOptions& o, const std::string& text, const 
     if (!line.empty()) os << "  " << method_name(m) << " " << line << "\n";
   }
   if (!o.csv_path.empty()) os << "time series: " << o.csv_path << "\n";
-  std::cout << os.str();
+  return os.str();
+}
+
+// a contact task for any arm (robot_scenario.hpp): the same outputs, with the orientation's error
+int run_simulate_robot(const SimulateOptions& o, const std::string& text, const std::vector<yaml::Override>& overrides,
+                       const std::vector<Method>& methods) {
+  const yaml::RobotScenarioLoadResult loaded = yaml::load_robot_scenario(text, o.scenario_path, overrides);
+  if (!loaded.errors.empty()) return report_errors(loaded.errors);
+  const RobotScenario& s = loaded.scenario;
+  if (o.print_config) {
+    std::cout << yaml::to_yaml(s);
+    return kExitOk;
+  }
+  ParamErrors errors;
+  refuse_outputs_over_inputs({{"--csv", o.csv_path}},
+                             {{"scenario", o.scenario_path}, {"robot.model", s.robot_file.model},
+                              {"robot.mjcf", s.mujoco_file.model}, {"controller_model.model", s.controller_file.model}},
+                             errors);
+  if (!errors.empty()) return report_errors(errors);
+  std::unique_ptr<Plant> plant;
+  if (o.plant == "mujoco" && !(plant = make_mujoco_plant(nullptr, &s, errors))) return report_errors(errors);
+  std::vector<std::string> joints, axes;
+  for (const auto& j : s.robot_model->joints()) joints.push_back(j.name);
+  for (int i = 0; i < s.axes.size(); ++i) axes.emplace_back(task_axis_name(s.axes.axis(i)));
+  CsvSeries csv(o.csv_path, csv_header(joints, axes));
+  if (const std::string why = csv.open_error(); !why.empty()) return report_write_failure("--csv", o.csv_path, why);
+  std::vector<std::pair<Method, SimulationResult>> runs;
+  const auto one = [&](Method m, const RunOptions& options) { return run_robot_scenario(s, m, options, plant.get()); };
+  if (!run_methods(methods, s.simulation.plant_steps(), csv, one, runs)) return interrupted_status();
+  if (const std::string why = csv.commit(); !why.empty()) return report_write_failure("--csv", o.csv_path, why);
+  if (o.json) {
+    std::cout << simulate_json(o.scenario_path, yaml::to_yaml(s), {{"task_axes", s.axes.to_string()}}, runs, o.plant)
+                     .dump(2)
+              << "\n";
+    return kExitOk;
+  }
+  std::cout << robot_text(o, s, plant.get(), runs);
   return kExitOk;
 }
 

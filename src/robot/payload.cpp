@@ -54,4 +54,9 @@ void RobotWithPayload::add_dynamics(RobotData& data) const noexcept {
   data.h = b.h + j_c.transpose() * (m * (a_c - gravity_W())) + j_w.transpose() * (I_W * a_w + w.cross(I_W * w));
 }
 
+std::shared_ptr<const RobotModel> with_payload(std::shared_ptr<const RobotModel> arm, const PayloadParams& payload) {
+  if (payload.mass == 0.0 && payload.inertia_E.isZero(0.0)) return arm;
+  return std::make_shared<const RobotWithPayload>(std::move(arm), payload);
+}
+
 }  // namespace impctl

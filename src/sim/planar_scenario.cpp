@@ -48,6 +48,8 @@ ParamErrors PlanarScenario::validate() const {
   add(im_loop.validate("im.", kJoints));
   add(guard.validate("guard.", kJoints));  // its control_period is the simulation's, checked there
   add(fault.validate("fault.", kTaskSize));
+  add(tool.validate("tool."));
+  add(controller_tool.validate("controller_tool."));
   ParamChecker check(errors);
   check.nonnegative("im.integration_step", im_step, "s");
   add(jacobian_damping.validate("controllers."));
@@ -127,13 +129,15 @@ IkResult planar_start(const PlanarScenario& s) {
 }
 
 std::shared_ptr<const RobotModel> planar_arm(const PlanarScenario& s) {
-  if (s.robot_model) return s.robot_model;
-  return std::make_shared<const PlanarTwoLinkModel>(s.robot);
+  std::shared_ptr<const RobotModel> arm = s.robot_model;
+  if (!arm) arm = std::make_shared<const PlanarTwoLinkModel>(s.robot);
+  return with_payload(std::move(arm), s.tool);
 }
 
 std::shared_ptr<const RobotModel> planar_belief(const PlanarScenario& s) {
   std::shared_ptr<const RobotModel> arm = s.controller_robot_model;
   if (!arm) arm = std::make_shared<const PlanarTwoLinkModel>(s.controller_model);
+  arm = with_payload(std::move(arm), s.controller_tool);
   return with_scaled_dynamics(std::move(arm), s.controller_mass_scale, s.controller_inertia_scale);
 }
 
@@ -172,8 +176,9 @@ SimulationResult run_planar(const PlanarScenario& s, const ImpedanceController& 
   const ContactTaskTrajectory trajectory(s.task);
   const Wall wall(s.wall);
   const BuiltinPlant builtin(*arm, s.wall, s.simulation.plant_step);
-  const Simulation sim(plant != nullptr ? *plant : builtin, PlanarScenario::task_axes(), wall, s.impedance, trajectory,
-                       s.sensor, s.simulation, s.fault);
+  Simulation sim(plant != nullptr ? *plant : builtin, PlanarScenario::task_axes(), wall, s.impedance, trajectory, s.sensor,
+                 s.simulation, s.fault);
+  if (s.wrist_sensor) sim.set_wrist_sensor(Simulation::WristSensor::at_E(s.tool, s.controller_tool, s.sensor_offset));
   return sim.run(controller, planar_start(s).q, options);
 }
 

@@ -11,18 +11,11 @@
 
 namespace impctl {
 
-namespace {
-std::shared_ptr<const RobotModel> with_tool(const std::shared_ptr<const RobotModel>& arm, const PayloadParams& tool) {
-  if (tool.mass == 0.0 && tool.inertia_E.isZero(0.0)) return arm;
-  return std::make_shared<const RobotWithPayload>(arm, tool);
-}
-}  // namespace
-
-std::shared_ptr<const RobotModel> scenario_plant(const RobotScenario& s) { return with_tool(s.robot_model, s.tool); }
+std::shared_ptr<const RobotModel> scenario_plant(const RobotScenario& s) { return with_payload(s.robot_model, s.tool); }
 
 std::shared_ptr<const RobotModel> scenario_belief(const RobotScenario& s) {
   std::shared_ptr<const RobotModel> arm =
-      with_tool(s.controller_robot_model ? s.controller_robot_model : s.robot_model, s.controller_tool);
+      with_payload(s.controller_robot_model ? s.controller_robot_model : s.robot_model, s.controller_tool);
   return with_scaled_dynamics(std::move(arm), s.controller_mass_scale, s.controller_inertia_scale);
 }
 
@@ -67,6 +60,7 @@ ParamErrors RobotScenario::validate() const {
   add(jacobian_damping.validate("controllers."));
   add(null_space.validate("null_space.", n));
   add(guard.validate("guard.", n));
+  add(fault.validate("fault.", axes.size()));
   if (q_start.size() != n) {
     check.fail("start.q", std::to_string(q_start.size()) + " entries", "must have " + std::to_string(n) + " (one per joint)");
   } else if (!q_start.allFinite()) {
@@ -150,16 +144,8 @@ SimulationResult run_robot_scenario(const RobotScenario& s, Method method, const
   const WallSlideTrajectory trajectory = scenario_trajectory(s);
   const Wall wall(s.wall);
   const BuiltinPlant builtin(*arm, s.wall, s.simulation.plant_step);
-  Simulation sim(plant != nullptr ? *plant : builtin, s.axes, wall, s.impedance, trajectory, s.sensor, s.simulation);
-  if (s.wrist_sensor) {
-    Simulation::WristSensor wrist;  // mounted at E: S = E
-    wrist.belief.tool_mass = s.controller_tool.mass;
-    wrist.belief.tool_com_S = s.controller_tool.com_E;
-    wrist.tool_mass = s.tool.mass;
-    wrist.tool_com_S = s.tool.com_E;
-    wrist.offset_S = s.sensor_offset;
-    sim.set_wrist_sensor(wrist);
-  }
+  Simulation sim(plant != nullptr ? *plant : builtin, s.axes, wall, s.impedance, trajectory, s.sensor, s.simulation, s.fault);
+  if (s.wrist_sensor) sim.set_wrist_sensor(Simulation::WristSensor::at_E(s.tool, s.controller_tool, s.sensor_offset));
   return sim.run(c.controller(), s.q_start, options);
 }
 

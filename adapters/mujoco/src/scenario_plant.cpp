@@ -16,6 +16,7 @@ std::unique_ptr<Plant> make_mujoco_plant(const PlanarScenario* planar, const Rob
     const PlanarScenario& s = *planar;
     spec.wall = s.wall;
     spec.step = s.simulation.plant_step;
+    spec.tool = s.tool;
     if (s.robot_file.model.empty()) {
       const PlanarTwoLinkParams& p = s.robot;
       const auto inertia = [](double m, double l, double ratio) { return m * (ratio * l) * (ratio * l); };

@@ -47,4 +47,8 @@ class RobotWithPayload final : public RobotModelWrapper {
   PayloadParams payload_;
 };
 
+/// `arm` carrying `payload` (a RobotWithPayload), or `arm` itself when the payload has neither
+/// mass nor inertia. Precondition: payload.validate(...) is empty.
+std::shared_ptr<const RobotModel> with_payload(std::shared_ptr<const RobotModel> arm, const PayloadParams& payload);
+
 }  // namespace impctl

@@ -10,6 +10,7 @@
 #include "impctl/control/impedance_model.hpp"
 #include "impctl/control/inner_loop.hpp"
 #include "impctl/control/virtual_trajectory.hpp"
+#include "impctl/robot/payload.hpp"
 #include "impctl/robot/planar_two_link.hpp"
 #include "impctl/robot/robot_model.hpp"
 #include "impctl/sim/sensor_fault.hpp"
@@ -36,6 +37,12 @@ struct PlanarScenario {
   ContactTaskParams task;                ///< Fig. 4
   WallParams wall;                       ///< K_e = 1e5 N/m (Sec. 5.1), 2e5 in Sec. 5.4; a plane in W
   ForceSensorParams sensor;
+  PayloadParams tool;             ///< the true tool on E (none by default)
+  PayloadParams controller_tool;  ///< the tool the controllers believe in
+  /// a wrist force/torque sensor at E (Simulation::WristSensor): it reads the true tool's weight
+  /// and an offset; the controllers tare it at the start and compensate the believed tool
+  bool wrist_sensor = false;
+  SpatialVector sensor_offset = SpatialVector::Zero();  ///< [N, N m], in E
   SimulationSettings simulation;
   InnerLoopParams pb_loop = InnerLoopParams::zero(kJoints);  ///< Eq. 27, n x n
   IntegrationScheme pb_scheme = IntegrationScheme::kExact;  ///< PB-IC's model step over one control period

@@ -16,6 +16,7 @@
 #include "impctl/robot/payload.hpp"
 #include "impctl/robot/robot_model.hpp"
 #include "impctl/sim/planar_scenario.hpp"
+#include "impctl/sim/sensor_fault.hpp"
 #include "impctl/sim/simulation.hpp"
 #include "impctl/sim/wall_slide_trajectory.hpp"
 
@@ -57,6 +58,7 @@ struct RobotScenario {
   double ik_posture_gain = 0.0;
   bool guard_enabled = false;
   GuardParams guard;           ///< per joint (default: GuardParams::for_model of the arm)
+  SensorFaultParams fault;     ///< a measurement fault to inject (none by default)
   JointVector q_start;         ///< at rest; E outside the wall [rad]
 
   int joint_count() const { return robot_model ? robot_model->joint_count() : 0; }

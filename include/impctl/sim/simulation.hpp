@@ -153,6 +153,16 @@ class Simulation {
     double tool_mass = 0.0;                                ///< the true tool [kg]
     Eigen::Vector3d tool_com_S = Eigen::Vector3d::Zero();  ///< [m]
     SpatialVector offset_S = SpatialVector::Zero();        ///< the reading's offset [N, N m]
+    /// mounted at E (S = E) under `tool`, the controllers believing `believed_tool`
+    static WristSensor at_E(const PayloadParams& tool, const PayloadParams& believed_tool, const SpatialVector& offset) {
+      WristSensor w;
+      w.belief.tool_mass = believed_tool.mass;
+      w.belief.tool_com_S = believed_tool.com_E;
+      w.tool_mass = tool.mass;
+      w.tool_com_S = tool.com_E;
+      w.offset_S = offset;
+      return w;
+    }
   };
   void set_wrist_sensor(const WristSensor& wrist) { wrist_ = wrist; }
 
