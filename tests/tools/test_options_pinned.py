@@ -47,7 +47,12 @@ def parameter_rows(source):
 def options_left_off(source):
     configs = [flatten(yaml.safe_load(open(p, encoding="utf-8"))) for p in sorted(glob.glob(os.path.join(source, "configs", "*.yaml")))]
     wanted = set()
-    for key, kind, default in parameter_rows(source):
+    rows = parameter_rows(source)
+    # a key both scenario tables have is one option: the arm's table shows no defaults ("-", they
+    # depend on the arm), the planar one does
+    known = {key: default for key, _, default in rows if default != "-"}
+    for key, kind, default in rows:
+        default = known.get(key, default)
         values = {c[key] for c in configs if key in c}
         if kind.startswith("one of "):
             for value in (v.strip() for v in kind[len("one of "):].split(",")):
