@@ -19,6 +19,7 @@ add_library(impctl_core
   control/impedance_model.cpp
   control/inner_loop.cpp
   control/make_method.cpp
+  control/owned_controller.cpp
   control/joint_reference.cpp
   control/null_space.cpp
   control/reference_tracking.cpp

@@ -283,7 +283,7 @@ std::string arm_axis_label(const ArmAxisTuning& a, const std::string& arm_name, 
   const char* unit = name[0] == 'r' ? " kg m^2" : " kg";
   line << "axis " << name << ": apparent mass of " << arm_name << " over " << a.mass.count << " configurations " << where
        << ": " << sci(a.mass.min) << " to " << sci(a.mass.max) << unit << "; plant.mass = " << sci(a.params.plant.mass)
-       << unit << " (their geometric mean), the config's damping and stiffness kept\n";
+       << unit << " (the geometric mean of the least and the largest), the config's damping and stiffness kept\n";
   return line.str();
 }
 

@@ -77,7 +77,7 @@ std::string problem_text(const ContactTuning& tuning) {
      << " N s/m, K_m = " << sci(t.impedance_stiffness) << " N/m\n";
   os << "  plant      the arm's apparent mass along it over the nominal DB-IC run's " << t.mass.count << " samples: "
      << sci(t.mass.min) << " to " << sci(t.mass.max) << " kg (M_p = " << sci(t.mass.geometric_mean())
-     << ", their geometric mean); B_p = K_p = 0\n";
+     << ", the geometric mean of every sample's); B_p = K_p = 0\n";
   os << "             the laws use the model's H(q), so this range is not an error for them; the model's own error is:\n";
   os << "  eps_M      controller_model.inertia_scale - 1 (the H and Coriolis terms the controllers believe, scaled; gravity as believed)\n";
   const TuneSettings& s = tuning.settings;

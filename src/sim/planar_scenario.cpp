@@ -141,28 +141,22 @@ std::shared_ptr<const RobotModel> planar_belief(const PlanarScenario& s) {
   return with_scaled_dynamics(std::move(arm), s.controller_mass_scale, s.controller_inertia_scale);
 }
 
-struct PlanarController::Parts {
-  explicit Parts(const PlanarScenario& s)
-      : belief(planar_belief(s)), axes(PlanarScenario::task_axes()), trajectory(s.task),
-        pb_model(s.impedance, s.simulation.control_period, s.pb_scheme),
-        im_model(s.impedance, s.im_step > 0.0 ? s.im_step : s.simulation.control_period, s.im_scheme),
-        pb_loop(s.pb_loop), im_loop(s.im_loop) {}
-  std::shared_ptr<const RobotModel> belief;
-  TaskAxes axes;
-  ContactTaskTrajectory trajectory;
-  ImpedanceModel pb_model, im_model;
-  PdInverseDynamicsLoop pb_loop, im_loop;
-};
-
-PlanarController::PlanarController(const PlanarScenario& s, Method method, const VirtualTrajectory* trajectory)
-    : parts_(std::make_unique<Parts>(s)) {
-  const Parts& p = *parts_;
-  method_ = make_method(method, {*p.belief, p.axes, p.pb_model, p.im_model, trajectory ? *trajectory : p.trajectory,
-                                 p.pb_loop, p.im_loop, s.jacobian_damping, {}, {}});
-  if (s.guard_enabled) guard_ = std::make_unique<GuardedController>(*method_, planar_guard_params(s));
+ControllerSpec planar_controller_spec(const PlanarScenario& s) {
+  ControllerSpec c;
+  c.belief = planar_belief(s);
+  c.axes = PlanarScenario::task_axes();
+  c.impedance = s.impedance;
+  c.control_period = s.simulation.control_period;
+  c.pb_scheme = s.pb_scheme;
+  c.im_step = s.im_step;
+  c.im_scheme = s.im_scheme;
+  c.pb_loop = s.pb_loop;
+  c.im_loop = s.im_loop;
+  c.jacobian_damping = s.jacobian_damping;
+  c.trajectory = std::make_shared<const ContactTaskTrajectory>(s.task);
+  if (s.guard_enabled) c.guard = planar_guard_params(s);
+  return c;
 }
-
-PlanarController::~PlanarController() = default;
 
 GuardParams planar_guard_params(const PlanarScenario& s) {
   GuardParams g = s.guard;

@@ -104,38 +104,27 @@ ParamErrors RobotScenario::validate() const {
   return errors;
 }
 
-struct RobotController::Parts {
-  explicit Parts(const RobotScenario& s)
-      : belief(scenario_belief(s)), axes(s.axes), trajectory(scenario_trajectory(s)),
-        pb_model(s.impedance, s.simulation.control_period, s.pb_scheme, s.axes),
-        im_model(s.impedance, s.im_step > 0.0 ? s.im_step : s.simulation.control_period, s.im_scheme, s.axes),
-        pb_loop(s.pb_loop), im_loop(s.im_loop) {
-    if (s.ik_posture_gain > 0.0) {
-      ik.posture = s.null_space.posture;
-      ik.posture_gain = s.ik_posture_gain;
-    }
+ControllerSpec robot_controller_spec(const RobotScenario& s) {
+  ControllerSpec c;
+  c.belief = scenario_belief(s);
+  c.axes = s.axes;
+  c.impedance = s.impedance;
+  c.control_period = s.simulation.control_period;
+  c.pb_scheme = s.pb_scheme;
+  c.im_step = s.im_step;
+  c.im_scheme = s.im_scheme;
+  c.pb_loop = s.pb_loop;
+  c.im_loop = s.im_loop;
+  c.jacobian_damping = s.jacobian_damping;
+  c.null_space = s.null_space;
+  if (s.ik_posture_gain > 0.0) {
+    c.ik.posture = s.null_space.posture;
+    c.ik.posture_gain = s.ik_posture_gain;
   }
-  std::shared_ptr<const RobotModel> belief;
-  DlsSettings ik;
-  TaskAxes axes;
-  WallSlideTrajectory trajectory;
-  ImpedanceModel pb_model, im_model;
-  PdInverseDynamicsLoop pb_loop, im_loop;
-};
-
-RobotController::RobotController(const RobotScenario& s, Method method, const VirtualTrajectory* trajectory)
-    : parts_(std::make_unique<Parts>(s)) {
-  const Parts& p = *parts_;
-  method_ = make_method(method, {*p.belief, p.axes, p.pb_model, p.im_model, trajectory ? *trajectory : p.trajectory,
-                                 p.pb_loop, p.im_loop, s.jacobian_damping, s.null_space, p.ik});
-  if (s.guard_enabled) {
-    GuardParams g = s.guard;
-    g.control_period = s.simulation.control_period;
-    guard_ = std::make_unique<GuardedController>(*method_, g);
-  }
+  c.trajectory = std::make_shared<const WallSlideTrajectory>(scenario_trajectory(s));
+  if (s.guard_enabled) c.guard = s.guard;
+  return c;
 }
-
-RobotController::~RobotController() = default;
 
 SimulationResult run_robot_scenario(const RobotScenario& s, Method method, const RunOptions& options,
                                     const Plant* plant) {

@@ -9,6 +9,7 @@
 #include "impctl/control/guarded_controller.hpp"
 #include "impctl/control/impedance_model.hpp"
 #include "impctl/control/inner_loop.hpp"
+#include "impctl/control/owned_controller.hpp"
 #include "impctl/control/virtual_trajectory.hpp"
 #include "impctl/robot/payload.hpp"
 #include "impctl/robot/planar_two_link.hpp"
@@ -87,29 +88,20 @@ std::shared_ptr<const RobotModel> planar_arm(const PlanarScenario& scenario);
 /// The controllers' arm likewise (controller_robot_model, or the closed forms of controller_model).
 std::shared_ptr<const RobotModel> planar_belief(const PlanarScenario& scenario);
 
-/// One method on the scenario's controller model, and its guard when scenario.guard_enabled: the
-/// objects the controller refers to, owned together; constant once made (each run makes its own
-/// ControllerData). Precondition: scenario.validate() is empty.
-class PlanarController {
+/// What the scenario's controllers are made of: the belief (planar_belief), the task x, y, the
+/// impedance, the schemes, the gains, Fig. 4's x_0 and the guard when scenario.guard_enabled.
+/// Precondition: scenario.validate() is empty.
+ControllerSpec planar_controller_spec(const PlanarScenario& scenario);
+
+/// One method on the scenario's controller model, and its guard when scenario.guard_enabled,
+/// owned together (owned_controller.hpp).
+class PlanarController final : public OwnedController {
  public:
   /// `trajectory`: the x_0 the method follows instead of the scenario's task (a
   /// CommandedTrajectory, commanded_trajectory.hpp; it must outlive the controller); null: the
   /// scenario's.
-  PlanarController(const PlanarScenario& scenario, Method method, const VirtualTrajectory* trajectory = nullptr);
-  ~PlanarController();
-  PlanarController(const PlanarController&) = delete;
-  PlanarController& operator=(const PlanarController&) = delete;
-
-  /// The method itself, unguarded.
-  const ImpedanceController& method() const { return *method_; }
-  /// What the robot gets: the guard around the method, or the method when the guard is off.
-  const ImpedanceController& controller() const { return guard_ ? *guard_ : *method_; }
-
- private:
-  struct Parts;
-  std::unique_ptr<Parts> parts_;
-  std::unique_ptr<ImpedanceController> method_;
-  std::unique_ptr<GuardedController> guard_;
+  PlanarController(const PlanarScenario& scenario, Method method, const VirtualTrajectory* trajectory = nullptr)
+      : OwnedController(planar_controller_spec(scenario), method, trajectory) {}
 };
 
 /// The guard's parameters as run: scenario.guard with the simulation's control period.

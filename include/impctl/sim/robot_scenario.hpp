@@ -13,6 +13,7 @@
 #include "impctl/control/impedance_model.hpp"
 #include "impctl/control/inner_loop.hpp"
 #include "impctl/control/null_space.hpp"
+#include "impctl/control/owned_controller.hpp"
 #include "impctl/robot/payload.hpp"
 #include "impctl/robot/robot_model.hpp"
 #include "impctl/sim/planar_scenario.hpp"
@@ -73,23 +74,18 @@ std::shared_ptr<const RobotModel> scenario_belief(const RobotScenario& s);
 /// The virtual trajectory from the start pose (the plant's at q_start).
 WallSlideTrajectory scenario_trajectory(const RobotScenario& s);
 
+/// What the scenario's controllers are made of: the belief (scenario_belief), the task, the
+/// impedance, the schemes, the gains, the null space and the IK's posture, the wall-and-slide
+/// x_0, and the guard when guard_enabled. Precondition: s.validate() is empty.
+ControllerSpec robot_controller_spec(const RobotScenario& s);
+
 /// One method on the scenario's belief, and its guard when guard_enabled, owned together.
-class RobotController {
+class RobotController final : public OwnedController {
  public:
   /// `trajectory`: the x_0 the method follows instead of the scenario's wall-and-slide task (a
   /// CommandedTrajectory; it must outlive the controller); null: the scenario's.
-  RobotController(const RobotScenario& scenario, Method method, const VirtualTrajectory* trajectory = nullptr);
-  ~RobotController();
-  RobotController(const RobotController&) = delete;
-  RobotController& operator=(const RobotController&) = delete;
-  const ImpedanceController& method() const { return *method_; }
-  const ImpedanceController& controller() const { return guard_ ? *guard_ : *method_; }
-
- private:
-  struct Parts;
-  std::unique_ptr<Parts> parts_;
-  std::unique_ptr<ImpedanceController> method_;
-  std::unique_ptr<GuardedController> guard_;
+  RobotController(const RobotScenario& scenario, Method method, const VirtualTrajectory* trajectory = nullptr)
+      : OwnedController(robot_controller_spec(scenario), method, trajectory) {}
 };
 
 /// Runs one method on the scenario (its plant, wall, task and sensor).
