@@ -7,6 +7,7 @@
 #include "impctl/sampling.hpp"
 
 #include "impctl/control/make_method.hpp"
+#include "scenario_common.hpp"
 
 namespace impctl {
 
@@ -34,25 +35,10 @@ ParamErrors PlanarScenario::validate() const {
   const auto add = [&](ParamErrors more) { errors.insert(errors.end(), more.begin(), more.end()); };
   add(robot.validate("robot."));
   add(controller_model.validate("controller_model."));
-  {
-    ParamChecker check(errors);
-    check.positive("controller_model.mass_scale", controller_mass_scale);
-    check.positive("controller_model.inertia_scale", controller_inertia_scale);
-  }
   add(impedance.validate("impedance.", kTaskSize));
   add(task.validate("task."));
-  add(wall.validate("wall."));
-  add(sensor.validate("sensor."));
-  add(simulation.validate("simulation."));
-  add(pb_loop.validate("pb.", kJoints));
-  add(im_loop.validate("im.", kJoints));
-  add(guard.validate("guard.", kJoints));  // its control_period is the simulation's, checked there
-  add(fault.validate("fault.", kTaskSize));
-  add(tool.validate("tool."));
-  add(controller_tool.validate("controller_tool."));
+  detail::validate_shared(*this, kJoints, kTaskSize, errors);
   ParamChecker check(errors);
-  check.nonnegative("im.integration_step", im_step, "s");
-  add(jacobian_damping.validate("controllers."));
   const auto two_joints = [&](const std::shared_ptr<const RobotModel>& m, const RobotFileName& name, const char* field) {
     if (m && m->joint_count() != 2) {
       check.fail(field, name.model,
@@ -142,17 +128,9 @@ std::shared_ptr<const RobotModel> planar_belief(const PlanarScenario& s) {
 }
 
 ControllerSpec planar_controller_spec(const PlanarScenario& s) {
-  ControllerSpec c;
+  ControllerSpec c = detail::controller_spec_of(s);
   c.belief = planar_belief(s);
   c.axes = PlanarScenario::task_axes();
-  c.impedance = s.impedance;
-  c.control_period = s.simulation.control_period;
-  c.pb_scheme = s.pb_scheme;
-  c.im_step = s.im_step;
-  c.im_scheme = s.im_scheme;
-  c.pb_loop = s.pb_loop;
-  c.im_loop = s.im_loop;
-  c.jacobian_damping = s.jacobian_damping;
   c.trajectory = std::make_shared<const ContactTaskTrajectory>(s.task);
   if (s.guard_enabled) c.guard = planar_guard_params(s);
   return c;

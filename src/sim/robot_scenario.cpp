@@ -8,6 +8,7 @@
 
 #include "impctl/control/make_method.hpp"
 #include "impctl/robot/scaled_dynamics.hpp"
+#include "scenario_common.hpp"
 
 namespace impctl {
 
@@ -42,25 +43,13 @@ ParamErrors RobotScenario::validate() const {
     if (!why.empty()) check.fail("controller_model.model", controller_file.model, "must be the same arm as robot.model, joint for joint: " + why);
   }
   if (const std::string why = axes.unsupported_reason(); !why.empty()) check.fail("task.axes", axes.to_string(), why);
-  add(tool.validate("tool."));
-  add(controller_tool.validate("controller_tool."));
-  check.positive("controller_model.mass_scale", controller_mass_scale);
-  check.positive("controller_model.inertia_scale", controller_inertia_scale);
   add(impedance.validate("impedance.", axes));
   add(task.validate("task."));
-  add(wall.validate("wall."));
-  add(sensor.validate("sensor."));
-  add(simulation.validate("simulation."));
-  add(pb_loop.validate("pb.", n));
-  add(im_loop.validate("im.", n));
-  check.nonnegative("im.integration_step", im_step, "s");
+  detail::validate_shared(*this, n, axes.size(), errors);
   if (!(ik_posture_gain >= 0.0 && ik_posture_gain <= 1.0)) {
     check.fail("ik.posture_gain", format_number(ik_posture_gain), "must be a number in [0, 1]");
   }
-  add(jacobian_damping.validate("controllers."));
   add(null_space.validate("null_space.", n));
-  add(guard.validate("guard.", n));
-  add(fault.validate("fault.", axes.size()));
   if (q_start.size() != n) {
     check.fail("start.q", std::to_string(q_start.size()) + " entries", "must have " + std::to_string(n) + " (one per joint)");
   } else if (!q_start.allFinite()) {
@@ -105,17 +94,9 @@ ParamErrors RobotScenario::validate() const {
 }
 
 ControllerSpec robot_controller_spec(const RobotScenario& s) {
-  ControllerSpec c;
+  ControllerSpec c = detail::controller_spec_of(s);
   c.belief = scenario_belief(s);
   c.axes = s.axes;
-  c.impedance = s.impedance;
-  c.control_period = s.simulation.control_period;
-  c.pb_scheme = s.pb_scheme;
-  c.im_step = s.im_step;
-  c.im_scheme = s.im_scheme;
-  c.pb_loop = s.pb_loop;
-  c.im_loop = s.im_loop;
-  c.jacobian_damping = s.jacobian_damping;
   c.null_space = s.null_space;
   if (s.ik_posture_gain > 0.0) {
     c.ik.posture = s.null_space.posture;
