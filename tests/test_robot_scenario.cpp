@@ -13,25 +13,17 @@
 #include "impctl/sim/ideal_reference.hpp"
 #include "impctl/sim/wall_slide_trajectory.hpp"
 #include "impctl/yaml/robot_scenario_config.hpp"
+#include "config_text.hpp"
 #include "tolerances.hpp"
 
 namespace impctl {
 namespace {
 
-std::string read(const std::string& relative) {
-  std::ifstream in(std::string(IMPCTL_SOURCE_DIR) + "/" + relative);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read(const std::string& relative) { return test::source_text(relative); }
 
 // the configs name models/ relative to the repository: load them from there
 RobotScenario load(const std::string& config, const std::vector<yaml::Override>& overrides = {}) {
-  std::string text = read(config);
-  const std::string from = "model: models/", to = std::string("model: ") + IMPCTL_SOURCE_DIR + "/models/";
-  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
-    text.replace(at, from.size(), to);
-  }
+  const std::string text = test::config_text(config);
   const yaml::RobotScenarioLoadResult r = yaml::load_robot_scenario(text, config, overrides);
   std::string all;
   for (const auto& e : r.errors) all += e.message() + "\n";

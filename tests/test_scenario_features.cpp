@@ -5,8 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -14,22 +12,12 @@
 #include "impctl/sim/robot_scenario.hpp"
 #include "impctl/yaml/robot_scenario_config.hpp"
 #include "impctl/yaml/scenario_config.hpp"
+#include "config_text.hpp"
 
 namespace impctl {
 namespace {
 
-std::string source_text(const std::string& relative) {
-  std::ifstream in(std::string(IMPCTL_SOURCE_DIR) + "/" + relative);
-  std::stringstream s;
-  s << in.rdbuf();
-  std::string text = s.str();
-  // the configs name models/ relative to the repository
-  const std::string from = "model: models/", to = std::string("model: ") + IMPCTL_SOURCE_DIR + "/models/";
-  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
-    text.replace(at, from.size(), to);
-  }
-  return text;
-}
+using test::config_text;
 
 std::string all(const ParamErrors& errors) {
   std::string text;
@@ -38,13 +26,13 @@ std::string all(const ParamErrors& errors) {
 }
 
 RobotScenario arm_scenario(const std::vector<yaml::Override>& sets) {
-  const auto r = yaml::load_robot_scenario(source_text("configs/panda-wall.yaml"), "panda-wall.yaml", sets);
+  const auto r = yaml::load_robot_scenario(config_text("configs/panda-wall.yaml"), "panda-wall.yaml", sets);
   EXPECT_TRUE(r.ok()) << all(r.errors);
   return r.scenario;
 }
 
 PlanarScenario planar_scenario(const std::vector<yaml::Override>& sets) {
-  const auto r = yaml::ScenarioSource::from_string(source_text("configs/paper-2d-nominal.yaml"), "paper-2d-nominal.yaml").load(sets);
+  const auto r = yaml::ScenarioSource::from_string(config_text("configs/paper-2d-nominal.yaml"), "paper-2d-nominal.yaml").load(sets);
   EXPECT_TRUE(r.ok()) << all(r.errors);
   return r.scenario;
 }
@@ -86,7 +74,7 @@ TEST(EveryScenario, AFaultIsInjectedOnTheArmsScenarioAsOnThePlanarOne) {
   }
   // and a spike of the wrong size is refused on the arm's file by name
   arm_sets.back() = {"fault.spike", "[10, -5]"};
-  const auto bad = yaml::load_robot_scenario(source_text("configs/panda-wall.yaml"), "panda-wall.yaml", arm_sets);
+  const auto bad = yaml::load_robot_scenario(config_text("configs/panda-wall.yaml"), "panda-wall.yaml", arm_sets);
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(all(bad.errors).find("fault.spike"), std::string::npos) << all(bad.errors);
 }

@@ -11,12 +11,10 @@
 #include <cstdio>
 #include <limits>
 
-#include <fstream>
-#include <sstream>
-
 #include "impctl/yaml/analysis_config.hpp"
 #include "impctl/yaml/robot_scenario_config.hpp"
 #include "impctl/yaml/scenario_config.hpp"
+#include "config_text.hpp"
 
 namespace impctl::yaml {
 namespace {
@@ -356,21 +354,8 @@ INSTANTIATE_TEST_SUITE_P(Fields, Schema, ::testing::ValuesIn(all_fields()),
 // wrong type is refused by its name). Its bounds are the shared keys' (scenario_fields.hpp),
 // checked above on the planar file, but for its own keys.
 
-std::string repository_text(const std::string& relative) {
-  std::ifstream in(std::string(IMPCTL_SOURCE_DIR) + "/" + relative);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-std::string panda_text() {
-  std::string text = repository_text("configs/panda-wall.yaml");
-  const std::string from = "model: models/", to = std::string("model: ") + IMPCTL_SOURCE_DIR + "/models/";
-  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
-    text.replace(at, from.size(), to);
-  }
-  return text;
-}
+std::string repository_text(const std::string& relative) { return test::source_text(relative); }
+std::string panda_text() { return test::config_text("configs/panda-wall.yaml"); }
 
 class RobotSchema : public ::testing::TestWithParam<FieldInfo> {};
 
