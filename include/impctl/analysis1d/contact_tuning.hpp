@@ -13,7 +13,7 @@
 // error for them; what is, is the model's own: controller_model.inertia_scale = 1 + eps_M makes
 // Lambda_believed = (1 + eps_M) Lambda on every axis at every pose (scaled_dynamics.hpp).
 //
-// The loading and the runs are the YAML adapter's (impctl/yaml/contact_tuning_run.hpp); this
+// The loading and the runs are the YAML adapter's (impctl/yaml/scenario_tuning.hpp); this
 // header is the problem and the result, plain values.
 
 #include <optional>
