@@ -227,7 +227,7 @@ std::string tune_scenario_json(const std::string& scenario, const std::vector<st
   std::optional<analysis1d::ContactTuning> t;
   if (errors.empty()) {
     py::gil_scoped_release release;
-    t = yaml::tune_contact_scenario(r, errors);
+    t = yaml::tune_contact_scenario(r, errors, nullptr, nullptr, {}, "");
   }
   if (!t) fail(errors);
   return io::tune_scenario_json(*t).dump();

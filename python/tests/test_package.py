@@ -100,6 +100,8 @@ def test_tune_on_a_scenario_equals_the_cli_json_with_its_validation():
         impctl.tune({"eps_B": (0, 0.1)}, scenario=scenario)
     with pytest.raises(impctl.ConfigError, match=r"uncertainty = \(missing\)"):
         impctl.tune({}, scenario=scenario)
+    with pytest.raises(impctl.ConfigError, match="error: validate = 1: must be 0"):  # Python's names, not --validate
+        impctl.tune({"eps_M": (0, 0.1)}, scenario=scenario, validate=1)
     with pytest.raises(impctl.ConfigError, match="sampled = given: conflicts with scenario"):
         impctl.tune({"eps_M": (0, 0.1)}, scenario=scenario, sampled=True)
 

@@ -297,7 +297,7 @@ ParamErrors validate(const ContactTuningRequest& r, const std::string& prefix) {
   }
   if (!r.eps_m) {
     errors.push_back({prefix + "uncertainty", "(missing)",
-                      "required with --scenario: eps_M=A:B, the controllers' mass error (controller_model.inertia_scale = 1 + eps_M)"});
+                      "required to tune a scenario: eps_M=A:B, the controllers' mass error (controller_model.inertia_scale = 1 + eps_M)"});
   }
   if (r.methods.empty()) errors.push_back({prefix + "method", "(none)", "must name at least one of db, pb, im"});
   return errors;
@@ -305,8 +305,8 @@ ParamErrors validate(const ContactTuningRequest& r, const std::string& prefix) {
 
 std::optional<analysis1d::ContactTuning> tune_contact_scenario(const ContactTuningRequest& request, ParamErrors& errors,
                                                                const std::atomic<bool>* stop, std::string* validation_rows,
-                                                               const SweepWatch& watch) {
-  const ParamErrors bad_request = validate(request);
+                                                               const SweepWatch& watch, const std::string& prefix) {
+  const ParamErrors bad_request = validate(request, prefix);
   errors.insert(errors.end(), bad_request.begin(), bad_request.end());
   if (!errors.empty()) return std::nullopt;
   std::optional<NormalRun> run = run_normal_problem(request.scenario_path, request.sets, errors);

@@ -63,11 +63,13 @@ using SweepWatch = std::function<std::shared_ptr<void>(const std::string& what, 
 /// The problem (run_normal_problem), the designs, and when request.validate > 0 the validation;
 /// stops taking points once `stop` is true (validation.complete false). `validation_rows`: when
 /// not null, the validation's CSV as impctl sweep writes it (signature, header, rows so far).
-/// nullopt with errors naming the field.
+/// nullopt with errors naming the field (the request's as prefix + its option's name: "--" for
+/// the command line, "" for Python's arguments).
 std::optional<analysis1d::ContactTuning> tune_contact_scenario(const ContactTuningRequest& request, ParamErrors& errors,
                                                                const std::atomic<bool>* stop = nullptr,
                                                                std::string* validation_rows = nullptr,
-                                                               const SweepWatch& watch = {});
+                                                               const SweepWatch& watch = {},
+                                                               const std::string& prefix = "--");
 
 /// A real arm's configurations to tune over: a region of a robot file's (robot, tip or site, at),
 /// or along a scenario's nominal DB-IC run (along), and the task axes.
