@@ -494,8 +494,9 @@ TEST_F(Cli, TuneOnARealArmTakesItsMassRangeAsTheUncertainty) {
 // period, validated by sweeping controller_model.inertia_scale over the box; and --along, the
 // constant-mass view over the same run's configurations. Checks, each against another path:
 // the apparent mass at the run's first configuration against impctl robot's Lambda; the range
-// over the run from two computations (the scenario's u^T J H^-1 J^T u, --along's
-// task_space_inertia); the validation's rows byte for byte against the impctl sweep it prints.
+// over the run the same through both commands (--scenario's and --along's: one apparent_mass,
+// itself checked against task_space_inertia in ContactTuning and ApparentMass); the
+// validation's rows byte for byte against the impctl sweep it prints.
 TEST_F(Cli, TuneOnAScenarioIsValidatedByTheSweepItPrints) {
   // the paper's task, its first inside phase (0.1 to 1.1 s) and a tenth of a second after it
   const fs::path file = dir_ / "one-phase.yaml";
@@ -624,7 +625,7 @@ TEST_F(Cli, TuneOnTheArmsScenarioTakesItsTranslationAlongTheNormal) {
   EXPECT_EQ(j["problem"]["impedance"]["damping"], 300.0);
   EXPECT_EQ(j["problem"]["impedance"]["stiffness"], 2000.0);
   EXPECT_FALSE(j.contains("validation"));
-  // the range over the run from --along's task_space_inertia (the arm with its 1 kg tool)
+  // the range over the run the same through --along (the arm with its 1 kg tool)
   const CliRun along = run("tune --along '" + file.string() + "' --samples 100000 --axis x --method pb --grid 9 --json");
   ASSERT_EQ(along.status, 0) << along.err;
   const auto along_json = nlohmann::json::parse(along.out);
