@@ -77,26 +77,26 @@ GuardParams inactive_limits(int joints) {
 
 void BM_Cycle(benchmark::State& state) {
   const auto method = static_cast<Method>(state.range(0));
-  PlanarScenario s = bench::paper_task();
+  RobotScenario s = bench::paper_task();
   s.guard_enabled = state.range(1) != 0;
   s.guard = inactive_limits(2);
-  const PlanarController c(s, method);
+  const RobotController c(s, method);
   run_cycles(state, c.controller(), planar_inputs(method));
   state.SetLabel(std::string(method_key(method)) + (state.range(1) ? " guarded" : " bare"));
 }
 BENCHMARK(BM_Cycle)->ArgsProduct({{0, 1, 2}, {0, 1}});
 
 void BM_PlanarCompute(benchmark::State& state) {
-  const PlanarScenario s = bench::paper_task();
-  const PlanarTwoLinkModel arm(s.controller_model);
+  const RobotScenario s = bench::paper_task();
+  const PlanarTwoLinkModel arm(*two_link_params(s.robot_model.get()));
   run_computes(state, arm, planar_inputs(Method::kDynamicsBased));
 }
 BENCHMARK(BM_PlanarCompute);
 
 // impctl's DB-IC on the floor's law (x_0 held) against the floor, on the same inputs
 struct HeldTask {
-  PlanarScenario s = bench::paper_task();
-  PlanarTwoLinkModel arm{s.controller_model};
+  RobotScenario s = bench::paper_task();
+  PlanarTwoLinkModel arm{*two_link_params(s.robot_model.get())};
   TaskAxes axes = TaskAxes::planar_xy();
   Eigen::Vector2d x0{0.55, 0.1};  // [m], beyond the wall at x = 0.5 m
   ImpedanceModel impedance{s.impedance, s.simulation.control_period, IntegrationScheme::kExact};
@@ -112,7 +112,7 @@ BENCHMARK(BM_PlanarDbHeld);
 
 void BM_PlanarDbFloor(benchmark::State& state) {
   const HeldTask t;
-  const bench::PlanarDbIcFloor floor(t.s.controller_model, t.s.impedance.mass, t.s.impedance.damping,
+  const bench::PlanarDbIcFloor floor(*two_link_params(t.s.robot_model.get()), t.s.impedance.mass, t.s.impedance.damping,
                                      t.s.impedance.stiffness, t.x0);
   const auto& in = planar_inputs(Method::kDynamicsBased);
   std::size_t k = 0;
@@ -148,7 +148,7 @@ void BM_PandaCompute(benchmark::State& state) {
 BENCHMARK(BM_PandaCompute)->Arg(0)->Arg(1);
 
 void BM_Inverse(benchmark::State& state) {
-  const PlanarTwoLinkModel arm(bench::paper_task().robot);
+  const PlanarTwoLinkModel arm(PlanarTwoLinkParams{});
   RobotData d = arm.make_data();
   const TaskAxes axes = TaskAxes::planar_xy();
   const auto& in = planar_inputs(Method::kDynamicsBased);

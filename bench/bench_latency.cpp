@@ -83,8 +83,8 @@ void time_cycles(benchmark::State& state, const ImpedanceController& controller,
 
 void BM_LatencyPlanar(benchmark::State& state) {
   const auto method = static_cast<Method>(state.range(0));
-  const PlanarScenario s = bench::paper_task();
-  const PlanarController c(s, method);
+  const RobotScenario s = bench::paper_task();
+  const RobotController c(s, method);
   time_cycles(state, c.method(), bench::recorded_inputs(s, method));
   state.SetLabel(std::string(method_key(method)) + " bare, planar");
 }

@@ -32,8 +32,7 @@ enum class Task { kPaper = 0, kPanda = 1 };
 enum class Engine { kBuiltin = 0, kMujocoPlant = 1, kBareMjStep = 2 };
 
 struct TaskSetup {
-  std::unique_ptr<PlanarScenario> planar;
-  std::unique_ptr<RobotScenario> robot;
+  std::unique_ptr<RobotScenario> scenario;
   std::shared_ptr<const RobotModel> arm;  // the true arm (with the tool)
   JointVector q_start;
   WallParams wall;
@@ -43,24 +42,18 @@ struct TaskSetup {
 TaskSetup make_task(Task task, double duration = 1.0) {
   TaskSetup t;
   const std::vector<yaml::Override> sets = {{"simulation.duration", std::to_string(duration)}};
-  if (task == Task::kPaper) {
-    t.planar = std::make_unique<PlanarScenario>(bench::paper_task(sets));
-    t.arm = planar_arm(*t.planar);
-    t.q_start = planar_start(*t.planar).q;
-    t.wall = t.planar->wall;
-    t.step = t.planar->simulation.plant_step;
-  } else {
-    t.robot = std::make_unique<RobotScenario>(bench::panda_wall_task(bench::PandaModel::kKdl, sets));
-    t.arm = scenario_plant(*t.robot);
-    t.q_start = t.robot->q_start;
-    t.wall = t.robot->wall;
-    t.step = t.robot->simulation.plant_step;
-  }
+  t.scenario = std::make_unique<RobotScenario>(task == Task::kPaper
+                                                  ? bench::paper_task(sets)
+                                                  : bench::panda_wall_task(bench::PandaModel::kKdl, sets));
+  t.arm = scenario_plant(*t.scenario);
+  t.q_start = start_configuration(*t.scenario).q;
+  t.wall = t.scenario->wall;
+  t.step = t.scenario->simulation.plant_step;
   return t;
 }
 
 std::unique_ptr<Plant> mujoco_plant(const TaskSetup& t) {
-  return mujoco::make_mujoco_plant_or_throw(t.planar.get(), t.robot.get());
+  return mujoco::make_mujoco_plant_or_throw(*t.scenario);
 }
 
 struct ModelDeleter {
@@ -139,16 +132,14 @@ void BM_RealTime(benchmark::State& state) {
   const auto method = static_cast<Method>(state.range(2));
   TaskSetup t = make_task(task);
   // the guard off where it is on (the Panda's): the same law as BM_PandaNative
-  if (t.robot) t.robot->guard_enabled = state.range(3) != 0;
-  if (t.planar) t.planar->guard_enabled = state.range(3) != 0;
+  t.scenario->guard_enabled = state.range(3) != 0;
   const std::unique_ptr<Plant> plant = engine == Engine::kMujocoPlant ? mujoco_plant(t) : nullptr;
   RunOptions options;
   options.keep_samples = false;
   double peak = 0.0;
   std::string status;
   for (auto _ : state) {
-    const SimulationResult r = t.planar ? run_planar(*t.planar, method, options, plant.get())
-                                        : run_robot_scenario(*t.robot, method, options, plant.get());
+    const SimulationResult r = run_robot_scenario(*t.scenario, method, options, plant.get());
     peak = r.metrics.peak_force;
     status = r.metrics.status;
     benchmark::DoNotOptimize(peak);
@@ -264,7 +255,7 @@ void BM_PandaNative(benchmark::State& state) {
   const auto plant = mujoco_plant(t);
   const auto m = compile(static_cast<const mujoco::MujocoPlant&>(*plant).xml());
   const std::unique_ptr<mjData, DataDeleter> d(mj_makeData(m.get()));
-  const RobotScenario& s = *t.robot;
+  const RobotScenario& s = *t.scenario;
   const WallSlideTrajectory x0_of_t = scenario_trajectory(s);
   NativeResult r;
   for (auto _ : state) {

@@ -3,22 +3,23 @@
 // Panda's model through either adapter, and the inputs a controller is fed, recorded from a
 // closed-loop run of the same task and method (what a real loop sees, contact included).
 
+#include <fstream>
+#include <iterator>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "impctl/control/controller_io.hpp"
 #include "impctl/method.hpp"
-#include "impctl/sim/planar_scenario.hpp"
 #include "impctl/sim/robot_scenario.hpp"
 #include "impctl/yaml/overrides.hpp"
-#include "impctl/yaml/robot_scenario_config.hpp"
 #include "impctl/yaml/scenario_config.hpp"
 
 namespace impctl::bench {
 
 /// configs/paper-2d-nominal.yaml (the paper's Sec. 5 task)
-inline PlanarScenario paper_task(const std::vector<yaml::Override>& sets = {}) {
+inline RobotScenario paper_task(const std::vector<yaml::Override>& sets = {}) {
   const auto r = yaml::ScenarioSource::from_file(IMPCTL_SOURCE_DIR "/configs/paper-2d-nominal.yaml").load(sets);
   if (!r.ok()) throw std::runtime_error("paper-2d-nominal.yaml: " + r.errors.front().message());
   return r.scenario;
@@ -30,9 +31,9 @@ inline const char* panda_model_name(PandaModel m) { return m == PandaModel::kKdl
 /// configs/panda-wall.yaml, the arm (plant and belief) from models/panda.urdf through KDL or
 /// models/panda.xml through MuJoCo
 inline RobotScenario panda_wall_task(PandaModel model, std::vector<yaml::Override> sets = {}) {
-  ParamErrors errors;
-  auto text = yaml::read_scenario_text(IMPCTL_SOURCE_DIR "/configs/panda-wall.yaml", errors);
-  if (!text) throw std::runtime_error("panda-wall.yaml: " + errors.front().message());
+  std::ifstream in(IMPCTL_SOURCE_DIR "/configs/panda-wall.yaml");
+  std::optional<std::string> text = std::string(std::istreambuf_iterator<char>(in), {});
+  if (!in && !in.eof()) throw std::runtime_error("panda-wall.yaml: cannot be read");
   // the MJCF names the end effector by its site, not by the URDF's tip link
   const std::string tip = "  tip: panda_link8\n";
   if (model == PandaModel::kMujoco && text->find(tip) != std::string::npos) {
@@ -46,7 +47,7 @@ inline RobotScenario panda_wall_task(PandaModel model, std::vector<yaml::Overrid
     files.push_back({"robot.model", IMPCTL_SOURCE_DIR "/models/panda.urdf"});
   }
   sets.insert(sets.begin(), files.begin(), files.end());
-  const auto r = yaml::load_robot_scenario(*text, IMPCTL_SOURCE_DIR "/configs/panda-wall.yaml", sets);
+  const auto r = yaml::ScenarioSource::from_string(*text, IMPCTL_SOURCE_DIR "/configs/panda-wall.yaml").load(sets);
   if (!r.ok()) throw std::runtime_error("panda-wall.yaml: " + r.errors.front().message());
   return r.scenario;
 }
@@ -64,10 +65,6 @@ inline std::vector<ControllerInput> recorded_inputs(const SimulationResult& run,
     in.push_back(i);
   }
   return in;
-}
-
-inline std::vector<ControllerInput> recorded_inputs(const PlanarScenario& s, Method method) {
-  return recorded_inputs(run_planar(s, method), 2, 2);
 }
 
 inline std::vector<ControllerInput> recorded_inputs(const RobotScenario& s, Method method) {

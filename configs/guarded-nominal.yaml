@@ -2,6 +2,7 @@
 # GuardedController, its limits sized for this arm and task. Inject a measurement fault with
 #   impctl simulate configs/guarded-nominal.yaml --set fault.kind=nan_force --set fault.time=1
 # (docs/reliability.md lists the faults and what the guard does with each).
+base: paper-2d-nominal.yaml
 guard:
   enabled: true
   # CHOICE: the paper's controllers ask for up to 105 N m and, at contact, about 6.3e4 N m/s

@@ -5,11 +5,8 @@
 #  2. IM-IC integrates its instantaneous model over Delta t = 10 ms, the control period of the
 #     paper's own example (Eq. 13: dt = 0.01 s), while the controller still runs at 1 kHz. With
 #     Delta t = 1 ms IM-IC is DB-IC to within a fraction of a millimetre and loses contact too.
-robot:
-  end_mass: 8
-controller_model:
-  end_mass: 4
-task:
-  x_outside: 0.40             # m
+base: paper-2d-double-load.yaml
+start:
+  x: [0.40, 0]                # m (x_0 still goes 5 mm behind the wall: task.depth)
 im:
   integration_step: 0.01      # s

@@ -1,9 +1,11 @@
 # The planar contact task of Valency & Zacksenhouse (2003), Sec. 5, nominal case (Fig. 5).
-# `impctl simulate configs/paper-2d-nominal.yaml`. Every key is optional: what is left out is
-# this scenario (impctl's built-in paper_nominal()). Choices the paper does not make are marked
-# CHOICE and explained in docs/reproduction.md.
+# `impctl simulate configs/paper-2d-nominal.yaml`. The variants (paper-2d-*.yaml,
+# guarded-nominal.yaml) name this file as their `base:` and give what they change. Choices the
+# paper does not make are marked CHOICE and explained in docs/reproduction.md. In C++ this
+# scenario is RobotScenario::paper_nominal().
 
 robot:                        # the true arm, Eq. 25
+  model: paper-two-link       # the closed forms; models/two_link.urdf and .xml are the same arm
   link1_length: 0.4           # m
   link2_length: 0.3           # m
   link1_mass: 8               # kg
@@ -23,10 +25,10 @@ impedance:                    # Eq. 26 (diagonal)
   stiffness: [62500, 62500]   # N/m
 
 task:                         # Fig. 4. CHOICE: geometry and timing (the paper gives neither)
-  x_outside: 0.45             # m, 5 cm in front of the wall
-  x_inside: 0.505             # m, 5 mm behind the wall surface: a 192 N contact force
-  y_low: 0
-  y_high: 0.2                 # m
+  axes: x,y                   # the end effector's position in the plane
+  slide_direction: [0, 1]     # up along the wall
+  slide_length: 0.2           # m
+  depth: 0.005                # m: x_0 5 mm behind the wall surface, a 192 N contact force
   period: 2                   # s: 1 s inside moving up, 1 s outside moving down (0.2 m/s)
   start_time: 0.1             # s at rest before the first cycle
 
@@ -63,4 +65,5 @@ im:                           # Eq. 27
   predictor: exact
 
 start:
-  elbow: up                   # the arm starts at rest at x_0(0) = (x_outside, y_low)
+  x: [0.45, 0]                # m: x_0(0), 5 cm in front of the wall; the arm starts at rest there
+  elbow: up

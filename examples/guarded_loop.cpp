@@ -6,16 +6,15 @@
 
 #include "impctl/control/guarded_controller.hpp"
 #include "impctl/control/pb_ic.hpp"
-#include "impctl/robot/planar_two_link_model.hpp"
-#include "impctl/sim/planar_scenario.hpp"
+#include "impctl/sim/robot_scenario.hpp"
 
 int main() {
   using namespace impctl;
   // what the controller believes about the arm, the desired impedance and the task
-  const PlanarScenario s = PlanarScenario::paper_nominal();
-  const PlanarTwoLinkModel arm(s.controller_model);  // or a URDF through impctl::kdl, an MJCF through impctl::mujoco
-  const TaskAxes axes = TaskAxes::planar_xy();       // the end effector's x and y
-  const ContactTaskTrajectory task(s.task);
+  const RobotScenario s = RobotScenario::paper_nominal();
+  const RobotModel& arm = *s.robot_model;        // paper-two-link; or a URDF through impctl::kdl, an MJCF through impctl::mujoco
+  const TaskAxes axes = TaskAxes::planar_xy();   // the end effector's x and y
+  const WallSlideTrajectory task = scenario_trajectory(s);  // Fig. 4 from the start pose
   const double dt = 1e-3;  // the robot's control period [s]
   const ImpedanceModel impedance(s.impedance, dt, IntegrationScheme::kExact);
   const PdInverseDynamicsLoop inner(s.pb_loop);
@@ -34,11 +33,11 @@ int main() {
   const GuardedController controller(pb, limits);
 
   // the "robot": the simulated arm; its driver hands over q, qdot and F_int every period
-  PlanarScenario plant = s;
+  RobotScenario plant = s;
   plant.fault.kind = SensorFaultKind::kNanForce;  // the force sensor reads NaN at t = 1 s
   plant.fault.time = 1.0;
   plant.simulation.duration = 1.5;
-  const SimulationResult run = run_planar(plant, controller);  // calls reset() once, then update() per period
+  const SimulationResult run = run_robot_scenario(plant, controller);  // calls reset() once, then update() per period
 
   // in a real loop: data = controller.make_data() once; each period controller.update(in, data, out),
   // send out.tau (or out.q_d), and read out.guard: a fault is latched until controller.reset(in, data).

@@ -24,7 +24,7 @@
 #include "impctl/control/im_ic.hpp"
 #include "impctl/robot/planar_two_link_model.hpp"
 #include "impctl/sim/builtin_plant.hpp"
-#include "impctl/sim/planar_scenario.hpp"
+#include "impctl/sim/robot_scenario.hpp"
 
 namespace {
 
@@ -60,11 +60,12 @@ int main(int argc, char** argv) {
   }
 
   // configure (not real-time): the arm, the controller, the guard, the plant, every buffer
-  const PlanarScenario s = PlanarScenario::paper_nominal();
+  const RobotScenario s = RobotScenario::paper_nominal();
   const double dt = s.simulation.control_period;  // 1 ms
-  const PlanarTwoLinkModel believed(s.controller_model), true_arm(s.robot);
+  const RobotModel& believed = *s.controller_robot_model;  // the paper's arm from its closed forms
+  const RobotModel& true_arm = *s.robot_model;
   const TaskAxes axes = TaskAxes::planar_xy();
-  const ContactTaskTrajectory task(s.task);
+  const WallSlideTrajectory task = scenario_trajectory(s);
   const ImpedanceModel prediction(s.impedance, dt, IntegrationScheme::kExact);  // Delta t = dt
   const PdInverseDynamicsLoop inner(s.im_loop);
   const InstantaneousModelController im(believed, axes, prediction, task, inner);
@@ -86,7 +87,7 @@ int main(int argc, char** argv) {
   ControllerOutput out(believed.joint_count(), axes.size());
   std::unique_ptr<PlantData> pd = plant.make_data();
   PlantState state(true_arm.joint_count());
-  plant.reset(planar_start(s).q, JointVector::Zero(true_arm.joint_count()), *pd);
+  plant.reset(start_configuration(s).q, JointVector::Zero(true_arm.joint_count()), *pd);
   // sized before the loop: the loop itself allocates nothing
   std::vector<long long> late(static_cast<std::size_t>(cycles)), work(static_cast<std::size_t>(cycles));
   long overruns = 0, held = 0;
@@ -165,7 +166,7 @@ int main(int argc, char** argv) {
   if (cycles >= one_second) {
     // the ideal impedance's steady force against the wall: K_m K_e / (K_m + K_e) times the depth of x_0
     const double km = s.impedance.stiffness(0, 0), ke = s.wall.stiffness;
-    const double steady = km * ke / (km + ke) * (s.task.x_inside - s.wall.point.x());
+    const double steady = km * ke / (km + ke) * (s.task.depth);
     std::printf("contact force at t = 1 s: %.1f N (the ideal impedance settles on %.1f N)\n", force_at_1s, steady);
   }
   return 0;

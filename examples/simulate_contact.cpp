@@ -3,18 +3,19 @@
 #include <cstdio>
 #include <fstream>
 
-#include "impctl/sim/planar_scenario.hpp"
+#include "impctl/sim/robot_scenario.hpp"
 
 int main(int argc, char** argv) {
   using namespace impctl;
-  PlanarScenario s = PlanarScenario::paper_nominal();  // Sec. 5 (configs/paper-2d-nominal.yaml)
-  s.robot.end_mass = 8.0;                               // the true load; the controller believes 4 kg
-  s.controller_model.end_mass = 4.0;
+  RobotScenario s = RobotScenario::paper_nominal();  // Sec. 5 (configs/paper-2d-nominal.yaml)
+  PlanarTwoLinkParams heavy;                          // the paper's arm (Eq. 25)
+  heavy.end_mass = 8.0;                               // the true load; the controllers believe 4 kg
+  set_two_link_arms(s, heavy, PlanarTwoLinkParams{});
   if (const ParamErrors errors = s.validate(); !errors.empty()) {
     for (const auto& e : errors) std::fprintf(stderr, "%s\n", e.message().c_str());
     return 2;
   }
-  const SimulationResult r = run_planar(s, Method::kInstantaneousModel);
+  const SimulationResult r = run_robot_scenario(s, Method::kInstantaneousModel);
   std::printf("IM-IC, double load: rms impedance error %.3f mm, contact losses %d, steady force %.1f N (model %.1f N)\n",
               1e3 * r.metrics.rms_impedance_error, r.metrics.contact_losses, r.metrics.steady_force,
               r.metrics.model_steady_force);

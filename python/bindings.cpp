@@ -23,7 +23,6 @@
 #include "impctl/sim/run_metrics.hpp"
 #include "impctl/version.hpp"
 #include "impctl/yaml/analysis_config.hpp"
-#include "impctl/yaml/robot_scenario_config.hpp"
 #include "impctl/yaml/scenario_config.hpp"
 #include "impctl/yaml/scenario_sweep.hpp"
 #include "impctl/yaml/scenario_tuning.hpp"
@@ -296,26 +295,12 @@ py::list simulate(const std::string& scenario, bool is_text, const std::vector<s
   } else {
     errors.push_back({"controller", "'" + controller + "'", "must be one of db, pb, im, all"});
   }
-  // a file or text that gives task.axes is a contact task for any arm (robot_scenario.hpp)
-  std::optional<std::string> text = is_text ? std::optional<std::string>(scenario) : std::nullopt;
-  if (!is_text) {
-    ParamErrors unread;
-    text = yaml::read_scenario_text(scenario, unread);
-  }
-  const bool any_arm = text && yaml::is_robot_scenario(*text);
-  yaml::ScenarioLoadResult loaded;
-  yaml::RobotScenarioLoadResult loaded_arm;
-  if (any_arm) {
-    loaded_arm = yaml::load_robot_scenario(*text, is_text ? "<python scenario>" : scenario, overrides);
-    errors.insert(errors.end(), loaded_arm.errors.begin(), loaded_arm.errors.end());
-  } else {
-    loaded = scenario_source(scenario, is_text).load(overrides);
-    errors.insert(errors.end(), loaded.errors.begin(), loaded.errors.end());
-  }
+  const yaml::ScenarioLoadResult loaded = scenario_source(scenario, is_text).load(overrides);
+  errors.insert(errors.end(), loaded.errors.begin(), loaded.errors.end());
   if (!errors.empty()) fail(errors);
-  if (!any_arm) warn(loaded.warnings);
-  const int joints = any_arm ? loaded_arm.scenario.joint_count() : planar_arm(loaded.scenario)->joint_count();
-  const TaskAxes& axes = any_arm ? loaded_arm.scenario.axes : PlanarScenario::task_axes();
+  warn(loaded.warnings);
+  const int joints = loaded.scenario.joint_count();
+  const TaskAxes& axes = loaded.scenario.axes;
   const int task = axes.size();
 
   py::list runs;
@@ -323,7 +308,7 @@ py::list simulate(const std::string& scenario, bool is_text, const std::vector<s
     SimulationResult r;
     {
       py::gil_scoped_release release;
-      r = any_arm ? run_robot_scenario(loaded_arm.scenario, m) : run_planar(loaded.scenario, m);
+      r = run_robot_scenario(loaded.scenario, m);
     }
     const auto n = static_cast<py::ssize_t>(r.samples.size());
     // (samples, width): width the arm's joints or the task's coordinates, from the run itself
@@ -390,7 +375,7 @@ py::list simulate(const std::string& scenario, bool is_text, const std::vector<s
 }
 
 // the resolved scenario, or a ConfigError naming every problem
-PlanarScenario resolved_scenario(const std::string& scenario, bool is_text, const std::vector<std::string>& sets) {
+RobotScenario resolved_scenario(const std::string& scenario, bool is_text, const std::vector<std::string>& sets) {
   ParamErrors errors;
   const auto overrides = overrides_of(sets, errors);
   const auto loaded = scenario_source(scenario, is_text).load(overrides);
@@ -400,16 +385,6 @@ PlanarScenario resolved_scenario(const std::string& scenario, bool is_text, cons
 }
 
 std::string scenario_yaml(const std::string& scenario, bool is_text, const std::vector<std::string>& sets) {
-  ParamErrors errors;
-  const std::optional<std::string> text = is_text ? std::optional<std::string>(scenario)
-                                                  : yaml::read_scenario_text(scenario, errors);
-  if (text && yaml::is_robot_scenario(*text)) {  // a contact task for any arm
-    const auto overrides = overrides_of(sets, errors);
-    const auto loaded = yaml::load_robot_scenario(*text, is_text ? "<python scenario>" : scenario, overrides);
-    errors.insert(errors.end(), loaded.errors.begin(), loaded.errors.end());
-    if (!errors.empty()) fail(errors);
-    return yaml::to_yaml(loaded.scenario);
-  }
   return yaml::to_yaml(resolved_scenario(scenario, is_text, sets));
 }
 

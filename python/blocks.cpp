@@ -26,10 +26,8 @@
 #include "impctl/sim/builtin_plant.hpp"
 #include "impctl/sim/force_sensor.hpp"
 #include "impctl/sim/ideal_reference.hpp"
-#include "impctl/sim/planar_scenario.hpp"
 #include "impctl/sim/robot_scenario.hpp"
 #include "impctl/sim/run_metrics.hpp"
-#include "impctl/yaml/robot_scenario_config.hpp"
 
 namespace py = pybind11;
 
@@ -188,51 +186,35 @@ py::dict terms(const RobotData& d, bool dynamics) {
 
 // ---- a scenario's parts ------------------------------------------------------------------------
 
-// A scenario file (or text) loaded and validated as `impctl simulate` loads it: the planar task of
-// Sec. 5, or the contact task for any arm. Every block made from it keeps it alive.
+// A scenario file (or text) loaded and validated as `impctl simulate` loads it (the one loader,
+// scenario_config.hpp). Every block made from it keeps it alive.
 struct ScenarioParts {
-  std::optional<PlanarScenario> planar;
-  std::optional<RobotScenario> robot;
+  RobotScenario s;
 
   static std::shared_ptr<ScenarioParts> load(const std::string& scenario, bool is_text,
                                              const std::vector<std::string>& sets) {
     ParamErrors errors;
     const auto overrides = overrides_of(sets, errors);
-    std::optional<std::string> text = is_text ? std::optional<std::string>(scenario) : std::nullopt;
-    if (!is_text) {
-      ParamErrors unread;
-      text = yaml::read_scenario_text(scenario, unread);
-    }
+    auto loaded = scenario_source(scenario, is_text).load(overrides);
+    errors.insert(errors.end(), loaded.errors.begin(), loaded.errors.end());
+    if (!errors.empty()) fail(errors);
+    warn(loaded.warnings);
     auto parts = std::make_shared<ScenarioParts>();
-    if (text && yaml::is_robot_scenario(*text)) {
-      auto loaded = yaml::load_robot_scenario(*text, is_text ? "<python scenario>" : scenario, overrides);
-      errors.insert(errors.end(), loaded.errors.begin(), loaded.errors.end());
-      if (!errors.empty()) fail(errors);
-      parts->robot = std::move(loaded.scenario);
-    } else {
-      auto loaded = scenario_source(scenario, is_text).load(overrides);
-      errors.insert(errors.end(), loaded.errors.begin(), loaded.errors.end());
-      if (!errors.empty()) fail(errors);
-      warn(loaded.warnings);
-      parts->planar = std::move(loaded.scenario);
-    }
+    parts->s = std::move(loaded.scenario);
     return parts;
   }
 
-  const SimulationSettings& simulation() const { return planar ? planar->simulation : robot->simulation; }
-  const WallParams& wall() const { return planar ? planar->wall : robot->wall; }
-  const ImpedanceParams& impedance() const { return planar ? planar->impedance : robot->impedance; }
-  const ForceSensorParams& sensor() const { return planar ? planar->sensor : robot->sensor; }
-  TaskAxes axes() const { return planar ? PlanarScenario::task_axes() : robot->axes; }
-  bool guard_enabled() const { return planar ? planar->guard_enabled : robot->guard_enabled; }
-  std::shared_ptr<const RobotModel> arm() const { return planar ? planar_arm(*planar) : scenario_plant(*robot); }
-  std::shared_ptr<const RobotModel> belief() const {
-    return planar ? planar_belief(*planar) : scenario_belief(*robot);
-  }
-  JointVector q_start() const { return planar ? planar_start(*planar).q : robot->q_start; }
+  const SimulationSettings& simulation() const { return s.simulation; }
+  const WallParams& wall() const { return s.wall; }
+  const ImpedanceParams& impedance() const { return s.impedance; }
+  const ForceSensorParams& sensor() const { return s.sensor; }
+  const TaskAxes& axes() const { return s.axes; }
+  bool guard_enabled() const { return s.guard_enabled; }
+  std::shared_ptr<const RobotModel> arm() const { return scenario_plant(s); }
+  std::shared_ptr<const RobotModel> belief() const { return scenario_belief(s); }
+  JointVector q_start() const { return start_configuration(s).q; }
   std::shared_ptr<const VirtualTrajectory> trajectory() const {
-    if (planar) return std::make_shared<ContactTaskTrajectory>(planar->task);
-    return std::make_shared<WallSlideTrajectory>(scenario_trajectory(*robot));
+    return std::make_shared<WallSlideTrajectory>(scenario_trajectory(s));
   }
   long samples() const {
     return static_cast<long>(std::floor(simulation().duration / simulation().control_period + 1e-9)) + 1;
@@ -246,16 +228,13 @@ struct ScenarioParts {
     if (f.model.empty() || f.model == robot_files::kPaperTwoLink) return "analytic";
     return ends(".urdf") ? "kdl" : ends(".xml") ? "mujoco" : "?";
   }
-  std::string arm_backend() const { return backend_of(planar ? planar->robot_file : robot->robot_file); }
-  std::string belief_backend() const {
-    const RobotFileName& f = planar ? planar->controller_file : robot->controller_file;
-    return f.model.empty() && robot ? arm_backend() : backend_of(f);  // a robot scenario's belief defaults to its arm
-  }
+  std::string arm_backend() const { return backend_of(s.robot_file); }
+  std::string belief_backend() const { return backend_of(s.controller_file); }
   /// what a loop over the blocks would have to model beside them: a fault injection, a wrist sensor
   std::vector<std::string> not_in_blocks() const {
     std::vector<std::string> out;
-    if (planar && planar->fault.kind != SensorFaultKind::kNone) out.push_back("fault.kind");
-    if (robot && robot->wrist_sensor) out.push_back("sensor.wrist");
+    if (s.fault.kind != SensorFaultKind::kNone) out.push_back("fault.kind");
+    if (s.wrist_sensor) out.push_back("sensor.wrist");
     return out;
   }
 };
@@ -271,17 +250,10 @@ class PyController {
       parts_->trajectory()->sample(0.0, x0, xd0);
       commanded_ = std::make_unique<CommandedTrajectory>(x0);
     }
-    if (parts_->planar) {
-      PlanarScenario s = *parts_->planar;
-      s.guard_enabled = guarded;
-      planar_ = std::make_unique<PlanarController>(s, method, commanded_.get());
-      controller_ = &planar_->controller();
-    } else {
-      RobotScenario s = *parts_->robot;
-      s.guard_enabled = guarded;
-      robot_ = std::make_unique<RobotController>(s, method, commanded_.get());
-      controller_ = &robot_->controller();
-    }
+    RobotScenario s = parts_->s;
+    s.guard_enabled = guarded;
+    robot_ = std::make_unique<RobotController>(s, method, commanded_.get());
+    controller_ = &robot_->controller();
     guarded_ = guarded;
     data_ = std::make_unique<ControllerData>(controller_->make_data());
     in_ = controller_->make_input();
@@ -347,7 +319,6 @@ class PyController {
  private:
   std::shared_ptr<const ScenarioParts> parts_;
   std::unique_ptr<CommandedTrajectory> commanded_;  // before the controllers: it outlives them
-  std::unique_ptr<PlanarController> planar_;
   std::unique_ptr<RobotController> robot_;
   const ImpedanceController* controller_ = nullptr;
   bool guarded_ = false;
@@ -381,8 +352,7 @@ class PyPlant {
   PyPlant(std::shared_ptr<const ScenarioParts> parts, const std::string& engine) : parts_(std::move(parts)) {
     if (engine == "mujoco") {
       ParamErrors errors;
-      plant_ = mujoco::make_mujoco_plant(parts_->planar ? &*parts_->planar : nullptr,
-                                         parts_->robot ? &*parts_->robot : nullptr, errors);
+      plant_ = mujoco::make_mujoco_plant(parts_->s, errors);
       if (!plant_) fail(errors);
     } else if (engine == "builtin") {
       arm_ = parts_->arm();
@@ -824,7 +794,6 @@ void bind_blocks(py::module_& m) {
 
   py::class_<ScenarioParts, std::shared_ptr<ScenarioParts>>(m, "ScenarioParts")
       .def(py::init(&ScenarioParts::load), py::arg("scenario"), py::arg("is_text"), py::arg("sets"))
-      .def_property_readonly("kind", [](const ScenarioParts& p) { return p.planar ? "planar" : "robot"; })
       .def_property_readonly("task_axes", &ScenarioParts::axes)
       .def_property_readonly("joint_count", [](const ScenarioParts& p) { return p.arm()->joint_count(); })
       .def_property_readonly("q_start", [](const ScenarioParts& p) { return vec(p.q_start()); })
@@ -867,7 +836,7 @@ void bind_blocks(py::module_& m) {
              if (!s) fail({{"scheme", "'" + scheme + "'", "must be exact, rk4, euler or semi_implicit_euler"}});
              const double h = step.value_or(p.simulation().control_period);
              if (!(h > 0.0) || !std::isfinite(h)) fail({{"step", format_number(h), "must be > 0 [s]"}});
-             return p.planar ? ImpedanceModel(p.impedance(), h, *s) : ImpedanceModel(p.impedance(), h, *s, p.axes());
+             return ImpedanceModel(p.impedance(), h, *s, p.axes());
            },
            py::arg("step") = std::nullopt, py::arg("scheme") = "exact");
 }

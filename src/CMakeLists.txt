@@ -33,7 +33,6 @@ add_library(impctl_core
   robot/task_axes.cpp
   robot/task_space_inertia.cpp
   sim/builtin_plant.cpp
-  sim/planar_scenario.cpp
   sim/run_metrics.cpp
   sim/simulation.cpp
   sim/wall_slide_trajectory.cpp

@@ -7,24 +7,25 @@
 #include "../bench/planar_db_ic_floor.hpp"
 #include "impctl/control/db_ic.hpp"
 #include "impctl/robot/planar_two_link_model.hpp"
-#include "impctl/sim/planar_scenario.hpp"
+#include "impctl/sim/robot_scenario.hpp"
+#include "two_link_arms.hpp"
 
 namespace impctl {
 namespace {
 
 TEST(BenchFloor, TheHandWrittenDbIcIsImpctlsLaw) {
-  PlanarScenario s = PlanarScenario::paper_nominal();
+  RobotScenario s = RobotScenario::paper_nominal();
   s.simulation.duration = 2.0;
-  const SimulationResult run = run_planar(s, Method::kDynamicsBased);
+  const SimulationResult run = run_robot_scenario(s, Method::kDynamicsBased);
   ASSERT_GT(run.samples.size(), 1000u);
 
-  const PlanarTwoLinkModel arm(s.controller_model);
+  const PlanarTwoLinkModel arm(test::believed_arm(s));
   const TaskAxes axes = TaskAxes::planar_xy();
   const Eigen::Vector2d x0(0.55, 0.1);
   const ImpedanceModel impedance(s.impedance, s.simulation.control_period, IntegrationScheme::kExact);
   const ConstantTrajectory hold{TaskVector(x0)};
   const DynamicsBasedController db(arm, axes, impedance, hold);
-  const bench::PlanarDbIcFloor floor(s.controller_model, s.impedance.mass, s.impedance.damping, s.impedance.stiffness,
+  const bench::PlanarDbIcFloor floor(test::believed_arm(s), s.impedance.mass, s.impedance.damping, s.impedance.stiffness,
                                      x0);
   ControllerData data = db.make_data();
   ControllerOutput out = db.make_output();

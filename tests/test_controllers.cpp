@@ -10,7 +10,8 @@
 #include "impctl/control/im_ic.hpp"
 #include "impctl/control/pb_ic.hpp"
 #include "impctl/robot/planar_two_link_model.hpp"
-#include "impctl/sim/planar_scenario.hpp"
+#include "impctl/sim/robot_scenario.hpp"
+#include "two_link_arms.hpp"
 #include "tolerances.hpp"
 
 namespace impctl {
@@ -22,11 +23,11 @@ using Mat2 = Eigen::Matrix2d;
 // The controllers run on the arm as a RobotModel; the hand calculations use the closed forms
 // directly (PlanarTwoLink), and the analytic inverse kinematics where the controllers iterate.
 struct Fixture {
-  PlanarScenario s = PlanarScenario::paper_nominal();
-  PlanarTwoLink arm{s.robot};
-  PlanarTwoLinkModel model{s.robot};
+  RobotScenario s = RobotScenario::paper_nominal();
+  PlanarTwoLink arm{test::true_arm(s)};
+  PlanarTwoLinkModel model{test::true_arm(s)};
   TaskAxes axes = TaskAxes::planar_xy();
-  ContactTaskTrajectory trajectory{s.task};
+  WallSlideTrajectory trajectory = scenario_trajectory(s);
   ControllerInput in{2, 2};
   Fixture() {
     in.q = Vec2(0.3, 1.4);
@@ -251,7 +252,7 @@ TEST(Controllers, TheInnerLoopIsReplaceable) {
 }
 
 TEST(ImpedanceModel, StepSchemesAgreeWithTheExponential) {
-  const PlanarScenario s = PlanarScenario::paper_nominal();
+  const RobotScenario s = RobotScenario::paper_nominal();
   const TaskVector x0 = Vec2(0.5, 0.1), xd0 = Vec2(0.0, 0.2), f = Vec2(30.0, 0.0);
   TaskVector xe = Vec2(0.45, 0.0), ve = Vec2(0.1, 0.0);
   TaskVector xr = xe, vr = ve;
@@ -275,7 +276,7 @@ TEST(ImpedanceModel, StepSchemesAgreeWithTheExponential) {
 TEST(ImpedanceModel, EverySizeFromOneToSixStepsAsTheDecoupledAxes) {
   // a diagonal impedance is m independent 1-D models: the map of each size (one run-time-sized
   // discretisation, numeric/discretize.cpp) must give the 1-D model's step on each axis
-  const PlanarScenario s = PlanarScenario::paper_nominal();
+  const RobotScenario s = RobotScenario::paper_nominal();
   const double mass = s.impedance.mass(0, 0), damping = s.impedance.damping(0, 0), stiffness = s.impedance.stiffness(0, 0);
   ImpedanceParams one;
   one.mass = TaskMatrix::Constant(1, 1, mass);
@@ -351,18 +352,18 @@ TEST(Wall, PushesOnlyWhenPenetratedAlongItsNormal) {
 }
 
 // closed-loop runs of the paper's nominal task, shortened
-PlanarScenario short_nominal(double control_period) {
-  PlanarScenario s = PlanarScenario::paper_nominal();
+RobotScenario short_nominal(double control_period) {
+  RobotScenario s = RobotScenario::paper_nominal();
   s.simulation.duration = 1.2;
   s.simulation.control_period = control_period;
   return s;
 }
 
 TEST(ClosedLoop, PerfectModelFollowsTheIdealImpedance) {
-  const PlanarScenario s = short_nominal(1e-4);  // control period = plant step
-  const RunMetrics db = run_planar(s, Method::kDynamicsBased).metrics;
-  const RunMetrics im = run_planar(s, Method::kInstantaneousModel).metrics;
-  const RunMetrics pb = run_planar(s, Method::kPositionBased).metrics;
+  const RobotScenario s = short_nominal(1e-4);  // control period = plant step
+  const RunMetrics db = run_robot_scenario(s, Method::kDynamicsBased).metrics;
+  const RunMetrics im = run_robot_scenario(s, Method::kInstantaneousModel).metrics;
+  const RunMetrics pb = run_robot_scenario(s, Method::kPositionBased).metrics;
   // within 0.1 mm over a task whose contact force peaks near 500 N
   EXPECT_LT(db.peak_impedance_error, 1e-4);
   EXPECT_LT(im.peak_impedance_error, 1e-4);
@@ -375,11 +376,11 @@ TEST(ClosedLoop, PerfectModelFollowsTheIdealImpedance) {
 
 TEST(ClosedLoop, SteadyForceIsTheSpringsInSeries) {
   // F = K_m K_e / (K_m + K_e) * (x_inside - x_wall) along the normal
-  const PlanarScenario s = short_nominal(1e-3);
+  const RobotScenario s = short_nominal(1e-3);
   const double km = 62500.0, ke = s.wall.stiffness;
-  const double expected = km * ke / (km + ke) * (s.task.x_inside - s.wall.point.x());
+  const double expected = km * ke / (km + ke) * (s.task.depth);
   for (Method m : kAllMethods) {
-    const RunMetrics r = run_planar(s, m).metrics;
+    const RunMetrics r = run_robot_scenario(s, m).metrics;
     EXPECT_NEAR(r.model_steady_force, expected, test::kSteadyForceRelTol * expected) << method_name(m);
     EXPECT_NEAR(r.steady_force, expected, test::kRobotSteadyForceRelTol * expected) << method_name(m);
   }
@@ -387,12 +388,12 @@ TEST(ClosedLoop, SteadyForceIsTheSpringsInSeries) {
 
 TEST(ClosedLoop, TheWallPushesTheModelBack) {
   // the ideal reference settles between the wall and x_0: inside the wall, short of x_0
-  const PlanarScenario s = short_nominal(1e-3);
-  const auto r = run_planar(s, Method::kDynamicsBased);
+  const RobotScenario s = short_nominal(1e-3);
+  const auto r = run_robot_scenario(s, Method::kDynamicsBased);
   const auto& inside = r.samples[static_cast<std::size_t>(0.9 / 1e-3)];  // late in the first inside phase
   ASSERT_TRUE(inside.x0_inside());
   EXPECT_GT(inside.x_model.x(), s.wall.point.x());
-  EXPECT_LT(inside.x_model.x(), s.task.x_inside);
+  EXPECT_LT(inside.x_model.x(), s.wall.point.x() + s.task.depth);
   EXPECT_GT(inside.force.x(), 0.0);
   EXPECT_EQ(r.metrics.model_contact_losses, 0);
 }

@@ -10,13 +10,14 @@
 #include "impctl/control/db_ic.hpp"
 #include "impctl/control/pb_ic.hpp"
 #include "impctl/robot/planar_two_link_model.hpp"
-#include "impctl/sim/planar_scenario.hpp"
+#include "impctl/sim/robot_scenario.hpp"
+#include "two_link_arms.hpp"
 #include "tolerances.hpp"
 
 namespace impctl {
 namespace {
 
-const PlanarTwoLink kArm{PlanarScenario::paper_nominal().robot};
+const PlanarTwoLink kArm{PlanarTwoLinkParams{}};
 
 Eigen::Matrix2d jacobian_at_elbow(double q2) { return kArm.jacobian(Eigen::Vector2d(0.3, q2)); }
 
@@ -103,10 +104,10 @@ TEST(DampedInverse, TheDampingIsContinuousAtTheEdgeOfTheRegion) {
 }
 
 TEST(DampedInverse, ControllersAtAStraightArmGiveFiniteCommandsAndSaySo) {
-  PlanarScenario s = PlanarScenario::paper_nominal();
-  const PlanarTwoLinkModel belief(s.controller_model);
+  RobotScenario s = RobotScenario::paper_nominal();
+  const PlanarTwoLinkModel belief(test::believed_arm(s));
   const TaskAxes axes = TaskAxes::planar_xy();
-  const ContactTaskTrajectory trajectory(s.task);
+  const WallSlideTrajectory trajectory = scenario_trajectory(s);
   const ImpedanceModel model(s.impedance, 1e-3, IntegrationScheme::kExact);
   const PdInverseDynamicsLoop loop(s.pb_loop);
   const DynamicsBasedController db(belief, axes, model, trajectory);
@@ -127,10 +128,10 @@ TEST(DampedInverse, ControllersAtAStraightArmGiveFiniteCommandsAndSaySo) {
 
 TEST(DampedInverse, TheRunMetricIsTheSmallestSingularValueAlongTheRun) {
   // DB-IC inverts J at the measured q: the metric must equal an SVD of J over the samples
-  PlanarScenario s = PlanarScenario::paper_nominal();
+  RobotScenario s = RobotScenario::paper_nominal();
   s.simulation.duration = 1.0;
-  const auto run = run_planar(s, Method::kDynamicsBased);
-  const PlanarTwoLink belief(s.controller_model);
+  const auto run = run_robot_scenario(s, Method::kDynamicsBased);
+  const PlanarTwoLink belief(test::believed_arm(s));
   double smallest = std::numeric_limits<double>::infinity();
   for (const auto& x : run.samples) smallest = std::min(smallest, sigma_min_by_svd(belief.jacobian(x.q)));
   EXPECT_NEAR(run.metrics.min_jacobian_sigma, smallest, test::kRoundoffTol);

@@ -15,7 +15,7 @@ namespace {
 
 constexpr double kLoopDt = 1e-3;
 
-PlanarScenario guarded(const std::vector<yaml::Override>& overrides = {}) {
+RobotScenario guarded(const std::vector<yaml::Override>& overrides = {}) {
   const auto r = yaml::ScenarioSource::from_file(std::string(IMPCTL_SOURCE_DIR) + "/configs/guarded-nominal.yaml")
                      .load(overrides);
   EXPECT_TRUE(r.ok()) << (r.errors.empty() ? "" : r.errors.front().message());
@@ -97,20 +97,20 @@ TEST_P(GuardInTheLoop, EveryInjectedFaultLatchesHoldsAndNeverReachesTheMethod) {
   if (test::kSanitizedBuild) limit_sets.erase(limit_sets.begin(), limit_sets.begin() + 2);
   for (const auto& [limits_name, limit_overrides] : limit_sets) {
     // guarded with these limits and fault-free: what the cycles before the fault must be
-    const auto reference = run_planar(guarded(limit_overrides), method);
+    const auto reference = run_robot_scenario(guarded(limit_overrides), method);
     for (const Case& c : cases) {
       std::vector<yaml::Override> o = limit_overrides;
       o.push_back({"fault.kind", c.kind});
       o.push_back({"fault.time", "1"});
       o.insert(o.end(), c.extra.begin(), c.extra.end());
-      PlanarScenario s = guarded(o);
+      RobotScenario s = guarded(o);
       const std::string what = name_of(method, c) + " under " + limits_name + " limits";
-      const GuardParams limits = planar_guard_params(s);
+      const GuardParams limits = scenario_guard_params(s);
       s.guard_enabled = false;  // the method bare; the guard is built here around the probe
-      PlanarController bare(s, method);
+      RobotController bare(s, method);
       Probe probe(bare.method(), limits);
       const GuardedController guard(probe, limits);
-      const auto run = run_planar(s, guard);
+      const auto run = run_robot_scenario(s, guard);
 
       ASSERT_FALSE(run.metrics.diverged) << what << ": " << run.metrics.status;
       EXPECT_EQ(run.metrics.fault, fault_name(c.expected)) << what;
@@ -166,9 +166,9 @@ TEST_P(GuardInTheLoop, UnderLibfrankaLimitsTheLimitersActAndBindExactly) {
   // the fault-free task under libfranka's limits, and under a tight torque limit: the limiters
   // act on hundreds of cycles, and every applied torque is within them exactly, per joint
   for (const auto& [max_torque, expect_torque_limited] : {std::pair{87.0, false}, std::pair{20.0, true}}) {
-    PlanarScenario s = guarded({{"guard.max_torque", yaml_text(max_torque)}, {"guard.max_torque_rate", "1000"}});
-    const GuardParams limits = planar_guard_params(s);
-    const auto run = run_planar(s, GetParam());
+    RobotScenario s = guarded({{"guard.max_torque", yaml_text(max_torque)}, {"guard.max_torque_rate", "1000"}});
+    const GuardParams limits = scenario_guard_params(s);
+    const auto run = run_robot_scenario(s, GetParam());
     ASSERT_FALSE(run.metrics.diverged);
     EXPECT_EQ(run.metrics.fault, "none");
     EXPECT_GT(run.metrics.rate_limited_cycles, 100) << max_torque;
@@ -195,10 +195,10 @@ TEST_P(GuardInTheLoop, UnderLibfrankaLimitsTheLimitersActAndBindExactly) {
 }
 
 TEST_P(GuardInTheLoop, WithoutFaultsTheGuardedRunIsTheUnguardedRunBitForBit) {
-  PlanarScenario s = guarded();
-  const auto with = run_planar(s, GetParam());
+  RobotScenario s = guarded();
+  const auto with = run_robot_scenario(s, GetParam());
   s.guard_enabled = false;
-  const auto without = run_planar(s, GetParam());
+  const auto without = run_robot_scenario(s, GetParam());
   ASSERT_EQ(with.samples.size(), without.samples.size());
   for (std::size_t k = 0; k < with.samples.size(); ++k) {
     ASSERT_EQ(with.samples[k].tau, without.samples[k].tau) << k;
@@ -210,9 +210,9 @@ TEST_P(GuardInTheLoop, WithoutFaultsTheGuardedRunIsTheUnguardedRunBitForBit) {
 
 TEST_P(GuardInTheLoop, UnguardedANanForceReadingReachesTheRobot) {
   // the counterfactual: the same NaN without the guard is a non-finite torque
-  PlanarScenario s = guarded({{"fault.kind", "nan_force"}, {"fault.time", "1"}});
+  RobotScenario s = guarded({{"fault.kind", "nan_force"}, {"fault.time", "1"}});
   s.guard_enabled = false;
-  const auto run = run_planar(s, GetParam());
+  const auto run = run_robot_scenario(s, GetParam());
   EXPECT_TRUE(run.metrics.diverged);
   EXPECT_NEAR(run.metrics.diverged_at, 1.0, test::kTimeTol);
   EXPECT_EQ(run.metrics.status, "diverged: non-finite state or torque");
@@ -220,12 +220,12 @@ TEST_P(GuardInTheLoop, UnguardedANanForceReadingReachesTheRobot) {
 
 TEST_P(GuardInTheLoop, TheReferenceHoldIsASpringToTheLastSafeConfiguration) {
   const auto run_with = [&](const char* hold) {
-    return run_planar(guarded({{"fault.kind", "nan_force"}, {"guard.hold", hold}, {"guard.hold_stiffness", "2000"}}),
+    return run_robot_scenario(guarded({{"fault.kind", "nan_force"}, {"guard.hold", hold}, {"guard.hold_stiffness", "2000"}}),
                       GetParam());
   };
   const auto spring = run_with("reference");
   const auto damping = run_with("damping");
-  const PlanarScenario s = guarded({{"guard.hold_stiffness", "2000"}});
+  const RobotScenario s = guarded({{"guard.hold_stiffness", "2000"}});
   const std::size_t onset = 1000;  // t = 1 s
   ASSERT_NEAR(spring.samples[onset].t, 1.0, test::kTimeTol);
   ASSERT_EQ(spring.metrics.fault, "non_finite_force");
@@ -245,9 +245,9 @@ TEST_P(GuardInTheLoop, TheReferenceHoldIsASpringToTheLastSafeConfiguration) {
 
 TEST_P(GuardInTheLoop, AFaultedRunIsDeterministic) {
   for (const char* kind : {"stuck_force", "stale"}) {
-    const PlanarScenario s = guarded({{"fault.kind", kind}, {"simulation.duration", "1.5"}});
-    const auto a = run_planar(s, GetParam());
-    const auto b = run_planar(s, GetParam());
+    const RobotScenario s = guarded({{"fault.kind", kind}, {"simulation.duration", "1.5"}});
+    const auto a = run_robot_scenario(s, GetParam());
+    const auto b = run_robot_scenario(s, GetParam());
     ASSERT_EQ(a.samples.size(), b.samples.size());
     for (std::size_t k = 0; k < a.samples.size(); ++k) {
       ASSERT_EQ(a.samples[k].tau, b.samples[k].tau) << kind << " " << k;

@@ -11,7 +11,8 @@
 #include "impctl/control/im_ic.hpp"
 #include "impctl/control/pb_ic.hpp"
 #include "impctl/robot/planar_two_link_model.hpp"
-#include "impctl/sim/planar_scenario.hpp"
+#include "impctl/sim/robot_scenario.hpp"
+#include "two_link_arms.hpp"
 #include "controller_session.hpp"
 #include "build_kind.hpp"
 #include "tolerances.hpp"
@@ -27,10 +28,10 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // the three controllers on the paper's arm, each built twice (bare and guarded)
 struct Stack {
-  PlanarScenario s = PlanarScenario::paper_nominal();
-  PlanarTwoLinkModel arm{s.robot};
+  RobotScenario s = RobotScenario::paper_nominal();
+  PlanarTwoLinkModel arm{test::true_arm(s)};
   TaskAxes axes = TaskAxes::planar_xy();
-  ContactTaskTrajectory trajectory{s.task};
+  WallSlideTrajectory trajectory = scenario_trajectory(s);
   ImpedanceModel model{s.impedance, kDt, IntegrationScheme::kExact};
   PdInverseDynamicsLoop pb_loop{s.pb_loop}, im_loop{s.im_loop};
   std::unique_ptr<ImpedanceController> make(Method m) {
@@ -193,7 +194,7 @@ class Scripted final : public ImpedanceController {
   Vec2 tau = Vec2::Zero();
   Vec2 q_d = Vec2::Zero();
   bool reference = false;
-  PlanarTwoLinkModel arm{PlanarScenario::paper_nominal().robot};
+  PlanarTwoLinkModel arm{PlanarTwoLinkParams{}};
   TaskAxes axes = TaskAxes::planar_xy();
   Method method() const noexcept override { return Method::kPositionBased; }
   const RobotModel& model() const noexcept override { return arm; }

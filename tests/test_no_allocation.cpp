@@ -51,7 +51,7 @@ inline void note_allocation() noexcept {
 #include "impctl/robot/linear_axis.hpp"
 #include "impctl/robot/planar_two_link_model.hpp"
 #include "impctl/robot/task_space_inertia.hpp"
-#include "impctl/sim/planar_scenario.hpp"
+#include "impctl/sim/robot_scenario.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
 #define IMPCTL_TEST_ASAN 1
@@ -310,13 +310,13 @@ void expect_methods_allocate_nothing(const RobotModel& robot, const TaskAxes& ax
 }
 
 TEST(NoAllocation, ControllerUpdates) {
-  const PlanarScenario s = PlanarScenario::paper_nominal();
-  const PlanarController db(s, Method::kDynamicsBased), pb(s, Method::kPositionBased), im(s, Method::kInstantaneousModel);
-  PlanarScenario guarded = s;
+  const RobotScenario s = RobotScenario::paper_nominal();
+  const RobotController db(s, Method::kDynamicsBased), pb(s, Method::kPositionBased), im(s, Method::kInstantaneousModel);
+  RobotScenario guarded = s;
   guarded.guard_enabled = true;
-  const PlanarController gdb(guarded, Method::kDynamicsBased), gpb(guarded, Method::kPositionBased),
+  const RobotController gdb(guarded, Method::kDynamicsBased), gpb(guarded, Method::kPositionBased),
       gim(guarded, Method::kInstantaneousModel);
-  const PlanarController* controllers[] = {&db, &pb, &im, &gdb, &gpb, &gim};
+  const RobotController* controllers[] = {&db, &pb, &im, &gdb, &gpb, &gim};
   ControllerInput in(2, 2);
   in.q = Eigen::Vector2d(0.3, 1.4);
   in.qdot = Eigen::Vector2d(0.5, -0.8);
@@ -337,8 +337,8 @@ TEST(NoAllocation, OneJointControllersAndRobotModels) {
   ControllerInput in(1, 1);
   in.F_int_W(0) = 2.0;
   expect_methods_allocate_nothing(axis, x, in, 1e-2, [](int k, ControllerInput& i) { i.q(0) = 1e-4 * k; });
-  const PlanarTwoLink arm(PlanarScenario::paper_nominal().robot);
-  const PlanarTwoLinkModel model(PlanarScenario::paper_nominal().robot);
+  const PlanarTwoLink arm(PlanarTwoLinkParams{});
+  const PlanarTwoLinkModel model(PlanarTwoLinkParams{});
   RobotData scratch = model.make_data();
   Eigen::Vector2d sink = Eigen::Vector2d::Zero();
   double residual = 0.0;
@@ -366,7 +366,7 @@ TEST(NoAllocation, RobotModelComputations) {
   m.site = "panda_link8";
   auto mujoco_panda = mujoco::load_mjcf(models + "panda.xml", m);
   ASSERT_TRUE(kdl_panda.ok() && mujoco_panda.ok());
-  const PlanarTwoLinkModel arm(PlanarScenario::paper_nominal().robot);
+  const PlanarTwoLinkModel arm(PlanarTwoLinkParams{});
   const RobotModel* robots[] = {&arm, kdl_panda.model.get(), mujoco_panda.model.get()};
   std::vector<RobotData> datas;
   for (const RobotModel* r : robots) datas.push_back(r->make_data());
@@ -402,12 +402,12 @@ TEST(NoAllocation, ControllersOnAnArmFromAFile) {
                                                mujoco::load_mjcf(models + "two_link.xml", m).model};
   for (const auto& file : files) {
     ASSERT_TRUE(file);
-    PlanarScenario s = PlanarScenario::paper_nominal();
+    RobotScenario s = RobotScenario::paper_nominal();
     s.robot_model = s.controller_robot_model = file;
     for (const bool guarded : {false, true}) {
       s.guard_enabled = guarded;
       for (const Method method : {Method::kDynamicsBased, Method::kPositionBased, Method::kInstantaneousModel}) {
-        const PlanarController c(s, method);
+        const RobotController c(s, method);
         ControllerInput in(2, 2);
         in.q = Eigen::Vector2d(0.3, 1.4);
         in.qdot = Eigen::Vector2d(0.5, -0.8);

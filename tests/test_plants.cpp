@@ -11,10 +11,11 @@
 #include "impctl/mujoco/mujoco_plant.hpp"
 #include "impctl/mujoco/scenario_plant.hpp"
 #include "impctl/robot/planar_two_link_model.hpp"
-#include "impctl/sim/planar_scenario.hpp"
+#include "impctl/sim/robot_scenario.hpp"
+#include "two_link_arms.hpp"
 #include "impctl/sim/robot_scenario.hpp"
 #include "impctl/sim/wall_slide_trajectory.hpp"
-#include "impctl/yaml/robot_scenario_config.hpp"
+#include "impctl/yaml/scenario_config.hpp"
 #include "impctl/yaml/scenario_config.hpp"
 
 namespace impctl {
@@ -22,27 +23,25 @@ namespace {
 
 const std::string kSource = IMPCTL_SOURCE_DIR;
 
-PlanarScenario planar(const std::vector<yaml::Override>& o = {}) {
+RobotScenario planar(const std::vector<yaml::Override>& o = {}) {
   const auto r = yaml::ScenarioSource::from_file(kSource + "/configs/paper-2d-nominal.yaml").load(o);
   EXPECT_TRUE(r.errors.empty()) << r.errors.front().message();
   return r.scenario;
 }
 
 RobotScenario robot(const std::string& config, std::vector<yaml::Override> more = {}) {
-  ParamErrors errors;
-  const auto text = yaml::read_scenario_text(kSource + "/configs/" + config, errors);
   // the configs name their files relative to the repository
   std::vector<yaml::Override> o = {{"robot.model", kSource + "/models/panda.urdf"},
                                    {"robot.mjcf", kSource + "/models/panda.xml"}};
   o.insert(o.end(), more.begin(), more.end());
-  const auto r = yaml::load_robot_scenario(*text, config, o);
+  const auto r = yaml::ScenarioSource::from_file(kSource + "/configs/" + config).load(o);
   EXPECT_TRUE(r.errors.empty()) << r.errors.front().message();
   return r.scenario;
 }
 
-std::unique_ptr<Plant> mujoco_plant(const PlanarScenario* p, const RobotScenario* r) {
+std::unique_ptr<Plant> mujoco_plant(const RobotScenario& s) {
   ParamErrors errors;
-  std::unique_ptr<Plant> plant = mujoco::make_mujoco_plant(p, r, errors);
+  std::unique_ptr<Plant> plant = mujoco::make_mujoco_plant(s, errors);
   EXPECT_TRUE(errors.empty()) << errors.front().message();
   return plant;
 }
@@ -55,13 +54,13 @@ TEST(MujocoPlant, AStaticPressGivesTheWallsStiffness) {
   // The Panda's wall and the paper's, and a damped wall (B_e acts explicitly: with MuJoCo's implicit
   // joint damping the contact kept a bias, 6 % of K_e at B_e = 2000; docs/plants.md).
   for (const auto& [stiffness, damping] : std::vector<std::pair<double, double>>{{2e4, 0}, {1e5, 0}, {2e5, 0}, {1e5, 2000}}) {
-    PlanarScenario s = planar({{"wall.stiffness", std::to_string(stiffness)}, {"wall.damping", std::to_string(damping)}});
-    const std::unique_ptr<Plant> plant = mujoco_plant(&s, nullptr);
-    const PlanarTwoLinkModel arm(s.robot);
+    RobotScenario s = planar({{"wall.stiffness", std::to_string(stiffness)}, {"wall.damping", std::to_string(damping)}});
+    const std::unique_ptr<Plant> plant = mujoco_plant(s);
+    const PlanarTwoLinkModel arm(test::true_arm(s));
     RobotData terms = arm.make_data();
     const auto data = plant->make_data();
     PlantState state(2);
-    const JointVector q0 = planar_start(s).q;
+    const JointVector q0 = start_configuration(s).q;
     plant->reset(q0, JointVector::Zero(2), *data);
     plant->sense(*data, state);
     const double y0 = state.X_WE.translation().y(), push = 150.0;  // [N] along +x, into the wall
@@ -99,7 +98,7 @@ TEST(MujocoPlant, AStaticPressGivesTheWallsStiffness) {
 // conversion and the tool's compensation F_int is F_ext.
 TEST(MujocoPlant, TheWristSensorsSignUnderAStaticLoad) {
   const RobotScenario s = robot("panda-wall.yaml");
-  const std::unique_ptr<Plant> plant = mujoco_plant(nullptr, &s);
+  const std::unique_ptr<Plant> plant = mujoco_plant(s);
   const auto data = plant->make_data();
   PlantState state(7);
   RobotData terms = s.robot_model->make_data();
@@ -140,10 +139,10 @@ TEST(MujocoPlant, TheWristSensorsSignUnderAStaticLoad) {
 TEST(MujocoPlant, RobotMjcfSiteIsTheSiteOfE) {
   const RobotScenario named = robot("panda-wall.yaml", {{"robot.mjcf_site", "panda_link8"}});
   ParamErrors errors;
-  EXPECT_NE(mujoco::make_mujoco_plant(nullptr, &named, errors), nullptr);
+  EXPECT_NE(mujoco::make_mujoco_plant(named, errors), nullptr);
   EXPECT_TRUE(errors.empty());
   const RobotScenario wrong = robot("panda-wall.yaml", {{"robot.mjcf_site", "no_such_site"}});
-  EXPECT_EQ(mujoco::make_mujoco_plant(nullptr, &wrong, errors), nullptr);
+  EXPECT_EQ(mujoco::make_mujoco_plant(wrong, errors), nullptr);
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_NE(errors.front().message().find("'no_such_site'"), std::string::npos) << errors.front().message();
   EXPECT_EQ(errors.front().field, "robot.mjcf_site");  // the key the user gave, not the plant's own name for it
@@ -165,12 +164,12 @@ void expect_same_metrics(const RunMetrics& builtin, const RunMetrics& mujoco, co
 
 TEST(PlantCrossCheck, ThePapersPlanarTaskOnBothPlants) {
   for (const char* stiffness : {"1e5", "2e5"}) {
-    const PlanarScenario s = planar({{"wall.stiffness", stiffness}});
-    const std::unique_ptr<Plant> plant = mujoco_plant(&s, nullptr);
+    const RobotScenario s = planar({{"wall.stiffness", stiffness}});
+    const std::unique_ptr<Plant> plant = mujoco_plant(s);
     RunOptions stream;
     stream.keep_samples = false;
     for (Method m : kAllMethods) {
-      expect_same_metrics(run_planar(s, m, stream).metrics, run_planar(s, m, stream, plant.get()).metrics,
+      expect_same_metrics(run_robot_scenario(s, m, stream).metrics, run_robot_scenario(s, m, stream, plant.get()).metrics,
                           std::string(method_name(m)) + " K_e " + stiffness);
     }
   }
@@ -181,20 +180,20 @@ TEST(PlantCrossCheck, ThePapersPlanarTaskOnBothPlants) {
 // IM-IC's impact peaks differ up to 8 % with a damped wall: the damping's jump at the impact is
 // felt one plant step later; docs/plants.md.)
 TEST(PlantCrossCheck, ADampedWallOnBothPlants) {
-  const PlanarScenario s = planar({{"wall.damping", "1000"}});
-  const std::unique_ptr<Plant> plant = mujoco_plant(&s, nullptr);
+  const RobotScenario s = planar({{"wall.damping", "1000"}});
+  const std::unique_ptr<Plant> plant = mujoco_plant(s);
   RunOptions stream;
   stream.keep_samples = false;
-  expect_same_metrics(run_planar(s, Method::kDynamicsBased, stream).metrics,
-                      run_planar(s, Method::kDynamicsBased, stream, plant.get()).metrics, "DB-IC, B_e 1000");
+  expect_same_metrics(run_robot_scenario(s, Method::kDynamicsBased, stream).metrics,
+                      run_robot_scenario(s, Method::kDynamicsBased, stream, plant.get()).metrics, "DB-IC, B_e 1000");
 }
 
 // wall.friction_speed, the regularisation v_s (1e-3 m/s by default, never set by a shipped config):
 // at v_s = 0.5 m/s the tip's 0.2 m/s slide is inside the viscous region, and the tangential force
 // is mu F_n v_t / sqrt(v_t^2 + v_s^2), about 0.37 mu F_n, sample by sample
 TEST(BuiltinPlant, TheFrictionsRegularisationSpeedIsWallFrictionSpeed) {
-  const PlanarScenario s = planar({{"wall.friction", "0.3"}, {"wall.friction_speed", "0.5"}});
-  const SimulationResult r = run_planar(s, Method::kDynamicsBased);
+  const RobotScenario s = planar({{"wall.friction", "0.3"}, {"wall.friction_speed", "0.5"}});
+  const SimulationResult r = run_robot_scenario(s, Method::kDynamicsBased);
   int viscous = 0;
   for (const auto& x : r.samples) {
     if (!x.in_contact || std::abs(x.xdot(1)) < 1e-2) continue;
@@ -208,17 +207,17 @@ TEST(BuiltinPlant, TheFrictionsRegularisationSpeedIsWallFrictionSpeed) {
 // at about 0.2 m/s on both plants, within the same tolerances (the MuJoCo plant applies the wall's
 // friction law at E, its header says why; MuJoCo's own frictional contact chattered).
 TEST(PlantCrossCheck, AWallWithFrictionOnBothPlants) {
-  const PlanarScenario s = planar({{"wall.friction", "0.3"}});
-  const std::unique_ptr<Plant> plant = mujoco_plant(&s, nullptr);
+  const RobotScenario s = planar({{"wall.friction", "0.3"}});
+  const std::unique_ptr<Plant> plant = mujoco_plant(s);
   RunOptions stream;
   stream.keep_samples = false;
   for (Method m : kAllMethods) {
-    const RunMetrics builtin = run_planar(s, m, stream).metrics;
-    expect_same_metrics(builtin, run_planar(s, m, stream, plant.get()).metrics,
+    const RunMetrics builtin = run_robot_scenario(s, m, stream).metrics;
+    expect_same_metrics(builtin, run_robot_scenario(s, m, stream, plant.get()).metrics,
                         std::string(method_name(m)) + ", mu 0.3");
     // the friction is felt: the steady force is 4 % above the frictionless run's (the arm's
     // reaction to the drag along the wall), well outside the tolerance of 1 %
-    EXPECT_GT(builtin.steady_force, 1.03 * run_planar(planar(), m, stream).metrics.steady_force) << method_name(m);
+    EXPECT_GT(builtin.steady_force, 1.03 * run_robot_scenario(planar(), m, stream).metrics.steady_force) << method_name(m);
   }
 }
 
@@ -228,9 +227,9 @@ TEST(PlantCrossCheck, AWallWithFrictionOnBothPlants) {
 // plant step before (h = 1e-4 s; the sample's normal force is this step's): within 1 % plus
 // mu |dF_n/dt| h, the normal force's rise over that step (2.8 N at the impacts, 26 N/ms).
 TEST(MujocoPlant, CoulombFrictionAlongTheWallInTheLoop) {
-  const PlanarScenario s = planar({{"wall.friction", "0.3"}});
-  const std::unique_ptr<Plant> plant = mujoco_plant(&s, nullptr);
-  const SimulationResult r = run_planar(s, Method::kDynamicsBased, RunOptions{}, plant.get());
+  const RobotScenario s = planar({{"wall.friction", "0.3"}});
+  const std::unique_ptr<Plant> plant = mujoco_plant(s);
+  const SimulationResult r = run_robot_scenario(s, Method::kDynamicsBased, RunOptions{}, plant.get());
   const double h = plant->step();
   int sliding = 0;
   for (std::size_t k = 1; k + 1 < r.samples.size(); ++k) {
@@ -251,7 +250,7 @@ TEST(MujocoPlant, CoulombFrictionAlongTheWallInTheLoop) {
 #ifndef IMPCTL_SANITIZED_BUILD  // the Panda in the release build only (18 s there, minutes under ASan)
 void panda_cross_check(const std::string& config) {
   const RobotScenario s = robot(config);
-  const std::unique_ptr<Plant> plant = mujoco_plant(nullptr, &s);
+  const std::unique_ptr<Plant> plant = mujoco_plant(s);
   RunOptions stream;
   stream.keep_samples = false;
   for (Method m : kAllMethods) {
@@ -270,7 +269,7 @@ TEST(PlantCrossCheck, ThePandaWallVariantsOnBothPlants) {
 TEST(PlantCrossCheck, ThePandaWallWithFrictionOnBothPlants) {
   RobotScenario s = robot("panda-wall.yaml");
   s.wall.friction = 0.3;
-  const std::unique_ptr<Plant> plant = mujoco_plant(nullptr, &s);
+  const std::unique_ptr<Plant> plant = mujoco_plant(s);
   RunOptions stream;
   stream.keep_samples = false;
   expect_same_metrics(run_robot_scenario(s, Method::kDynamicsBased, stream).metrics,
@@ -305,7 +304,7 @@ TEST(PandaWallMetrics, ADepartureOnTheRampOutIsNoLossAndTheHoldPressesWithTheSpr
   s.guard_enabled = false;  // the method alone
   const double k_m = s.impedance.stiffness(0, 0), k_e = s.wall.stiffness;
   const double series = k_m * k_e / (k_m + k_e) * s.task.depth;  // 18.18 N
-  const std::unique_ptr<Plant> mujoco = mujoco_plant(nullptr, &s);
+  const std::unique_ptr<Plant> mujoco = mujoco_plant(s);
   for (const Plant* plant : {static_cast<const Plant*>(nullptr), static_cast<const Plant*>(mujoco.get())}) {
     const std::string what = plant == nullptr ? "builtin" : "mujoco";
     const SimulationResult r = run_robot_scenario(s, Method::kDynamicsBased, {}, plant);
@@ -349,7 +348,7 @@ TEST(PandaWallMetrics, ImpactReboundsInTheHoldAreLosses) {
 // A run that streams its samples has the metrics of one that keeps them, bit for bit; an
 // observer sees every sample; a stop ends the run where it is.
 TEST(StreamingRun, MetricsEqualTheKeptSamplesBitForBit) {
-  const PlanarScenario s = planar();
+  const RobotScenario s = planar();
   struct Count final : SampleObserver {
     long n = 0;
     double last_t = -1.0;
@@ -361,12 +360,12 @@ TEST(StreamingRun, MetricsEqualTheKeptSamplesBitForBit) {
     }
   };
   for (Method m : kAllMethods) {
-    const SimulationResult kept = run_planar(s, m);
+    const SimulationResult kept = run_robot_scenario(s, m);
     Count count;
     RunOptions stream;
     stream.keep_samples = false;
     stream.observer = &count;
-    const SimulationResult streamed = run_planar(s, m, stream);
+    const SimulationResult streamed = run_robot_scenario(s, m, stream);
     EXPECT_TRUE(streamed.samples.empty());
     EXPECT_EQ(count.n, static_cast<long>(kept.samples.size()));
     EXPECT_EQ(streamed.sample_count, count.n);
@@ -387,7 +386,7 @@ TEST(StreamingRun, MetricsEqualTheKeptSamplesBitForBit) {
     RunOptions stoppable = stream;
     stoppable.observer = &stopping;
     stoppable.stop = &stop;
-    const SimulationResult stopped = run_planar(s, m, stoppable);
+    const SimulationResult stopped = run_robot_scenario(s, m, stoppable);
     EXPECT_TRUE(stopped.stopped);
     EXPECT_EQ(stopped.sample_count, 1000);
     EXPECT_EQ(stopped.metrics.status, "stopped at t = 1 s");
@@ -396,25 +395,25 @@ TEST(StreamingRun, MetricsEqualTheKeptSamplesBitForBit) {
 
 // Kept samples are bounded by their memory: the duration is named; the same run streamed is fine.
 TEST(StreamingRun, KeptSamplesAreBoundedByMemory) {
-  PlanarScenario s = planar({{"simulation.duration", "0.2"}});
+  RobotScenario s = planar({{"simulation.duration", "0.2"}});
   s.simulation.max_memory_mb = 0.01;  // 201 samples of about 2 KB
   try {
-    run_planar(s, Method::kDynamicsBased);
+    run_robot_scenario(s, Method::kDynamicsBased);
     ADD_FAILURE() << "no error";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("simulation.duration = 0.2: keeps 201 samples"), std::string::npos) << e.what();
   }
   RunOptions stream;
   stream.keep_samples = false;
-  EXPECT_EQ(run_planar(s, Method::kDynamicsBased, stream).sample_count, 201);
+  EXPECT_EQ(run_robot_scenario(s, Method::kDynamicsBased, stream).sample_count, 201);
 }
 
 // Coulomb friction on the built-in wall: while DB-IC slides along the wall (|ydot| well above
 // v_s) the tangential force is mu times the normal one and points along the motion (the force
 // on the environment); without friction it is zero.
 TEST(BuiltinPlant, CoulombFrictionAlongTheWallInTheLoop) {
-  const PlanarScenario s = planar({{"wall.friction", "0.3"}});
-  const SimulationResult r = run_planar(s, Method::kDynamicsBased);
+  const RobotScenario s = planar({{"wall.friction", "0.3"}});
+  const SimulationResult r = run_robot_scenario(s, Method::kDynamicsBased);
   int sliding = 0;
   for (const auto& x : r.samples) {
     if (!x.in_contact || std::abs(x.xdot(1)) < 1e-2) continue;
@@ -424,7 +423,7 @@ TEST(BuiltinPlant, CoulombFrictionAlongTheWallInTheLoop) {
     EXPECT_NEAR(std::abs(x.force(1)), 0.3 * x.force(0), 0.01 * 0.3 * x.force(0));
   }
   EXPECT_GT(sliding, 1000);
-  const SimulationResult frictionless = run_planar(planar(), Method::kDynamicsBased);
+  const SimulationResult frictionless = run_robot_scenario(planar(), Method::kDynamicsBased);
   for (const auto& x : frictionless.samples) ASSERT_EQ(x.force(1), 0.0);
 }
 

@@ -12,7 +12,7 @@
 #include "impctl/robot/inverse_kinematics.hpp"
 #include "impctl/sim/ideal_reference.hpp"
 #include "impctl/sim/wall_slide_trajectory.hpp"
-#include "impctl/yaml/robot_scenario_config.hpp"
+#include "impctl/yaml/scenario_config.hpp"
 #include "config_text.hpp"
 #include "tolerances.hpp"
 
@@ -24,7 +24,7 @@ std::string read(const std::string& relative) { return test::source_text(relativ
 // the configs name models/ relative to the repository: load them from there
 RobotScenario load(const std::string& config, const std::vector<yaml::Override>& overrides = {}) {
   const std::string text = test::config_text(config);
-  const yaml::RobotScenarioLoadResult r = yaml::load_robot_scenario(text, config, overrides);
+  const yaml::ScenarioLoadResult r = yaml::ScenarioSource::from_string(text, config).load(overrides);
   std::string all;
   for (const auto& e : r.errors) all += e.message() + "\n";
   EXPECT_TRUE(r.ok()) << all;
@@ -41,7 +41,7 @@ impedance: {mass: [1, 2], compliance_frame: [0, 0, 0.5]}
 pb: {p_gain: [[1, 2], [3, 4]]}
 null_space: {stiffness: [1, 2, 3]}
 )";
-  const yaml::RobotScenarioLoadResult r = yaml::load_robot_scenario(text, "<test>");
+  const yaml::ScenarioLoadResult r = yaml::ScenarioSource::from_string(text, "<test>").load();
   std::string all;
   for (const auto& e : r.errors) all += e.message() + "\n";
   for (const char* field : {"task.slide_lenght", "impedance.mass", "pb.p_gain", "null_space.stiffness", "start.q"}) {
@@ -62,7 +62,7 @@ TEST(RobotScenarioConfig, TheStartMustBeOutsideTheWallAndInTheJointsRanges) {
                                                                        "task.slide_direction"}}) {
     std::string text = read("configs/panda-wall.yaml");
     text.replace(text.find("model: models/"), 14, std::string("model: ") + IMPCTL_SOURCE_DIR + "/models/");
-    const yaml::RobotScenarioLoadResult r = yaml::load_robot_scenario(text, "panda-wall", {set(key, value)});
+    const yaml::ScenarioLoadResult r = yaml::ScenarioSource::from_string(text, "panda-wall").load({set(key, value)});
     ASSERT_FALSE(r.ok()) << key;
     EXPECT_EQ(r.errors.front().field, field) << r.errors.front().message();
   }
@@ -70,7 +70,7 @@ TEST(RobotScenarioConfig, TheStartMustBeOutsideTheWallAndInTheJointsRanges) {
 
 TEST(RobotScenarioConfig, WhatItWritesItReadsBack) {
   const RobotScenario s = load("configs/panda-wall-heavy-tool.yaml");
-  const yaml::RobotScenarioLoadResult again = yaml::load_robot_scenario(yaml::to_yaml(s), "<again>");
+  const yaml::ScenarioLoadResult again = yaml::ScenarioSource::from_string(yaml::to_yaml(s), "<again>").load();
   ASSERT_TRUE(again.ok()) << again.errors.front().message();
   EXPECT_EQ(yaml::to_yaml(again.scenario), yaml::to_yaml(s));
   EXPECT_EQ(s.tool.mass, 2.0);

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "impctl/sim/planar_scenario.hpp"
 #include "impctl/sim/robot_scenario.hpp"
-#include "impctl/yaml/robot_scenario_config.hpp"
+#include "impctl/sim/robot_scenario.hpp"
+#include "impctl/yaml/scenario_config.hpp"
 #include "impctl/yaml/scenario_config.hpp"
 #include "config_text.hpp"
 
@@ -26,12 +26,12 @@ std::string all(const ParamErrors& errors) {
 }
 
 RobotScenario arm_scenario(const std::vector<yaml::Override>& sets) {
-  const auto r = yaml::load_robot_scenario(config_text("configs/panda-wall.yaml"), "panda-wall.yaml", sets);
+  const auto r = yaml::ScenarioSource::from_string(config_text("configs/panda-wall.yaml"), "panda-wall.yaml").load(sets);
   EXPECT_TRUE(r.ok()) << all(r.errors);
   return r.scenario;
 }
 
-PlanarScenario planar_scenario(const std::vector<yaml::Override>& sets) {
+RobotScenario planar_scenario(const std::vector<yaml::Override>& sets) {
   const auto r = yaml::ScenarioSource::from_string(config_text("configs/paper-2d-nominal.yaml"), "paper-2d-nominal.yaml").load(sets);
   EXPECT_TRUE(r.ok()) << all(r.errors);
   return r.scenario;
@@ -57,24 +57,24 @@ TEST(EveryScenario, AFaultIsInjectedOnTheArmsScenarioAsOnThePlanarOne) {
   arm_sets.push_back({"fault.spike", "[10, -5, 3, 0.5, 0, -0.2]"});
   planar_sets.push_back({"fault.spike", "[10, -5]"});
   const RobotScenario arm = arm_scenario(arm_sets);
-  const PlanarScenario planar = planar_scenario(planar_sets);
+  const RobotScenario planar = planar_scenario(planar_sets);
   ASSERT_EQ(arm.fault.kind, SensorFaultKind::kForceSpike);
   expect_the_spike_and_only_there(run_robot_scenario(arm, Method::kDynamicsBased), arm.fault.spike, 1.0, 1.05);
-  expect_the_spike_and_only_there(run_planar(planar, Method::kDynamicsBased), planar.fault.spike, 1.0, 1.05);
+  expect_the_spike_and_only_there(run_robot_scenario(planar, Method::kDynamicsBased), planar.fault.spike, 1.0, 1.05);
 
   // guarded, the default spike (2e4 N along each coordinate) is out of the sensor's range: the
   // guard latches the same fault at the same instant on both
   std::vector<yaml::Override> guarded = {{"simulation.duration", "1.2"}, {"fault.kind", "force_spike"},
                                          {"fault.time", "1.0"}, {"guard.enabled", "true"}};
   const SimulationResult a = run_robot_scenario(arm_scenario(guarded), Method::kPositionBased);
-  const SimulationResult p = run_planar(planar_scenario(guarded), Method::kPositionBased);
+  const SimulationResult p = run_robot_scenario(planar_scenario(guarded), Method::kPositionBased);
   for (const SimulationResult* r : {&a, &p}) {
     EXPECT_EQ(r->metrics.fault, "force_out_of_range") << r->metrics.status;
     EXPECT_NEAR(r->metrics.fault_at, 1.0, 1e-9);
   }
   // and a spike of the wrong size is refused on the arm's file by name
   arm_sets.back() = {"fault.spike", "[10, -5]"};
-  const auto bad = yaml::load_robot_scenario(config_text("configs/panda-wall.yaml"), "panda-wall.yaml", arm_sets);
+  const auto bad = yaml::ScenarioSource::from_string(config_text("configs/panda-wall.yaml"), "panda-wall.yaml").load(arm_sets);
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(all(bad.errors).find("fault.spike"), std::string::npos) << all(bad.errors);
 }
@@ -89,18 +89,18 @@ TEST(EveryScenario, TheWristSensorReadsTheUnbelievedToolOnThePlanarArm) {
                                       {"tool.mass", "2"},                   {"tool.com", "[0.05, 0.02, 0]"},
                                       {"controller_tool.mass", "1"},        {"sensor.wrist", "true"},
                                       {"sensor.offset", "[3, -2, 1, 0.2, 0.1, -0.3]"}};
-  const PlanarScenario s = planar_scenario(sets);
+  const RobotScenario s = planar_scenario(sets);
   ASSERT_TRUE(s.wrist_sensor);
   EXPECT_EQ(s.controller_tool.com_E, s.tool.com_E);  // controller_tool defaults to tool, item by item
-  const SimulationResult r = run_planar(s, Method::kDynamicsBased);
-  const auto plant = planar_arm(s);
+  const SimulationResult r = run_robot_scenario(s, Method::kDynamicsBased);
+  const auto plant = scenario_plant(s);
   // the true arm carries the tool: at rest its h is the bare arm's less J_c^T m g, J_c the
   // Jacobian of the tool's centre of mass c (in E): J_c = J_v - [R c]x J_w
   {
-    PlanarScenario bare = s;
+    RobotScenario bare = s;
     bare.tool = {};
-    const auto arm = planar_arm(bare);
-    const JointVector q = planar_start(s).q, rest = JointVector::Zero(2);
+    const auto arm = scenario_plant(bare);
+    const JointVector q = start_configuration(s).q, rest = JointVector::Zero(2);
     RobotData with = plant->make_data(), without = arm->make_data();
     plant->compute(q, rest, with);
     arm->compute(q, rest, without);
@@ -112,7 +112,7 @@ TEST(EveryScenario, TheWristSensorReadsTheUnbelievedToolOnThePlanarArm) {
     EXPECT_LT((Eigen::VectorXd(with.h) - want).norm(), 1e-9) << with.h.transpose() << "\n" << want.transpose();
   }
   RobotData now = plant->make_data(), start = plant->make_data();
-  plant->compute_kinematics(planar_start(s).q, start);
+  plant->compute_kinematics(start_configuration(s).q, start);
   const Eigen::Vector3d dmg = (s.tool.mass - s.controller_tool.mass) * plant->gravity_W();
   ASSERT_GT(dmg.norm(), 9.0);
   int free = 0;
@@ -132,7 +132,7 @@ TEST(EveryScenario, TheWristSensorReadsTheUnbelievedToolOnThePlanarArm) {
   EXPECT_GT(largest, 1e-2);  // the arm did turn: the test can see the weight
 
   sets.erase(sets.begin() + 5, sets.end());  // no wrist sensor: the free arm's force is zero
-  const SimulationResult direct = run_planar(planar_scenario(sets), Method::kDynamicsBased);
+  const SimulationResult direct = run_robot_scenario(planar_scenario(sets), Method::kDynamicsBased);
   for (const SimulationSample& x : direct.samples) {
     if (x.force.norm() == 0.0) {
       ASSERT_EQ(x.force_measured.norm(), 0.0) << "t = " << x.t;

@@ -12,7 +12,8 @@
 #include <sstream>
 #include <string>
 
-#include "impctl/sim/planar_scenario.hpp"
+#include "impctl/sim/robot_scenario.hpp"
+#include "two_link_arms.hpp"
 #include "impctl/yaml/scenario_config.hpp"
 #include "model_text.hpp"
 #include "tolerances.hpp"
@@ -99,8 +100,8 @@ TEST_P(ScenarioFromFiles, GivesTheClosedFormsMetrics) {
   const std::string text = read_text(source_path(c.config));
   const auto analytic = yaml::ScenarioSource::from_string(text, c.config).load();
   ASSERT_TRUE(analytic.ok()) << analytic.errors[0].message();
-  ASSERT_EQ(analytic.scenario.robot.end_mass, c.true_load);
-  ASSERT_EQ(analytic.scenario.controller_model.end_mass, c.believed_load);
+  ASSERT_EQ(test::true_arm(analytic.scenario).end_mass, c.true_load);
+  ASSERT_EQ(test::believed_arm(analytic.scenario).end_mass, c.believed_load);
 
   std::string files = without_arm_sections(text) + arm_section("robot", arm_with_load(c.true_load, c.mjcf), c.mjcf);
   if (c.believed_load != c.true_load) {
@@ -112,8 +113,8 @@ TEST_P(ScenarioFromFiles, GivesTheClosedFormsMetrics) {
 
   double largest = 0.0;  // the largest relative difference, printed (docs/robots.md quotes it)
   for (const Method m : {Method::kDynamicsBased, Method::kPositionBased, Method::kInstantaneousModel}) {
-    const RunMetrics a = run_planar(analytic.scenario, m).metrics;
-    const RunMetrics b = run_planar(from_files.scenario, m).metrics;
+    const RunMetrics a = run_robot_scenario(analytic.scenario, m).metrics;
+    const RunMetrics b = run_robot_scenario(from_files.scenario, m).metrics;
     const std::string what = std::string(method_name(m)) + " on " + c.config;
     EXPECT_EQ(a.status, b.status) << what;
     EXPECT_EQ(a.contact_losses, b.contact_losses) << what;
@@ -207,9 +208,9 @@ TEST(ScenarioRobotFiles, ControllerMassScaleIsTheBeliefWithEveryMassScaled) {
   const auto nominal = yaml::ScenarioSource::from_string(base).load();
   ASSERT_TRUE(scaled.ok() && keyed.ok() && nominal.ok()) << all(scaled.errors) << all(keyed.errors);
   for (Method m : kAllMethods) {
-    const RunMetrics a = run_planar(scaled.scenario, m).metrics;
-    const RunMetrics b = run_planar(keyed.scenario, m).metrics;
-    const RunMetrics c = run_planar(nominal.scenario, m).metrics;
+    const RunMetrics a = run_robot_scenario(scaled.scenario, m).metrics;
+    const RunMetrics b = run_robot_scenario(keyed.scenario, m).metrics;
+    const RunMetrics c = run_robot_scenario(nominal.scenario, m).metrics;
     EXPECT_NEAR(a.rms_impedance_error, b.rms_impedance_error, 1e-9 * b.rms_impedance_error) << method_name(m);
     EXPECT_NEAR(a.peak_force, b.peak_force, 1e-9 * b.peak_force) << method_name(m);
     // and the scale does act: the believed arm 1.5 times heavy is not the nominal run
@@ -220,8 +221,8 @@ TEST(ScenarioRobotFiles, ControllerMassScaleIsTheBeliefWithEveryMassScaled) {
   // the planar arm has no gravity: the inertia alone is every term
   const auto inertial = yaml::ScenarioSource::from_string(base + "controller_model:\n  inertia_scale: 1.5\n").load();
   ASSERT_TRUE(inertial.ok()) << all(inertial.errors);
-  const RunMetrics pb_inertial = run_planar(inertial.scenario, Method::kPositionBased).metrics;
-  const RunMetrics pb_scaled = run_planar(scaled.scenario, Method::kPositionBased).metrics;
+  const RunMetrics pb_inertial = run_robot_scenario(inertial.scenario, Method::kPositionBased).metrics;
+  const RunMetrics pb_scaled = run_robot_scenario(scaled.scenario, Method::kPositionBased).metrics;
   EXPECT_NEAR(pb_inertial.rms_impedance_error, pb_scaled.rms_impedance_error, 1e-9 * pb_scaled.rms_impedance_error);
 
   const std::string urdf = source_path("models/two_link.urdf");

@@ -21,13 +21,13 @@ namespace {
 
 std::string config(const std::string& name) { return std::string(IMPCTL_SOURCE_DIR) + "/configs/" + name; }
 
-PlanarScenario load(const std::string& name, const std::vector<yaml::Override>& overrides = {}) {
+RobotScenario load(const std::string& name, const std::vector<yaml::Override>& overrides = {}) {
   const yaml::ScenarioLoadResult r = yaml::ScenarioSource::from_file(config(name)).load(overrides);
   EXPECT_TRUE(r.ok()) << name << ": " << (r.errors.empty() ? "" : r.errors.front().message());
   return r.scenario;
 }
 
-RunMetrics metrics(const PlanarScenario& s, Method m) { return run_planar(s, m).metrics; }
+RunMetrics metrics(const RobotScenario& s, Method m) { return run_robot_scenario(s, m).metrics; }
 
 // What a robot's planner does: before each cycle it commands x_0(t), xdot_0(t) into a
 // CommandedTrajectory. Fed the task's own x_0(t), a controller made on it is the scenario's.
@@ -56,13 +56,13 @@ class Commanding final : public ControllerWrapper {
 };
 
 TEST(Scenarios, ACommandedX0FedTheTasksOwnIsTheScenariosRun) {
-  const PlanarScenario s = load("paper-2d-nominal.yaml");
-  const ContactTaskTrajectory task(s.task);
+  const RobotScenario s = load("paper-2d-nominal.yaml");
+  const WallSlideTrajectory task = scenario_trajectory(s);
   for (Method m : kAllMethods) {
     CommandedTrajectory commanded(TaskVector::Zero(2));  // far from the task: any x_0 left unfed would show
-    const PlanarController made(s, m, &commanded);
+    const RobotController made(s, m, &commanded);
     const Commanding planner(made.controller(), commanded, task);
-    const RunMetrics a = run_planar(s, planner).metrics, b = metrics(s, m);
+    const RunMetrics a = run_robot_scenario(s, planner).metrics, b = metrics(s, m);
     EXPECT_EQ(a.rms_impedance_error, b.rms_impedance_error) << method_name(m);
     EXPECT_EQ(a.peak_impedance_error, b.peak_impedance_error) << method_name(m);
     EXPECT_EQ(a.contact_losses, b.contact_losses) << method_name(m);
@@ -74,7 +74,7 @@ TEST(Scenarios, ACommandedX0FedTheTasksOwnIsTheScenariosRun) {
 }
 
 TEST(Scenarios, NominalFileIsTheBuiltInScenario) {
-  EXPECT_EQ(yaml::to_yaml(load("paper-2d-nominal.yaml")), yaml::to_yaml(PlanarScenario::paper_nominal()));
+  EXPECT_EQ(yaml::to_yaml(load("paper-2d-nominal.yaml")), yaml::to_yaml(RobotScenario::paper_nominal()));
   // and to_yaml reads back to itself
   const std::string text = yaml::to_yaml(load("paper-2d-double-load.yaml"));
   const auto again = yaml::ScenarioSource::from_string(text).load();
@@ -84,11 +84,11 @@ TEST(Scenarios, NominalFileIsTheBuiltInScenario) {
 
 TEST(Scenarios, Fig5TheModelKeepsContactAndSettlesOnTheForce) {
   for (const char* name : {"paper-2d-nominal.yaml", "paper-2d-double-stiffness.yaml"}) {
-    const PlanarScenario s = load(name);
+    const RobotScenario s = load(name);
     const RunMetrics m = metrics(s, Method::kDynamicsBased);
     EXPECT_EQ(m.model_contact_losses, 0) << name;
     const double km = s.impedance.stiffness(0, 0), ke = s.wall.stiffness;
-    const double expected = km * ke / (km + ke) * (s.task.x_inside - s.wall.point.x());
+    const double expected = km * ke / (km + ke) * (s.task.depth);
     EXPECT_NEAR(m.model_steady_force, expected, test::kSteadyForceRelTol * expected) << name;
   }
 }
@@ -96,7 +96,7 @@ TEST(Scenarios, Fig5TheModelKeepsContactAndSettlesOnTheForce) {
 TEST(Scenarios, AsPrintedNoControllerLosesContact) {
   // with the paper's parameters and impctl's choices, none of Figs. 7 and 9's failures appear
   for (const char* name : {"paper-2d-nominal.yaml", "paper-2d-double-load.yaml", "paper-2d-double-stiffness.yaml"}) {
-    const PlanarScenario s = load(name);
+    const RobotScenario s = load(name);
     for (Method m : kAllMethods) {
       const RunMetrics r = metrics(s, m);
       EXPECT_EQ(r.contact_losses, 0) << name << " " << method_name(m);
@@ -106,7 +106,7 @@ TEST(Scenarios, AsPrintedNoControllerLosesContact) {
 }
 
 TEST(Scenarios, Figs6And7DoubleLoadWithAFastApproach) {
-  const PlanarScenario s = load("paper-2d-double-load-fast-approach.yaml");
+  const RobotScenario s = load("paper-2d-double-load-fast-approach.yaml");
   const RunMetrics db = metrics(s, Method::kDynamicsBased);
   const RunMetrics im = metrics(s, Method::kInstantaneousModel);
   EXPECT_GT(db.contact_losses, 0);        // Fig. 7: DB-IC loses contact for a while
@@ -114,7 +114,7 @@ TEST(Scenarios, Figs6And7DoubleLoadWithAFastApproach) {
   EXPECT_EQ(im.contact_losses, 0);        // Fig. 6: IM-IC keeps contact
   EXPECT_EQ(db.model_contact_losses, 0);  // the model itself keeps it
   // with Delta t = the 1 ms control period IM-IC is DB-IC, and loses contact too
-  PlanarScenario short_step = s;
+  RobotScenario short_step = s;
   short_step.im_step = 0.0;
   const RunMetrics im_1ms = metrics(short_step, Method::kInstantaneousModel);
   EXPECT_GT(im_1ms.contact_losses, 0);
@@ -122,15 +122,15 @@ TEST(Scenarios, Figs6And7DoubleLoadWithAFastApproach) {
 }
 
 TEST(Scenarios, Figs8And9StiffWallWithAServoInnerLoop) {
-  const PlanarScenario s = load("paper-2d-double-stiffness-servo.yaml");
+  const RobotScenario s = load("paper-2d-double-stiffness-servo.yaml");
   const RunMetrics pb = metrics(s, Method::kPositionBased);
   const RunMetrics im = metrics(s, Method::kInstantaneousModel);
   EXPECT_GE(pb.contact_losses, 3);  // Fig. 9: repeated make-and-break
   EXPECT_EQ(im.contact_losses, 0);  // Fig. 8: IM-IC keeps contact
   // the make-and-break grows with the wall's stiffness
-  PlanarScenario nominal_wall = s;
+  RobotScenario nominal_wall = s;
   nominal_wall.wall.stiffness = 1e5;
-  PlanarScenario stiffer = s;
+  RobotScenario stiffer = s;
   stiffer.wall.stiffness = 4e5;
   const RunMetrics pb_soft = metrics(nominal_wall, Method::kPositionBased);
   const RunMetrics pb_hard = metrics(stiffer, Method::kPositionBased);
@@ -140,9 +140,9 @@ TEST(Scenarios, Figs8And9StiffWallWithAServoInnerLoop) {
 }
 
 TEST(Scenarios, Deterministic) {
-  const PlanarScenario s = load("paper-2d-double-load.yaml");
-  const auto a = run_planar(s, Method::kPositionBased);
-  const auto b = run_planar(s, Method::kPositionBased);
+  const RobotScenario s = load("paper-2d-double-load.yaml");
+  const auto a = run_robot_scenario(s, Method::kPositionBased);
+  const auto b = run_robot_scenario(s, Method::kPositionBased);
   ASSERT_EQ(a.samples.size(), b.samples.size());
   for (std::size_t i = 0; i < a.samples.size(); ++i) {
     ASSERT_EQ(a.samples[i].q, b.samples[i].q) << i;
@@ -160,7 +160,7 @@ TEST(Scenarios, RegressionAgainstGoldenMetrics) {
   const nlohmann::json golden = nlohmann::json::parse(in);
   int checked = 0;
   for (const auto& [file, runs] : golden.items()) {
-    const PlanarScenario s = load(file);
+    const RobotScenario s = load(file);
     for (const auto& run : runs) {
       const Method m = *method_from_key(run["key"].get<std::string>());
       const RunMetrics r = metrics(s, m);
@@ -205,13 +205,13 @@ TEST(ScenarioConfig, TheIntegrationKeysReachTheControllers) {
   };
   std::vector<Eigen::Vector2d> pb_refs, im_refs;
   for (const char* key : {"exact", "rk4", "semi_implicit_euler", "euler"}) {
-    const PlanarScenario s = load("paper-2d-nominal.yaml", {{"pb.model_integration", key}, {"im.predictor", key},
+    const RobotScenario s = load("paper-2d-nominal.yaml", {{"pb.model_integration", key}, {"im.predictor", key},
                                                             {"im.integration_step", "0.004"}});
     const IntegrationScheme scheme = *scheme_from_key(key);
-    const PlanarController pb(s, Method::kPositionBased), im(s, Method::kInstantaneousModel);
-    const PlanarTwoLinkModel belief(s.controller_model);
-    const TaskAxes axes = PlanarScenario::task_axes();
-    const ContactTaskTrajectory task(s.task);
+    const RobotController pb(s, Method::kPositionBased), im(s, Method::kInstantaneousModel);
+    const PlanarTwoLinkModel belief(test::believed_arm(s));
+    const TaskAxes axes = TaskAxes::planar_xy();
+    const WallSlideTrajectory task = scenario_trajectory(s);
     const PdInverseDynamicsLoop pb_loop(s.pb_loop), im_loop(s.im_loop);
     const ImpedanceModel pb_model(s.impedance, s.simulation.control_period, scheme), im_model(s.impedance, 0.004, scheme);
     const PositionBasedController pb_hand(belief, axes, pb_model, task, pb_loop, s.jacobian_damping);
@@ -233,7 +233,7 @@ TEST(ScenarioConfig, TheIntegrationKeysReachTheControllers) {
 // The planar controller_model.* keys (none set by a shipped config but end_mass): each sets its
 // own parameter of the controllers' belief to its value and leaves the true arm's alone
 TEST(ScenarioConfig, EachControllerModelKeySetsTheBeliefAlone) {
-  const PlanarScenario base = load("paper-2d-nominal.yaml");
+  const RobotScenario base = load("paper-2d-nominal.yaml");
   struct Key {
     const char* name;
     double PlanarTwoLinkParams::*field;
@@ -249,22 +249,22 @@ TEST(ScenarioConfig, EachControllerModelKeySetsTheBeliefAlone) {
                       {"link1_gyration_ratio", &PlanarTwoLinkParams::link1_gyration_ratio, 0.3},
                       {"link2_gyration_ratio", &PlanarTwoLinkParams::link2_gyration_ratio, 0.25}};
   for (const Key& k : keys) {
-    const PlanarScenario s = load("paper-2d-nominal.yaml", {{std::string("controller_model.") + k.name, format_number(k.value)}});
-    EXPECT_EQ(s.controller_model.*k.field, k.value) << k.name;
-    EXPECT_EQ(s.robot.*k.field, base.robot.*k.field) << k.name;
+    const RobotScenario s = load("paper-2d-nominal.yaml", {{std::string("controller_model.") + k.name, format_number(k.value)}});
+    EXPECT_EQ(test::believed_arm(s).*k.field, k.value) << k.name;
+    EXPECT_EQ(test::true_arm(s).*k.field, test::true_arm(base).*k.field) << k.name;
     for (const Key& other : keys) {
       if (other.field != k.field) {
-        EXPECT_EQ(s.controller_model.*other.field, base.controller_model.*other.field) << k.name;
+        EXPECT_EQ(test::believed_arm(s).*other.field, test::believed_arm(base).*other.field) << k.name;
       }
     }
   }
-  const PlanarScenario g = load("paper-2d-nominal.yaml", {{"controller_model.gravity", "[0, -9.81]"}});
-  EXPECT_EQ(g.controller_model.gravity, Eigen::Vector2d(0.0, -9.81));
-  EXPECT_EQ(g.robot.gravity, base.robot.gravity);
+  const RobotScenario g = load("paper-2d-nominal.yaml", {{"controller_model.gravity", "[0, -9.81]"}});
+  EXPECT_EQ(test::believed_arm(g).gravity, Eigen::Vector2d(0.0, -9.81));
+  EXPECT_EQ(test::true_arm(g).gravity, test::true_arm(base).gravity);
   // robot.gravity sets the true arm's, and the belief starts as the true arm
-  const PlanarScenario r = load("paper-2d-nominal.yaml", {{"robot.gravity", "[0, -9.81]"}});
-  EXPECT_EQ(r.robot.gravity, Eigen::Vector2d(0.0, -9.81));
-  EXPECT_EQ(r.controller_model.gravity, Eigen::Vector2d(0.0, -9.81));
+  const RobotScenario r = load("paper-2d-nominal.yaml", {{"robot.gravity", "[0, -9.81]"}});
+  EXPECT_EQ(test::true_arm(r).gravity, Eigen::Vector2d(0.0, -9.81));
+  EXPECT_EQ(test::believed_arm(r).gravity, Eigen::Vector2d(0.0, -9.81));
 }
 
 // The sensor keys (off in every shipped config) reach the run's sensor, checked on the run's own
@@ -274,7 +274,7 @@ TEST(ScenarioConfig, EachControllerModelKeySetsTheBeliefAlone) {
 // by sensor.seed)
 TEST(ScenarioConfig, TheSensorKeysReachTheRunsSensor) {
   const auto run = [](const std::vector<yaml::Override>& o) {
-    return run_planar(load("paper-2d-nominal.yaml", o), Method::kDynamicsBased).samples;
+    return run_robot_scenario(load("paper-2d-nominal.yaml", o), Method::kDynamicsBased).samples;
   };
   const auto delayed = run({{"sensor.delay_samples", "3"}});
   ASSERT_GT(delayed.size(), 1000u);
@@ -304,41 +304,43 @@ TEST(ScenarioConfig, TheSensorKeysReachTheRunsSensor) {
   EXPECT_NE(other_seed[500].force_measured - other_seed[500].force, noisy[500].force_measured - noisy[500].force);
 }
 
-// task.y_low (0 in every shipped config): x_0 rests at (x_outside, y_low), slides from y_low to
-// y_high at (y_high - y_low) / (period / 2) inside the wall, and back outside (Fig. 4)
-TEST(ScenarioConfig, TheTasksLowestYIsTaskYLow) {
-  const PlanarScenario s = load("paper-2d-nominal.yaml", {{"task.y_low", "0.05"}});
-  const ContactTaskTrajectory task(s.task);
+// start.x's y (0 in every shipped config): x_0 rests at start.x, slides task.slide_length along
+// task.slide_direction at slide_length / (period / 2) inside the wall, task.depth beyond it, and
+// back outside (Fig. 4)
+TEST(ScenarioConfig, TheTaskStartsAtStartX) {
+  const RobotScenario s = load("paper-2d-nominal.yaml", {{"start.x", "[0.45, 0.05]"}});
+  const WallSlideTrajectory task = scenario_trajectory(s);
   TaskVector x0, xd0;
   task.sample(0.0, x0, xd0);
   EXPECT_EQ(x0, Eigen::Vector2d(0.45, 0.05));
-  task.sample(0.1 + 0.5, x0, xd0);  // half-way up: speed 0.15 m/s
-  EXPECT_NEAR(x0(1), 0.05 + 0.15 * 0.5, 1e-12);
-  EXPECT_NEAR(xd0(1), 0.15, 1e-12);
-  EXPECT_EQ(x0(0), 0.505);
+  task.sample(0.1 + 0.5, x0, xd0);  // half-way up: speed 0.2 m / 1 s
+  EXPECT_NEAR(x0(1), 0.05 + 0.2 * 0.5, 1e-12);
+  EXPECT_NEAR(xd0(1), 0.2, 1e-12);
+  EXPECT_NEAR(x0(0), 0.5 + 0.005, 1e-15);  // task.depth beyond the wall
   task.sample(0.1 + 2.0 - 1e-9, x0, xd0);  // the end of the way down
   EXPECT_NEAR(x0(1), 0.05, 1e-9);
-  EXPECT_NEAR(xd0(1), -0.15, 1e-12);
-  const IkResult start = planar_start(s);
+  EXPECT_NEAR(xd0(1), -0.2, 1e-12);
+  EXPECT_EQ(x0(0), 0.45);
+  const IkResult start = start_configuration(s);
   ASSERT_EQ(start.status, IkStatus::kOk);
-  EXPECT_LT((PlanarTwoLink(s.robot).forward_kinematics(start.q) - Eigen::Vector2d(0.45, 0.05)).norm(), 1e-9);
+  EXPECT_LT((PlanarTwoLink(test::true_arm(s)).forward_kinematics(start.q) - Eigen::Vector2d(0.45, 0.05)).norm(), 1e-9);
 }
 
 // start.elbow (up in every shipped config): down starts the arm on the other branch at the same
 // end-effector position, x_0(0) (the closed-form forward kinematics, independent of the IK)
 TEST(ScenarioConfig, TheElbowDownStartIsTheOtherBranchAtTheSamePoint) {
-  const PlanarScenario up = load("paper-2d-nominal.yaml"), down = load("paper-2d-nominal.yaml", {{"start.elbow", "down"}});
-  const IkResult a = planar_start(up), b = planar_start(down);
+  const RobotScenario up = load("paper-2d-nominal.yaml"), down = load("paper-2d-nominal.yaml", {{"start.elbow", "down"}});
+  const IkResult a = start_configuration(up), b = start_configuration(down);
   ASSERT_EQ(a.status, IkStatus::kOk);
   ASSERT_EQ(b.status, IkStatus::kOk);
   EXPECT_LT(a.q(1), 0.0);
   EXPECT_GT(b.q(1), 0.0);
-  const PlanarTwoLink arm(up.robot);
+  const PlanarTwoLink arm(test::true_arm(up));
   EXPECT_LT((arm.forward_kinematics(a.q) - arm.forward_kinematics(b.q)).norm(), 1e-9);
-  EXPECT_NEAR((arm.forward_kinematics(b.q) - Eigen::Vector2d(up.task.x_outside, up.task.y_low)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((arm.forward_kinematics(b.q) - Eigen::Vector2d((*up.x_start)(0), (*up.x_start)(1))).norm(), 0.0, 1e-9);
   // the two branches are mirror images about the line from the base to the point, at phi:
   // q1 + q1' = 2 phi and q2' = -q2
-  EXPECT_NEAR(a.q(0) + b.q(0), 2.0 * std::atan2(up.task.y_low, up.task.x_outside), 1e-9);
+  EXPECT_NEAR(a.q(0) + b.q(0), 2.0 * std::atan2((*up.x_start)(1), (*up.x_start)(0)), 1e-9);
   EXPECT_NEAR(a.q(1), -b.q(1), 1e-9);
 }
 
@@ -346,12 +348,12 @@ TEST(ScenarioConfig, TheElbowDownStartIsTheOtherBranchAtTheSamePoint) {
 // impedance say so, with the number and the bound (simulation.max_model_error); the metrics are
 // the same whatever the bound (it only names what they show).
 TEST(RunStatus, OkOnlyWithoutAFaultAndNearTheModel) {
-  const PlanarScenario nominal = load("paper-2d-nominal.yaml");
+  const RobotScenario nominal = load("paper-2d-nominal.yaml");
   for (Method m : kAllMethods) {
     const RunMetrics ok = metrics(nominal, m);
     EXPECT_EQ(ok.status, "ok") << method_key(m);
     // a bound below this run's peak error: the same run, far from the model
-    PlanarScenario tight = nominal;
+    RobotScenario tight = nominal;
     tight.simulation.max_model_error = 0.5 * ok.peak_impedance_error;
     const RunMetrics far = metrics(tight, m);
     EXPECT_EQ(far.status, "far from the model: peak error " + format_number(ok.peak_impedance_error) +
@@ -364,7 +366,7 @@ TEST(RunStatus, OkOnlyWithoutAFaultAndNearTheModel) {
     EXPECT_EQ(metrics(tight, m).status, "ok") << method_key(m);
   }
   // the guard holds on a NaN force injected at 1 s: the fault, not "ok"
-  const PlanarScenario faulted =
+  const RobotScenario faulted =
       load("guarded-nominal.yaml", {{"fault.kind", "nan_force"}, {"fault.time", "1"}, {"simulation.duration", "1.5"}});
   const RunMetrics f = metrics(faulted, Method::kPositionBased);
   EXPECT_EQ(f.fault, "non_finite_force");

@@ -12,7 +12,7 @@
 #include <limits>
 
 #include "impctl/yaml/analysis_config.hpp"
-#include "impctl/yaml/robot_scenario_config.hpp"
+#include "impctl/yaml/scenario_config.hpp"
 #include "impctl/yaml/scenario_config.hpp"
 #include "config_text.hpp"
 
@@ -370,11 +370,11 @@ TEST_P(RobotSchema, TheKeyIsDocumentedInTheTableAndTheParametersPage) {
 TEST_P(RobotSchema, TheLoaderReadsTheKey) {
   const FieldInfo& f = GetParam();
   const std::string bad = f.type == "axes" ? "x,q" : wrong_type(f);
-  const ParamErrors errors = load_robot_scenario(panda_text(), "panda-wall.yaml", {{f.key, bad}}).errors;
+  const ParamErrors errors = yaml::ScenarioSource::from_string(panda_text(), "panda-wall.yaml").load({{f.key, bad}}).errors;
   EXPECT_TRUE(names(errors, f.key)) << f.key << " = " << bad << ":\n" << all(errors);
 }
 
-INSTANTIATE_TEST_SUITE_P(Fields, RobotSchema, ::testing::ValuesIn(robot_scenario_fields()),
+INSTANTIATE_TEST_SUITE_P(Fields, RobotSchema, ::testing::ValuesIn(scenario_fields()),
                          [](const ::testing::TestParamInfo<FieldInfo>& info) {
                            std::string name = "robot_" + info.param.key;
                            std::replace(name.begin(), name.end(), '.', '_');

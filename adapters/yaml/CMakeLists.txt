@@ -5,7 +5,6 @@ add_library(impctl_yaml
   src/overrides.cpp
   src/yaml_util.cpp
   src/scenario_config.cpp
-  src/robot_scenario_config.cpp
   src/parameters_doc.cpp
   src/scenario_sweep.cpp
   src/sweep_points.cpp
@@ -19,4 +18,4 @@ set_target_properties(impctl_yaml PROPERTIES EXPORT_NAME yaml)
 target_link_libraries(impctl_yaml PUBLIC impctl::core Threads::Threads PRIVATE impctl::robot_files yaml-cpp $<BUILD_INTERFACE:impctl_warnings>)
 # the two scenario loaders keep their own key tables under the same private names (Ctx, Field,
 # fields()): each its own translation unit in a unity build
-set_source_files_properties(src/scenario_config.cpp src/robot_scenario_config.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+set_source_files_properties(src/scenario_config.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -8,8 +8,8 @@ namespace impctl::app {
 
 bool plant_engine_known(const std::string& engine) { return engine == "builtin" || engine == "mujoco"; }
 
-std::unique_ptr<Plant> make_mujoco_plant(const PlanarScenario* planar, const RobotScenario* robot, ParamErrors& errors) {
-  return mujoco::make_mujoco_plant(planar, robot, errors);
+std::unique_ptr<Plant> make_mujoco_plant(const RobotScenario& scenario, ParamErrors& errors) {
+  return mujoco::make_mujoco_plant(scenario, errors);
 }
 
 yaml::PlantMaker plant_maker(const std::string& engine) {

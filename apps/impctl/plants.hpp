@@ -6,7 +6,6 @@
 
 #include "impctl/param_error.hpp"
 #include "impctl/sim/plant.hpp"
-#include "impctl/sim/planar_scenario.hpp"
 #include "impctl/sim/robot_scenario.hpp"
 #include "impctl/yaml/scenario_sweep.hpp"
 
@@ -14,11 +13,9 @@ namespace impctl::app {
 
 bool plant_engine_known(const std::string& engine);
 
-/// The MuJoCo plant of a scenario (exactly one of planar, robot non-null): the planar arm's MJCF
-/// made from its closed forms' parameters (or robot.model when it is an MJCF), a robot's from
-/// robot.mjcf (or robot.model when it is an MJCF), with the tool and the wall. Null with errors
-/// naming the field.
-std::unique_ptr<Plant> make_mujoco_plant(const PlanarScenario* planar, const RobotScenario* robot, ParamErrors& errors);
+/// The MuJoCo plant of a scenario (adapters/mujoco's scenario_plant.hpp). Null with errors naming
+/// the field.
+std::unique_ptr<Plant> make_mujoco_plant(const RobotScenario& scenario, ParamErrors& errors);
 
 /// For a sweep: null for the built-in plant; for mujoco, make_mujoco_plant whose errors are thrown.
 yaml::PlantMaker plant_maker(const std::string& engine);

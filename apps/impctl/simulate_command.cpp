@@ -1,4 +1,5 @@
-// impctl simulate: the planar contact task of Sec. 5 under DB-IC, PB-IC and IM-IC.
+// impctl simulate: a contact scenario (the paper's planar task of Sec. 5, the Panda's, any arm's)
+// under DB-IC, PB-IC and IM-IC.
 
 #include <iostream>
 #include <optional>
@@ -15,7 +16,6 @@
 #include "impctl/json/scene_json.hpp"
 #include "impctl/json/simulate_json.hpp"
 #include "impctl/version.hpp"
-#include "impctl/yaml/robot_scenario_config.hpp"
 #include "impctl/yaml/scenario_config.hpp"
 #include "output.hpp"
 #include "output_file.hpp"
@@ -126,87 +126,97 @@ bool run_methods(const std::vector<Method>& methods, double steps_per_run, CsvSe
   return true;
 }
 
-// the planar run's scene names the joints and the axes
-std::string csv_header(const nlohmann::json& scene) {
-  std::vector<std::string> joints, axes;
-  for (const auto& j : scene["robot"]["joints"]) joints.push_back(j.get<std::string>());
-  for (const auto& a : scene["task_axes"]) axes.push_back(a.get<std::string>());
-  return csv_header(joints, axes);
-}
-
-std::string row(const std::string& name, const RunMetrics& m) {
-  char line[256];
-  std::snprintf(line, sizeof(line), "%-7s %-13s %-14s %-8d %-12s %-10s %-11s %s\n", name.c_str(),
-                fixed(1e3 * m.rms_impedance_error, 3).c_str(), fixed(1e3 * m.peak_impedance_error, 3).c_str(),
-                m.contact_losses, fixed(m.time_out_of_contact, 3).c_str(), fixed(m.peak_force, 1).c_str(),
-                fixed(m.steady_force, 1).c_str(), m.status.c_str());
-  return line;
-}
-
-// the arm's table: the scenario's line, the ideal model's row and each method's (with the
-// orientation's error), the IK's and the guard's counters
-std::string robot_text(const SimulateOptions& o, const RobotScenario& s, const Plant* plant,
-                       const std::vector<std::pair<Method, SimulationResult>>& runs) {
+// the scenario's lines: the arm and the task, the wall, the tools, the period, the guard, the
+// injected fault and the plant
+std::string scenario_lines(const SimulateOptions& o, const RobotScenario& s, const Plant* plant) {
   std::ostringstream os;
   os << "impctl " << kVersion << " (" << kGitCommit << "): wall-and-slide contact task on " << s.robot_file.model
      << " (" << s.robot_model->joint_count() << " joints), task " << s.axes.to_string() << "\n";
-  os << "scenario: " << o.scenario_path << "   wall K_e = " << format_number(s.wall.stiffness) << " N/m   tool "
-     << format_number(s.tool.mass) << " kg (controllers believe " << format_number(s.controller_tool.mass)
-     << " kg)   dt = " << format_number(s.simulation.control_period) << " s   guard "
-     << (s.guard_enabled ? "on" : "off");
+  os << "scenario: " << o.scenario_path << "   wall K_e = " << format_number(s.wall.stiffness) << " N/m";
+  if (const PlanarTwoLinkParams* arm = two_link_params(s.robot_model.get())) {
+    const RobotModel* belief = s.controller_robot_model ? s.controller_robot_model.get() : s.robot_model.get();
+    const PlanarTwoLinkParams* believed = two_link_params(belief);
+    os << "   end load " << format_number(arm->end_mass) << " kg (controllers believe "
+       << (believed ? format_number(believed->end_mass) + " kg" : s.controller_file.model) << ")";
+  }
+  if (s.tool.mass > 0.0 || s.controller_tool.mass > 0.0) {
+    os << "   tool " << format_number(s.tool.mass) << " kg (controllers believe " << format_number(s.controller_tool.mass)
+       << " kg)";
+  }
+  os << "   dt = " << format_number(s.simulation.control_period) << " s   delay " << s.simulation.computation_delay
+     << "   guard " << (s.guard_enabled ? "on" : "off");
   if (s.fault.kind != SensorFaultKind::kNone) {
     os << "   injected fault: " << sensor_fault_key(s.fault.kind) << " at " << format_number(s.fault.time) << " s";
   }
   os << "\n";
   if (plant) os << "plant: " << plant->description() << "\n";
-  os << "\n";
-  os << "method  rms err [mm]  peak err [mm]  rms rot [mrad] losses  peak F [N] steady F [N] status\n";
-  if (!runs.empty()) {
-    const RunMetrics& first = runs.front().second.metrics;
-    char line[256];
-    std::snprintf(line, sizeof(line), "%-7s %-13s %-14s %-14s %-7d %-10s %-11s %s\n", "model", "-", "-", "-",
-                  first.model_contact_losses, fixed(first.model_peak_force, 1).c_str(),
-                  fixed(first.model_steady_force, 1).c_str(), "the ideal impedance against the wall");
-    os << line;
-  }
-  for (const auto& [m, r] : runs) {
-    const RunMetrics& g = r.metrics;
-    char line[256];
-    std::snprintf(line, sizeof(line), "%-7s %-13s %-14s %-14s %-7d %-10s %-11s %s\n", method_name(m).data(),
-                  fixed(1e3 * g.rms_impedance_error, 3).c_str(), fixed(1e3 * g.peak_impedance_error, 3).c_str(),
-                  s.axes.has_orientation() ? fixed(1e3 * g.rms_orientation_error, 3).c_str() : "-", g.contact_losses,
-                  fixed(g.peak_force, 1).c_str(), fixed(g.steady_force, 1).c_str(), g.status.c_str());
-    os << line;
-  }
-  os << "  err: |p - p_model|;  rot: |log(R R_model^T)|;  F: |F_int| on the task's axes (the wall's force, at E)\n"
-     << "  " << kLossesLegend << "\n";
-  for (const auto& [m, r] : runs) {
-    const RunMetrics& g = r.metrics;
-    std::string line;
-    if (m != Method::kDynamicsBased) {
-      line = "Eq. 19 IK: " + fixed(g.mean_ik_iterations, 2) + " DLS iterations per cycle (max " +
-             std::to_string(g.max_ik_iterations) + "), " + std::to_string(g.ik_failed_cycles) + " cycles not converged";
-    }
-    if (s.guard_enabled) {
-      line += (line.empty() ? "" : ";  ") + std::string("guard: fault ") + g.fault + ", " +
-              std::to_string(g.rate_limited_cycles) + " cycles torque-rate limited";
-    }
-    if (!line.empty()) os << "  " << method_name(m) << " " << line << "\n";
-  }
-  if (!o.csv_path.empty()) os << "time series: " << o.csv_path << "\n";
   return os.str();
 }
 
-// a contact task for any arm (robot_scenario.hpp): the same outputs, with the orientation's error
-int run_simulate_robot(const SimulateOptions& o, const std::string& text, const std::vector<yaml::Override>& overrides,
-                       const std::vector<Method>& methods) {
-  const yaml::RobotScenarioLoadResult loaded = yaml::load_robot_scenario(text, o.scenario_path, overrides);
-  if (!loaded.errors.empty()) return report_errors(loaded.errors);
-  const RobotScenario& s = loaded.scenario;
-  if (o.print_config) {
-    std::cout << yaml::to_yaml(s);
-    return kExitOk;
+// one row of the metrics table; `rot`: with the orientation's column
+std::string metrics_row(bool rot, const std::string& name, const std::string& rms, const std::string& peak,
+                        const std::string& rms_rot, int losses, const std::string& out, double peak_f, double steady_f,
+                        const std::string& status) {
+  char text[320];
+  std::snprintf(text, sizeof(text), "%-7s %-13s %-14s ", name.c_str(), rms.c_str(), peak.c_str());
+  std::string line = text;
+  if (rot) {
+    std::snprintf(text, sizeof(text), "%-14s ", rms_rot.c_str());
+    line += text;
   }
+  std::snprintf(text, sizeof(text), "%-8d %-12s %-10s %-11s %s\n", losses, out.c_str(), fixed(peak_f, 1).c_str(),
+                fixed(steady_f, 1).c_str(), status.c_str());
+  return line + text;
+}
+
+// the metrics table: the ideal model's row and each method's (the orientation's error for a task
+// with orientation)
+std::string metrics_table(const RobotScenario& s, const std::vector<std::pair<Method, SimulationResult>>& runs) {
+  const bool rot = s.axes.has_orientation();
+  std::string os = std::string("method  rms err [mm]  peak err [mm]  ") + (rot ? "rms rot [mrad] " : "") +
+                   "losses   time out [s] peak F [N] steady F [N] status\n";
+  if (!runs.empty()) {
+    const RunMetrics& first = runs.front().second.metrics;
+    os += metrics_row(rot, "model", "-", "-", "-", first.model_contact_losses, "-", first.model_peak_force,
+                      first.model_steady_force, "the ideal impedance against the wall");
+  }
+  for (const auto& [m, r] : runs) {
+    const RunMetrics& g = r.metrics;
+    os += metrics_row(rot, std::string(method_name(m)), fixed(1e3 * g.rms_impedance_error, 3),
+                      fixed(1e3 * g.peak_impedance_error, 3), fixed(1e3 * g.rms_orientation_error, 3), g.contact_losses,
+                      fixed(g.time_out_of_contact, 3), g.peak_force, g.steady_force, g.status);
+  }
+  os += std::string("  err: |p - p_model| of the end effector;  ") + (rot ? "rot: |log(R R_model^T)|;  " : "") +
+        "F: |F_int| on the task's axes (the wall's force, at E)\n  " + kLossesLegend + "\n";
+  return os;
+}
+
+// the IK's counters (PB-IC, IM-IC), and the guard's and the injected fault's
+std::string counter_lines(const RobotScenario& s, const std::vector<std::pair<Method, SimulationResult>>& runs) {
+  std::ostringstream os;
+  for (const auto& [m, r] : runs) {
+    const RunMetrics& g = r.metrics;
+    if (m == Method::kDynamicsBased) continue;
+    os << "  " << method_name(m) << " Eq. 19 IK: " << fixed(g.mean_ik_iterations, 2) << " DLS iterations per cycle (max "
+       << g.max_ik_iterations << "), " << g.ik_failed_cycles << " cycles not converged\n";
+  }
+  if (!s.guard_enabled && s.fault.kind == SensorFaultKind::kNone) return os.str();
+  os << "guard " << (s.guard_enabled ? "on" : "off") << ", injected fault: " << sensor_fault_key(s.fault.kind);
+  if (s.fault.kind != SensorFaultKind::kNone) os << " at " << format_number(s.fault.time) << " s";
+  os << "\n";
+  for (const auto& [m, r] : runs) {
+    const RunMetrics& g = r.metrics;
+    char line[256];
+    std::snprintf(line, sizeof(line), "  %-6s fault %-26s held %5d cycles  torque-limited %5d  rate-limited %5d  peak |tau| %s N m\n",
+                  method_name(m).data(), g.fault == "none" ? "none" : (g.fault + " at " + fixed(g.fault_at, 3) + " s").c_str(),
+                  g.held_cycles, g.torque_limited_cycles, g.rate_limited_cycles, fixed(g.peak_torque, 1).c_str());
+    os << line;
+  }
+  return os.str();
+}
+
+// the runs of a loaded scenario: the plant, the CSV as the runs go, then the JSON or the text
+int run_scenario(const SimulateOptions& o, const RobotScenario& s, const std::vector<Method>& methods) {
   ParamErrors errors;
   refuse_outputs_over_inputs({{"--csv", o.csv_path}},
                              {{"scenario", o.scenario_path}, {"robot.model", s.robot_file.model},
@@ -214,7 +224,7 @@ int run_simulate_robot(const SimulateOptions& o, const std::string& text, const 
                              errors);
   if (!errors.empty()) return report_errors(errors);
   std::unique_ptr<Plant> plant;
-  if (o.plant == "mujoco" && !(plant = make_mujoco_plant(nullptr, &s, errors))) return report_errors(errors);
+  if (o.plant == "mujoco" && !(plant = make_mujoco_plant(s, errors))) return report_errors(errors);
   std::vector<std::string> joints, axes;
   for (const auto& j : s.robot_model->joints()) joints.push_back(j.name);
   for (int i = 0; i < s.axes.size(); ++i) axes.emplace_back(task_axis_name(s.axes.axis(i)));
@@ -225,66 +235,17 @@ int run_simulate_robot(const SimulateOptions& o, const std::string& text, const 
   if (!run_methods(methods, s.simulation.plant_steps(), csv, one, runs)) return interrupted_status();
   if (const std::string why = csv.commit(); !why.empty()) return report_write_failure("--csv", o.csv_path, why);
   if (o.json) {
-    std::cout << simulate_json(o.scenario_path, yaml::to_yaml(s), {{"task_axes", s.axes.to_string()}}, runs, o.plant)
-                     .dump(2)
-              << "\n";
+    const nlohmann::json context = {{"scene", scene_json(s)}, {"task_axes", s.axes.to_string()}};
+    std::cout << simulate_json(o.scenario_path, yaml::to_yaml(s), context, runs, o.plant).dump(2) << "\n";
     return kExitOk;
   }
-  std::cout << robot_text(o, s, plant.get(), runs);
+  std::cout << scenario_lines(o, s, plant.get()) << "\n" << metrics_table(s, runs) << counter_lines(s, runs);
+  if (!o.csv_path.empty()) std::cout << "time series: " << o.csv_path << "\n";
   return kExitOk;
-}
-
-// the planar task's table: the scenario's line, the ideal model's row and each method's, and the
-// guard's and the injected fault's counters
-std::string planar_text(const SimulateOptions& o, const PlanarScenario& s, const Plant* plant,
-                        const std::vector<std::pair<Method, SimulationResult>>& runs) {
-  std::ostringstream os;
-  os << "impctl " << kVersion << " (" << kGitCommit << "): planar contact task (Valency & Zacksenhouse 2003, Sec. 5)\n";
-  // the arm: the closed forms' end load, or the robot model files
-  const auto arm = [](const PlanarTwoLinkParams& p, const RobotFileName& f) {
-    return f.model.empty() ? format_number(p.end_mass) + " kg" : f.model;
-  };
-  const std::string label = s.robot_file.model.empty() ? "end load " : "arm ";
-  os << "scenario: " << o.scenario_path << "   wall K_e = " << format_number(s.wall.stiffness) << " N/m   " << label
-     << arm(s.robot, s.robot_file) << " (controllers believe " << arm(s.controller_model, s.controller_file)
-     << ")   dt = " << format_number(s.simulation.control_period) << " s   delay " << s.simulation.computation_delay
-     << "\n";
-  if (plant) os << "plant: " << plant->description() << "\n";
-  os << "\n";
-  os << "method  rms err [mm]  peak err [mm]  losses   time out [s] peak F [N] steady F [N] status\n";
-  if (!runs.empty()) {
-    const RunMetrics& first = runs.front().second.metrics;
-    char line[256];
-    std::snprintf(line, sizeof(line), "%-7s %-13s %-14s %-8d %-12s %-10s %-11s %s\n", "model", "-", "-",
-                  first.model_contact_losses, "-", fixed(first.model_peak_force, 1).c_str(),
-                  fixed(first.model_steady_force, 1).c_str(), "the ideal impedance against the wall (Fig. 5)");
-    os << line;
-  }
-  for (const auto& [m, r] : runs) os << row(std::string(method_name(m)), r.metrics);
-  os << "  err: |x - x_model| of the end effector;  " << kLossesLegend << "\n";
-  if (s.guard_enabled || s.fault.kind != SensorFaultKind::kNone) {
-    os << "guard " << (s.guard_enabled ? "on" : "off") << ", injected fault: " << sensor_fault_key(s.fault.kind);
-    if (s.fault.kind != SensorFaultKind::kNone) os << " at " << format_number(s.fault.time) << " s";
-    os << "\n";
-    for (const auto& [m, r] : runs) {
-      const RunMetrics& g = r.metrics;
-      char line[256];
-      std::snprintf(line, sizeof(line), "  %-6s fault %-26s held %5d cycles  torque-limited %5d  rate-limited %5d  peak |tau| %s N m\n",
-                    method_name(m).data(), g.fault == "none" ? "none" : (g.fault + " at " + fixed(g.fault_at, 3) + " s").c_str(),
-                    g.held_cycles, g.torque_limited_cycles, g.rate_limited_cycles, fixed(g.peak_torque, 1).c_str());
-      os << line;
-    }
-  }
-  if (!o.csv_path.empty()) os << "time series: " << o.csv_path << "\n";
-  return os.str();
 }
 
 void list_keys() {
   for (const auto& f : yaml::scenario_fields()) {
-    std::cout << f.key << (f.unit.empty() ? "" : " [" + f.unit + "]") << ": " << f.description << "\n";
-  }
-  std::cout << "\n# a scenario that gives task.axes: the contact task for any arm (configs/panda-wall.yaml)\n";
-  for (const auto& f : yaml::robot_scenario_fields()) {
     std::cout << f.key << (f.unit.empty() ? "" : " [" + f.unit + "]") << ": " << f.description << "\n";
   }
 }
@@ -314,51 +275,16 @@ int run_simulate(const SimulateOptions& o) {
     errors.push_back({"--controller", "'" + o.controller + "'", "must be one of db, pb, im, all"});
   }
   if (!plant_engine_known(o.plant)) errors.push_back({"--plant", "'" + o.plant + "'", "must be builtin or mujoco"});
-  {
-    // a file that gives task.axes is a contact task for any arm: its own loader's errors join the
-    // options' (not the planar loader's, which would call every key of it unknown)
-    ParamErrors read_errors;
-    const std::optional<std::string> text = yaml::read_scenario_text(o.scenario_path, read_errors);
-    if (text && yaml::is_robot_scenario(*text)) {
-      if (errors.empty()) return run_simulate_robot(o, *text, overrides, methods);
-      const yaml::RobotScenarioLoadResult loaded = yaml::load_robot_scenario(*text, o.scenario_path, overrides);
-      errors.insert(errors.end(), loaded.errors.begin(), loaded.errors.end());
-      return report_errors(errors);
-    }
-  }
   const yaml::ScenarioLoadResult loaded = yaml::ScenarioSource::from_file(o.scenario_path).load(overrides);
   errors.insert(errors.end(), loaded.errors.begin(), loaded.errors.end());
   if (!errors.empty()) return report_errors(errors);
   report_warnings(loaded.warnings);
-  const PlanarScenario& s = loaded.scenario;
-
+  const RobotScenario& s = loaded.scenario;
   if (o.print_config) {
     std::cout << yaml::to_yaml(s);
     return kExitOk;
   }
-
-  refuse_outputs_over_inputs({{"--csv", o.csv_path}},
-                             {{"scenario", o.scenario_path}, {"robot.model", s.robot_file.model},
-                              {"controller_model.model", s.controller_file.model}},
-                             errors);
-  if (!errors.empty()) return report_errors(errors);
-  std::unique_ptr<Plant> plant;
-  if (o.plant == "mujoco" && !(plant = make_mujoco_plant(&s, nullptr, errors))) return report_errors(errors);
-  CsvSeries csv(o.csv_path, csv_header(scene_json(s)));
-  if (const std::string why = csv.open_error(); !why.empty()) return report_write_failure("--csv", o.csv_path, why);
-  std::vector<std::pair<Method, SimulationResult>> runs;
-  const auto one = [&](Method m, const RunOptions& options) { return run_planar(s, m, options, plant.get()); };
-  if (!run_methods(methods, s.simulation.plant_steps(), csv, one, runs)) return interrupted_status();
-  if (const std::string why = csv.commit(); !why.empty()) return report_write_failure("--csv", o.csv_path, why);
-
-  if (o.json) {
-    std::cout << simulate_json(o.scenario_path, yaml::to_yaml(s), {{"scene", scene_json(s)}}, runs, o.plant).dump(2)
-              << "\n";
-    return kExitOk;
-  }
-
-  std::cout << planar_text(o, s, plant.get(), runs);
-  return kExitOk;
+  return run_scenario(o, s, methods);
 }
 
 }  // namespace impctl::app

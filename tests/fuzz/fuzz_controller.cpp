@@ -21,7 +21,7 @@
 #include "impctl/control/im_ic.hpp"
 #include "impctl/control/pb_ic.hpp"
 #include "impctl/robot_files/load_robot.hpp"
-#include "impctl/sim/planar_scenario.hpp"
+#include "impctl/sim/robot_scenario.hpp"
 
 namespace {
 
@@ -77,14 +77,14 @@ std::string environment(const char* name) {
 // impctl's choosing (M = 10 kg, B = 400 N s/m, K = 4000 N/m; P = 400 1/s^2, D = 40 1/s), at rest
 // at the middle of its joint ranges.
 struct Fixture {
-  PlanarScenario scenario = PlanarScenario::paper_nominal();
+  RobotScenario scenario = RobotScenario::paper_nominal();
   std::shared_ptr<const RobotModel> robot;
   TaskAxes axes = TaskAxes::planar_xy();
   std::unique_ptr<ContactTaskTrajectory> planar_task;
   std::unique_ptr<ConstantTrajectory> hold_task;
   std::unique_ptr<ImpedanceModel> impedance;
   std::unique_ptr<PdInverseDynamicsLoop> loop;
-  std::unique_ptr<PlanarController> planar;
+  std::unique_ptr<RobotController> planar;
   std::unique_ptr<ImpedanceController> method;
   GuardParams limits;
   JointVector start;
@@ -92,10 +92,10 @@ struct Fixture {
   Fixture() {
     const std::string model = environment("IMPCTL_FUZZ_ROBOT");
     if (model.empty()) {
-      planar = std::make_unique<PlanarController>(scenario, fuzzed_method());
-      robot = planar_belief(scenario);
-      limits = planar_guard_params(scenario);
-      start = planar_start(scenario).q;
+      planar = std::make_unique<RobotController>(scenario, fuzzed_method());
+      robot = scenario_belief(scenario);
+      limits = scenario_guard_params(scenario);
+      start = start_configuration(scenario).q;
       return;
     }
     robot_files::RobotSource source;

@@ -17,10 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "impctl/sim/planar_scenario.hpp"
+#include "impctl/sim/robot_scenario.hpp"
 #include "impctl/sim/robot_scenario.hpp"
 #include "impctl/sim/sample_observer.hpp"
-#include "impctl/yaml/robot_scenario_config.hpp"
 #include "impctl/yaml/scenario_config.hpp"
 
 namespace {
@@ -100,23 +99,18 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "impctl_soak: %s\n", planar.errors.front().message().c_str());
     return 2;
   }
-  const GuardParams planar_limits = planar_guard_params(planar.scenario);
+  const GuardParams planar_limits = scenario_guard_params(planar.scenario);
   for (Method m : methods) {
     SoakCheck check(planar_limits, planar.scenario.simulation.control_period);
     RunOptions o;
     o.keep_samples = false;
     o.observer = &check;
-    const SimulationResult r = run_planar(planar.scenario, m, o);
+    const SimulationResult r = run_robot_scenario(planar.scenario, m, o);
     ok = report("planar", m, r, check, seconds) && ok;
   }
 
-  ParamErrors errors;
-  const auto text = yaml::read_scenario_text(IMPCTL_SOURCE_DIR "/configs/panda-wall.yaml", errors);
-  if (!text) {
-    std::fprintf(stderr, "impctl_soak: %s\n", errors.front().message().c_str());
-    return 2;
-  }
-  const yaml::RobotScenarioLoadResult panda = yaml::load_robot_scenario(*text, "configs/panda-wall.yaml", longer);
+  const yaml::ScenarioLoadResult panda =
+      yaml::ScenarioSource::from_file(IMPCTL_SOURCE_DIR "/configs/panda-wall.yaml").load(longer);
   if (!panda.ok()) {
     std::fprintf(stderr, "impctl_soak: %s\n", panda.errors.front().message().c_str());
     return 2;

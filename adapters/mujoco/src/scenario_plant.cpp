@@ -10,34 +10,22 @@ namespace {
 bool is_mjcf(const std::string& path) { return path.size() > 4 && path.compare(path.size() - 4, 4, ".xml") == 0; }
 }  // namespace
 
-std::unique_ptr<Plant> make_mujoco_plant(const PlanarScenario* planar, const RobotScenario* robot, ParamErrors& errors) {
+std::unique_ptr<Plant> make_mujoco_plant(const RobotScenario& s, ParamErrors& errors) {
   MujocoPlantSpec spec;
-  if (planar != nullptr) {
-    const PlanarScenario& s = *planar;
-    spec.wall = s.wall;
-    spec.step = s.simulation.plant_step;
-    spec.tool = s.tool;
-    if (s.robot_file.model.empty()) {
-      const PlanarTwoLinkParams& p = s.robot;
-      const auto inertia = [](double m, double l, double ratio) { return m * (ratio * l) * (ratio * l); };
-      spec.mjcf_text = planar_two_link_mjcf(
-          p.link1_length, p.link2_length, p.link1_mass, p.link2_mass, p.end_mass, p.link1_com_ratio, p.link2_com_ratio,
-          inertia(p.link1_mass, p.link1_length, p.link1_gyration_ratio),
-          inertia(p.link2_mass, p.link2_length, p.link2_gyration_ratio), p.gravity);
-      spec.site = "tip";
-    } else if (is_mjcf(s.robot_file.model)) {
-      spec.mjcf_path = s.robot_file.model;
-      spec.site = s.robot_file.site;
-    } else {
-      errors.push_back({"robot.model", "'" + s.robot_file.model + "'",
-                        "the MuJoCo plant needs an MJCF (.xml) of the arm, or the closed forms (no robot.model)"});
-      return nullptr;
-    }
+  spec.wall = s.wall;
+  spec.step = s.simulation.plant_step;
+  spec.tool = s.tool;
+  const PlanarTwoLinkParams* two_link = two_link_params(s.robot_model.get());
+  if (s.mujoco_file.model.empty() && two_link != nullptr) {
+    // the paper's arm: its MJCF made from the closed forms' parameters
+    const PlanarTwoLinkParams& p = *two_link;
+    const auto inertia = [](double m, double l, double ratio) { return m * (ratio * l) * (ratio * l); };
+    spec.mjcf_text = planar_two_link_mjcf(
+        p.link1_length, p.link2_length, p.link1_mass, p.link2_mass, p.end_mass, p.link1_com_ratio, p.link2_com_ratio,
+        inertia(p.link1_mass, p.link1_length, p.link1_gyration_ratio),
+        inertia(p.link2_mass, p.link2_length, p.link2_gyration_ratio), p.gravity);
+    spec.site = "tip";
   } else {
-    const RobotScenario& s = *robot;
-    spec.wall = s.wall;
-    spec.step = s.simulation.plant_step;
-    spec.tool = s.tool;
     spec.mjcf_path = !s.mujoco_file.model.empty() ? s.mujoco_file.model
                      : is_mjcf(s.robot_file.model) ? s.robot_file.model
                                                    : std::string();
@@ -55,27 +43,17 @@ std::unique_ptr<Plant> make_mujoco_plant(const PlanarScenario* planar, const Rob
   std::unique_ptr<MujocoPlant> plant = MujocoPlant::make(spec, errors, "robot.");
   // the plant's errors name the keys the user gave: robot.mjcf and robot.mjcf_site when the MJCF
   // and its site came from them (MujocoPlant names its own fields model and site)
-  if (robot != nullptr) {
-    for (std::size_t i = before; i < errors.size(); ++i) {
-      if (errors[i].field == "robot.model" && !robot->mujoco_file.model.empty()) errors[i].field = "robot.mjcf";
-      if (errors[i].field == "robot.site" && !robot->mujoco_file.site.empty()) errors[i].field = "robot.mjcf_site";
-    }
+  for (std::size_t i = before; i < errors.size(); ++i) {
+    if (errors[i].field == "robot.model" && !s.mujoco_file.model.empty()) errors[i].field = "robot.mjcf";
+    if (errors[i].field == "robot.site" && !s.mujoco_file.site.empty()) errors[i].field = "robot.mjcf_site";
   }
   if (!plant) return nullptr;
   // the plant is the arm the controllers were made for: the same joints in the same order
   // (a robot.model overridden with robot.mjcf left at another arm's file would otherwise run
   // that other arm under controllers that believe it is this one)
-  if (planar != nullptr) {
-    if (plant->joint_count() != PlanarScenario::kJoints) {
-      errors.push_back({"robot.model", "'" + spec.mjcf_path + "'",
-                        "has " + std::to_string(plant->joint_count()) + " joints; the planar task's arm has 2"});
-      return nullptr;
-    }
-    return plant;
-  }
-  const std::string plant_key = robot->mujoco_file.model.empty() ? "robot.model" : "robot.mjcf";
+  const std::string plant_key = s.mujoco_file.model.empty() ? "robot.model" : "robot.mjcf";
   const std::string why = joint_mismatch(plant->joints(), plant_key + " ('" + spec.mjcf_path + "')",
-                                         robot->robot_model->joints(), "robot.model ('" + robot->robot_file.model + "')");
+                                         s.robot_model->joints(), "robot.model ('" + s.robot_file.model + "')");
   if (!why.empty()) {
     errors.push_back({plant_key, "'" + spec.mjcf_path + "'",
                       "must be the MJCF of robot.model's arm, joint for joint (the MuJoCo plant simulates it): " + why +
@@ -85,9 +63,9 @@ std::unique_ptr<Plant> make_mujoco_plant(const PlanarScenario* planar, const Rob
   return plant;
 }
 
-std::unique_ptr<Plant> make_mujoco_plant_or_throw(const PlanarScenario* planar, const RobotScenario* robot) {
+std::unique_ptr<Plant> make_mujoco_plant_or_throw(const RobotScenario& s) {
   ParamErrors errors;
-  std::unique_ptr<Plant> plant = make_mujoco_plant(planar, robot, errors);
+  std::unique_ptr<Plant> plant = make_mujoco_plant(s, errors);
   if (!plant) throw std::invalid_argument(errors.empty() ? "the MuJoCo plant" : errors.front().message());
   return plant;
 }

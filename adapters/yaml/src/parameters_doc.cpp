@@ -5,7 +5,6 @@
 #include <sstream>
 
 #include "impctl/yaml/analysis_config.hpp"
-#include "impctl/yaml/robot_scenario_config.hpp"
 #include "impctl/yaml/scenario_config.hpp"
 
 namespace impctl::yaml {
@@ -61,18 +60,25 @@ std::string parameters_markdown() {
      << "A plant or impedance section takes the physical form (mass, damping, stiffness) or the second-order\n"
      << "form of Eq. 7 (zeta, omega, gain), not both. Defaults: the paper's example of Sec. 3.5.\n\n";
   table(os, analysis_fields(), YAML::Load(to_yaml(AnalysisConfigSource::builtin().load().config)));
-  os << "\n## The planar contact scenario (`impctl simulate`, configs/paper-2d-*.yaml)\n\n"
-     << "Defaults: the paper's nominal scenario (configs/paper-2d-nominal.yaml); `controller_model.*` defaults to\n"
-     << "the `robot.*` values. Per-joint values of `guard.*` are a number for both joints or [joint 1, joint 2].\n\n";
-  table(os, scenario_fields(), YAML::Load(to_yaml(PlanarScenario::paper_nominal())));
-  os << "\n## The contact task for any arm (`impctl simulate`, configs/panda-wall*.yaml)\n\n"
-     << "A scenario file that gives `task.axes` is this kind. `robot.model` and `start.q` are required; the arm's n\n"
-     << "joints and the task's m coordinates size the rest. Defaults: M = B = K = I (m x m), the compliance frame\n"
-     << "the base frame, the wall of the planar scenario (K_e = 1e5 N/m), gains 0, no tool, no null-space posture,\n"
-     << "the guard off with the model's joint ranges and effort limits, `controller_model.*` and `controller_tool.*`\n"
-     << "as `robot.*` and `tool.*`. Its loader is tested in tests/test_robot_scenario.cpp (not yet by the schema\n"
-     << "test's value-by-value bounds).\n\n";
-  table(os, robot_scenario_fields(), YAML::Node());
+  os << "\n## The contact scenario (`impctl simulate`, configs/paper-2d-*.yaml, configs/panda-wall*.yaml)\n\n"
+     << "One schema for every arm: the paper's planar task is `robot.model: paper-two-link` (its closed forms'\n"
+     << "parameters the `robot.link1_length`, ... keys) with `task.axes: x,y`; the Panda's is a URDF with the full\n"
+     << "pose. `robot.model`, `task.axes` and `start.q` or `start.x` are required; the arm's n joints and the task's\n"
+     << "m coordinates size the rest. The defaults below are those of the paper's arm (n = m = 2); in general\n"
+     << "M = B = K = I (m x m), gains 0, no tool, no null-space posture, the guard off with the model's joint\n"
+     << "ranges and effort limits, `controller_model.*` and `controller_tool.*` as `robot.*` and `tool.*`. A key\n"
+     << "of the old planar layout is an error that names its replacement:";
+  for (const auto& [old_key, replacement] : retired_scenario_keys()) os << " `" << old_key << "` (" << replacement << ");";
+  os << "\n\n";
+  // the defaults: a scenario that gives only what is required
+  const ScenarioLoadResult minimal =
+      ScenarioSource::from_string("robot: {model: paper-two-link}\ntask: {axes: 'x,y'}\nstart: {q: [0, -1]}\n").load();
+  YAML::Node defaults = YAML::Load(to_yaml(minimal.scenario));
+  defaults["start"] = YAML::Node(YAML::NodeType::Map);
+  defaults["task"].remove("axes");
+  defaults["robot"].remove("model");
+  defaults["controller_model"].remove("model");
+  table(os, scenario_fields(), defaults);
   return os.str();
 }
 

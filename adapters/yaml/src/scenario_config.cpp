@@ -1,13 +1,15 @@
 #include "impctl/yaml/scenario_config.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <filesystem>
 #include <functional>
 #include <sstream>
 
-#include "impctl/robot_files/load_robot.hpp"
 #include "field_reader.hpp"
 #include "scenario_fields.hpp"
+#include "impctl/robot/so3.hpp"
+#include "impctl/robot_files/load_robot.hpp"
 #include "yaml_util.hpp"
 
 namespace impctl::yaml {
@@ -15,81 +17,167 @@ namespace impctl::yaml {
 namespace {
 
 using detail::describe;
-using detail::scalar_to_double;
 
-// a field's reader with the planar scenario it fills
+// The closed forms' parameters of the paper's arm as the file gives them (robot.* and
+// controller_model.*, read before the models are made)
+struct TwoLinkKeys {
+  PlanarTwoLinkParams robot, belief;
+};
+
+// a field's reader with the scenario it fills, the arm's joints n and the task's size m
 struct Ctx : detail::FieldReader {
-  Ctx(PlanarScenario& scenario, ParamErrors& e, std::string k) : FieldReader(e, std::move(k)), s(scenario) {}
-  PlanarScenario& s;
-  int n = PlanarScenario::kJoints;    ///< the arm's joints
-  int m = PlanarScenario::kTaskSize;  ///< the task's size
+  Ctx(RobotScenario& scenario, TwoLinkKeys& arms, ParamErrors& e, std::string k, int joints, int task)
+      : FieldReader(e, std::move(k)), s(scenario), two_link(arms), n(joints), m(task) {}
+  RobotScenario& s;
+  TwoLinkKeys& two_link;
+  int n;
+  int m;
+  // roll, pitch, yaw [rad] about W's x, y, z (URDF's rpy): R = Rz(yaw) Ry(pitch) Rx(roll)
+  bool rpy(const YAML::Node& node, Eigen::Matrix3d& out) {
+    Eigen::VectorXd v;
+    if (numbers(node, 3, v) && v.allFinite()) {
+      out = (Eigen::AngleAxisd(v(2), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(v(1), Eigen::Vector3d::UnitY()) *
+             Eigen::AngleAxisd(v(0), Eigen::Vector3d::UnitX()))
+                .toRotationMatrix();
+      return true;
+    }
+    fail(node, "must be [roll, pitch, yaw] in rad (as a URDF's rpy)");
+    return false;
+  }
 };
 
 using Apply = std::function<void(Ctx&, const YAML::Node&)>;
 struct Field {
   FieldInfo info;
   Apply apply;
+  bool structural = false;  ///< read first: the robot files and the task's axes size the rest
 };
 
-// a robot section (robot. or controller_model.)
-void add_robot_fields(std::vector<Field>& f, const std::string& prefix, PlanarTwoLinkParams& (*arm)(PlanarScenario&),
-                      const std::string& whose) {
-  const auto num = [&](const char* name, const char* unit, std::string what, const char* bounds,
+using detail::kPerJointType;
+
+void add_file_fields(std::vector<Field>& f, const std::string& section, RobotFileName RobotScenario::*file,
+                     const std::string& whose) {
+  f.push_back({{section + ".model", "", whose + "a URDF (.urdf, through KDL) or an MJCF (.xml, through MuJoCo), its path "
+                "relative to the working directory, or paper-two-link: the paper's planar arm from its closed forms "
+                "(Eq. 25), its parameters the section's keys below", section == "robot", "path",
+                "a URDF (.urdf), an MJCF (.xml) or paper-two-link"},
+               [file](Ctx& c, const YAML::Node& n) { c.text(n, (c.s.*file).model); }, true});
+  f.push_back({{section + ".tip", "", whose + "the URDF's end-effector link", false, "name", "a link of " + section + ".model"},
+               [file](Ctx& c, const YAML::Node& n) { c.text(n, (c.s.*file).tip); }, true});
+  f.push_back({{section + ".site", "", whose + "the MJCF's end-effector site", false, "name", "a site of " + section + ".model"},
+               [file](Ctx& c, const YAML::Node& n) { c.text(n, (c.s.*file).site); }, true});
+}
+
+// robot.link1_length, ... (or controller_model.*): the closed forms' parameters of paper-two-link
+void add_two_link_fields(std::vector<Field>& f, const std::string& section, PlanarTwoLinkParams TwoLinkKeys::*arm,
+                         const std::string& whose) {
+  const std::string with = " (robot.model paper-two-link)";
+  const auto num = [&](const char* name, const char* unit, const std::string& what, const char* bounds,
                        double PlanarTwoLinkParams::*member) {
-    f.push_back({{prefix + name, unit, whose + what, false, "number", bounds},
-                 [arm, member](Ctx& c, const YAML::Node& n) { c.number(n, arm(c.s).*member); }});
+    f.push_back({{section + "." + name, unit, whose + what, false, "number", bounds},
+                 [arm, member](Ctx& c, const YAML::Node& n) { c.number(n, c.two_link.*arm.*member); }, true});
   };
-  num("link1_length", "m", "link 1 length l1 (Eq. 25)", "> 0", &PlanarTwoLinkParams::link1_length);
-  num("link2_length", "m", "link 2 length l2", "> 0", &PlanarTwoLinkParams::link2_length);
-  num("link1_mass", "kg", "link 1 mass m1", "> 0", &PlanarTwoLinkParams::link1_mass);
-  num("link2_mass", "kg", "link 2 mass m2", "> 0", &PlanarTwoLinkParams::link2_mass);
-  num("end_mass", "kg", "end load m_end, a point mass at the tip", ">= 0", &PlanarTwoLinkParams::end_mass);
-  num("link1_com_ratio", "", "link 1 centre of mass / l1 (0.5: uniform)", "[0, 1]", &PlanarTwoLinkParams::link1_com_ratio);
-  num("link2_com_ratio", "", "link 2 centre of mass / l2", "[0, 1]", &PlanarTwoLinkParams::link2_com_ratio);
-  num("link1_gyration_ratio", "", "link 1 radius of gyration about its centre of mass / l1 (0.2887: slender rod)",
-      ">= 0", &PlanarTwoLinkParams::link1_gyration_ratio);
-  num("link2_gyration_ratio", "", "link 2 radius of gyration / l2", ">= 0", &PlanarTwoLinkParams::link2_gyration_ratio);
-  f.push_back({{prefix + "gravity", "m/s^2", whose + "gravity in the base frame [gx, gy] (0: a horizontal plane)", false, "[a, b]", "finite"},
-               [arm](Ctx& c, const YAML::Node& n) { c.vec2(n, arm(c.s).gravity); }});
+  num("link1_length", "m", "paper-two-link's link 1 length l1 (Eq. 25; default 0.4)", "> 0", &PlanarTwoLinkParams::link1_length);
+  num("link2_length", "m", "paper-two-link's link 2 length l2 (default 0.3)", "> 0", &PlanarTwoLinkParams::link2_length);
+  num("link1_mass", "kg", "paper-two-link's link 1 mass m1 (default 8)", "> 0", &PlanarTwoLinkParams::link1_mass);
+  num("link2_mass", "kg", "paper-two-link's link 2 mass m2 (default 5)", "> 0", &PlanarTwoLinkParams::link2_mass);
+  num("end_mass", "kg", "paper-two-link's end load m_end, a point mass at the tip (default 4)", ">= 0",
+      &PlanarTwoLinkParams::end_mass);
+  num("link1_com_ratio", "", "paper-two-link's link 1 centre of mass / l1 (0.5: uniform)", "[0, 1]",
+      &PlanarTwoLinkParams::link1_com_ratio);
+  num("link2_com_ratio", "", "paper-two-link's link 2 centre of mass / l2", "[0, 1]", &PlanarTwoLinkParams::link2_com_ratio);
+  num("link1_gyration_ratio", "", "paper-two-link's link 1 radius of gyration about its centre of mass / l1 (0.2887: "
+      "slender rod)", ">= 0", &PlanarTwoLinkParams::link1_gyration_ratio);
+  num("link2_gyration_ratio", "", "paper-two-link's link 2 radius of gyration / l2", ">= 0",
+      &PlanarTwoLinkParams::link2_gyration_ratio);
+  f.push_back({{section + ".gravity", "m/s^2", whose + "paper-two-link's gravity in the base frame [gx, gy] (0: a "
+                "horizontal plane)", false, "[a, b]", "finite"},
+               [arm](Ctx& c, const YAML::Node& n) { c.vec2(n, (c.two_link.*arm).gravity); }, true});
 }
 
-PlanarTwoLinkParams& robot_of(PlanarScenario& s) { return s.robot; }
-PlanarTwoLinkParams& belief_of(PlanarScenario& s) { return s.controller_model; }
-RobotFileName& robot_file_of(PlanarScenario& s) { return s.robot_file; }
-RobotFileName& belief_file_of(PlanarScenario& s) { return s.controller_file; }
-
-// robot.model, .tip, .site (or controller_model.*): the arm from a URDF or an MJCF
-void add_robot_file_fields(std::vector<Field>& f, const std::string& prefix, RobotFileName& (*file)(PlanarScenario&),
-                           const std::string& whose) {
-  f.push_back({{prefix + "model", "", whose + "a robot model file instead of the closed forms: a URDF (.urdf, through KDL) or "
-                "an MJCF (.xml, through MuJoCo) of a two-joint arm, its path relative to the working directory "
-                "(models/two_link.urdf); the section's closed-form keys may not be given with it",
-                false, "path", "a URDF (.urdf), an MJCF (.xml) or paper-two-link"},
-               [file](Ctx& c, const YAML::Node& n) { c.text(n, file(c.s).model); }});
-  f.push_back({{prefix + "tip", "", whose + "the URDF's end-effector link", false, "name", "a link of " + prefix + "model"},
-               [file](Ctx& c, const YAML::Node& n) { c.text(n, file(c.s).tip); }});
-  f.push_back({{prefix + "site", "", whose + "the MJCF's end-effector site", false, "name", "a site of " + prefix + "model"},
-               [file](Ctx& c, const YAML::Node& n) { c.text(n, file(c.s).site); }});
-}
+const char* const kTwoLinkKeys[] = {"link1_length", "link2_length", "link1_mass", "link2_mass", "end_mass",
+                                    "link1_com_ratio", "link2_com_ratio", "link1_gyration_ratio",
+                                    "link2_gyration_ratio", "gravity"};
 
 const std::vector<Field>& fields() {
   static const std::vector<Field> table = [] {
     std::vector<Field> f;
-    add_robot_file_fields(f, "robot.", &robot_file_of, "true arm: ");
-    add_robot_fields(f, "robot.", &robot_of, "true arm: ");
-    add_robot_file_fields(f, "controller_model.", &belief_file_of, "controllers' model (default: as robot): ");
-    add_robot_fields(f, "controller_model.", &belief_of, "controllers' model (default: as robot): ");
+    add_file_fields(f, "robot", &RobotScenario::robot_file, "true arm: ");
+    add_two_link_fields(f, "robot", &TwoLinkKeys::robot, "true arm: ");
+    add_file_fields(f, "controller_model", &RobotScenario::controller_file, "controllers' arm (default: robot): ");
+    add_two_link_fields(f, "controller_model", &TwoLinkKeys::belief, "controllers' arm (default: robot's): ");
+    f.push_back({{"robot.mjcf", "", "the true arm as an MJCF, for --plant mujoco (default: robot.model if it is an MJCF), "
+                  "its path relative to the working directory", false, "path", "an MJCF (.xml) of the same arm"},
+                 [](Ctx& c, const YAML::Node& n) { c.text(n, c.s.mujoco_file.model); }, true});
+    f.push_back({{"robot.mjcf_site", "", "robot.mjcf's end-effector site (default: robot.site, or robot.tip)", false, "name",
+                  "a site of robot.mjcf"},
+                 [](Ctx& c, const YAML::Node& n) { c.text(n, c.s.mujoco_file.site); }, true});
+    f.push_back({{"task.axes", "", "the end effector's coordinates under impedance control: some of x, y, z (x,y: the "
+                  "paper's planar task), or x,y,z,rx,ry,rz (the full pose on SE(3))", true, "axes",
+                  "translations, or all three rotations with all three translations"},
+                 [](Ctx& c, const YAML::Node& n) {
+                   const auto axes = n.IsScalar() ? TaskAxes::parse(n.Scalar()) : std::nullopt;
+                   if (axes && axes->unsupported_reason().empty()) {
+                     c.s.axes = *axes;
+                   } else {
+                     c.fail(n, "must be axes among x, y, z, rx, ry, rz, each once, with all of rx, ry, rz or none");
+                   }
+                 },
+                 true});
+    f.push_back({{"impedance.compliance_frame", "rad", "the frame C that M, B, K are given in: [roll, pitch, yaw] of R_WC "
+                  "(K acts as R K R^T; [0, 0, 0]: the base frame)", false, "[roll, pitch, yaw]", "finite"},
+                 [](Ctx& c, const YAML::Node& n) { c.rpy(n, c.s.impedance.compliance_rotation); }});
+    f.push_back({{"task.slide_direction", "", "the sliding direction s along the wall, in W (made perpendicular to "
+                  "wall.normal)", false, "[x, y, z]", "finite"},
+                 [](Ctx& c, const YAML::Node& n) { c.in_world(n, c.s.task.slide_direction); }});
     const auto task = [&](const char* name, const char* unit, const char* what, const char* bounds,
-                          double ContactTaskParams::*m) {
-      f.push_back({{std::string("task.") + name, unit, what, false, "number", bounds}, [m](Ctx& c, const YAML::Node& n) { c.number(n, c.s.task.*m); }});
+                          double WallSlideTaskParams::*member) {
+      f.push_back({{std::string("task.") + name, unit, what, false, "number", bounds},
+                   [member](Ctx& c, const YAML::Node& n) { c.number(n, c.s.task.*member); }});
     };
-    task("x_outside", "m", "x_0 outside the wall (Fig. 4)", "finite", &ContactTaskParams::x_outside);
-    task("x_inside", "m", "x_0 inside the wall", "finite", &ContactTaskParams::x_inside);
-    task("y_low", "m", "lowest y_0", "finite", &ContactTaskParams::y_low);
-    task("y_high", "m", "highest y_0", "finite", &ContactTaskParams::y_high);
-    task("period", "s", "one cycle: inside and up, then outside and down", "> 0", &ContactTaskParams::period);
-    task("start_time", "s", "rest at (x_outside, y_low) before the first cycle", ">= 0", &ContactTaskParams::start_time);
-    f.push_back({{"start.elbow", "", "elbow branch of the start configuration: up or down", false, "one of up, down", ""},
+    task("slide_length", "m", "how far x_0 slides along the wall in each cycle's first half", ">= 0",
+         &WallSlideTaskParams::slide_length);
+    task("depth", "m", "x_0's depth beyond the wall plane while inside", "finite", &WallSlideTaskParams::depth);
+    task("period", "s", "one cycle: inside and sliding, then outside and returning", "> 0", &WallSlideTaskParams::period);
+    task("start_time", "s", "rest at the start pose before the first cycle", ">= 0", &WallSlideTaskParams::start_time);
+    task("approach_time", "s", "x_0's ramp along the wall normal, in and out (0: a step, as Fig. 4)",
+         "[0, task.period / 2)", &WallSlideTaskParams::approach_time);
+    f.push_back({{"null_space.enabled", "", "DB-IC: a posture impedance in the task's null space (redundant arms)", false,
+                  "boolean", ""},
+                 [](Ctx& c, const YAML::Node& n) { c.boolean(n, c.s.null_space.enabled); }});
+    const auto ns = [&](const char* name, const char* unit, const char* what, const char* bounds,
+                        JointVector NullSpaceParams::*member) {
+      f.push_back({{std::string("null_space.") + name, unit, what, false, kPerJointType, bounds},
+                   [member](Ctx& c, const YAML::Node& n) { c.per_joint(n, c.n, c.s.null_space.*member); }});
+    };
+    ns("posture", "rad", "q_ns (default: start.q)", "finite", &NullSpaceParams::posture);
+    ns("stiffness", "N m/rad", "K_ns", ">= 0", &NullSpaceParams::stiffness);
+    ns("damping", "N m s/rad", "D_ns", ">= 0", &NullSpaceParams::damping);
+    f.push_back({{"null_space.projector", "", "dynamically_consistent (Khatib; the default) or kinematic", false,
+                  "one of dynamically_consistent, kinematic", ""},
+                 [](Ctx& c, const YAML::Node& n) {
+                   if (n.IsScalar() && (n.Scalar() == "dynamically_consistent" || n.Scalar() == "kinematic")) {
+                     c.s.null_space.projector = n.Scalar() == "kinematic" ? NullSpaceProjector::kKinematic
+                                                                          : NullSpaceProjector::kDynamicallyConsistent;
+                   } else {
+                     c.fail(n, "must be one of dynamically_consistent, kinematic");
+                   }
+                 }});
+    f.push_back({{"ik.posture_gain", "", "PB-IC's and IM-IC's IK on a redundant arm: the fraction of the error to "
+                  "null_space.posture removed per cycle, in the null space (0: the minimum-norm step, which drifts)",
+                  false, "number", "[0, 1]"},
+                 [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.ik_posture_gain); }});
+    f.push_back({{"start.q", "rad", "the start configuration, at rest, the end effector outside the wall (with start.x: "
+                  "the IK's seed; default 0); start.q or start.x is required", false, kPerJointType, "within the joints' ranges"},
+                 [](Ctx& c, const YAML::Node& n) { c.per_joint(n, c.n, c.s.q_start); }});
+    f.push_back({{"start.x", "m", "instead of start.q, x_0(0): the task coordinates the arm starts at, at rest (a task of "
+                  "translations; the start configuration is solved for it by IK)", false, "a list of m", "reachable"},
+                 [](Ctx& c, const YAML::Node& n) {
+                   TaskVector x;
+                   if (c.task_vector(n, c.m, x)) c.s.x_start = x;
+                 }});
+    f.push_back({{"start.elbow", "", "a two-joint arm's elbow branch for start.x: up (q2 <= 0) or down", false,
+                  "one of up, down", ""},
                  [](Ctx& c, const YAML::Node& n) {
                    if (n.IsScalar() && (n.Scalar() == "up" || n.Scalar() == "down")) {
                      c.s.start_elbow = n.Scalar() == "up" ? ElbowBranch::kUp : ElbowBranch::kDown;
@@ -97,7 +185,7 @@ const std::vector<Field>& fields() {
                      c.fail(n, "must be up or down");
                    }
                  }});
-    detail::add_scenario_fields<Field, Ctx, PlanarScenario>(f);
+    detail::add_scenario_fields<Field, Ctx, RobotScenario>(f);
     return f;
   }();
   return table;
@@ -109,57 +197,78 @@ std::vector<std::string> keys() {
   return k;
 }
 
-// robot.model and controller_model.model: load the files; the closed-form keys of a section that
-// names a file are errors (they would be silently ignored)
-void load_robot_files(const YAML::Node& root, ScenarioLoadResult& result) {
-  PlanarScenario& s = result.scenario;
-  const auto given = [&](const std::string& section, const std::string& key) {
-    const YAML::Node sec = root[section];
-    return sec.IsDefined() && sec.IsMap() && sec[key].IsDefined() && !sec[key].IsNull();
-  };
-  const auto load = [&](const std::string& section, const RobotFileName& name, std::shared_ptr<const RobotModel>& out) {
-    const bool named = given(section, "model");
-    if (!named) {
-      for (const char* key : {"tip", "site"}) {
-        if (given(section, key)) {
-          result.errors.push_back({section + "." + key, describe(root[section][key]), "needs " + section + ".model"});
-        }
-      }
-      return false;
+// the keys, and the keys of the old planar layout (each refused with its replacement)
+std::vector<std::string> accepted_keys() {
+  std::vector<std::string> k = keys();
+  for (const auto& [old_key, replacement] : retired_scenario_keys()) k.push_back(old_key);
+  return k;
+}
+
+using detail::given;
+using detail::value_of;
+
+// the fields of one pass; every problem names its field
+void apply(const YAML::Node& root, bool structural, ScenarioLoadResult& result, TwoLinkKeys& arms, int n, int m) {
+  bool belief_copied = false;
+  for (const auto& f : fields()) {
+    if (f.structural != structural) continue;
+    // the controllers' closed forms start as the true arm's: a file states how the belief differs
+    if (structural && !belief_copied && f.info.key.rfind("controller_model.", 0) == 0) {
+      arms.belief = arms.robot;
+      belief_copied = true;
     }
-    for (const auto& f : fields()) {
-      const std::string& key = f.info.key;
-      if (key.rfind(section + ".", 0) != 0) continue;
-      const std::string item = key.substr(section.size() + 1);
-      if (item != "model" && item != "tip" && item != "site" && item != "mass_scale" && item != "inertia_scale" && given(section, item)) {
-        result.errors.push_back({key, describe(root[section][item]),
-                                 "the arm is " + section + ".model (" + name.model + "); its parameters come from the file"});
-      }
+    const YAML::Node value = value_of(root, f.info.key);
+    if (!value.IsDefined() || value.IsNull()) {
+      if (f.info.required) result.errors.push_back({f.info.key, detail::kMissing, "required: " + f.info.description});
+      continue;
     }
-    robot_files::RobotSource source;
-    source.model = name.model;
-    source.tip = name.tip;
-    source.site = name.site;
-    robot_files::RobotLoadResult loaded = robot_files::load_robot(source, section + ".");
-    result.errors.insert(result.errors.end(), loaded.errors.begin(), loaded.errors.end());
-    out = loaded.model;
-    return true;
-  };
-  const bool robot_named = load("robot", s.robot_file, s.robot_model);
-  const bool belief_named = load("controller_model", s.controller_file, s.controller_robot_model);
-  if (robot_named && !belief_named) {
-    // the controllers believe the true arm, as controller_model defaults to robot
-    const YAML::Node belief = root["controller_model"];
-    const std::size_t scale_given = (given("controller_model", "mass_scale") ? 1 : 0) +
-                                    (given("controller_model", "inertia_scale") ? 1 : 0);
-    if (belief.IsDefined() && belief.IsMap() && belief.size() > scale_given) {
-      result.errors.push_back({"controller_model", describe(belief),
-                               "with robot.model, give controller_model.model too (or leave controller_model out: the "
-                               "controllers then believe robot.model)"});
+    Ctx ctx(result.scenario, arms, result.errors, f.info.key, n, m);
+    try {
+      f.apply(ctx, value);
+    } catch (const YAML::Exception& e) {
+      result.errors.push_back({f.info.key, describe(value), "could not be read: " + std::string(e.what())});
     }
-    s.controller_robot_model = s.robot_model;
-    s.controller_file = s.robot_file;
   }
+}
+
+// a section's closed-form keys given in the document
+std::vector<std::string> two_link_keys_given(const YAML::Node& root, const std::string& section) {
+  std::vector<std::string> out;
+  for (const char* item : kTwoLinkKeys) {
+    if (given(root, section + "." + item)) out.push_back(section + "." + item);
+  }
+  return out;
+}
+
+// the arm a section names: paper-two-link from `params` (its keys checked), or the file (its
+// section's closed-form keys refused: they would be silently ignored)
+std::shared_ptr<const RobotModel> load_file(const YAML::Node& root, const RobotFileName& name, const std::string& section,
+                                            const PlanarTwoLinkParams& params, ParamErrors& errors) {
+  if (name.model == robot_files::kPaperTwoLink) {
+    for (const char* key : {"tip", "site"}) {
+      if (given(root, section + "." + key)) {
+        errors.push_back({section + "." + key, describe(value_of(root, section + "." + key)),
+                          "is for a robot file; " + section + ".model is paper-two-link (the closed forms)"});
+      }
+    }
+    ParamErrors invalid = params.validate(section + ".");
+    if (!invalid.empty()) {
+      errors.insert(errors.end(), invalid.begin(), invalid.end());
+      return nullptr;
+    }
+    return two_link_arm(params);
+  }
+  for (const std::string& key : two_link_keys_given(root, section)) {
+    errors.push_back({key, describe(value_of(root, key)), "is a key of paper-two-link; the arm is " + section + ".model (" +
+                                                              name.model + "), its parameters come from the file"});
+  }
+  robot_files::RobotSource source;
+  source.model = name.model;
+  source.tip = name.tip;
+  source.site = name.site;
+  robot_files::RobotLoadResult loaded = robot_files::load_robot(source, section + ".");
+  errors.insert(errors.end(), loaded.errors.begin(), loaded.errors.end());
+  return loaded.model;
 }
 
 }  // namespace
@@ -173,17 +282,87 @@ const std::vector<FieldInfo>& scenario_fields() {
   return infos;
 }
 
+const std::vector<std::pair<std::string, std::string>>& retired_scenario_keys() {
+  static const std::vector<std::pair<std::string, std::string>> retired = {
+      {"task.x_outside", "start.x (x_0(0) = [x_outside, y_low], with task.axes: x,y and robot.model: paper-two-link)"},
+      {"task.y_low", "start.x (x_0(0) = [x_outside, y_low])"},
+      {"task.x_inside", "task.depth (x_inside - the wall's x: how far x_0 goes beyond the wall)"},
+      {"task.y_high", "task.slide_length (y_high - y_low), along task.slide_direction [0, 1]"},
+  };
+  return retired;
+}
+
+namespace {
+
+constexpr int kMaxBaseDepth = 8;
+
+// `base: FILE`: the document is FILE's (its own base resolved first) with this one's keys over it,
+// section by section; FILE is relative to `dir`. A document that does not parse is left as it is
+// (the loader reports it). `chain`: the files on the way, to refuse a cycle.
+std::string with_base(const std::string& text, const std::filesystem::path& dir, std::vector<std::string> chain,
+                      ParamErrors& errors) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception&) {
+    return text;
+  }
+  if (!root.IsMap() || !root["base"].IsDefined()) return text;
+  const YAML::Node name = root["base"];
+  if (!name.IsScalar() || name.Scalar().empty()) {
+    errors.push_back({"base", describe(name), "must be the path of a scenario file, relative to this one's directory"});
+    return text;
+  }
+  const std::filesystem::path path = dir / name.Scalar();
+  const std::string shown = path.lexically_normal().string();
+  if (std::find(chain.begin(), chain.end(), shown) != chain.end() || static_cast<int>(chain.size()) >= kMaxBaseDepth) {
+    errors.push_back({"base", "'" + name.Scalar() + "'",
+                      "must not lead back to a file already on the way (" + shown + ") nor be more than " +
+                          std::to_string(kMaxBaseDepth) + " files deep"});
+    return text;
+  }
+  chain.push_back(shown);
+  const std::optional<std::string> base_text = detail::read_text_file(shown, "base", errors);
+  if (!base_text) return text;
+  YAML::Node merged;
+  try {
+    merged = YAML::Load(with_base(*base_text, path.parent_path(), chain, errors));
+  } catch (const YAML::Exception& e) {
+    errors.push_back({"base", "'" + shown + "'", "must be a valid YAML document: " + std::string(e.what())});
+    return text;
+  }
+  if (!merged.IsMap()) merged = YAML::Node(YAML::NodeType::Map);
+  merged.remove("base");
+  for (const auto& section : root) {
+    const std::string key = section.first.Scalar();
+    if (key == "base") continue;
+    if (section.second.IsMap() && merged[key].IsMap()) {
+      for (const auto& item : section.second) merged[key][item.first.Scalar()] = YAML::Clone(item.second);
+    } else {
+      merged[key] = YAML::Clone(section.second);
+    }
+  }
+  YAML::Emitter out;
+  out << merged;
+  return out.c_str();
+}
+
+}  // namespace
+
 ScenarioSource ScenarioSource::from_file(const std::string& path) {
   ScenarioSource source;
   source.origin_ = path;
-  if (auto text = detail::read_text_file(path, "scenario", source.source_errors_)) source.text_ = std::move(*text);
+  if (auto text = detail::read_text_file(path, "scenario", source.source_errors_)) {
+    const std::filesystem::path file(path);
+    source.text_ = with_base(*text, file.parent_path(), {file.lexically_normal().string()}, source.source_errors_);
+  }
   return source;
 }
 
 ScenarioSource ScenarioSource::from_string(std::string_view yaml_text, std::string origin) {
   ScenarioSource source;
-  source.text_ = std::string(yaml_text);
   source.origin_ = std::move(origin);
+  source.text_ = with_base(std::string(yaml_text), ".", {}, source.source_errors_);
   return source;
 }
 
@@ -192,91 +371,128 @@ ScenarioLoadResult ScenarioSource::load(const std::vector<Override>& overrides) 
   result.errors = source_errors_;
   if (!result.errors.empty()) return result;
   bool parsed = false;
-  const std::vector<std::string> all_keys = keys();
+  const std::vector<std::string> all_keys = accepted_keys();
   const YAML::Node root = detail::parse_with_overrides(text_, origin_, overrides, all_keys, result.errors, parsed);
   if (!parsed) return result;
   if (!root.IsMap()) {
     result.errors.push_back({"(document)", describe(root), "must be a mapping of sections"});
     return result;
   }
-
   detail::check_known_keys(root, all_keys, result.errors);
-
-  // the fields, in table order; controller_model starts as the robot once robot.* is read
-  bool belief_copied = false;
-  for (const auto& f : fields()) {
-    const std::string& key = f.info.key;
-    if (!belief_copied && key.rfind("controller_model.", 0) == 0) {
-      result.scenario.controller_model = result.scenario.robot;
-      belief_copied = true;
-    }
-    const auto dot = key.find('.');
-    const YAML::Node section = root[key.substr(0, dot)];
-    if (!section.IsDefined() || !section.IsMap()) continue;
-    const YAML::Node value = section[key.substr(dot + 1)];
-    if (!value.IsDefined() || value.IsNull()) continue;
-    Ctx ctx{result.scenario, result.errors, key};
-    try {
-      f.apply(ctx, value);
-    } catch (const YAML::Exception& e) {  // a last line: every known path reports instead of throwing
-      result.errors.push_back({key, describe(value), "could not be read: " + std::string(e.what())});
+  // the old planar layout: each old key named with the key that replaces it (no reinterpretation)
+  for (const auto& [old_key, replacement] : retired_scenario_keys()) {
+    if (given(root, old_key)) {
+      result.errors.push_back({old_key, describe(value_of(root, old_key)), "is no longer a key: give " + replacement});
     }
   }
-  load_robot_files(root, result);
-  detail::default_believed_tool(root, result.scenario);
-  // values that did not parse kept their valid defaults: no duplicate reports
-  const ParamErrors invalid = result.scenario.validate();
-  result.errors.insert(result.errors.end(), invalid.begin(), invalid.end());
-  if (result.errors.empty()) result.warnings = discrete_time_warnings(result.scenario);
+  // pass 1: the arm's files or closed forms and the task's axes, which size everything else
+  const std::size_t before = result.errors.size();
+  TwoLinkKeys arms;
+  apply(root, true, result, arms, 0, 0);
+  RobotScenario& s = result.scenario;
+  if (result.errors.size() > before) return result;
+  s.robot_model = load_file(root, s.robot_file, "robot", arms.robot, result.errors);
+  const bool robot_two_link = s.robot_file.model == robot_files::kPaperTwoLink;
+  if (given(root, "controller_model.model")) {
+    s.controller_robot_model = load_file(root, s.controller_file, "controller_model", arms.belief, result.errors);
+  } else {
+    for (const char* key : {"controller_model.tip", "controller_model.site"}) {
+      if (given(root, key)) result.errors.push_back({key, describe(value_of(root, key)), "needs controller_model.model"});
+    }
+    s.controller_file = s.robot_file;
+    const std::vector<std::string> belief_keys = two_link_keys_given(root, "controller_model");
+    if (robot_two_link && !belief_keys.empty()) {
+      // the believed arm differs from the true one in the keys given
+      ParamErrors invalid = arms.belief.validate("controller_model.");
+      result.errors.insert(result.errors.end(), invalid.begin(), invalid.end());
+      if (invalid.empty()) s.controller_robot_model = two_link_arm(arms.belief);
+    } else {
+      for (const std::string& key : belief_keys) {
+        result.errors.push_back({key, describe(value_of(root, key)),
+                                 "is a key of paper-two-link; the controllers' arm is robot.model's (" + s.robot_file.model +
+                                     "): give controller_model.model: paper-two-link to believe the closed forms"});
+      }
+    }
+  }
+  if (result.errors.size() > before || !s.robot_model) return result;
+  // the defaults sized for n joints and m task coordinates
+  const int n = s.robot_model->joint_count();
+  const int m = s.axes.size();
+  s.impedance = ImpedanceParams::identity(m);
+  s.pb_loop = InnerLoopParams::zero(n);
+  s.im_loop = InnerLoopParams::zero(n);
+  s.guard = GuardParams::for_model(*s.robot_model);
+  s.null_space.stiffness = JointVector::Zero(n);
+  s.null_space.damping = JointVector::Zero(n);
+  // pass 2, then what defaults to what was read
+  apply(root, false, result, arms, n, m);
+  detail::default_believed_tool(root, s);
+  if (!given(root, "start.q") && !given(root, "start.x")) {
+    result.errors.push_back({"start.q", detail::kMissing, "required: the start configuration [rad], or start.x (the task "
+                                                          "coordinates to start at, solved by IK)"});
+  }
+  if (!given(root, "start.q")) s.q_start = JointVector::Zero(n);  // start.x's seed
+  if (!given(root, "null_space.posture")) s.null_space.posture = s.q_start;
+  if (result.errors.empty()) {
+    const ParamErrors invalid = s.validate();
+    result.errors.insert(result.errors.end(), invalid.begin(), invalid.end());
+  }
+  if (!result.errors.empty()) return result;
+  // start.x: the configuration solved for it is the start (and the posture's default)
+  if (s.x_start && !given(root, "start.q")) {
+    s.q_start = start_configuration(s).q;
+    if (!given(root, "null_space.posture")) s.null_space.posture = s.q_start;
+  }
+  result.warnings = discrete_time_warnings(s);
   return result;
 }
 
-std::string to_yaml(const PlanarScenario& s) {
+std::string to_yaml(const RobotScenario& s) {
   const auto n = [](double v) { return format_number(v); };
-  const auto v2 = [&](const Eigen::Vector2d& v) { return "[" + n(v.x()) + ", " + n(v.y()) + "]"; };
   const auto list = [](const auto& v) { return detail::yaml_list(Eigen::VectorXd(v)); };
-  // a diagonal matrix as its diagonal, any other as its rows
-  const auto m2 = [](const auto& m) { return detail::yaml_matrix(Eigen::MatrixXd(m)); };
+  const auto matrix = [](const auto& m) { return detail::yaml_matrix(Eigen::MatrixXd(m)); };
+  // a section: its file, or paper-two-link and the closed forms' parameters
+  const auto file = [&](const char* section, const RobotFileName& f, const RobotModel* model) {
+    std::string text = std::string(section) + ":\n  model: " + f.model + "\n";
+    if (!f.tip.empty()) text += "  tip: " + f.tip + "\n";
+    if (!f.site.empty()) text += "  site: " + f.site + "\n";
+    if (const PlanarTwoLinkParams* p = two_link_params(model)) {
+      text += "  link1_length: " + n(p->link1_length) + "\n  link2_length: " + n(p->link2_length) +
+              "\n  link1_mass: " + n(p->link1_mass) + "\n  link2_mass: " + n(p->link2_mass) + "\n  end_mass: " +
+              n(p->end_mass) + "\n  link1_com_ratio: " + n(p->link1_com_ratio) + "\n  link2_com_ratio: " +
+              n(p->link2_com_ratio) + "\n  link1_gyration_ratio: " + n(p->link1_gyration_ratio) +
+              "\n  link2_gyration_ratio: " + n(p->link2_gyration_ratio) + "\n  gravity: [" + n(p->gravity.x()) + ", " +
+              n(p->gravity.y()) + "]\n";
+    }
+    return text;
+  };
+  // R_WC as [roll, pitch, yaw]: R = Rz(y) Ry(p) Rx(r)
+  const Eigen::Matrix3d& r = s.impedance.compliance_rotation;
+  const double pitch = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
+  const double roll = std::atan2(r(2, 1), r(2, 2)), yaw = std::atan2(r(1, 0), r(0, 0));
   std::ostringstream os;
-  const auto arm = [&](const char* name, const PlanarTwoLinkParams& p) {
-    os << name << ":\n"
-       << "  link1_length: " << n(p.link1_length) << "\n  link2_length: " << n(p.link2_length) << "\n"
-       << "  link1_mass: " << n(p.link1_mass) << "\n  link2_mass: " << n(p.link2_mass) << "\n"
-       << "  end_mass: " << n(p.end_mass) << "\n"
-       << "  link1_com_ratio: " << n(p.link1_com_ratio) << "\n  link2_com_ratio: " << n(p.link2_com_ratio) << "\n"
-       << "  link1_gyration_ratio: " << n(p.link1_gyration_ratio) << "\n"
-       << "  link2_gyration_ratio: " << n(p.link2_gyration_ratio) << "\n"
-       << "  gravity: " << v2(p.gravity) << "\n";
-  };
-  const auto file = [&](const char* name, const RobotFileName& f) {
-    os << name << ":\n  model: " << f.model << "\n";
-    if (!f.tip.empty()) os << "  tip: " << f.tip << "\n";
-    if (!f.site.empty()) os << "  site: " << f.site << "\n";
-  };
-  if (s.robot_file.model.empty()) {
-    arm("robot", s.robot);
-  } else {
-    file("robot", s.robot_file);
-  }
-  bool belief_printed = true;
-  if (s.controller_file.model.empty()) {
-    arm("controller_model", s.controller_model);
-  } else if (s.controller_file.model != s.robot_file.model || s.controller_file.tip != s.robot_file.tip ||
-             s.controller_file.site != s.robot_file.site) {
-    file("controller_model", s.controller_file);
-  } else {
-    belief_printed = false;
-  }
-  if (s.controller_mass_scale != 1.0 || s.controller_inertia_scale != 1.0) {
-    if (!belief_printed) os << "controller_model:\n";
-    if (s.controller_mass_scale != 1.0) os << "  mass_scale: " << n(s.controller_mass_scale) << "\n";
-    if (s.controller_inertia_scale != 1.0) os << "  inertia_scale: " << n(s.controller_inertia_scale) << "\n";
-  }
-  os << "task:\n  x_outside: " << n(s.task.x_outside) << "\n  x_inside: " << n(s.task.x_inside)
-     << "\n  y_low: " << n(s.task.y_low) << "\n  y_high: " << n(s.task.y_high) << "\n  period: " << n(s.task.period)
-     << "\n  start_time: " << n(s.task.start_time) << "\n";
-  os << detail::scenario_fields_yaml(s, PlanarScenario::kTaskSize, m2, list, "");
-  os << "start:\n  elbow: " << (s.start_elbow == ElbowBranch::kUp ? "up" : "down") << "\n";
+  os << file("robot", s.robot_file, s.robot_model.get());
+  if (!s.mujoco_file.model.empty()) os << "  mjcf: " << s.mujoco_file.model << "\n";
+  if (!s.mujoco_file.site.empty()) os << "  mjcf_site: " << s.mujoco_file.site << "\n";
+  os << file("controller_model", s.controller_file,
+              s.controller_robot_model ? s.controller_robot_model.get() : s.robot_model.get());
+  if (s.controller_mass_scale != 1.0) os << "  mass_scale: " << n(s.controller_mass_scale) << "\n";
+  if (s.controller_inertia_scale != 1.0) os << "  inertia_scale: " << n(s.controller_inertia_scale) << "\n";
+  os << "task:\n  axes: " << s.axes.to_string() << "\n  slide_direction: " << list(s.task.slide_direction)
+     << "\n  slide_length: " << n(s.task.slide_length) << "\n  depth: " << n(s.task.depth) << "\n  period: "
+     << n(s.task.period) << "\n  start_time: " << n(s.task.start_time)
+     << "\n  approach_time: " << n(s.task.approach_time) << "\n";
+  os << detail::scenario_fields_yaml(s, s.axes.size(), matrix, list,
+                                     "  compliance_frame: [" + n(roll) + ", " + n(pitch) + ", " + n(yaw) + "]\n");
+  os << "null_space:\n  enabled: " << (s.null_space.enabled ? "true" : "false") << "\n  posture: "
+     << list(s.null_space.posture) << "\n  stiffness: " << list(s.null_space.stiffness) << "\n  damping: "
+     << list(s.null_space.damping) << "\n  projector: "
+     << (s.null_space.projector == NullSpaceProjector::kKinematic ? "kinematic" : "dynamically_consistent") << "\n";
+  os << "ik:\n  posture_gain: " << n(s.ik_posture_gain) << "\n";
+  os << "start:\n";
+  if (s.x_start) os << "  x: " << list(*s.x_start) << "\n";
+  if (s.start_elbow) os << "  elbow: " << (*s.start_elbow == ElbowBranch::kUp ? "up" : "down") << "\n";
+  if (!s.start_elbow) os << "  q: " << list(s.q_start) << "\n";
   return os.str();
 }
 

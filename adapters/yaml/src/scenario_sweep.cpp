@@ -7,7 +7,6 @@
 #include <mutex>
 #include <thread>
 
-#include "impctl/yaml/robot_scenario_config.hpp"
 #include "impctl/yaml/scenario_config.hpp"
 
 namespace impctl::yaml {
@@ -55,28 +54,6 @@ std::string metric_fields(const RunMetrics& m) {
        std::to_string(m.max_phase_contact_losses) + "," + exact(m.first_contact_loss_at) + "," +
        exact(m.min_force_after_impact);
   return r;
-}
-
-// a point's scenario, loaded: the planar task or a robot's
-struct LoadedPoint {
-  std::optional<PlanarScenario> planar;
-  std::optional<RobotScenario> robot;
-  ParamErrors errors;
-};
-
-LoadedPoint load_point(const std::string& text, const std::string& origin, bool robot,
-                       const std::vector<Override>& overrides) {
-  LoadedPoint p;
-  if (robot) {
-    RobotScenarioLoadResult r = load_robot_scenario(text, origin, overrides);
-    p.errors = std::move(r.errors);
-    if (p.errors.empty()) p.robot = std::move(r.scenario);
-  } else {
-    ScenarioLoadResult r = ScenarioSource::from_string(text, origin).load(overrides);
-    p.errors = std::move(r.errors);
-    if (p.errors.empty()) p.planar = std::move(r.scenario);
-  }
-  return p;
 }
 
 }  // namespace
@@ -137,10 +114,9 @@ std::unique_ptr<ScenarioSweep> ScenarioSweep::make(const ScenarioSweepSpec& spec
       }
     }
   }
-  const std::optional<std::string> text = read_scenario_text(spec.scenario_path, errors);
-  if (!text || errors.size() > before) return nullptr;
-  s->text_ = *text;
-  s->robot_ = is_robot_scenario(*text);
+  s->source_ = ScenarioSource::from_file(spec.scenario_path);
+  errors.insert(errors.end(), s->source_.read_errors().begin(), s->source_.read_errors().end());
+  if (errors.size() > before) return nullptr;
   double points = 1.0;
   for (const SweepSpec& a : spec.grid) points *= a.count;
   if (spec.points) points = static_cast<double>(spec.points->points.size());
@@ -156,14 +132,14 @@ std::unique_ptr<ScenarioSweep> ScenarioSweep::make(const ScenarioSweepSpec& spec
     // every point loads: an error names the point, its label and the scenario's message
     for (long i = 0; i < s->points_; ++i) {
       const SweepPoint& sp = spec.points->points[static_cast<std::size_t>(i)];
-      const LoadedPoint p = load_point(s->text_, spec.scenario_path, s->robot_, s->overrides(i));
+      const ScenarioLoadResult p = s->source_.load(s->overrides(i));
       for (const ParamError& e : p.errors) {
         errors.push_back({"--points", "'" + spec.points->path + "' point " + std::to_string(i + 1) +
                                           (sp.label.empty() ? "" : " (" + sp.label + ")"),
                           e.message()});
       }
       if (!p.errors.empty()) return nullptr;
-      if (i == 0) s->steps_per_run_ = p.planar ? p.planar->simulation.plant_steps() : p.robot->simulation.plant_steps();
+      if (i == 0) s->steps_per_run_ = p.scenario.simulation.plant_steps();
     }
     return s;
   }
@@ -174,14 +150,12 @@ std::unique_ptr<ScenarioSweep> ScenarioSweep::make(const ScenarioSweepSpec& spec
       for (std::size_t b = 0; b < spec.grid.size(); ++b) {
         o.push_back({spec.grid[b].key, exact(axis_value(spec.grid[b], b == a ? i : 0))});
       }
-      const LoadedPoint p = load_point(s->text_, spec.scenario_path, s->robot_, o);
+      const ScenarioLoadResult p = s->source_.load(o);
       for (const ParamError& e : p.errors) {
         errors.push_back({"--grid", spec.grid[a].name + "=" + exact(axis_value(spec.grid[a], i)), e.message()});
       }
       if (!p.errors.empty()) return nullptr;
-      if (a == 0 && i == 0) {
-        s->steps_per_run_ = p.planar ? p.planar->simulation.plant_steps() : p.robot->simulation.plant_steps();
-      }
+      if (a == 0 && i == 0) s->steps_per_run_ = p.scenario.simulation.plant_steps();
     }
   }
   return s;
@@ -218,14 +192,14 @@ std::vector<std::string> ScenarioSweep::point_rows(long index, const std::atomic
                                                    std::atomic<std::int64_t>* plant_steps_done) const {
   const std::string prefix_values = point_fields(index);
   std::vector<std::string> rows;
-  const LoadedPoint p = load_point(text_, spec_.scenario_path, robot_, overrides(index));
+  const ScenarioLoadResult p = source_.load(overrides(index));
   std::unique_ptr<Plant> plant;
   std::string invalid;
   if (!p.errors.empty()) {
     invalid = "invalid: " + p.errors.front().message();
   } else if (spec_.plant_maker) {
     try {
-      plant = spec_.plant_maker(p.planar ? &*p.planar : nullptr, p.robot ? &*p.robot : nullptr);
+      plant = spec_.plant_maker(p.scenario);
     } catch (const std::exception& e) {
       invalid = std::string("invalid: the plant: ") + e.what();
     }
@@ -241,8 +215,7 @@ std::vector<std::string> ScenarioSweep::point_rows(long index, const std::atomic
       none.status = invalid;
       row += metric_fields(none);
     } else {
-      const SimulationResult r = p.planar ? run_planar(*p.planar, m, options, plant.get())
-                                          : run_robot_scenario(*p.robot, m, options, plant.get());
+      const SimulationResult r = run_robot_scenario(p.scenario, m, options, plant.get());
       if (r.stopped) return {};
       row += metric_fields(r.metrics);
     }

@@ -11,7 +11,6 @@
 #include "impctl/robot_files/robot_query.hpp"
 #include "impctl/sim/run_metrics.hpp"
 #include "impctl/yaml/analysis_config.hpp"
-#include "impctl/yaml/robot_scenario_config.hpp"
 #include "impctl/yaml/scenario_config.hpp"
 
 namespace impctl::yaml {
@@ -57,51 +56,34 @@ double along_normal(const TaskMatrix& matrix_c, const Eigen::Matrix3d& rotation,
   return value;
 }
 
-// the scenario (either kind) and what the problem needs of it; the run's settings into `sim`
-struct LoadedScenario {
-  std::optional<PlanarScenario> planar;
-  std::optional<RobotScenario> arm;
-};
-
-bool load_either(const std::string& path, const std::vector<Override>& sets, LoadedScenario& s, NormalRun& out,
-                 ParamErrors& errors) {
-  const std::optional<std::string> text = read_scenario_text(path, errors);
-  if (!text) return false;
+// the scenario, and what the problem needs of it
+bool load_scenario(const std::string& path, const std::vector<Override>& sets, std::optional<RobotScenario>& s,
+                   NormalRun& out, ParamErrors& errors) {
+  ScenarioLoadResult r = ScenarioSource::from_file(path).load(sets);
+  errors.insert(errors.end(), r.errors.begin(), r.errors.end());
+  if (!r.ok()) return false;
+  s = std::move(r.scenario);
   NormalProblem& p = out.problem;
   p.scenario = path;
+  p.normal = s->wall.normal;
+  p.period = s->simulation.control_period;
+  p.delay = s->simulation.computation_delay;
+  p.pb_scheme = s->pb_scheme;
+  p.im_scheme = s->im_scheme;
+  out.plant = scenario_plant(*s);
+  p.arm = s->robot_file.model;
+  // the task's translations in a 3 x 3 block of W's axes (an axis the task leaves out: 1)
   TaskMatrix mass = TaskMatrix::Identity(3, 3), damping = mass, stiffness = mass;
-  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
-  const auto take = [&](const auto& sc, const ParamErrors& errs) {
-    errors.insert(errors.end(), errs.begin(), errs.end());
-    p.normal = sc.wall.normal;
-    p.period = sc.simulation.control_period;
-    p.delay = sc.simulation.computation_delay;
-    p.pb_scheme = sc.pb_scheme;
-    p.im_scheme = sc.im_scheme;
-  };
-  if (is_robot_scenario(*text)) {
-    RobotScenarioLoadResult r = load_robot_scenario(*text, path, sets);
-    take(r.scenario, r.errors);
-    if (!r.ok()) return false;
-    s.arm = std::move(r.scenario);
-    out.plant = scenario_plant(*s.arm);
-    p.arm = s.arm->robot_file.model;
-    mass = s.arm->impedance.mass.topLeftCorner(3, 3);
-    damping = s.arm->impedance.damping.topLeftCorner(3, 3);
-    stiffness = s.arm->impedance.stiffness.topLeftCorner(3, 3);
-    rotation = s.arm->impedance.compliance_rotation;
-  } else {
-    ScenarioLoadResult r = ScenarioSource::from_string(*text, path).load(sets);
-    take(r.scenario, r.errors);
-    if (!r.ok()) return false;
-    s.planar = std::move(r.scenario);
-    out.plant = planar_arm(*s.planar);
-    p.arm = s.planar->robot_file.model.empty() ? "the planar two-link arm (Eq. 25)" : s.planar->robot_file.model;
-    // the planar task's x, y in a 3 x 3 block (z does not move)
-    mass.topLeftCorner(2, 2) = s.planar->impedance.mass;
-    damping.topLeftCorner(2, 2) = s.planar->impedance.damping;
-    stiffness.topLeftCorner(2, 2) = s.planar->impedance.stiffness;
+  const TaskAxes& axes = s->axes;
+  for (int i = 0; i < axes.size(); ++i) {
+    for (int j = 0; j < axes.size(); ++j) {
+      if (axes.row(i) >= 3 || axes.row(j) >= 3) continue;
+      mass(axes.row(i), axes.row(j)) = s->impedance.mass(i, j);
+      damping(axes.row(i), axes.row(j)) = s->impedance.damping(i, j);
+      stiffness(axes.row(i), axes.row(j)) = s->impedance.stiffness(i, j);
+    }
   }
+  const Eigen::Matrix3d& rotation = s->impedance.compliance_rotation;
   p.impedance_mass = along_normal(mass, rotation, p.normal, "impedance.mass", errors);
   p.impedance_damping = along_normal(damping, rotation, p.normal, "impedance.damping", errors);
   p.impedance_stiffness = along_normal(stiffness, rotation, p.normal, "impedance.stiffness", errors);
@@ -263,22 +245,18 @@ analysis1d::ContactValidation validate_designs(const ContactTuningRequest& r, co
 
 std::optional<NormalRun> run_normal_problem(const std::string& path, const std::vector<Override>& sets, ParamErrors& errors) {
   NormalRun out;
-  LoadedScenario s;
-  if (!load_either(path, sets, s, out, errors)) return std::nullopt;
+  std::optional<RobotScenario> s;
+  if (!load_scenario(path, sets, s, out, errors)) return std::nullopt;
   // every control sample of the nominal DB-IC run; the configurations kept every stride-th, at
   // most kMaxConfigurations
-  const SimulationSettings& sim = s.arm ? s.arm->simulation : s.planar->simulation;
+  const SimulationSettings& sim = s->simulation;
   const double expected = std::floor(sim.duration / sim.control_period + 1e-9) + 1.0;
   const long stride = static_cast<long>(std::max(1.0, std::ceil(expected / static_cast<double>(kMaxConfigurations))));
   ApparentMassAlongRun observer(*out.plant, out.problem.normal, stride, out);
   RunOptions options;
   options.keep_samples = false;
   options.observer = &observer;
-  if (s.arm) {
-    run_robot_scenario(*s.arm, Method::kDynamicsBased, options);
-  } else {
-    run_planar(*s.planar, Method::kDynamicsBased, options);
-  }
+  run_robot_scenario(*s, Method::kDynamicsBased, options);
   if (out.problem.mass.count == 0) {
     errors.push_back({"--scenario", path, "the arm cannot move along the wall's normal anywhere on its nominal run"});
     return std::nullopt;

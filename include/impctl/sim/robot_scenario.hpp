@@ -1,11 +1,15 @@
 #pragma once
-// A contact task for any arm: the true robot and the one the controllers believe (each a
-// RobotModel, from a URDF or an MJCF, with a tool as a payload), a task of translation or full
-// pose (task_axes.hpp), the desired impedance on it, the wall-and-slide task of Fig. 4 in 3-D
-// (wall_slide_trajectory.hpp), the gains, an optional null-space posture for DB-IC, the guard
-// and the simulation settings. configs/panda-wall*.yaml are these.
+// A contact task: the true robot and the one the controllers believe (each a RobotModel: the
+// paper's two-link arm from its closed forms, a URDF or an MJCF; with a tool as a payload), a
+// task of some translations or the full pose (task_axes.hpp), the desired impedance on it, the
+// wall-and-slide task of Fig. 4 (wall_slide_trajectory.hpp), the gains, an optional null-space
+// posture for DB-IC, the guard, an injected fault and the simulation settings. Every shipped
+// scenario is one: the paper's planar task (configs/paper-2d-*.yaml: the two-link arm, axes x, y)
+// and the Panda's (configs/panda-wall*.yaml: 7 joints, the full pose).
 
 #include <memory>
+#include <optional>
+#include <string>
 
 #include "impctl/control/controller.hpp"
 #include "impctl/control/damped_inverse.hpp"
@@ -16,12 +20,20 @@
 #include "impctl/control/owned_controller.hpp"
 #include "impctl/robot/payload.hpp"
 #include "impctl/robot/robot_model.hpp"
-#include "impctl/sim/planar_scenario.hpp"
+#include "impctl/robot/inverse_kinematics.hpp"
+#include "impctl/robot/planar_two_link.hpp"
 #include "impctl/sim/sensor_fault.hpp"
 #include "impctl/sim/simulation.hpp"
 #include "impctl/sim/wall_slide_trajectory.hpp"
 
 namespace impctl {
+
+/// How a scenario named a robot model (robot.model, robot.tip, robot.site), for the record.
+struct RobotFileName {
+  std::string model;  ///< a .urdf or .xml path, or paper-two-link (the closed forms)
+  std::string tip;    ///< URDF tip link
+  std::string site;   ///< MJCF site
+};
 
 struct RobotScenario {
   /// the arm without its tool (plant), and as the controllers believe it (null: the same)
@@ -60,24 +72,60 @@ struct RobotScenario {
   bool guard_enabled = false;
   GuardParams guard;           ///< per joint (default: GuardParams::for_model of the arm)
   SensorFaultParams fault;     ///< a measurement fault to inject (none by default)
-  JointVector q_start;         ///< at rest; E outside the wall [rad]
+  /// The start configuration, at rest, E outside the wall [rad]; with x_start, the IK's seed
+  /// (unless start_elbow gives it).
+  JointVector q_start;
+  /// x_0(0), the task coordinates the arm starts at rest at (start.x; a task of translations
+  /// only): the start configuration is solved for it (start_configuration). Empty: q_start.
+  std::optional<TaskVector> x_start;
+  /// A two-joint arm's elbow branch for x_start: the IK starts from q = (0, -1) rad for up,
+  /// (0, 1) for down, and the sign of q2 is checked (up: q2 <= 0). Empty: q_start seeds it.
+  std::optional<ElbowBranch> start_elbow;
 
   int joint_count() const { return robot_model ? robot_model->joint_count() : 0; }
   /// every problem, each naming its field. Precondition for the rest of this header.
   ParamErrors validate() const;
+
+  /// The paper's nominal planar task (Sec. 5.1-5.2) on its two-link arm (Eq. 25, the closed
+  /// forms), with impctl's choices for what it leaves open (docs/reproduction.md):
+  /// configs/paper-2d-nominal.yaml.
+  static RobotScenario paper_nominal();
 };
+
+/// The paper's arm from its closed forms (PlanarTwoLinkModel), named paper-two-link.
+std::shared_ptr<const RobotModel> two_link_arm(const PlanarTwoLinkParams& params = {});
+
+/// The scenario's arms as the paper's two-link arm: the true one with `robot`'s closed forms, the
+/// controllers' with `belief`'s (robot.* and controller_model.* of paper-two-link).
+void set_two_link_arms(RobotScenario& s, const PlanarTwoLinkParams& robot, const PlanarTwoLinkParams& belief);
+
+/// The closed forms' parameters of a two-link arm made by two_link_arm; null for any other model.
+const PlanarTwoLinkParams* two_link_params(const RobotModel* model);
+
+/// The start configuration: q_start, or the IK's solution for x_start (DLS, from the elbow's seed
+/// or q_start). Precondition: the scenario's models are set; x_start has the task's size.
+IkResult start_configuration(const RobotScenario& s);
+
+/// Legal but likely unstable in discrete time (impctl/sampling.hpp): the desired impedance, free
+/// and against the wall, the inner loops and IM-IC's step against the control period; the arm
+/// against the wall against the plant step. Precondition: validate() is empty.
+ParamErrors discrete_time_warnings(const RobotScenario& s);
 
 /// The true arm with the true tool; the controllers' arm with the believed tool.
 std::shared_ptr<const RobotModel> scenario_plant(const RobotScenario& s);
 std::shared_ptr<const RobotModel> scenario_belief(const RobotScenario& s);
 
-/// The virtual trajectory from the start pose (the plant's at q_start).
+/// The virtual trajectory from the start pose (the plant's at start_configuration; its task
+/// coordinates x_start's when given).
 WallSlideTrajectory scenario_trajectory(const RobotScenario& s);
 
 /// What the scenario's controllers are made of: the belief (scenario_belief), the task, the
 /// impedance, the schemes, the gains, the null space and the IK's posture, the wall-and-slide
 /// x_0, and the guard when guard_enabled. Precondition: s.validate() is empty.
 ControllerSpec robot_controller_spec(const RobotScenario& s);
+
+/// The guard's parameters as run: s.guard with the simulation's control period.
+GuardParams scenario_guard_params(const RobotScenario& s);
 
 /// One method on the scenario's belief, and its guard when guard_enabled, owned together.
 class RobotController final : public OwnedController {
@@ -93,5 +141,10 @@ class RobotController final : public OwnedController {
 /// adapters/mujoco); null: the built-in plant on scenario_plant(s) and the scenario's wall.
 SimulationResult run_robot_scenario(const RobotScenario& s, Method method, const RunOptions& options = {},
                                     const Plant* plant = nullptr);
+
+/// Runs any controller on the scenario's arm, wall, task, sensor and fault (a test wraps a method
+/// in its own probes this way; examples/guarded_loop.cpp builds its own guard).
+SimulationResult run_robot_scenario(const RobotScenario& s, const ImpedanceController& controller,
+                                    const RunOptions& options = {}, const Plant* plant = nullptr);
 
 }  // namespace impctl

@@ -1,7 +1,7 @@
 #pragma once
 // The impctl.simulate/1 document (impctl simulate --json), one builder for every kind of
 // scenario: the build, the schema, the scenario file and its resolved YAML, what the task adds
-// (the planar task's "scene", the task for any arm's "task_axes"), and per run its method, key,
+// (the scene and the task's axes), and per run its method, key,
 // sample count, plant and metrics (to_json(RunMetrics), analysis_json.hpp).
 
 #include <nlohmann/json.hpp>

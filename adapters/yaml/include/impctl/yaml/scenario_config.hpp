@@ -1,26 +1,36 @@
 #pragma once
-// Loading a planar contact scenario (configs/paper-2d-*.yaml) from YAML, with overrides.
+// Loading a contact scenario (configs/*.yaml but paper-1d.yaml) from YAML, with overrides: the
+// one loader of the one scenario type (robot_scenario.hpp), for the paper's planar task and any
+// arm alike.
 //
-// Every key is optional; what a file leaves out is the paper's nominal scenario
-// (PlanarScenario::paper_nominal()). controller_model.* defaults to the robot.* values, so a
-// file states only how the controller's belief differs from the true arm. Matrices are given
-// as a number (times the identity), a diagonal [a, b] or a full [[a, b], [c, d]].
+// robot.model (a URDF through KDL, an MJCF through MuJoCo, or paper-two-link: the paper's arm
+// from its closed forms, whose parameters are robot.link1_length and the rest), task.axes, and
+// start.q or start.x are required. The arm's joint count n and the task's size m (task.axes)
+// size what follows: n x n gains, m x m impedance, per-joint lists of n. controller_model.*
+// defaults to robot.*, controller_tool.* to tool.*: a file states how the controllers' belief
+// differs. The guard's per-joint limits default to the model's (GuardParams::for_model).
+// Matrices are a number (times the identity), a diagonal or full rows. A key of the old planar
+// layout (task.x_outside, ...) is an error that names the key replacing it.
 
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
-#include "impctl/sim/planar_scenario.hpp"
-#include "impctl/yaml/analysis_config.hpp"
+#include "impctl/sim/robot_scenario.hpp"
+#include "impctl/yaml/field_info.hpp"
 #include "impctl/yaml/overrides.hpp"
 
 namespace impctl::yaml {
 
-/// Every key of a scenario file, with unit and meaning.
+/// Every key of a scenario file, with unit, bounds and meaning.
 const std::vector<FieldInfo>& scenario_fields();
 
+/// The keys of the old planar layout, each with what replaces it.
+const std::vector<std::pair<std::string, std::string>>& retired_scenario_keys();
+
 struct ScenarioLoadResult {
-  PlanarScenario scenario = PlanarScenario::paper_nominal();
+  RobotScenario scenario;
   ParamErrors errors;
   /// legal but likely unstable in discrete time (impctl/sampling.hpp); only when errors is empty
   ParamErrors warnings;
@@ -29,9 +39,13 @@ struct ScenarioLoadResult {
 
 class ScenarioSource {
  public:
+  /// the file's text, read once (an error naming `scenario` when it cannot be read)
   static ScenarioSource from_file(const std::string& path);
   static ScenarioSource from_string(std::string_view yaml_text, std::string origin = "<string>");
   ScenarioLoadResult load(const std::vector<Override>& overrides = {}) const;
+  const std::string& origin() const { return origin_; }
+  /// why the file could not be read (field `scenario`); empty when it was
+  const ParamErrors& read_errors() const { return source_errors_; }
 
  private:
   std::string text_;
@@ -40,6 +54,6 @@ class ScenarioSource {
 };
 
 /// A scenario as YAML text (every key), readable back by ScenarioSource.
-std::string to_yaml(const PlanarScenario& scenario);
+std::string to_yaml(const RobotScenario& scenario);
 
 }  // namespace impctl::yaml

@@ -23,16 +23,16 @@
 #include "impctl/method.hpp"
 #include "impctl/param_error.hpp"
 #include "impctl/sim/plant.hpp"
-#include "impctl/sim/planar_scenario.hpp"
 #include "impctl/sim/robot_scenario.hpp"
 #include "impctl/yaml/overrides.hpp"
+#include "impctl/yaml/scenario_config.hpp"
 #include "impctl/yaml/sweep_points.hpp"
 
 namespace impctl::yaml {
 
 /// Makes the plant of a point for an engine other than the built-in one (the MuJoCo adapter's):
-/// exactly one of planar, robot is non-null; an error is thrown as std::invalid_argument.
-using PlantMaker = std::function<std::unique_ptr<Plant>(const PlanarScenario* planar, const RobotScenario* robot)>;
+/// an error is thrown as std::invalid_argument.
+using PlantMaker = std::function<std::unique_ptr<Plant>(const RobotScenario& scenario)>;
 
 struct ScenarioSweepSpec {
   std::string scenario_path;
@@ -78,8 +78,7 @@ class ScenarioSweep {
   ScenarioSweep() = default;
   std::vector<Override> overrides(long index) const;
   ScenarioSweepSpec spec_;
-  std::string text_;
-  bool robot_ = false;
+  ScenarioSource source_;
   long points_ = 0;
   double steps_per_run_ = 0.0;
 };
