@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 namespace impctl::test {
 
@@ -17,11 +18,18 @@ inline std::string source_text(const std::string& relative) {
 
 inline std::string config_text(const std::string& relative) {
   std::string text = source_text(relative);
-  const std::string from = "model: models/", to = std::string("model: ") + IMPCTL_SOURCE_DIR + "/models/";
-  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
-    text.replace(at, from.size(), to);
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"model: models/", std::string("model: ") + IMPCTL_SOURCE_DIR + "/models/"},
+                                 {"base: ", std::string("base: ") + IMPCTL_SOURCE_DIR + "/configs/"}}) {
+    for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
+      text.replace(at, from.size(), to);
+    }
   }
   return text;
+}
+
+/// `text` over the paper's nominal scenario (configs/paper-2d-nominal.yaml as its base)
+inline std::string on_paper_nominal(const std::string& text) {
+  return std::string("base: ") + IMPCTL_SOURCE_DIR + "/configs/paper-2d-nominal.yaml\n" + text;
 }
 
 }  // namespace impctl::test

@@ -15,6 +15,7 @@
 #include "impctl/sim/robot_scenario.hpp"
 #include "two_link_arms.hpp"
 #include "impctl/yaml/scenario_config.hpp"
+#include "config_text.hpp"
 #include "model_text.hpp"
 #include "tolerances.hpp"
 
@@ -97,7 +98,7 @@ class ScenarioFromFiles : public testing::TestWithParam<Case> {};
 
 TEST_P(ScenarioFromFiles, GivesTheClosedFormsMetrics) {
   const Case& c = GetParam();
-  const std::string text = read_text(source_path(c.config));
+  const std::string text = test::config_text(c.config);
   const auto analytic = yaml::ScenarioSource::from_string(text, c.config).load();
   ASSERT_TRUE(analytic.ok()) << analytic.errors[0].message();
   ASSERT_EQ(test::true_arm(analytic.scenario).end_mass, c.true_load);
@@ -151,7 +152,11 @@ INSTANTIATE_TEST_SUITE_P(
 
 // --- what the scenario loader says about robot files
 
-ParamErrors load_errors(const std::string& yaml) { return yaml::ScenarioSource::from_string(yaml).load().errors; }
+// the text over the paper's nominal scenario
+yaml::ScenarioLoadResult load_on_nominal(const std::string& yaml) {
+  return yaml::ScenarioSource::from_string(test::on_paper_nominal(yaml)).load();
+}
+ParamErrors load_errors(const std::string& yaml) { return load_on_nominal(yaml).errors; }
 
 bool names(const ParamErrors& errors, const std::string& field, const std::string& text) {
   for (const auto& e : errors) {
@@ -169,13 +174,16 @@ std::string all(const ParamErrors& errors) {
 TEST(ScenarioRobotFiles, ErrorsNameTheField) {
   const std::string urdf = source_path("models/two_link.urdf");
   ParamErrors e = load_errors("robot:\n  model: " + urdf + "\n  tip: tip\n  end_mass: 8\n");
+  EXPECT_TRUE(names(e, "robot.end_mass", "is a key of paper-two-link; the arm is robot.model")) << all(e);
   EXPECT_TRUE(names(e, "robot.end_mass", "its parameters come from the file")) << all(e);
   e = load_errors("robot:\n  model: " + urdf + "\n  tip: tip\ncontroller_model:\n  end_mass: 4\n");
-  EXPECT_TRUE(names(e, "controller_model", "give controller_model.model too")) << all(e);
-  e = load_errors("robot:\n  tip: tip\n");
-  EXPECT_TRUE(names(e, "robot.tip", "needs robot.model")) << all(e);
+  EXPECT_TRUE(names(e, "controller_model.end_mass", "give controller_model.model: paper-two-link")) << all(e);
+  e = load_errors("robot:\n  model: paper-two-link\n  tip: tip\n");
+  EXPECT_TRUE(names(e, "robot.tip", "is for a robot file; robot.model is paper-two-link")) << all(e);
+  e = yaml::ScenarioSource::from_string("robot:\n  tip: tip\ntask: {axes: 'x,y'}\nstart: {q: [0, -1]}\n").load().errors;
+  EXPECT_TRUE(names(e, "robot.model", "required")) << all(e);
   e = load_errors("robot:\n  model: " + source_path("models/panda.urdf") + "\n  tip: panda_link8\n");
-  EXPECT_TRUE(names(e, "robot.model", "has 7 joints; the planar task")) << all(e);
+  EXPECT_TRUE(names(e, "start.elbow", "is for a two-joint arm (robot.model has 7)")) << all(e);
   e = load_errors("robot:\n  model: " + urdf + "\n  tip: link9\n");
   EXPECT_TRUE(names(e, "robot.tip", "link9: must name a link")) << all(e);
   e = load_errors("robot:\n  model: " + urdf + "\n  site: tip\n");
@@ -184,7 +192,7 @@ TEST(ScenarioRobotFiles, ErrorsNameTheField) {
 
 TEST(ScenarioRobotFiles, TheControllersBelieveTheFileByDefaultAndTheYamlRoundTrips) {
   const std::string xml = source_path("models/two_link.xml");
-  const auto r = yaml::ScenarioSource::from_string("robot:\n  model: " + xml + "\n  site: tip\n").load();
+  const auto r = load_on_nominal("robot:\n  model: " + xml + "\n  site: tip\n");
   ASSERT_TRUE(r.ok()) << all(r.errors);
   EXPECT_EQ(r.scenario.controller_robot_model, r.scenario.robot_model);
   const std::string text = yaml::to_yaml(r.scenario);
@@ -201,11 +209,9 @@ TEST(ScenarioRobotFiles, TheControllersBelieveTheFileByDefaultAndTheYamlRoundTri
 // (the controllers believe the file, scaled), and it survives the YAML's round trip.
 TEST(ScenarioRobotFiles, ControllerMassScaleIsTheBeliefWithEveryMassScaled) {
   const std::string base = "simulation:\n  duration: 1\n";
-  const auto scaled = yaml::ScenarioSource::from_string(base + "controller_model:\n  mass_scale: 1.5\n").load();
-  const auto keyed = yaml::ScenarioSource::from_string(
-                         base + "controller_model:\n  link1_mass: 12\n  link2_mass: 7.5\n  end_mass: 6\n")
-                         .load();
-  const auto nominal = yaml::ScenarioSource::from_string(base).load();
+  const auto scaled = load_on_nominal(base + "controller_model:\n  mass_scale: 1.5\n");
+  const auto keyed = load_on_nominal(base + "controller_model:\n  link1_mass: 12\n  link2_mass: 7.5\n  end_mass: 6\n");
+  const auto nominal = load_on_nominal(base);
   ASSERT_TRUE(scaled.ok() && keyed.ok() && nominal.ok()) << all(scaled.errors) << all(keyed.errors);
   for (Method m : kAllMethods) {
     const RunMetrics a = run_robot_scenario(scaled.scenario, m).metrics;
@@ -219,16 +225,14 @@ TEST(ScenarioRobotFiles, ControllerMassScaleIsTheBeliefWithEveryMassScaled) {
   EXPECT_TRUE(names(load_errors("controller_model:\n  mass_scale: 0\n"), "controller_model.mass_scale", "> 0"));
   EXPECT_TRUE(names(load_errors("controller_model:\n  inertia_scale: -1\n"), "controller_model.inertia_scale", "> 0"));
   // the planar arm has no gravity: the inertia alone is every term
-  const auto inertial = yaml::ScenarioSource::from_string(base + "controller_model:\n  inertia_scale: 1.5\n").load();
+  const auto inertial = load_on_nominal(base + "controller_model:\n  inertia_scale: 1.5\n");
   ASSERT_TRUE(inertial.ok()) << all(inertial.errors);
   const RunMetrics pb_inertial = run_robot_scenario(inertial.scenario, Method::kPositionBased).metrics;
   const RunMetrics pb_scaled = run_robot_scenario(scaled.scenario, Method::kPositionBased).metrics;
   EXPECT_NEAR(pb_inertial.rms_impedance_error, pb_scaled.rms_impedance_error, 1e-9 * pb_scaled.rms_impedance_error);
 
   const std::string urdf = source_path("models/two_link.urdf");
-  const auto file = yaml::ScenarioSource::from_string("robot:\n  model: " + urdf +
-                                                      "\n  tip: tip\ncontroller_model:\n  mass_scale: 2\n")
-                        .load();
+  const auto file = load_on_nominal("robot:\n  model: " + urdf + "\n  tip: tip\ncontroller_model:\n  mass_scale: 2\n");
   ASSERT_TRUE(file.ok()) << all(file.errors);
   EXPECT_EQ(file.scenario.controller_robot_model, file.scenario.robot_model);
   EXPECT_EQ(file.scenario.controller_mass_scale, 2.0);

@@ -14,6 +14,7 @@
 #include "impctl/robot/planar_two_link.hpp"
 #include "impctl/robot/planar_two_link_model.hpp"
 #include "impctl/yaml/scenario_config.hpp"
+#include "config_text.hpp"
 #include "tolerances.hpp"
 
 namespace impctl {
@@ -405,14 +406,14 @@ TEST(RunStatus, SettleStatusKeepsWhatTheRunKnewAndOrdersTheRest) {
 }
 
 TEST(ScenarioConfig, EveryProblemNamedAtOnce) {
-  const auto r = yaml::ScenarioSource::from_string(R"(
+  const auto r = yaml::ScenarioSource::from_string(test::on_paper_nominal(R"(
 impedance: {mass: [[1, 2], [2, 1]], stiffness: [1, -1]}
 simulation: {control_period: 0.00125, plant_step: 1e-3}
 wall: {normal: [1, 1], stiffnes: 3}
 robot: {link1_mass: -2}
 pb: {acceleration_feedforward: maybe}
 start: {elbow: sideways}
-)").load();
+)")).load();
   std::string all;
   for (const auto& e : r.errors) all += e.message() + "\n";
   for (const char* field : {"impedance.mass", "impedance.stiffness", "simulation.control_period", "wall.normal",
@@ -425,9 +426,9 @@ start: {elbow: sideways}
 }
 
 TEST(ScenarioConfig, UnreachableStartPose) {
-  const auto r = yaml::ScenarioSource::from_string("task: {x_outside: 0.9}\nwall: {point: [1.0, 0]}\n").load();
+  const auto r = yaml::ScenarioSource::from_string(test::on_paper_nominal("start: {x: [0.9, 0]}\nwall: {point: [1.0, 0]}\n")).load();
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.errors.back().field, "task");
+  EXPECT_EQ(r.errors.back().field, "start.x");
   EXPECT_NE(r.errors.back().message().find("reachable"), std::string::npos);
 }
 

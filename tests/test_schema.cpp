@@ -45,8 +45,16 @@ std::string analysis_base(const std::string& key) {
          "pb: {p_gain: 4318, d_gain: 92}\nim: {p_gain: 13, d_gain: 87, integration_step: 0.01}\n";
 }
 
+// the overrides that give `key` the value; start.q is the start on the paper's file without its
+// start.x and start.elbow (else start.q would be their seed, which start.elbow replaces)
+std::vector<Override> setting(const std::string& key, const std::string& value) {
+  std::vector<Override> o = {{key, value}};
+  if (key == "start.q") o.insert(o.begin(), {{"start.x", ""}, {"start.elbow", ""}});
+  return o;
+}
+
 ParamErrors load_with(const SchemaField& f, const std::string& value) {
-  if (f.scenario) return ScenarioSource::from_string("").load({{f.info.key, value}}).errors;
+  if (f.scenario) return ScenarioSource::from_string(test::on_paper_nominal("")).load(setting(f.info.key, value)).errors;
   return AnalysisConfigSource::from_string(analysis_base(f.info.key)).load({{f.info.key, value}}).errors;
 }
 
@@ -136,7 +144,7 @@ bool is_wrench(const FieldInfo& f) { return f.type == "[fx, fy, fz, nx, ny, nz]"
 // know, which fails EveryFieldHasAFailingCase.
 std::vector<BadCase> bad_cases(const FieldInfo& f) {
   std::vector<BadCase> v;
-  const auto one = [&](const std::string& value, const std::string& what) { v.push_back({{{f.key, value}}, what}); };
+  const auto one = [&](const std::string& value, const std::string& what) { v.push_back({setting(f.key, value), what}); };
   const std::string& b = f.bounds;
   const bool integer = f.type == "integer";
   if (f.type == "boolean") {
@@ -161,6 +169,27 @@ std::vector<BadCase> bad_cases(const FieldInfo& f) {
     one("/nonexistent/arm.urdf", "a URDF that is not there");
     return v;
   }
+  if (f.type == "path" && b == "an MJCF (.xml) of the same arm") {
+    one("models/panda.urdf", "a URDF");
+    one("models/panda", "no suffix");
+    return v;
+  }
+  if (f.type == "name" && b == "a site of robot.mjcf") {
+    one("tip", "without robot.mjcf (the paper's arm)");
+    return v;
+  }
+  if (f.type == "axes" && b == "translations, or all three rotations with all three translations") {
+    one("x,rx", "a rotation without the others");
+    one("x,y,z,rx,ry", "two of the three rotations");
+    one("x,x", "an axis twice");
+    one("q", "no such axis");
+    return v;
+  }
+  if (f.type == "[roll, pitch, yaw]" && b == "finite") {
+    one("[0, 0]", "two angles");
+    one("[0, 0, .inf]", "infinite");
+    return v;
+  }
   if (f.type == "name") {
     const std::string section = f.key.substr(0, f.key.find('.'));
     const bool tip = f.key == section + ".tip";
@@ -174,6 +203,12 @@ std::vector<BadCase> bad_cases(const FieldInfo& f) {
     if (b == "finite") {
       one(".inf", "infinite");
       one("-.inf", "infinite");
+      return v;
+    }
+    if (b == "[0, task.period / 2)") {
+      one(yaml_number(below(0.0)), "just below 0");
+      one("1", "task.period / 2, with the period 2 s");
+      v.push_back({{{f.key, "0.5"}, {"task.period", "1"}}, "task.period / 2, with the period 1 s"});
       return v;
     }
     std::string rest;
@@ -214,6 +249,10 @@ std::vector<BadCase> bad_cases(const FieldInfo& f) {
     if (b == "finite") {
       one("[.inf, 0]", "infinite");
       one("[0, -.inf]", "infinite");
+    } else if (b == "reachable") {
+      one("[0.71, 0]", "beyond l1 + l2 = 0.7 m");
+      one("[0.05, 0]", "inside |l1 - l2| = 0.1 m");
+      one("[.inf, 0]", "infinite");
     } else if (b == "a unit vector (to 1e-9)") {
       one("[1, 0.1]", "not unit");
       one("[0, 0]", "zero");
@@ -268,6 +307,15 @@ std::vector<BadCase> bad_cases(const FieldInfo& f) {
       one("-.inf", "minus infinity, with joint_min minus infinity");
       return v;
     }
+    if (b == "finite") {
+      one("[1, .inf]", "infinite, joint 2");
+      one("-.inf", "minus infinity, both joints");
+      return v;
+    }
+    if (b == "within the joints' ranges") {  // the paper's arm has none: the entries must be finite
+      one("[0, .inf]", "infinite, joint 2");
+      return v;
+    }
     std::string rest;
     const auto out = outside_interval(b, false, rest);
     if (!out || !rest.empty()) return {};
@@ -293,7 +341,7 @@ std::vector<BadCase> bad_cases(const FieldInfo& f) {
 }
 
 ParamErrors load_case(const SchemaField& f, const BadCase& c) {
-  if (f.scenario) return ScenarioSource::from_string("").load(c.overrides).errors;
+  if (f.scenario) return ScenarioSource::from_string(test::on_paper_nominal("")).load(c.overrides).errors;
   return AnalysisConfigSource::from_string(analysis_base(f.info.key)).load(c.overrides).errors;
 }
 
@@ -349,10 +397,10 @@ INSTANTIATE_TEST_SUITE_P(Fields, Schema, ::testing::ValuesIn(all_fields()),
                            return name;
                          });
 
-// ---- every key of the arm's scenario table (robot_scenario_config.hpp), on configs/panda-wall.yaml:
-// documented in the table and in docs/parameters.md, and read by the loader (a value of the
-// wrong type is refused by its name). Its bounds are the shared keys' (scenario_fields.hpp),
-// checked above on the planar file, but for its own keys.
+// ---- every key of the scenario table (scenario_config.hpp) on the Panda's file too
+// (configs/panda-wall.yaml, 7 joints, the full pose): documented in the table and in
+// docs/parameters.md, and read by the loader (a value of the wrong type is refused by its name).
+// Its bounds are checked above, on the paper's file.
 
 std::string repository_text(const std::string& relative) { return test::source_text(relative); }
 std::string panda_text() { return test::config_text("configs/panda-wall.yaml"); }
@@ -381,7 +429,37 @@ INSTANTIATE_TEST_SUITE_P(Fields, RobotSchema, ::testing::ValuesIn(scenario_field
                            return name;
                          });
 
-// and the planar file's and the 1-D config's keys are on the parameters page too
+// A file in the old planar layout (before one schema served every arm) is refused, each old key
+// by its name with the key that replaces it: no silent reinterpretation
+TEST(Schema, AnOldPlanarKeyIsRefusedNamingItsNewKey) {
+  const ScenarioLoadResult r = ScenarioSource::from_string(R"(
+robot: {end_mass: 8}
+task: {x_outside: 0.45, x_inside: 0.505, y_low: 0, y_high: 0.2, period: 2}
+start: {elbow: up}
+)").load();
+  ASSERT_FALSE(r.ok());
+  const std::pair<const char*, const char*> renamed[] = {{"task.x_outside", "start.x"}, {"task.y_low", "start.x"},
+                                                         {"task.x_inside", "task.depth"}, {"task.y_high", "task.slide_length"}};
+  for (const auto& [old_key, new_key] : renamed) {
+    EXPECT_TRUE(std::any_of(r.errors.begin(), r.errors.end(), [&](const ParamError& e) {
+      return e.field == old_key && e.constraint.find(std::string("give ") + new_key) != std::string::npos;
+    })) << old_key << ":\n" << all(r.errors);
+  }
+  // the arm it meant is the paper's, now named
+  EXPECT_TRUE(std::any_of(r.errors.begin(), r.errors.end(), [](const ParamError& e) {
+    return e.field == "robot.model" && e.constraint.find("paper-two-link") != std::string::npos;
+  })) << all(r.errors);
+  // as overrides too, and every retired key is in the list the docs print
+  for (const auto& [old_key, new_key] : renamed) {
+    const ParamErrors e = ScenarioSource::from_string(test::on_paper_nominal("")).load({{old_key, "0.1"}}).errors;
+    EXPECT_TRUE(names(e, old_key)) << old_key << ":\n" << all(e);
+    EXPECT_TRUE(std::any_of(retired_scenario_keys().begin(), retired_scenario_keys().end(),
+                            [&](const auto& k) { return k.first == old_key; }));
+  }
+  EXPECT_EQ(retired_scenario_keys().size(), std::size(renamed));
+}
+
+// and the 1-D config's keys are on the parameters page too
 TEST(Schema, EveryKeyOfEveryTableIsOnTheParametersPage) {
   const std::string page = repository_text("docs/parameters.md");
   for (const SchemaField& f : all_fields()) {
@@ -402,9 +480,10 @@ bool warns(const ParamErrors& w, const std::string& field) {
 TEST(DiscreteTimeWarnings, TheShippedConfigurationsHaveNone) {
   for (const char* name : {"paper-2d-nominal.yaml", "paper-2d-double-load.yaml", "paper-2d-double-stiffness.yaml",
                            "paper-2d-double-load-fast-approach.yaml", "paper-2d-double-stiffness-servo.yaml",
-                           "guarded-nominal.yaml"}) {
-    const auto r = ScenarioSource::from_file(std::string(IMPCTL_SOURCE_DIR) + "/configs/" + name).load();
-    ASSERT_TRUE(r.ok()) << name;
+                           "guarded-nominal.yaml", "panda-wall.yaml", "panda-wall-heavy-tool.yaml",
+                           "panda-wall-stiff.yaml"}) {
+    const auto r = ScenarioSource::from_string(test::config_text(std::string("configs/") + name), name).load();
+    ASSERT_TRUE(r.ok()) << name << ": " << r.errors.front().message();
     EXPECT_TRUE(r.warnings.empty()) << name << ": " << r.warnings.front().message();
   }
   const auto a = AnalysisConfigSource::from_file(std::string(IMPCTL_SOURCE_DIR) + "/configs/paper-1d.yaml").load();
@@ -415,13 +494,13 @@ TEST(DiscreteTimeWarnings, TheShippedConfigurationsHaveNone) {
 TEST(DiscreteTimeWarnings, AFastModeAgainstTheStepIsAcceptedWithAWarning) {
   // the impedance against the wall: omega = sqrt((62500 + 1e5) / 100) = 40.3 rad/s; at
   // dt = 20 ms omega dt = 0.81 > 0.5, while the free impedance (25 rad/s) gives exactly 0.5
-  const auto r = ScenarioSource::from_string("simulation: {control_period: 0.02}").load();
+  const auto r = ScenarioSource::from_string(test::on_paper_nominal("simulation: {control_period: 0.02}")).load();
   ASSERT_TRUE(r.ok());
   EXPECT_TRUE(warns(r.warnings, "wall.stiffness"));
   EXPECT_FALSE(warns(r.warnings, "impedance.stiffness"));
   EXPECT_NE(r.warnings.front().message().find("0.806"), std::string::npos) << r.warnings.front().message();
   // a stiff inner loop: sqrt(1e6) = 1000 rad/s at 1 ms
-  const auto loop = ScenarioSource::from_string("pb: {p_gain: 1.0e6}").load();
+  const auto loop = ScenarioSource::from_string(test::on_paper_nominal("pb: {p_gain: 1.0e6}")).load();
   ASSERT_TRUE(loop.ok());
   EXPECT_TRUE(warns(loop.warnings, "pb.p_gain"));
   EXPECT_FALSE(warns(loop.warnings, "im.p_gain"));

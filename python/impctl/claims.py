@@ -73,8 +73,8 @@ CHOICE = {c.key: c for c in CHOICES}
 def _overlay(combination: Dict[str, int]) -> Dict[str, object]:
     """The scenario keys that give a combination (choice -> alternative index; missing: the first).
 
-    The geometry is one overlay: the wall at x_w, x_0 at x_w - approach outside and x_w + preload
-    inside, whichever of the three is changed. Mass distribution and gravity change the true arm
+    The geometry is one overlay: the wall at x_w, x_0 starting at x_w - approach (start.x) and going
+    the preload beyond the wall (task.depth), whichever of the three is changed. Mass distribution and gravity change the true arm
     and the arm the controllers believe alike (no model error beyond the scenario's own). The inner
     loop's feed-forward is PB-IC's and IM-IC's alike (one servo)."""
     def value(key):
@@ -91,8 +91,8 @@ def _overlay(combination: Dict[str, int]) -> Dict[str, object]:
     if any(combination.get(k, 0) for k in ("wall", "approach", "preload")):
         x_w = value("wall")
         o["wall.point"] = [x_w, 0]
-        o["task.x_outside"] = round(x_w - value("approach"), 12)
-        o["task.x_inside"] = round(x_w + value("preload"), 12)
+        o["start.x"] = [round(x_w - value("approach"), 12), 0]
+        o["task.depth"] = value("preload")
     if combination.get("period", 0):
         o["simulation.control_period"] = value("period")
     if combination.get("delay", 0):

@@ -87,8 +87,8 @@ def test_every_single_change_is_a_column_and_sets_its_keys(committed):
     assert len(columns) == 1 + sum(len(c.alternatives) - 1 for c in claims.CHOICES)
     overlay = {p.id: claims._overlay(p.combination) for p in columns}
     assert overlay["baseline"] == {}
-    assert overlay["approach=2"] == {"wall.point": [0.5, 0], "task.x_outside": 0.4, "task.x_inside": 0.505}
-    assert overlay["wall=2"] == {"wall.point": [0.55, 0], "task.x_outside": 0.5, "task.x_inside": 0.555}
+    assert overlay["approach=2"] == {"wall.point": [0.5, 0], "start.x": [0.4, 0], "task.depth": 0.005}
+    assert overlay["wall=2"] == {"wall.point": [0.55, 0], "start.x": [0.5, 0], "task.depth": 0.005}
     assert overlay["period=1"] == {"simulation.control_period": 2e-4}
     assert overlay["feedforward=1"] == {"pb.acceleration_feedforward": False, "im.acceleration_feedforward": False}
     assert overlay["mass=1"]["controller_model.link2_com_ratio"] == 1.0

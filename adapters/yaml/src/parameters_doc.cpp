@@ -66,10 +66,12 @@ std::string parameters_markdown() {
      << "pose. `robot.model`, `task.axes` and `start.q` or `start.x` are required; the arm's n joints and the task's\n"
      << "m coordinates size the rest. The defaults below are those of the paper's arm (n = m = 2); in general\n"
      << "M = B = K = I (m x m), gains 0, no tool, no null-space posture, the guard off with the model's joint\n"
-     << "ranges and effort limits, `controller_model.*` and `controller_tool.*` as `robot.*` and `tool.*`. A key\n"
-     << "of the old planar layout is an error that names its replacement:";
-  for (const auto& [old_key, replacement] : retired_scenario_keys()) os << " `" << old_key << "` (" << replacement << ");";
-  os << "\n\n";
+     << "ranges and effort limits, `controller_model.*` and `controller_tool.*` as `robot.*` and `tool.*`.\n"
+     << "A file may name another as `base: FILE` (relative to it): it is that file with this one's keys over\n"
+     << "it, key by key (a section that gives `model` replaces the base's section). A key of the old planar\n"
+     << "layout is an error that names its replacement:\n\n";
+  for (const auto& [old_key, replacement] : retired_scenario_keys()) os << "- `" << old_key << "`: " << replacement << "\n";
+  os << "\n";
   // the defaults: a scenario that gives only what is required
   const ScenarioLoadResult minimal =
       ScenarioSource::from_string("robot: {model: paper-two-link}\ntask: {axes: 'x,y'}\nstart: {q: [0, -1]}\n").load();

@@ -252,11 +252,10 @@ std::shared_ptr<const RobotModel> load_file(const YAML::Node& root, const RobotF
       }
     }
     ParamErrors invalid = params.validate(section + ".");
-    if (!invalid.empty()) {
-      errors.insert(errors.end(), invalid.begin(), invalid.end());
-      return nullptr;
-    }
-    return two_link_arm(params);
+    errors.insert(errors.end(), invalid.begin(), invalid.end());
+    // invalid parameters: the paper's arm sizes the rest of the file, whose problems are reported
+    // too (the errors stop the load)
+    return two_link_arm(invalid.empty() ? params : PlanarTwoLinkParams{});
   }
   for (const std::string& key : two_link_keys_given(root, section)) {
     errors.push_back({key, describe(value_of(root, key)), "is a key of paper-two-link; the arm is " + section + ".model (" +
@@ -297,7 +296,7 @@ namespace {
 constexpr int kMaxBaseDepth = 8;
 
 // `base: FILE`: the document is FILE's (its own base resolved first) with this one's keys over it,
-// section by section; FILE is relative to `dir`. A document that does not parse is left as it is
+// key by key (a section that gives `model` replaces the base's whole); FILE is relative to `dir`. A document that does not parse is left as it is
 // (the loader reports it). `chain`: the files on the way, to refuse a cycle.
 std::string with_base(const std::string& text, const std::filesystem::path& dir, std::vector<std::string> chain,
                       ParamErrors& errors) {
@@ -336,7 +335,9 @@ std::string with_base(const std::string& text, const std::filesystem::path& dir,
   for (const auto& section : root) {
     const std::string key = section.first.Scalar();
     if (key == "base") continue;
-    if (section.second.IsMap() && merged[key].IsMap()) {
+    // a section that names its model is a new arm: it replaces the base's (whose parameters were
+    // the base arm's), any other section is merged key by key
+    if (section.second.IsMap() && merged[key].IsMap() && !section.second["model"].IsDefined()) {
       for (const auto& item : section.second) merged[key][item.first.Scalar()] = YAML::Clone(item.second);
     } else {
       merged[key] = YAML::Clone(section.second);
@@ -400,12 +401,13 @@ ScenarioLoadResult ScenarioSource::load(const std::vector<Override>& overrides) 
       if (given(root, key)) result.errors.push_back({key, describe(value_of(root, key)), "needs controller_model.model"});
     }
     s.controller_file = s.robot_file;
+    s.controller_robot_model = s.robot_model;  // the controllers believe the true arm
     const std::vector<std::string> belief_keys = two_link_keys_given(root, "controller_model");
     if (robot_two_link && !belief_keys.empty()) {
       // the believed arm differs from the true one in the keys given
       ParamErrors invalid = arms.belief.validate("controller_model.");
       result.errors.insert(result.errors.end(), invalid.begin(), invalid.end());
-      if (invalid.empty()) s.controller_robot_model = two_link_arm(arms.belief);
+      s.controller_robot_model = two_link_arm(invalid.empty() ? arms.belief : PlanarTwoLinkParams{});
     } else {
       for (const std::string& key : belief_keys) {
         result.errors.push_back({key, describe(value_of(root, key)),
@@ -414,7 +416,7 @@ ScenarioLoadResult ScenarioSource::load(const std::vector<Override>& overrides) 
       }
     }
   }
-  if (result.errors.size() > before || !s.robot_model) return result;
+  if (!s.robot_model) return result;  // a file that did not load: nothing sizes the rest
   // the defaults sized for n joints and m task coordinates
   const int n = s.robot_model->joint_count();
   const int m = s.axes.size();
@@ -431,11 +433,32 @@ ScenarioLoadResult ScenarioSource::load(const std::vector<Override>& overrides) 
     result.errors.push_back({"start.q", detail::kMissing, "required: the start configuration [rad], or start.x (the task "
                                                           "coordinates to start at, solved by IK)"});
   }
+  if (given(root, "start.q") && given(root, "start.elbow")) {
+    result.errors.push_back({"start.q", describe(value_of(root, "start.q")),
+                             "conflicts with start.elbow: start.x's IK starts from the elbow's seed or from start.q, "
+                             "give one (or leave start.x out: start.q is then the start)"});
+  }
+  // robot.mjcf, for the MuJoCo plant: an MJCF (read, and its arm checked, when the plant is made)
+  if (given(root, "robot.mjcf")) {
+    const std::string& mjcf = s.mujoco_file.model;
+    if (!(mjcf.size() > 4 && mjcf.compare(mjcf.size() - 4, 4, ".xml") == 0)) {
+      result.errors.push_back({"robot.mjcf", "'" + mjcf + "'", "must be an MJCF (.xml) of the same arm"});
+    }
+  }
+  const bool model_is_mjcf = s.robot_file.model.size() > 4 &&
+                             s.robot_file.model.compare(s.robot_file.model.size() - 4, 4, ".xml") == 0;
+  if (given(root, "robot.mjcf_site") && !given(root, "robot.mjcf") && !model_is_mjcf) {
+    result.errors.push_back({"robot.mjcf_site", describe(value_of(root, "robot.mjcf_site")),
+                             "needs robot.mjcf (robot.model is '" + s.robot_file.model + "', not an MJCF)"});
+  }
   if (!given(root, "start.q")) s.q_start = JointVector::Zero(n);  // start.x's seed
   if (!given(root, "null_space.posture")) s.null_space.posture = s.q_start;
-  if (result.errors.empty()) {
-    const ParamErrors invalid = s.validate();
-    result.errors.insert(result.errors.end(), invalid.begin(), invalid.end());
+  // the scenario's own checks, but for a field already reported (a value that did not parse kept
+  // its valid default, and an invalid arm is the paper's for the rest)
+  for (const ParamError& e : s.validate()) {
+    const bool reported = std::any_of(result.errors.begin(), result.errors.end(),
+                                      [&](const ParamError& r) { return r.field == e.field; });
+    if (!reported) result.errors.push_back(e);
   }
   if (!result.errors.empty()) return result;
   // start.x: the configuration solved for it is the start (and the posture's default)
@@ -474,10 +497,14 @@ std::string to_yaml(const RobotScenario& s) {
   os << file("robot", s.robot_file, s.robot_model.get());
   if (!s.mujoco_file.model.empty()) os << "  mjcf: " << s.mujoco_file.model << "\n";
   if (!s.mujoco_file.site.empty()) os << "  mjcf_site: " << s.mujoco_file.site << "\n";
-  os << file("controller_model", s.controller_file,
-              s.controller_robot_model ? s.controller_robot_model.get() : s.robot_model.get());
-  if (s.controller_mass_scale != 1.0) os << "  mass_scale: " << n(s.controller_mass_scale) << "\n";
-  if (s.controller_inertia_scale != 1.0) os << "  inertia_scale: " << n(s.controller_inertia_scale) << "\n";
+  // the controllers' arm when it is not the true one, and their scaling
+  std::string belief;
+  if (s.controller_robot_model && s.controller_robot_model != s.robot_model) {
+    belief = file("controller_model", s.controller_file, s.controller_robot_model.get());
+  }
+  if (s.controller_mass_scale != 1.0) belief += "  mass_scale: " + n(s.controller_mass_scale) + "\n";
+  if (s.controller_inertia_scale != 1.0) belief += "  inertia_scale: " + n(s.controller_inertia_scale) + "\n";
+  if (!belief.empty()) os << (belief.rfind("controller_model:", 0) == 0 ? "" : "controller_model:\n") << belief;
   os << "task:\n  axes: " << s.axes.to_string() << "\n  slide_direction: " << list(s.task.slide_direction)
      << "\n  slide_length: " << n(s.task.slide_length) << "\n  depth: " << n(s.task.depth) << "\n  period: "
      << n(s.task.period) << "\n  start_time: " << n(s.task.start_time)

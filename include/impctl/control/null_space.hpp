@@ -42,12 +42,13 @@ struct NullSpaceParams {
   JointVector damping;    ///< D_ns per joint [N m s/rad]
   NullSpaceProjector projector = NullSpaceProjector::kDynamicallyConsistent;
 
-  /// Every problem naming prefix + field: n entries each, finite, stiffness and damping >= 0.
+  /// Every problem naming prefix + field: finite, stiffness and damping >= 0 (given, even when
+  /// off: a value that is not used is still not nonsense), and n entries each when enabled.
   ParamErrors validate(const std::string& prefix, int joints) const {
     ParamErrors errors;
     ParamChecker check(errors);
-    if (!enabled) return errors;
     const auto one = [&](const char* name, const JointVector& v, bool nonnegative, const char* unit) {
+      if (!enabled && v.size() != joints) return;  // off and not sized for this arm: unused
       if (v.size() != joints) {
         check.fail(prefix + name, std::to_string(v.size()) + " entries",
                    "must have " + std::to_string(joints) + " (one per joint)");
