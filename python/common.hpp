@@ -44,8 +44,10 @@ inline std::vector<yaml::Override> overrides_of(const std::vector<std::string>& 
   return out;
 }
 
-/// a path, or (when `is_text`) the YAML/JSON text of a scenario
+/// a path, or (when `is_text`) the YAML/JSON text of a scenario; no text: the paper's nominal
+/// scenario (the package's None)
 inline yaml::ScenarioSource scenario_source(const std::string& scenario, bool is_text) {
+  if (is_text && scenario.empty()) return yaml::ScenarioSource::paper_nominal();
   return is_text ? yaml::ScenarioSource::from_string(scenario, "<python scenario>")
                  : yaml::ScenarioSource::from_file(scenario);
 }

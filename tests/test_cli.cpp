@@ -654,7 +654,7 @@ TEST_F(Cli, SimulateJsonAndCsv) {
   const CliRun r = run("simulate configs/paper-2d-nominal.yaml --json --csv '" + csv.string() + "'");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j["schema"], "impctl.simulate/1");
+  EXPECT_EQ(j["schema"], "impctl.simulate/2");
   ASSERT_EQ(j["runs"].size(), 3u);
   for (const auto& run : j["runs"]) {
     EXPECT_EQ(run["metrics"]["contact_losses"], 0) << run["method"];
@@ -686,7 +686,8 @@ TEST_F(Cli, SimulateBadInputExitsTwoAndWritesNothing) {
       {"simulate configs/paper-2d-nominal.yaml --set wall.stifness=1", "did you mean wall.stiffness?"},
       {"simulate configs/paper-2d-nominal.yaml --set 'impedance.mass=[[1,2],[2,1]]'", "impedance.mass"},
       {"simulate configs/paper-2d-nominal.yaml --set simulation.control_period=0.00125", "simulation.control_period = 0.00125"},
-      {"simulate configs/paper-2d-nominal.yaml --set task.x_outside=2", "reachable"},
+      {"simulate configs/paper-2d-nominal.yaml --set start.x=[2,0]", "start.x = [2, 0]: must be reachable"},
+      {"simulate configs/paper-2d-nominal.yaml --set task.x_outside=0.4", "task.x_outside = 0.4: is no longer a key: give start.x"},
       {"simulate configs/paper-2d-nominal.yaml --controller xx", "--controller = 'xx'"},
       {"simulate /nonexistent.yaml", "scenario = '/nonexistent.yaml'"},
       {"simulate", "scenario"},
@@ -867,8 +868,8 @@ TEST_F(Cli, SimulateJsonCarriesTheScene) {
                        "--set wall.point=[0.55,0.1] --set robot.model=models/two_link.xml --set robot.site=tip --json");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto scene = nlohmann::json::parse(r.out)["scene"];
-  EXPECT_EQ(scene["wall"]["point"], nlohmann::json({0.55, 0.1}));
-  EXPECT_EQ(scene["wall"]["normal"], nlohmann::json({1.0, 0.0}));
+  EXPECT_EQ(scene["wall"]["point"], nlohmann::json({0.55, 0.1, 0.0}));  // in W
+  EXPECT_EQ(scene["wall"]["normal"], nlohmann::json({1.0, 0.0, 0.0}));
   EXPECT_EQ(scene["wall"]["stiffness"], 2e5);  // the double-stiffness scenario's wall
   EXPECT_EQ(scene["robot"]["model"], "models/two_link.xml");
   EXPECT_EQ(scene["robot"]["site"], "tip");
@@ -1370,7 +1371,12 @@ TEST_F(Cli, AKeyGivenTwiceOrASecondDocumentIsAnError) {
        "wall.stiffness = '" + (dir_ / "key.yaml").string() + "' lines 2 and 4: must be given once"},
       {"analyze --config " + file("analysis.yaml", "plant:\n  mass: 1\n  mass: 2\n"), "plant.mass = '"},
       {"simulate " + file("two.yaml", nominal + "---\nwall:\n  stiffness: 2e5\n"),
-       "must hold one YAML document; it holds more (a line '---' starts another, at line 67)"},
+       "must hold one YAML document; it holds more (a line '---' starts another, at line " +
+           std::to_string(std::count(nominal.begin(), nominal.end(), '\n') + 1) + ")"},
+      // in a file that names a base too: its own keys are checked before the merge
+      {"simulate " + file("variant.yaml", "base: " IMPCTL_SOURCE_DIR "/configs/paper-2d-nominal.yaml\nwall:\n  stiffness: 1e5\n"
+                                          "  stiffness: 2e5\n"),
+       "lines 3 and 4: must be given once"},
       {"sweep configs/paper-2d-nominal.yaml --points " + file("points.yaml", "- {wall.stiffness: 1e5, wall.stiffness: 2e5}\n") +
            " --csv '" + (dir_ / "out.csv").string() + "'",
        "point 1 key wall.stiffness: is given twice in the point"},

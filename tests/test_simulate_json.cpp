@@ -1,4 +1,4 @@
-// The impctl.simulate/1 document (impctl/json/simulate_json.hpp), one builder for every kind of
+// The impctl.simulate/2 document (impctl/json/simulate_json.hpp), one builder for every kind of
 // scenario: its keys, each run's fields in the order given, the task's context at the top level,
 // and a context that would overwrite one of the document's own keys refused.
 #include <gtest/gtest.h>
@@ -19,7 +19,7 @@ TEST(SimulateJson, TheDocumentOfEachRunInOrderWithItsTasksContext) {
   runs[1].second.metrics.status = "stopped at t = 0.016 s";
   const nlohmann::json doc =
       io::simulate_json("configs/x.yaml", "wall: {}\n", {{"task_axes", "x,y,z"}}, runs, "mujoco");
-  EXPECT_EQ(doc["schema"], "impctl.simulate/1");
+  EXPECT_EQ(doc["schema"], "impctl.simulate/2");
   EXPECT_EQ(doc["scenario_file"], "configs/x.yaml");
   EXPECT_EQ(doc["scenario_yaml"], "wall: {}\n");
   EXPECT_EQ(doc["task_axes"], "x,y,z");

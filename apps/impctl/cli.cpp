@@ -68,7 +68,7 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateOptions& simulate, const D
                   "Write the time series, a row per control sample and method: method,t; q_J, qdot_J for each joint J "
                   "of the arm; A, Adot, A_model, A0, FA for each task axis A; tau_J; ref_A; in_contact; FA_measured; "
                   "holding,fault. The planar task: joints joint1, joint2, axes x, y (docs/simulation.md)");
-  sim->add_flag("--json", simulate.json, "Print the metrics as JSON (schema impctl.simulate/1)");
+  sim->add_flag("--json", simulate.json, "Print the metrics as JSON (schema impctl.simulate/2)");
   sim->add_flag("--print-config", simulate.print_config, "Print the resolved scenario as YAML and exit");
   sim->add_option("--plant", simulate.plant,
                   "builtin (RK4, default) or mujoco (MuJoCo 2.2.2's split step, a wall of stated stiffness; "

@@ -257,16 +257,15 @@ def _scenario(scenario: Scenario):
 
 
 def simulate(scenario: Scenario = None, controller: str = "all", set: Overrides = None):
-    """The planar contact task of Sec. 5 (Figs. 4-9), or the contact task for any arm.
+    """A contact scenario: the paper's planar task of Sec. 5 (Figs. 4-9), the Panda's, any arm's.
 
     Args:
-        scenario: a scenario YAML file (``configs/paper-2d-*.yaml``; a file that gives
-            ``task.axes`` is the wall-and-slide task for any arm, ``configs/panda-wall.yaml``,
-            whose x, x0, ... have a column per task axis, a rotational one the rotation
-            vector's component [rad]); or a scenario built in
-            Python as a dict of sections, ``{"robot": {"end_mass": 8}, "wall": {"stiffness": 2e5}}``
-            (what it leaves out is the paper's nominal scenario); or ``None``, that nominal
-            scenario itself.
+        scenario: a scenario YAML file (``configs/paper-2d-*.yaml``, ``configs/panda-wall.yaml``;
+            x, x0, ... have a column per task axis, a rotational one the rotation vector's
+            component [rad]); or a scenario built in Python as a dict of sections in the same
+            schema, ``{"base": "configs/paper-2d-nominal.yaml", "wall": {"stiffness": 2e5}}``
+            (``base``: a file it changes, relative to the working directory); or ``None``, the
+            paper's nominal scenario.
         controller: ``"db"``, ``"pb"``, ``"im"``, or ``"all"``.
         set: overrides, ``{"wall.stiffness": 2e5, "robot.end_mass": 8}``.
 
@@ -292,9 +291,9 @@ def scenario_yaml(scenario: Scenario = None, set: Overrides = None) -> str:
 
 
 def scene(scenario: Scenario = None, set: Overrides = None) -> dict:
-    """The run's scene as ``impctl simulate --json`` prints it under ``"scene"``: the arms (the
-    closed forms or a robot model file, and their joint names), the task axes, and the wall
-    (``point``, ``normal``, ``stiffness``, ``damping``)."""
+    """The run's scene as ``impctl simulate --json`` prints it under ``"scene"``: the arms (their
+    models as the scenario names them, and their joint names), the task axes, and the wall
+    (``point`` and ``normal`` in W, ``stiffness``, ``damping``)."""
     text, is_text = _scenario(scenario)
     return json.loads(_call(_impctl.scene_json, text, is_text, _sets(set)))
 

@@ -162,8 +162,8 @@ def test_simulate_time_series():
 
 
 def test_a_scenario_built_in_python():
-    built = impctl.simulate({"robot": {"end_mass": 8}, "controller_model": {"end_mass": 4},
-                             "simulation": {"duration": 1.2}}, controller="db")
+    built = impctl.simulate({"base": config("paper-2d-nominal.yaml"), "robot": {"end_mass": 8},
+                             "controller_model": {"end_mass": 4}, "simulation": {"duration": 1.2}}, controller="db")
     from_file = impctl.simulate(config("paper-2d-double-load.yaml"), controller="db", set={"simulation.duration": 1.2})
     assert built.metrics == from_file.metrics
     assert impctl.scenario_yaml(None) == impctl.scenario_yaml(config("paper-2d-nominal.yaml"))
@@ -174,13 +174,13 @@ def test_a_scenario_built_in_python():
 
 def test_the_scene_is_the_runs():
     nominal = impctl.scene(config("paper-2d-nominal.yaml"))
-    assert nominal["wall"] == {"point": [0.5, 0.0], "normal": [1.0, 0.0], "stiffness": 1e5, "damping": 0.0}
+    assert nominal["wall"] == {"point": [0.5, 0.0, 0.0], "normal": [1.0, 0.0, 0.0], "stiffness": 1e5, "damping": 0.0}
     assert nominal["task_axes"] == ["x", "y"]
     assert nominal["robot"]["joints"] == ["joint1", "joint2"]
     moved = impctl.scene(config("paper-2d-nominal.yaml"), set={"wall.point": [0.55, 0.1], "wall.stiffness": 2e5})
-    assert moved["wall"]["point"] == [0.55, 0.1] and moved["wall"]["stiffness"] == 2e5
+    assert moved["wall"]["point"] == [0.55, 0.1, 0.0] and moved["wall"]["stiffness"] == 2e5
     urdf = os.path.join(SOURCE, "models", "two_link.urdf")
-    from_file = impctl.scene({"robot": {"model": urdf, "tip": "tip"}})
+    from_file = impctl.scene({"base": config("paper-2d-nominal.yaml"), "robot": {"model": urdf, "tip": "tip"}})
     assert from_file["robot"] == {"model": urdf, "tip": "tip", "joints": ["joint1", "joint2"]}
     assert from_file["controller_model"] == from_file["robot"]
 

@@ -18,7 +18,7 @@ nlohmann::json simulate_json(const std::string& scenario_file, const std::string
                         {"metrics", to_json(r.metrics)}});
   }
   nlohmann::json doc = {{"impctl", version_json()},
-                        {"schema", "impctl.simulate/1"},
+                        {"schema", "impctl.simulate/2"},
                         {"scenario_file", scenario_file},
                         {"scenario_yaml", scenario_yaml},
                         {"runs", out_runs}};

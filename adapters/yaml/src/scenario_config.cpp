@@ -299,7 +299,7 @@ constexpr int kMaxBaseDepth = 8;
 // key by key (a section that gives `model` replaces the base's whole); FILE is relative to `dir`. A document that does not parse is left as it is
 // (the loader reports it). `chain`: the files on the way, to refuse a cycle.
 std::string with_base(const std::string& text, const std::filesystem::path& dir, std::vector<std::string> chain,
-                      ParamErrors& errors) {
+                      const std::string& origin, ParamErrors& errors) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -307,6 +307,12 @@ std::string with_base(const std::string& text, const std::filesystem::path& dir,
     return text;
   }
   if (!root.IsMap() || !root["base"].IsDefined()) return text;
+  // the file's own problems (a second document, a key given twice) before the merge hides them
+  ParamErrors own;
+  if (!detail::load_document(text, origin, "(file)", origin, own)) {
+    errors.insert(errors.end(), own.begin(), own.end());
+    return text;
+  }
   const YAML::Node name = root["base"];
   if (!name.IsScalar() || name.Scalar().empty()) {
     errors.push_back({"base", describe(name), "must be the path of a scenario file, relative to this one's directory"});
@@ -325,7 +331,7 @@ std::string with_base(const std::string& text, const std::filesystem::path& dir,
   if (!base_text) return text;
   YAML::Node merged;
   try {
-    merged = YAML::Load(with_base(*base_text, path.parent_path(), chain, errors));
+    merged = YAML::Load(with_base(*base_text, path.parent_path(), chain, shown, errors));
   } catch (const YAML::Exception& e) {
     errors.push_back({"base", "'" + shown + "'", "must be a valid YAML document: " + std::string(e.what())});
     return text;
@@ -355,22 +361,56 @@ ScenarioSource ScenarioSource::from_file(const std::string& path) {
   source.origin_ = path;
   if (auto text = detail::read_text_file(path, "scenario", source.source_errors_)) {
     const std::filesystem::path file(path);
-    source.text_ = with_base(*text, file.parent_path(), {file.lexically_normal().string()}, source.source_errors_);
+    source.text_ = with_base(*text, file.parent_path(), {file.lexically_normal().string()}, path, source.source_errors_);
   }
   return source;
+}
+
+ScenarioSource ScenarioSource::paper_nominal() {
+  return from_string(to_yaml(RobotScenario::paper_nominal()), "<the paper's nominal scenario>");
 }
 
 ScenarioSource ScenarioSource::from_string(std::string_view yaml_text, std::string origin) {
   ScenarioSource source;
   source.origin_ = std::move(origin);
-  source.text_ = with_base(std::string(yaml_text), ".", {}, source.source_errors_);
+  source.text_ = with_base(std::string(yaml_text), ".", {}, source.origin_, source.source_errors_);
   return source;
 }
 
-ScenarioLoadResult ScenarioSource::load(const std::vector<Override>& overrides) const {
+namespace {
+
+// --set S.model=...: a new arm for section S, whose keys for the other kind of model go with the
+// old one (a file's tip and site, paper-two-link's closed forms) unless an override gives them
+std::vector<Override> with_replaced_models(const std::vector<Override>& overrides) {
+  std::vector<Override> out;
+  const auto overridden = [&](const std::string& key) {
+    return std::any_of(overrides.begin(), overrides.end(), [&](const Override& o) { return o.key == key; });
+  };
+  for (const Override& o : overrides) {
+    for (const std::string section : {"robot", "controller_model"}) {
+      if (o.key != section + ".model") continue;
+      std::vector<std::string> dropped;
+      if (o.value == robot_files::kPaperTwoLink) {
+        dropped = {section + ".tip", section + ".site"};
+      } else {
+        for (const char* item : kTwoLinkKeys) dropped.push_back(section + "." + item);
+      }
+      for (const std::string& key : dropped) {
+        if (!overridden(key)) out.push_back({key, ""});  // no value: as if absent
+      }
+    }
+    out.push_back(o);
+  }
+  return out;
+}
+
+}  // namespace
+
+ScenarioLoadResult ScenarioSource::load(const std::vector<Override>& given_overrides) const {
   ScenarioLoadResult result;
   result.errors = source_errors_;
   if (!result.errors.empty()) return result;
+  const std::vector<Override> overrides = with_replaced_models(given_overrides);
   bool parsed = false;
   const std::vector<std::string> all_keys = accepted_keys();
   const YAML::Node root = detail::parse_with_overrides(text_, origin_, overrides, all_keys, result.errors, parsed);

@@ -1,5 +1,5 @@
 #pragma once
-// The JSON documents of impctl (schemas impctl.analyze/1, impctl.paper/1, impctl.simulate/1),
+// The JSON documents of impctl (schemas impctl.analyze/1, impctl.paper/1, impctl.simulate/2),
 // shared by the command line and the Python package so that both give the same values; plus
 // the number formatting and atomic file writes they use.
 
@@ -25,7 +25,7 @@ nlohmann::json to_json(const analysis1d::StableInterval& interval);
 nlohmann::json to_json(const analysis1d::AnalysisConfig& config);
 nlohmann::json to_json(const analysis1d::AnalysisReport& report, const analysis1d::AnalysisConfig& config);
 
-/// impctl.simulate/1 metrics of one run
+/// impctl.simulate/2 metrics of one run
 nlohmann::json to_json(const RunMetrics& metrics);
 
 /// {"version", "commit"} of this build

@@ -1,5 +1,5 @@
 #pragma once
-// The impctl.simulate/1 document (impctl simulate --json), one builder for every kind of
+// The impctl.simulate/2 document (impctl simulate --json), one builder for every kind of
 // scenario: the build, the schema, the scenario file and its resolved YAML, what the task adds
 // (the scene and the task's axes), and per run its method, key,
 // sample count, plant and metrics (to_json(RunMetrics), analysis_json.hpp).

@@ -42,6 +42,8 @@ class ScenarioSource {
   /// the file's text, read once (an error naming `scenario` when it cannot be read)
   static ScenarioSource from_file(const std::string& path);
   static ScenarioSource from_string(std::string_view yaml_text, std::string origin = "<string>");
+  /// RobotScenario::paper_nominal() as its YAML (configs/paper-2d-nominal.yaml's scenario)
+  static ScenarioSource paper_nominal();
   ScenarioLoadResult load(const std::vector<Override>& overrides = {}) const;
   const std::string& origin() const { return origin_; }
   /// why the file could not be read (field `scenario`); empty when it was
