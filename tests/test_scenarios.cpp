@@ -8,6 +8,7 @@
 #include <numbers>
 #include <nlohmann/json.hpp>
 
+#include "two_link_arms.hpp"
 #include "impctl/control/commanded_trajectory.hpp"
 #include "impctl/control/im_ic.hpp"
 #include "impctl/control/pb_ic.hpp"
@@ -403,6 +404,47 @@ TEST(RunStatus, SettleStatusKeepsWhatTheRunKnewAndOrdersTheRest) {
   m.peak_impedance_error = std::numeric_limits<double>::quiet_NaN();
   settle_status(m, 0.05, 0.5);
   EXPECT_NE(m.status, "ok");  // an error that is not a number is not within the bound
+}
+
+// base: a variant is its base file with its own keys over it, key by key; a section that names
+// its model (a new arm) replaces the base's; a chain that comes back to a file is refused
+TEST(ScenarioConfig, AVariantIsItsBaseWithItsKeysOverIt) {
+  const RobotScenario variant = load("paper-2d-double-load.yaml");
+  const RobotScenario by_hand = load("paper-2d-nominal.yaml", {{"robot.end_mass", "8"}, {"controller_model.end_mass", "4"}});
+  EXPECT_EQ(yaml::to_yaml(variant), yaml::to_yaml(by_hand));
+  EXPECT_EQ(test::true_arm(variant).end_mass, 8.0);
+  EXPECT_EQ(test::believed_arm(variant).end_mass, 4.0);
+  EXPECT_EQ(test::true_arm(variant).link1_length, 0.4);  // the base's robot keys, kept
+  // a variant of a variant (fast-approach over double-load over nominal)
+  const RobotScenario fast = load("paper-2d-double-load-fast-approach.yaml");
+  EXPECT_EQ(test::true_arm(fast).end_mass, 8.0);
+  EXPECT_EQ(*fast.x_start, Eigen::Vector2d(0.40, 0.0));
+  // a new arm in the variant: the base's closed forms go with the old one
+  const std::string urdf = std::string(IMPCTL_SOURCE_DIR) + "/models/two_link.urdf";
+  const auto file_arm =
+      yaml::ScenarioSource::from_string(test::on_paper_nominal("robot: {model: " + urdf + ", tip: tip}\n")).load();
+  ASSERT_TRUE(file_arm.ok()) << file_arm.errors.front().message();
+  EXPECT_EQ(two_link_params(file_arm.scenario.robot_model.get()), nullptr);
+  // and as an override: --set robot.model drops the closed forms, but not one the user also sets
+  const auto overridden = yaml::ScenarioSource::from_file(config("paper-2d-nominal.yaml"))
+                              .load({{"robot.model", urdf}, {"robot.tip", "tip"}});
+  ASSERT_TRUE(overridden.ok()) << overridden.errors.front().message();
+  const auto contradicted = yaml::ScenarioSource::from_file(config("paper-2d-nominal.yaml"))
+                                .load({{"robot.model", urdf}, {"robot.tip", "tip"}, {"robot.end_mass", "8"}});
+  ASSERT_FALSE(contradicted.ok());
+  EXPECT_EQ(contradicted.errors.front().field, "robot.end_mass");
+  // a cycle, and a base that is not there
+  const std::string dir = testing::TempDir();
+  std::ofstream(dir + "/cycle_a.yaml") << "base: cycle_b.yaml\n";
+  std::ofstream(dir + "/cycle_b.yaml") << "base: cycle_a.yaml\n";
+  const auto cycle = yaml::ScenarioSource::from_file(dir + "/cycle_a.yaml").load();
+  ASSERT_FALSE(cycle.ok());
+  EXPECT_EQ(cycle.errors.front().field, "base");
+  EXPECT_NE(cycle.errors.front().message().find("must not lead back"), std::string::npos) << cycle.errors.front().message();
+  std::ofstream(dir + "/orphan.yaml") << "base: no_such_file.yaml\n";
+  const auto orphan = yaml::ScenarioSource::from_file(dir + "/orphan.yaml").load();
+  ASSERT_FALSE(orphan.ok());
+  EXPECT_EQ(orphan.errors.front().field, "base");
 }
 
 TEST(ScenarioConfig, EveryProblemNamedAtOnce) {

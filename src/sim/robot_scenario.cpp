@@ -8,13 +8,56 @@
 #include "impctl/robot/scaled_dynamics.hpp"
 #include "impctl/robot/task_space_inertia.hpp"
 #include "impctl/sampling.hpp"
-#include "scenario_common.hpp"
 
 namespace impctl {
 
 namespace {
 
 constexpr const char* kTwoLinkName = "paper-two-link";
+
+// what the controllers are given of the scenario: the impedance, the control period, the schemes,
+// the inner loops, the Jacobian's damping
+ControllerSpec controller_spec_of(const RobotScenario& s) {
+  ControllerSpec c;
+  c.impedance = s.impedance;
+  c.control_period = s.simulation.control_period;
+  c.pb_scheme = s.pb_scheme;
+  c.im_step = s.im_step;
+  c.im_scheme = s.im_scheme;
+  c.pb_loop = s.pb_loop;
+  c.im_loop = s.im_loop;
+  c.jacobian_damping = s.jacobian_damping;
+  return c;
+}
+
+// the problems of the parts every arm has, each naming its key: the tools and the belief's
+// scaling, the wall, the sensor, the simulation, the loops (n joints), IM-IC's step, the
+// Jacobian's damping, the guard (n joints; its control_period is the simulation's, checked
+// there) and the injected fault (m task coordinates)
+void validate_shared(const RobotScenario& s, int n, int m, ParamErrors& errors) {
+  const auto add = [&](ParamErrors more) { errors.insert(errors.end(), more.begin(), more.end()); };
+  add(s.tool.validate("tool."));
+  add(s.controller_tool.validate("controller_tool."));
+  {
+    ParamChecker check(errors);
+    check.positive("controller_model.mass_scale", s.controller_mass_scale);
+    check.positive("controller_model.inertia_scale", s.controller_inertia_scale);
+  }
+  add(s.wall.validate("wall."));
+  add(s.sensor.validate("sensor."));
+  add(s.simulation.validate("simulation."));
+  add(s.pb_loop.validate("pb.", n));
+  add(s.im_loop.validate("im.", n));
+  {
+    ParamChecker check(errors);
+    check.nonnegative("im.integration_step", s.im_step, "s");
+    if (!s.sensor_offset.allFinite()) check.fail("sensor.offset", "(vector)", "must be finite [N, N m]");
+  }
+  add(s.jacobian_damping.validate("controllers."));
+  add(s.guard.validate("guard.", n));
+  add(s.fault.validate("fault.", m));
+}
+
 
 // what the start pose's problems are, each naming its key (start.x, start.elbow, start.q)
 void validate_start(const RobotScenario& s, int n, ParamErrors& errors) {
@@ -219,7 +262,7 @@ ParamErrors RobotScenario::validate() const {
   if (const std::string why = axes.unsupported_reason(); !why.empty()) check.fail("task.axes", axes.to_string(), why);
   add(impedance.validate("impedance.", axes));
   add(task.validate("task."));
-  detail::validate_shared(*this, n, axes.size(), errors);
+  validate_shared(*this, n, axes.size(), errors);
   if (!(ik_posture_gain >= 0.0 && ik_posture_gain <= 1.0)) {
     check.fail("ik.posture_gain", format_number(ik_posture_gain), "must be a number in [0, 1]");
   }
@@ -268,7 +311,7 @@ ParamErrors RobotScenario::validate() const {
 }
 
 ControllerSpec robot_controller_spec(const RobotScenario& s) {
-  ControllerSpec c = detail::controller_spec_of(s);
+  ControllerSpec c = controller_spec_of(s);
   c.belief = scenario_belief(s);
   c.axes = s.axes;
   c.null_space = s.null_space;

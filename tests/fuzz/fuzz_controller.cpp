@@ -80,7 +80,6 @@ struct Fixture {
   RobotScenario scenario = RobotScenario::paper_nominal();
   std::shared_ptr<const RobotModel> robot;
   TaskAxes axes = TaskAxes::planar_xy();
-  std::unique_ptr<ContactTaskTrajectory> planar_task;
   std::unique_ptr<ConstantTrajectory> hold_task;
   std::unique_ptr<ImpedanceModel> impedance;
   std::unique_ptr<PdInverseDynamicsLoop> loop;

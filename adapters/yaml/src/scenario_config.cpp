@@ -18,41 +18,9 @@ namespace {
 
 using detail::describe;
 
-// The closed forms' parameters of the paper's arm as the file gives them (robot.* and
-// controller_model.*, read before the models are made)
-struct TwoLinkKeys {
-  PlanarTwoLinkParams robot, belief;
-};
-
-// a field's reader with the scenario it fills, the arm's joints n and the task's size m
-struct Ctx : detail::FieldReader {
-  Ctx(RobotScenario& scenario, TwoLinkKeys& arms, ParamErrors& e, std::string k, int joints, int task)
-      : FieldReader(e, std::move(k)), s(scenario), two_link(arms), n(joints), m(task) {}
-  RobotScenario& s;
-  TwoLinkKeys& two_link;
-  int n;
-  int m;
-  // roll, pitch, yaw [rad] about W's x, y, z (URDF's rpy): R = Rz(yaw) Ry(pitch) Rx(roll)
-  bool rpy(const YAML::Node& node, Eigen::Matrix3d& out) {
-    Eigen::VectorXd v;
-    if (numbers(node, 3, v) && v.allFinite()) {
-      out = (Eigen::AngleAxisd(v(2), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(v(1), Eigen::Vector3d::UnitY()) *
-             Eigen::AngleAxisd(v(0), Eigen::Vector3d::UnitX()))
-                .toRotationMatrix();
-      return true;
-    }
-    fail(node, "must be [roll, pitch, yaw] in rad (as a URDF's rpy)");
-    return false;
-  }
-};
-
-using Apply = std::function<void(Ctx&, const YAML::Node&)>;
-struct Field {
-  FieldInfo info;
-  Apply apply;
-  bool structural = false;  ///< read first: the robot files and the task's axes size the rest
-};
-
+using detail::Ctx;
+using detail::Field;
+using detail::TwoLinkKeys;
 using detail::kPerJointType;
 
 void add_file_fields(std::vector<Field>& f, const std::string& section, RobotFileName RobotScenario::*file,
@@ -71,7 +39,6 @@ void add_file_fields(std::vector<Field>& f, const std::string& section, RobotFil
 // robot.link1_length, ... (or controller_model.*): the closed forms' parameters of paper-two-link
 void add_two_link_fields(std::vector<Field>& f, const std::string& section, PlanarTwoLinkParams TwoLinkKeys::*arm,
                          const std::string& whose) {
-  const std::string with = " (robot.model paper-two-link)";
   const auto num = [&](const char* name, const char* unit, const std::string& what, const char* bounds,
                        double PlanarTwoLinkParams::*member) {
     f.push_back({{section + "." + name, unit, whose + what, false, "number", bounds},
@@ -185,7 +152,7 @@ const std::vector<Field>& fields() {
                      c.fail(n, "must be up or down");
                    }
                  }});
-    detail::add_scenario_fields<Field, Ctx, RobotScenario>(f);
+    detail::add_scenario_fields(f);
     return f;
   }();
   return table;

@@ -1,17 +1,15 @@
 #pragma once
-// The keys every contact scenario has, defined once for both scenario files (the planar task's,
-// scenario_config.cpp, and any arm's, robot_scenario_config.cpp): the controllers' model
-// scaling, the impedance, the wall, the force sensor (the wrist sensor's too), the simulation,
-// the inner loops and their schemes, the Jacobian's damping, the guard and the injected fault.
-// Each key's unit, bounds and meaning are here, and its reading, and its writing back to YAML.
-// Internal to the YAML adapter.
-//
-// A loader instantiates add_scenario_fields with its own Field ({FieldInfo info; apply}) and
-// Ctx (a FieldReader whose `s` is the scenario, `n` the arm's joints, `m` the task's size); the
-// scenario has the members named below.
+// The scenario table's field type and reader (Field, Ctx), and the part of the one table of
+// scenario keys that does not depend on the arm's kind or the task's start: the tools, the
+// controllers' model scaling, the impedance, the wall, the force sensor (the wrist sensor's
+// too), the simulation, the inner loops and their schemes, the Jacobian's damping, the guard and
+// the injected fault. Each key's unit, bounds and meaning are here, and its reading, and its
+// writing back to YAML. scenario_config.cpp adds the arm's, the task's and the start's keys and
+// is the one loader. Internal to the YAML adapter.
 
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -19,6 +17,7 @@
 #include "field_reader.hpp"
 #include "impctl/control/guarded_controller.hpp"
 #include "impctl/robot/payload.hpp"
+#include "impctl/sim/robot_scenario.hpp"
 #include "impctl/sim/sensor_fault.hpp"
 #include "impctl/yaml/field_info.hpp"
 #include "yaml_util.hpp"
@@ -30,6 +29,42 @@ inline constexpr const char* kTaskMatrixType =
 inline constexpr const char* kJointMatrixType =
     "n x n matrix (n: the arm's joints): a number (times I), a diagonal of n or n rows of n";
 inline constexpr const char* kPerJointType = "a number (each joint) or one per joint [joint 1, ..., joint n]";
+
+// The closed forms' parameters of the paper's arm as the file gives them (robot.* and
+// controller_model.*, read before the models are made)
+struct TwoLinkKeys {
+  PlanarTwoLinkParams robot, belief;
+};
+
+// a field's reader with the scenario it fills, the arm's joints n and the task's size m
+struct Ctx : detail::FieldReader {
+  Ctx(RobotScenario& scenario, TwoLinkKeys& arms, ParamErrors& e, std::string k, int joints, int task)
+      : FieldReader(e, std::move(k)), s(scenario), two_link(arms), n(joints), m(task) {}
+  RobotScenario& s;
+  TwoLinkKeys& two_link;
+  int n;
+  int m;
+  // roll, pitch, yaw [rad] about W's x, y, z (URDF's rpy): R = Rz(yaw) Ry(pitch) Rx(roll)
+  bool rpy(const YAML::Node& node, Eigen::Matrix3d& out) {
+    Eigen::VectorXd v;
+    if (numbers(node, 3, v) && v.allFinite()) {
+      out = (Eigen::AngleAxisd(v(2), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(v(1), Eigen::Vector3d::UnitY()) *
+             Eigen::AngleAxisd(v(0), Eigen::Vector3d::UnitX()))
+                .toRotationMatrix();
+      return true;
+    }
+    fail(node, "must be [roll, pitch, yaw] in rad (as a URDF's rpy)");
+    return false;
+  }
+};
+
+using Apply = std::function<void(Ctx&, const YAML::Node&)>;
+struct Field {
+  FieldInfo info;
+  Apply apply;
+  bool structural = false;  ///< read first: the robot files and the task's axes size the rest
+};
+
 
 /// the value of `key` ("section.item") in the document, undefined when not there
 inline YAML::Node value_of(const YAML::Node& root, const std::string& key) {
@@ -47,15 +82,13 @@ inline bool given(const YAML::Node& root, const std::string& key) {
 
 /// controller_tool's items that the document does not give are tool's: a file states how the
 /// controllers' belief differs
-template <class Scenario>
-void default_believed_tool(const YAML::Node& root, Scenario& s) {
+inline void default_believed_tool(const YAML::Node& root, RobotScenario& s) {
   if (!given(root, "controller_tool.mass")) s.controller_tool.mass = s.tool.mass;
   if (!given(root, "controller_tool.com")) s.controller_tool.com_E = s.tool.com_E;
   if (!given(root, "controller_tool.inertia")) s.controller_tool.inertia_E = s.tool.inertia_E;
 }
 
-template <class Field, class Ctx, class Scenario>
-void add_tool_fields(std::vector<Field>& f, const std::string& section, PayloadParams Scenario::*tool, const std::string& whose) {
+inline void add_tool_fields(std::vector<Field>& f, const std::string& section, PayloadParams RobotScenario::*tool, const std::string& whose) {
   f.push_back({{section + ".mass", "kg", whose + "mass of the tool on the end effector", false, "number", ">= 0"},
                [tool](Ctx& c, const YAML::Node& n) { c.number(n, (c.s.*tool).mass); }});
   f.push_back({{section + ".com", "m", whose + "its centre of mass in E [x, y, z]", false, "[x, y, z]", "finite"},
@@ -72,8 +105,7 @@ void add_tool_fields(std::vector<Field>& f, const std::string& section, PayloadP
                [tool](Ctx& c, const YAML::Node& n) { c.matrix(n, 3, (c.s.*tool).inertia_E); }});
 }
 
-template <class Field, class Ctx, class Scenario>
-void add_model_scale_fields(std::vector<Field>& f) {
+inline void add_model_scale_fields(std::vector<Field>& f) {
   f.push_back({{"controller_model.mass_scale", "", "controllers' model: every mass and inertia it believes (its tool's "
                 "included) times this factor, after the files or the closed forms (H and h scaled: an error eps_M = "
                 "factor - 1 on the task-space inertia at every pose; docs/tuning.md; default 1)", false, "number", "> 0"},
@@ -84,8 +116,7 @@ void add_model_scale_fields(std::vector<Field>& f) {
                [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.controller_inertia_scale); }});
 }
 
-template <class Field, class Ctx, class Scenario>
-void add_impedance_fields(std::vector<Field>& f) {
+inline void add_impedance_fields(std::vector<Field>& f) {
   const auto mat = [&](const char* key, const char* unit, const char* what, TaskMatrix ImpedanceParams::*member) {
     f.push_back({{key, unit, what, false, kTaskMatrixType, "symmetric, positive definite"},
                  [member](Ctx& c, const YAML::Node& n) { c.matrix(n, c.m, c.s.impedance.*member); }});
@@ -96,8 +127,7 @@ void add_impedance_fields(std::vector<Field>& f) {
       &ImpedanceParams::stiffness);
 }
 
-template <class Field, class Ctx, class Scenario>
-void add_wall_and_sensor_fields(std::vector<Field>& f) {
+inline void add_wall_and_sensor_fields(std::vector<Field>& f) {
   f.push_back({{"wall.point", "m", "a point of the wall plane in W [x, y, z] ([x, y]: z = 0)", false, "[x, y, z]", "finite"},
                [](Ctx& c, const YAML::Node& n) { c.in_world(n, c.s.wall.point); }});
   f.push_back({{"wall.normal", "", "unit normal into the wall in W [nx, ny, nz] ([nx, ny]: nz = 0)", false, "[x, y, z]",
@@ -142,8 +172,7 @@ void add_wall_and_sensor_fields(std::vector<Field>& f) {
                }});
 }
 
-template <class Field, class Ctx, class Scenario>
-void add_simulation_fields(std::vector<Field>& f) {
+inline void add_simulation_fields(std::vector<Field>& f) {
   const auto sim = [&](const char* name, const char* unit, const char* what, const char* bounds,
                        double SimulationSettings::*member) {
     f.push_back({{std::string("simulation.") + name, unit, what, false, "number", bounds},
@@ -168,9 +197,8 @@ void add_simulation_fields(std::vector<Field>& f) {
       &SimulationSettings::max_memory_mb);
 }
 
-template <class Field, class Ctx, class Scenario>
-void add_loop_fields(std::vector<Field>& f) {
-  const auto gains = [&](const std::string& section, InnerLoopParams Scenario::*loop, const char* who) {
+inline void add_loop_fields(std::vector<Field>& f) {
+  const auto gains = [&](const std::string& section, InnerLoopParams RobotScenario::*loop, const char* who) {
     f.push_back({{section + ".p_gain", "1/s^2", std::string(who) + " inner loop's P, joint space, per unit inertia (Eq. 27)",
                   false, kJointMatrixType, "symmetric, positive semi-definite"},
                  [loop](Ctx& c, const YAML::Node& n) { c.matrix(n, c.n, (c.s.*loop).p_gain); }});
@@ -181,11 +209,11 @@ void add_loop_fields(std::vector<Field>& f) {
                   "industrial servo)", false, "boolean", ""},
                  [loop](Ctx& c, const YAML::Node& n) { c.boolean(n, (c.s.*loop).acceleration_feedforward); }});
   };
-  gains("pb", &Scenario::pb_loop, "PB-IC's");
+  gains("pb", &RobotScenario::pb_loop, "PB-IC's");
   f.push_back({{"pb.model_integration", "", "PB-IC's model over one control period: exact, rk4, semi_implicit_euler, euler",
                 false, "one of euler, semi_implicit_euler, rk4, exact", ""},
                [](Ctx& c, const YAML::Node& n) { c.scheme(n, c.s.pb_scheme); }});
-  gains("im", &Scenario::im_loop, "IM-IC's");
+  gains("im", &RobotScenario::im_loop, "IM-IC's");
   f.push_back({{"im.integration_step", "s", "IM-IC Delta t (0: the control period)", false, "number", ">= 0"},
                [](Ctx& c, const YAML::Node& n) { c.number(n, c.s.im_step); }});
   f.push_back({{"im.predictor", "", "IM-IC's one-step integration: exact, rk4, semi_implicit_euler, euler", false,
@@ -204,8 +232,7 @@ void add_loop_fields(std::vector<Field>& f) {
   damping("max_damping_rotation", "rad", "lambda_r", ">= 0", &JacobianDamping::max_damping_rotation);
 }
 
-template <class Field, class Ctx, class Scenario>
-void add_guard_fields(std::vector<Field>& f) {
+inline void add_guard_fields(std::vector<Field>& f) {
   f.push_back({{"guard.enabled", "", "wrap the controller in GuardedController (off in the paper's scenarios)", false,
                 "boolean", ""},
                [](Ctx& c, const YAML::Node& n) { c.boolean(n, c.s.guard_enabled); }});
@@ -251,8 +278,7 @@ void add_guard_fields(std::vector<Field>& f) {
   joints("joint_max", "rad", "highest plausible measured q (inf: none)", "above guard.joint_min", &GuardParams::joint_max);
 }
 
-template <class Field, class Ctx, class Scenario>
-void add_fault_fields(std::vector<Field>& f) {
+inline void add_fault_fields(std::vector<Field>& f) {
   f.push_back({{"fault.kind", "", "measurement fault to inject (docs/reliability.md)", false, "one of " + sensor_fault_keys(), ""},
                [](Ctx& c, const YAML::Node& n) {
                  const auto k = n.IsScalar() ? sensor_fault_from_key(n.Scalar()) : std::nullopt;
@@ -272,24 +298,23 @@ void add_fault_fields(std::vector<Field>& f) {
                [](Ctx& c, const YAML::Node& n) { c.task_vector(n, c.m, c.s.fault.spike); }});
 }
 
-/// Every key above, in the order the docs list them after each loader's own.
-template <class Field, class Ctx, class Scenario>
-void add_scenario_fields(std::vector<Field>& f) {
-  add_tool_fields<Field, Ctx, Scenario>(f, "tool", &Scenario::tool, "true arm: ");
-  add_tool_fields<Field, Ctx, Scenario>(f, "controller_tool", &Scenario::controller_tool, "controllers' belief (default: tool): ");
-  add_model_scale_fields<Field, Ctx, Scenario>(f);
-  add_impedance_fields<Field, Ctx, Scenario>(f);
-  add_wall_and_sensor_fields<Field, Ctx, Scenario>(f);
-  add_simulation_fields<Field, Ctx, Scenario>(f);
-  add_loop_fields<Field, Ctx, Scenario>(f);
-  add_guard_fields<Field, Ctx, Scenario>(f);
-  add_fault_fields<Field, Ctx, Scenario>(f);
+/// Every key above, in the order the docs list them after the arm's, the task's and the start's.
+inline void add_scenario_fields(std::vector<Field>& f) {
+  add_tool_fields(f, "tool", &RobotScenario::tool, "true arm: ");
+  add_tool_fields(f, "controller_tool", &RobotScenario::controller_tool, "controllers' belief (default: tool): ");
+  add_model_scale_fields(f);
+  add_impedance_fields(f);
+  add_wall_and_sensor_fields(f);
+  add_simulation_fields(f);
+  add_loop_fields(f);
+  add_guard_fields(f);
+  add_fault_fields(f);
 }
 
 /// The same keys as YAML, readable back: `matrix` and `list` write a matrix and a vector; `m`
 /// the task's size (the default spike's); `impedance_extra` more lines of the impedance section.
-template <class Scenario, class MatrixText, class ListText>
-std::string scenario_fields_yaml(const Scenario& s, int m, MatrixText matrix, ListText list,
+template <class MatrixText, class ListText>
+std::string scenario_fields_yaml(const RobotScenario& s, int m, MatrixText matrix, ListText list,
                                  const std::string& impedance_extra) {
   const auto n = [](double v) { return format_number(v); };
   const auto flag = [](bool b) { return b ? "true" : "false"; };

@@ -1,7 +1,7 @@
 #pragma once
 // One method and its guard with everything they refer to, held together: the owning counterpart
 // of make_method's borrowing MethodParts (as Drake offers owning constructors beside its
-// borrowing ones). A scenario's controllers are these (PlanarController, RobotController); a user
+// borrowing ones). A scenario's controllers are these (RobotController); a user
 // who builds the parts once for a real-time loop can still borrow them through make_method.
 //
 // Constant once made: each run makes its own ControllerData (make_data), so one OwnedController
