@@ -4,7 +4,7 @@
 //                  reads back) and a bare mj_step on the very model that plant compiled; the arm
 //                  held at its start pose by its own bias torque (out of contact)
 //   BM_RealTime    one simulated second of the paper's task and of the Panda wall task, per method
-//                  and plant, as impctl simulate runs it (the ideal reference and the metrics
+//                  and plant, as impctl simulate runs it (the ideal impedance and the metrics
 //                  included): the real-time factor is 1 s over its time
 //   BM_PandaNative the Panda wall task's first second with DB-IC written the way a MuJoCo user
 //                  would without impctl (native_db_ic below), against BM_RealTime's DB-IC run on

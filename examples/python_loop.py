@@ -1,6 +1,6 @@
 """A control loop written in Python over impctl's building blocks: a scenario's plant (MuJoCo's or
 the built-in one, stepped by its split step), its force sensor, one controller with its guard, and
-the ideal reference the run is measured against. It runs the loop `impctl simulate` runs, in the
+the ideal impedance the run is measured against. It runs the loop `impctl simulate` runs, in the
 same order, and prints the same metrics for the same scenario (tests/python/test_blocks.py checks
 that they are equal).
 
@@ -12,7 +12,7 @@ What the loop does each control period dt, as a robot's driver and controller wo
     measure    the force sensor's reading of F_int on the task's axes (noise, low-pass, delay)
     update     the controller: the torque (and PB-IC's, IM-IC's joint reference), the guard's verdict
     apply      the torque, `simulation.computation_delay` samples late, held over dt (zero-order hold)
-    advance    the plant and the ideal reference by dt / plant_step steps
+    advance    the plant and the ideal impedance by dt / plant_step steps
 """
 
 from __future__ import annotations
@@ -37,14 +37,14 @@ def run(scenario: str, method: str = "im", plant: str = "mujoco", set=None, guar
     arm = parts.plant(plant)
     controller = parts.controller(method, guarded=guarded)
     sensor = parts.force_sensor()
-    reference = parts.reference()
+    ideal = parts.ideal()
     axes = parts.task_axes
     dt, steps = parts.control_period, round(parts.control_period / parts.plant_step)
 
     arm.reset(parts.q_start)
     state = arm.sense()
-    reference.start(state.X_WE)  # the ideal impedance, at rest where the end effector starts
-    metrics = reference.metrics()
+    ideal.start(state.X_WE)  # the ideal impedance, at rest where the end effector starts
+    metrics = ideal.metrics()
     # the torque queue of the computation delay; it starts holding the arm's weight (a bumpless start)
     pending = collections.deque([state.bias] * (parts.computation_delay + 1))
     controller.reset(state.q, state.qdot, sensor.measure(axes.select(state.contact_W)), 0.0, tau_measured=pending[0])
@@ -66,12 +66,12 @@ def run(scenario: str, method: str = "im", plant: str = "mujoco", set=None, guar
             status = ("diverged: end-effector speed above simulation.divergence_speed" if finite
                       else "diverged: non-finite state or torque")
         if finite:
-            metrics.add(t, axes.coordinates(state.X_WE), reference.x, force, reference.force(t), tau,
-                        state.in_contact, reference.in_contact, reference.x0_inside(t), out)
+            metrics.add(t, axes.coordinates(state.X_WE), ideal.x, force, ideal.force(t), tau,
+                        state.in_contact, ideal.in_contact, ideal.x0_inside(t), out)
         if diverged:
             break
         arm.advance(tau, steps=steps)
-        reference.advance(t, steps=steps)
+        ideal.advance(t, steps=steps)
     return metrics.finish(diverged, diverged_at, status)
 
 

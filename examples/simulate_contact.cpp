@@ -18,12 +18,12 @@ int main(int argc, char** argv) {
   const SimulationResult r = run_robot_scenario(s, Method::kInstantaneousModel);
   std::printf("IM-IC, double load: rms impedance error %.3f mm, contact losses %d, steady force %.1f N (model %.1f N)\n",
               1e3 * r.metrics.rms_impedance_error, r.metrics.contact_losses, r.metrics.steady_force,
-              r.metrics.model_steady_force);
+              r.metrics.ideal_steady_force);
   if (argc > 1) {
     std::ofstream csv(argv[1]);
     csv << "t,x,y,x_model,y_model,Fx\n";
     for (const auto& p : r.samples) {
-      csv << p.t << "," << p.x(0) << "," << p.x(1) << "," << p.x_model(0) << "," << p.x_model(1) << "," << p.force(0) << "\n";
+      csv << p.t << "," << p.x(0) << "," << p.x(1) << "," << p.x_ideal(0) << "," << p.x_ideal(1) << "," << p.force(0) << "\n";
     }
   }
   return 0;

@@ -344,10 +344,10 @@ py::list simulate(const std::string& scenario, bool is_text, const std::vector<s
     run["qdot"] = series([](const S& s) { return Eigen::VectorXd(s.qdot); }, joints);
     run["x"] = series([](const S& s) { return Eigen::VectorXd(s.x); }, task);
     run["xdot"] = series([](const S& s) { return Eigen::VectorXd(s.xdot); }, task);
-    run["x_model"] = series([](const S& s) { return Eigen::VectorXd(s.x_model); }, task);
+    run["x_model"] = series([](const S& s) { return Eigen::VectorXd(s.x_ideal); }, task);
     run["x0"] = series([](const S& s) { return Eigen::VectorXd(s.x0); }, task);
     run["force"] = series([](const S& s) { return Eigen::VectorXd(s.force); }, task);
-    run["force_model"] = series([](const S& s) { return Eigen::VectorXd(s.force_model); }, task);
+    run["force_model"] = series([](const S& s) { return Eigen::VectorXd(s.force_ideal); }, task);
     run["force_measured"] = series([](const S& s) { return Eigen::VectorXd(s.force_measured); }, task);
     run["tau"] = series([](const S& s) { return Eigen::VectorXd(s.tau); }, joints);
     run["reference"] = series([](const S& s) { return Eigen::VectorXd(s.reference); }, task);

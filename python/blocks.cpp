@@ -1,5 +1,5 @@
 // The building blocks in Python (impctl.RobotModel, ImpedanceModel, TaskAxes, and a scenario's
-// Controller, Plant, ForceSensor, IdealReference and Metrics): the C++ objects themselves, each
+// Controller, Plant, ForceSensor, IdealImpedance and Metrics): the C++ objects themselves, each
 // Python object owning its C++ Model and its Data (made once, when the object is made), so that a
 // Python loop calls the same code `impctl simulate` runs. Arrays in and out are numpy arrays
 // (copies); a wrong size or a bad value raises impctl.ConfigError naming the argument, as the C++
@@ -25,7 +25,7 @@
 #include "impctl/robot_files/load_robot.hpp"
 #include "impctl/sim/builtin_plant.hpp"
 #include "impctl/sim/force_sensor.hpp"
-#include "impctl/sim/ideal_reference.hpp"
+#include "impctl/sim/ideal_impedance.hpp"
 #include "impctl/sim/robot_scenario.hpp"
 #include "impctl/sim/run_metrics.hpp"
 
@@ -409,21 +409,21 @@ class PyPlant {
   double time_ = 0.0;
 };
 
-// ---- the ideal reference and the metrics -------------------------------------------------------
+// ---- the ideal impedance and the metrics -------------------------------------------------------
 
-class PyReference {
+class PyIdeal {
  public:
-  explicit PyReference(std::shared_ptr<const ScenarioParts> parts)
+  explicit PyIdeal(std::shared_ptr<const ScenarioParts> parts)
       : parts_(std::move(parts)), axes_(parts_->axes()), wall_(parts_->wall()), trajectory_(parts_->trajectory()),
         reference_(axes_, wall_, parts_->impedance(), *trajectory_, parts_->simulation().plant_step) {}
 
   void start(const py::handle& X_WE) {
     const Eigen::Isometry3d X = pose_arg(X_WE, "X_WE");
-    const InUse use(busy, "IdealReference");
+    const InUse use(busy, "IdealImpedance");
     state_ = reference_.start(X);
   }
-  const IdealReferenceState& state() const {
-    if (!state_) throw py::value_error("IdealReference: start(X_WE) first, at the end effector's start pose");
+  const IdealImpedanceState& state() const {
+    if (!state_) throw py::value_error("IdealImpedance: start(X_WE) first, at the end effector's start pose");
     return *state_;
   }
   // `steps` steps from t (step i from t + i h)
@@ -432,7 +432,7 @@ class PyReference {
     finite_arg(t, "t", "s");
     if (steps < 1 || steps > 100000000) fail({{"steps", std::to_string(steps), "must be an integer in [1, 1e8]"}});
     const double h = parts_->simulation().plant_step;
-    const InUse use(busy, "IdealReference");
+    const InUse use(busy, "IdealImpedance");
     py::gil_scoped_release release;
     for (int i = 0; i < steps; ++i) reference_.step(*state_, t + i * h);
   }
@@ -441,7 +441,7 @@ class PyReference {
     trajectory_->sample(finite_arg(t, "t", "s"), x0, xd0);
     return py::make_tuple(vec(x0), vec(xd0));
   }
-  const IdealReference& reference() const { return reference_; }
+  const IdealImpedance& ideal() const { return reference_; }
   const TaskAxes& axes() const { return axes_; }
   const ScenarioParts& parts() const { return *parts_; }
 
@@ -452,23 +452,23 @@ class PyReference {
   TaskAxes axes_;
   Wall wall_;
   std::shared_ptr<const VirtualTrajectory> trajectory_;
-  IdealReference reference_;
-  std::optional<IdealReferenceState> state_;
+  IdealImpedance reference_;
+  std::optional<IdealImpedanceState> state_;
 };
 
 // The metrics sample by sample (RunMetricsAccumulator), with the inside phases of x_0 from the
 // reference's start pose.
 class PyMetrics {
  public:
-  explicit PyMetrics(const PyReference& r)
+  explicit PyMetrics(const PyIdeal& r)
       : axes_(r.axes()), dt_(r.parts().simulation().control_period),
         max_error_(r.parts().simulation().max_model_error),
         max_orientation_error_(r.parts().simulation().max_model_orientation_error),
-        acc_(dt_, &axes_, r.reference().inside_phases(r.state().p_rest_WE, dt_, r.parts().samples())),
+        acc_(dt_, &axes_, r.ideal().inside_phases(r.state().p_rest_WE, dt_, r.parts().samples())),
         sample_(make_sample(r.parts())) {}
 
-  void add(double t, const py::handle& x, const py::handle& x_model, const py::handle& force,
-           const py::handle& force_model, const py::handle& tau, bool in_contact, bool model_in_contact,
+  void add(double t, const py::handle& x, const py::handle& x_ideal, const py::handle& force,
+           const py::handle& force_ideal, const py::handle& tau, bool in_contact, bool ideal_in_contact,
            bool x0_inside, const ControllerOutput* out) {
     const int m = axes_.size(), n = static_cast<int>(sample_.tau.size());
     const std::string task = "one per task axis " + axes_.to_string();
@@ -488,12 +488,12 @@ class PyMetrics {
     }
     sample_.t = t;
     sample_.x = vector_arg<TaskVector>(x, m, "x", task);
-    sample_.x_model = vector_arg<TaskVector>(x_model, m, "x_model", task);
+    sample_.x_ideal = vector_arg<TaskVector>(x_ideal, m, "x_model", task);
     sample_.force = vector_arg<TaskVector>(force, m, "force", task + " [N]");
-    sample_.force_model = vector_arg<TaskVector>(force_model, m, "force_model", task + " [N]");
+    sample_.force_ideal = vector_arg<TaskVector>(force_ideal, m, "force_model", task + " [N]");
     sample_.tau = vector_arg<JointVector>(tau, n, "tau", "one per joint [N m]");
     sample_.in_contact = in_contact;
-    sample_.model_in_contact = model_in_contact;
+    sample_.ideal_in_contact = ideal_in_contact;
     // what the controller did, as Simulation records it; no output: a bare sample, nothing carried over
     const ControllerOutput none;
     const ControllerOutput& o = out != nullptr ? *out : none;
@@ -739,47 +739,47 @@ void bind_blocks(py::module_& m) {
   py::class_<PyForceSensor>(m, "ForceSensor", "The scenario's force sensor: noise, low-pass and delay, per sample.")
       .def("measure", &PyForceSensor::measure, py::arg("f"));
 
-  py::class_<PyReference>(m, "IdealReference",
+  py::class_<PyIdeal>(m, "IdealImpedance",
                           "The desired impedance itself against the scenario's wall, driven by its x_0(t).")
-      .def("start", &PyReference::start, py::arg("X_WE"))
-      .def("advance", &PyReference::advance, py::arg("t"), py::arg("steps") = 1)
+      .def("start", &PyIdeal::start, py::arg("X_WE"))
+      .def("advance", &PyIdeal::advance, py::arg("t"), py::arg("steps") = 1)
       .def_property_readonly("x",
-                             [](PyReference& r) {
-                               const InUse use(r.busy, "IdealReference");
+                             [](PyIdeal& r) {
+                               const InUse use(r.busy, "IdealImpedance");
                                return vec(r.state().x);
                              })
       .def_property_readonly("xdot",
-                             [](PyReference& r) {
-                               const InUse use(r.busy, "IdealReference");
+                             [](PyIdeal& r) {
+                               const InUse use(r.busy, "IdealImpedance");
                                return vec(r.state().xdot);
                              })
       .def("force",
-           [](PyReference& r, double t) {
-             const InUse use(r.busy, "IdealReference");
-             return vec(r.reference().force(r.state(), t));
+           [](PyIdeal& r, double t) {
+             const InUse use(r.busy, "IdealImpedance");
+             return vec(r.ideal().force(r.state(), t));
            },
            py::arg("t"))
       .def_property_readonly("in_contact",
-                             [](PyReference& r) {
-                               const InUse use(r.busy, "IdealReference");
-                               return r.reference().in_contact(r.state());
+                             [](PyIdeal& r) {
+                               const InUse use(r.busy, "IdealImpedance");
+                               return r.ideal().in_contact(r.state());
                              })
       .def("x0_inside",
-           [](PyReference& r, double t) {
-             const InUse use(r.busy, "IdealReference");
-             return r.reference().x0_inside(t, r.state().p_rest_WE);
+           [](PyIdeal& r, double t) {
+             const InUse use(r.busy, "IdealImpedance");
+             return r.ideal().x0_inside(t, r.state().p_rest_WE);
            },
            py::arg("t"))
       .def("x0_depth",
-           [](PyReference& r, double t) {
-             const InUse use(r.busy, "IdealReference");
-             return r.reference().x0_depth(t, r.state().p_rest_WE);
+           [](PyIdeal& r, double t) {
+             const InUse use(r.busy, "IdealImpedance");
+             return r.ideal().x0_depth(t, r.state().p_rest_WE);
            },
            py::arg("t"), "x_0(t)'s depth beyond the wall [m] (> 0: inside).")
-      .def("x0", &PyReference::x0, py::arg("t"), "The virtual trajectory (x_0, xdot_0) at t.")
+      .def("x0", &PyIdeal::x0, py::arg("t"), "The virtual trajectory (x_0, xdot_0) at t.")
       .def("metrics",
-           [](PyReference& r) {
-             const InUse use(r.busy, "IdealReference");
+           [](PyIdeal& r) {
+             const InUse use(r.busy, "IdealImpedance");
              return std::make_unique<PyMetrics>(r);
            },
            "A Metrics for a run from this start, of the scenario's duration and control period.");
@@ -829,7 +829,7 @@ void bind_blocks(py::module_& m) {
              return std::make_unique<PyPlant>(p, engine);
            }, py::arg("engine") = "builtin")
       .def("force_sensor", [](const ScenarioParts& p) { return std::make_unique<PyForceSensor>(p); })
-      .def("reference", [](const std::shared_ptr<ScenarioParts>& p) { return std::make_unique<PyReference>(p); })
+      .def("ideal", [](const std::shared_ptr<ScenarioParts>& p) { return std::make_unique<PyIdeal>(p); })
       .def("impedance_model",
            [](const ScenarioParts& p, std::optional<double> step, const std::string& scheme) {
              const auto s = scheme_from_key(scheme);

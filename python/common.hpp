@@ -53,7 +53,7 @@ inline yaml::ScenarioSource scenario_source(const std::string& scenario, bool is
 }
 
 /// One object serves one thread at a time. The building blocks that hold state (RobotModel's
-/// terms, a Controller's data, a Plant, an IdealReference, Metrics) release the GIL while C++
+/// terms, a Controller's data, a Plant, an IdealImpedance, Metrics) release the GIL while C++
 /// computes, so two Python threads could be inside one object at once; each of their methods
 /// holds an InUse for its whole call instead, and a second caller meanwhile gets RuntimeError
 /// "impctl.<Class>: in use by another thread" (no wait, no lock taken: a shared object is a bug

@@ -46,7 +46,7 @@ add_library(impctl_core
   analysis1d/arm_tuning.cpp
   analysis1d/contact_tuning.cpp
   robot/scaled_dynamics.cpp
-  sim/ideal_reference.cpp
+  sim/ideal_impedance.cpp
   build_flags.cpp
 )
 add_library(impctl::core ALIAS impctl_core)

@@ -114,7 +114,7 @@ std::vector<double> exact_plant_response(const Params& p, Method m, Input input)
 
 struct Response {
   std::vector<double> x_p;      // on the grid
-  std::vector<double> x_model;  // the simulation's ideal reference, on the grid
+  std::vector<double> x_ideal;  // the simulation's ideal impedance, on the grid
   bool diverged = false;
 };
 
@@ -174,7 +174,7 @@ Response simulate(const Params& p, Method m, Input input, double dt) {
     if (k >= r.samples.size()) break;
     EXPECT_NEAR(r.samples[k].t, j * kGridStep, test::kTimeTol);
     out.x_p.push_back(r.samples[k].x(0));
-    out.x_model.push_back(r.samples[k].x_model(0));
+    out.x_ideal.push_back(r.samples[k].x_ideal(0));
   }
   return out;
 }
@@ -282,16 +282,16 @@ TEST(AnalysisMeetsControllers, SimulatedResponsesConvergeToTheComposedLoopsAtFir
 }
 
 TEST(AnalysisMeetsControllers, TheSimulationsIdealReferenceIsTheComposedModel) {
-  // x_model of the simulation (RK4 at dt/2) against the composed loop's x_m, exactly: the
+  // x_ideal of the simulation (RK4 at dt/2) against the composed loop's x_m, exactly: the
   // desired impedance under the same inputs, independent of the method and of the errors
   const Params p = analysis1d::paper_example();
   for (Input input : {Input::kForceStep, Input::kX0Step, Input::kX0Ramp}) {
     const Augmented z = augmented(p, Method::kPositionBased, input);
     const Response run = simulate(p, Method::kPositionBased, input, 1e-4);
     double worst = 0.0, scale = 0.0;
-    for (std::size_t j = 0; j < run.x_model.size(); ++j) {
+    for (std::size_t j = 0; j < run.x_ideal.size(); ++j) {
       const double x_m = z.at(static_cast<double>(j) * kGridStep, analysis1d::kXm);
-      worst = std::max(worst, std::abs(run.x_model[j] - x_m));
+      worst = std::max(worst, std::abs(run.x_ideal[j] - x_m));
       scale = std::max(scale, std::abs(x_m));
     }
     // the reference holds x_0 over each 50 us plant step: first order in the plant step

@@ -381,21 +381,21 @@ TEST(ClosedLoop, SteadyForceIsTheSpringsInSeries) {
   const double expected = km * ke / (km + ke) * (s.task.depth);
   for (Method m : kAllMethods) {
     const RunMetrics r = run_robot_scenario(s, m).metrics;
-    EXPECT_NEAR(r.model_steady_force, expected, test::kSteadyForceRelTol * expected) << method_name(m);
+    EXPECT_NEAR(r.ideal_steady_force, expected, test::kSteadyForceRelTol * expected) << method_name(m);
     EXPECT_NEAR(r.steady_force, expected, test::kRobotSteadyForceRelTol * expected) << method_name(m);
   }
 }
 
 TEST(ClosedLoop, TheWallPushesTheModelBack) {
-  // the ideal reference settles between the wall and x_0: inside the wall, short of x_0
+  // the ideal impedance settles between the wall and x_0: inside the wall, short of x_0
   const RobotScenario s = short_nominal(1e-3);
   const auto r = run_robot_scenario(s, Method::kDynamicsBased);
   const auto& inside = r.samples[static_cast<std::size_t>(0.9 / 1e-3)];  // late in the first inside phase
   ASSERT_TRUE(inside.x0_inside());
-  EXPECT_GT(inside.x_model.x(), s.wall.point.x());
-  EXPECT_LT(inside.x_model.x(), s.wall.point.x() + s.task.depth);
+  EXPECT_GT(inside.x_ideal.x(), s.wall.point.x());
+  EXPECT_LT(inside.x_ideal.x(), s.wall.point.x() + s.task.depth);
   EXPECT_GT(inside.force.x(), 0.0);
-  EXPECT_EQ(r.metrics.model_contact_losses, 0);
+  EXPECT_EQ(r.metrics.ideal_contact_losses, 0);
 }
 
 }  // namespace

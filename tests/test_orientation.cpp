@@ -478,7 +478,7 @@ TEST(DecoupledArm, TheTranslationOfA6DRunIsThe3DRun) {
     // it did press: at rest the two springs in series, K_m K_e / (K_m + K_e) times x_0's 1 cm
     const double series = 800.0 * 2e4 / (800.0 + 2e4) * 0.01;
     EXPECT_NEAR(six.samples.back().force(0), series, 0.02 * series) << method_name(m);
-    // and the orientation: from 2.8 rad away to x_0's, following the ideal reference's on SO(3)
+    // and the orientation: from 2.8 rad away to x_0's, following the ideal impedance's on SO(3)
     const SimulationSample& last = six.samples.back();
     const TaskAxes axes = TaskAxes::all();
     const double to_x0 = axes.difference(last.x, last.x0).tail(3).norm();

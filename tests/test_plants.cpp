@@ -313,10 +313,10 @@ TEST(PandaWallMetrics, ADepartureOnTheRampOutIsNoLossAndTheHoldPressesWithTheSpr
     EXPECT_EQ(c.on_ramps_out, 2) << what;  // the robot does leave before x_0 crosses the wall: twice
     EXPECT_EQ(c.in_holds, 0) << what;
     EXPECT_EQ(r.metrics.contact_losses, 0) << what;
-    EXPECT_EQ(r.metrics.model_contact_losses, 0) << what;
+    EXPECT_EQ(r.metrics.ideal_contact_losses, 0) << what;
     EXPECT_DOUBLE_EQ(r.metrics.time_out_of_contact, 0.0) << what;
     EXPECT_NEAR(r.metrics.steady_force, series, 0.01 * series) << what;
-    EXPECT_NEAR(r.metrics.model_steady_force, series, 0.01 * series) << what;
+    EXPECT_NEAR(r.metrics.ideal_steady_force, series, 0.01 * series) << what;
     std::printf("[ measured ] %s: steady force %.4f N, the springs in series %.4f N\n", what.c_str(),
                 r.metrics.steady_force, series);
   }
@@ -340,7 +340,7 @@ TEST(PandaWallMetrics, ImpactReboundsInTheHoldAreLosses) {
     EXPECT_GE(c.first_in_hold_after_hold_start, 0.0) << what;
     EXPECT_LT(c.first_in_hold_after_hold_start, 0.1) << what;  // the impact's rebound
     EXPECT_GT(r.metrics.time_out_of_contact, 0.0) << what;
-    EXPECT_EQ(r.metrics.model_contact_losses, 0) << what;
+    EXPECT_EQ(r.metrics.ideal_contact_losses, 0) << what;
   }
 }
 #endif
@@ -374,7 +374,7 @@ TEST(StreamingRun, MetricsEqualTheKeptSamplesBitForBit) {
     EXPECT_EQ(a.rms_impedance_error, b.rms_impedance_error);
     EXPECT_EQ(a.peak_force, b.peak_force);
     EXPECT_EQ(a.steady_force, b.steady_force);
-    EXPECT_EQ(a.model_steady_force, b.model_steady_force);
+    EXPECT_EQ(a.ideal_steady_force, b.ideal_steady_force);
     EXPECT_EQ(a.peak_torque_rate, b.peak_torque_rate);
     EXPECT_EQ(a.time_out_of_contact, b.time_out_of_contact);
     // the stored samples' own metrics (run_metrics) are the run's

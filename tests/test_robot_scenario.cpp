@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "impctl/robot/inverse_kinematics.hpp"
-#include "impctl/sim/ideal_reference.hpp"
+#include "impctl/sim/ideal_impedance.hpp"
 #include "impctl/sim/wall_slide_trajectory.hpp"
 #include "impctl/yaml/scenario_config.hpp"
 #include "config_text.hpp"
@@ -221,7 +221,7 @@ TEST(PandaWall, TheConfigsCommentsAreItsGeometryAndItsHoldsAreBetweenTheRamps) {
   EXPECT_NEAR(x0.inside_distance(), gap + s.task.depth, 1e-15);
   // the phases, from x_0 alone
   const Wall wall(s.wall);
-  const IdealReference reference(s.axes, wall, s.impedance, x0, s.simulation.plant_step);
+  const IdealImpedance reference(s.axes, wall, s.impedance, x0, s.simulation.plant_step);
   const double dt = s.simulation.control_period;
   const long samples = std::lround(s.simulation.duration / dt) + 1;
   const auto phases = reference.inside_phases(d.X_WE.translation(), dt, samples);

@@ -29,11 +29,11 @@ std::vector<Sample> run(const std::string& x0, const std::string& contact) {
     Sample s;
     s.t = kMetricsDt * static_cast<double>(k);
     s.q = s.qdot = s.tau = s.q_d = Vec1::Zero();
-    s.x = s.xdot = s.x_model = s.xdot_model = s.x0 = s.reference = Vec1::Zero();
-    s.force = s.force_model = s.force_measured = Vec1::Zero();
+    s.x = s.xdot = s.x_ideal = s.xdot_ideal = s.x0 = s.reference = Vec1::Zero();
+    s.force = s.force_ideal = s.force_measured = Vec1::Zero();
     s.x0_depth = x0[k] == 'i' ? 0.01 : x0[k] == 'r' ? 0.005 : -0.01;
     s.in_contact = contact[k] == 'c';
-    s.model_in_contact = false;
+    s.ideal_in_contact = false;
     v.push_back(s);
   }
   return v;
@@ -135,9 +135,9 @@ TEST(RunMetrics, EachPhaseStartsAfresh) {
 
 TEST(RunMetrics, TheModelsLossesUseTheModelsContact) {
   auto v = run("..iiiiiiii...", ".............");
-  for (std::size_t k = 3; k <= 9; ++k) v[k].model_in_contact = k != 6;
+  for (std::size_t k = 3; k <= 9; ++k) v[k].ideal_in_contact = k != 6;
   const auto m = metrics(v);
-  EXPECT_EQ(m.model_contact_losses, 1);
+  EXPECT_EQ(m.ideal_contact_losses, 1);
   EXPECT_EQ(m.contact_losses, 0);
 }
 
@@ -146,11 +146,11 @@ TEST(RunMetrics, TheModelsLossesUseTheModelsContact) {
 TEST(RunMetrics, TimeOutOfTheModelsContactCountsTheModelsContactSamplesTheRobotMisses) {
   //                 0123456789012
   auto v = run("..iiiiiiii...", "....cc.ccc.c.");
-  for (std::size_t k = 0; k < v.size(); ++k) v[k].model_in_contact = k >= 3 && k <= 11;  // 9 samples
+  for (std::size_t k = 0; k < v.size(); ++k) v[k].ideal_in_contact = k >= 3 && k <= 11;  // 9 samples
   const auto m = metrics(v);
-  EXPECT_DOUBLE_EQ(m.model_contact_time, 9 * kMetricsDt);
+  EXPECT_DOUBLE_EQ(m.ideal_contact_time, 9 * kMetricsDt);
   // sample 6 only: 3 is before the robot's first touch (a late arrival), 10 after x_0 has left
-  EXPECT_DOUBLE_EQ(m.time_out_of_model_contact, kMetricsDt);
+  EXPECT_DOUBLE_EQ(m.time_out_of_ideal_contact, kMetricsDt);
 }
 
 TEST(RunMetrics, SteadyForceIsTheMeanOverTheLastQuarterOfEachCompletedPhase) {
@@ -160,13 +160,13 @@ TEST(RunMetrics, SteadyForceIsTheMeanOverTheLastQuarterOfEachCompletedPhase) {
   auto v = run("..iiiiiiiiii..iiiiiiii...", ".........................");
   for (std::size_t k = 0; k < v.size(); ++k) {
     v[k].force(0) = static_cast<double>(k);             // |F| = k
-    v[k].force_model(0) = -2.0 * static_cast<double>(k);  // |F| = 2k
+    v[k].force_ideal(0) = -2.0 * static_cast<double>(k);  // |F| = 2k
   }
   const auto m = metrics(v);
   EXPECT_DOUBLE_EQ(m.steady_force, (10.0 + 11.0 + 20.0 + 21.0) / 4.0);
-  EXPECT_DOUBLE_EQ(m.model_steady_force, 2.0 * (10.0 + 11.0 + 20.0 + 21.0) / 4.0);
+  EXPECT_DOUBLE_EQ(m.ideal_steady_force, 2.0 * (10.0 + 11.0 + 20.0 + 21.0) / 4.0);
   EXPECT_DOUBLE_EQ(m.peak_force, 24.0);
-  EXPECT_DOUBLE_EQ(m.model_peak_force, 48.0);
+  EXPECT_DOUBLE_EQ(m.ideal_peak_force, 48.0);
 }
 
 TEST(RunMetrics, APhaseShorterThanFourSamplesHasNoWindow) {
@@ -233,10 +233,10 @@ TEST(RunMetrics, LeavingTheWallOnTheRampOutIsNoLoss) {
   // out (10), x_0 still beyond the wall: a planned departure. The ideal model does the same.
   //                 0123456789012345
   auto v = run("..rriiiiiirr....", "...ccccccc......");
-  for (std::size_t k = 0; k < v.size(); ++k) v[k].model_in_contact = v[k].in_contact;
+  for (std::size_t k = 0; k < v.size(); ++k) v[k].ideal_in_contact = v[k].in_contact;
   const auto m = metrics(v);
   EXPECT_EQ(m.contact_losses, 0);
-  EXPECT_EQ(m.model_contact_losses, 0);
+  EXPECT_EQ(m.ideal_contact_losses, 0);
   EXPECT_DOUBLE_EQ(m.time_out_of_contact, 0.0);  // 10 and 11 are out of contact, not in the hold
   EXPECT_DOUBLE_EQ(m.first_contact_loss_at, 0.0);
 }
@@ -276,7 +276,7 @@ TEST(RunMetrics, ImpedanceErrorRmsAndPeak) {
   const double e[] = {3.0, -4.0, 0.0, 1.0};
   for (std::size_t k = 0; k < v.size(); ++k) {
     v[k].x(0) = 0.5 + e[k];
-    v[k].x_model(0) = 0.5;
+    v[k].x_ideal(0) = 0.5;
   }
   const auto m = metrics(v);
   EXPECT_DOUBLE_EQ(m.rms_impedance_error, std::sqrt((9.0 + 16.0 + 0.0 + 1.0) / 4.0));
@@ -297,8 +297,8 @@ TEST(RunMetrics, A6DRunsTranslationAndRotationErrorsAreKeptApart) {
     Sample s;
     s.t = kMetricsDt * k;
     s.q = s.qdot = s.tau = s.q_d = Vec1::Zero();
-    s.xdot = s.xdot_model = s.x0 = s.reference = TaskVector::Zero(6);
-    s.force = s.force_model = s.force_measured = TaskVector::Zero(6);
+    s.xdot = s.xdot_ideal = s.x0 = s.reference = TaskVector::Zero(6);
+    s.force = s.force_ideal = s.force_measured = TaskVector::Zero(6);
     Eigen::Isometry3d model = Eigen::Isometry3d::Identity();
     model.linear() = Eigen::AngleAxisd(2.5, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
     model.translation() = Eigen::Vector3d(0.5, -0.1, 0.4 + 0.01 * k);
@@ -306,7 +306,7 @@ TEST(RunMetrics, A6DRunsTranslationAndRotationErrorsAreKeptApart) {
     robot.linear() = Eigen::AngleAxisd(theta[k], axis[k]).toRotationMatrix() * model.linear();
     robot.translation() += dp[k];
     s.x = axes.coordinates(robot);
-    s.x_model = axes.coordinates(model);
+    s.x_ideal = axes.coordinates(model);
     v.push_back(s);
   }
   const RunMetrics m = run_metrics(v, kMetricsDt, {}, &axes);
@@ -320,7 +320,7 @@ TEST(RunMetrics, A6DRunsTranslationAndRotationErrorsAreKeptApart) {
   const TaskAxes xyz = TaskAxes::translation();
   for (Sample& s : t) {
     s.x = s.x.head(3).eval();
-    s.x_model = s.x_model.head(3).eval();
+    s.x_ideal = s.x_ideal.head(3).eval();
   }
   const RunMetrics mt = run_metrics(t, kMetricsDt, {}, &xyz);
   EXPECT_NEAR(mt.rms_impedance_error, m.rms_impedance_error, 1e-15);

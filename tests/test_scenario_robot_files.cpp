@@ -119,7 +119,7 @@ TEST_P(ScenarioFromFiles, GivesTheClosedFormsMetrics) {
     const std::string what = std::string(method_name(m)) + " on " + c.config;
     EXPECT_EQ(a.status, b.status) << what;
     EXPECT_EQ(a.contact_losses, b.contact_losses) << what;
-    EXPECT_EQ(a.model_contact_losses, b.model_contact_losses) << what;
+    EXPECT_EQ(a.ideal_contact_losses, b.ideal_contact_losses) << what;
     // the golden test's comparison (tests/test_cli.cpp)
     const auto near = [&](double x, double y, const char* metric) {
       EXPECT_NEAR(y, x, test::kGoldenRelTol * std::abs(x) + test::kNumericAbsTol) << what << ": " << metric;
@@ -131,7 +131,7 @@ TEST_P(ScenarioFromFiles, GivesTheClosedFormsMetrics) {
     near(a.peak_force, b.peak_force, "peak_force");
     near(a.steady_force, b.steady_force, "steady_force");
     near(a.peak_torque, b.peak_torque, "peak_torque");
-    near(a.model_peak_force, b.model_peak_force, "model_peak_force");
+    near(a.ideal_peak_force, b.ideal_peak_force, "model_peak_force");
   }
   std::printf("%s through %s: metrics within %.1e relative of the closed forms'\n", c.config.c_str(),
               c.mjcf ? "MuJoCo" : "KDL", largest);

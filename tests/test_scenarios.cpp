@@ -88,10 +88,10 @@ TEST(Scenarios, Fig5TheModelKeepsContactAndSettlesOnTheForce) {
   for (const char* name : {"paper-2d-nominal.yaml", "paper-2d-double-stiffness.yaml"}) {
     const RobotScenario s = load(name);
     const RunMetrics m = metrics(s, Method::kDynamicsBased);
-    EXPECT_EQ(m.model_contact_losses, 0) << name;
+    EXPECT_EQ(m.ideal_contact_losses, 0) << name;
     const double km = s.impedance.stiffness(0, 0), ke = s.wall.stiffness;
     const double expected = km * ke / (km + ke) * (s.task.depth);
-    EXPECT_NEAR(m.model_steady_force, expected, test::kSteadyForceRelTol * expected) << name;
+    EXPECT_NEAR(m.ideal_steady_force, expected, test::kSteadyForceRelTol * expected) << name;
   }
 }
 
@@ -114,7 +114,7 @@ TEST(Scenarios, Figs6And7DoubleLoadWithAFastApproach) {
   EXPECT_GT(db.contact_losses, 0);        // Fig. 7: DB-IC loses contact for a while
   EXPECT_GT(db.time_out_of_contact, 0.02);
   EXPECT_EQ(im.contact_losses, 0);        // Fig. 6: IM-IC keeps contact
-  EXPECT_EQ(db.model_contact_losses, 0);  // the model itself keeps it
+  EXPECT_EQ(db.ideal_contact_losses, 0);  // the model itself keeps it
   // with Delta t = the 1 ms control period IM-IC is DB-IC, and loses contact too
   RobotScenario short_step = s;
   short_step.im_step = 0.0;
@@ -177,7 +177,7 @@ TEST(Scenarios, RegressionAgainstGoldenMetrics) {
       near(r.time_out_of_contact, "time_out_of_contact");
       near(r.peak_force, "peak_force");
       near(r.steady_force, "steady_force");
-      near(r.model_peak_force, "model_peak_force");
+      near(r.ideal_peak_force, "model_peak_force");
       EXPECT_EQ(r.contact_losses, g["contact_losses"].get<int>()) << what;
       EXPECT_EQ(r.diverged, g["diverged"].get<bool>()) << what;
       ++checked;

@@ -10,7 +10,7 @@
 #include "impctl/robot/linear_axis.hpp"
 #include "impctl/sim/force_profile.hpp"
 #include "impctl/sim/force_sensor.hpp"
-#include "impctl/sim/ideal_reference.hpp"
+#include "impctl/sim/ideal_impedance.hpp"
 #include "impctl/sim/simulation.hpp"
 #include "impctl/sim/wall.hpp"
 #include "test_support.hpp"
@@ -219,10 +219,10 @@ TEST(Wall, DampingAddsOnApproachAndNeverPulls) {
   }
 }
 
-// The ideal reference at rest: off the wall, the impedance's spring balances the external force,
+// The ideal impedance at rest: off the wall, the impedance's spring balances the external force,
 // x = x_0 - K^-1 F_ext, and its F_int is F_ext; pressed into the wall, the impedance and the wall are
 // two springs in series, K (x_0 - x) = K_e (x - x_wall) along the normal.
-TEST(IdealReference, SettlesWhereItsSpringBalancesTheExternalForceAndTheWall) {
+TEST(IdealImpedance, SettlesWhereItsSpringBalancesTheExternalForceAndTheWall) {
   const TaskAxes axes = TaskAxes::planar_xy();
   ImpedanceParams imp = ImpedanceParams::identity(2);
   imp.damping = 35.0 * TaskMatrix::Identity(2, 2);
@@ -240,9 +240,9 @@ TEST(IdealReference, SettlesWhereItsSpringBalancesTheExternalForceAndTheWall) {
     TaskVector x0(2);
     x0 << x_0, 0.1;
     const ConstantTrajectory trajectory(x0);
-    IdealReference reference(axes, wall, imp, trajectory, h);
+    IdealImpedance reference(axes, wall, imp, trajectory, h);
     reference.set_force_profile(&profile);
-    IdealReferenceState s = reference.start(start);
+    IdealImpedanceState s = reference.start(start);
     EXPECT_EQ(s.p_rest_WE, start.translation());
     for (int k = 0; k < 30000; ++k) reference.step(s, k * h);  // 3 s: e^{-17.5 * 3} of the start is left
     const double x_wall = (625.0 * x_0 - 5.0 + 1e4 * 0.5) / (625.0 + 1e4);

@@ -88,8 +88,8 @@ TEST(SimulationAnyRobot, ThePandaPressesATiltedPlaneWithTheSpringsInSeries) {
     EXPECT_NEAR(f.dot(press.normal), press.steady_force(), test::kRobotSteadyForceRelTol * press.steady_force())
         << method_name(m);
     EXPECT_LT((f - f.dot(press.normal) * press.normal).norm(), 1e-9 * f.norm()) << method_name(m);
-    // the ideal reference, in the same plane, settles to the same force
-    EXPECT_NEAR(Eigen::Vector3d(last.force_model).dot(press.normal), press.steady_force(),
+    // the ideal impedance, in the same plane, settles to the same force
+    EXPECT_NEAR(Eigen::Vector3d(last.force_ideal).dot(press.normal), press.steady_force(),
                 test::kRobotSteadyForceRelTol * press.steady_force())
         << method_name(m);
     // at rest

@@ -46,7 +46,7 @@ inline constexpr double kConvergenceOrderTol = 0.1;
 /// to the exact response as a fraction of e(dt / 2), measured at most 0.10 (a stiff random case),
 /// typically 0.005. A law that converges to another loop leaves a fraction near 1
 inline constexpr double kRichardsonResidualRatio = 0.25;
-/// relative to the response's peak: the simulation's ideal reference (RK4, x_0 held over each
+/// relative to the response's peak: the simulation's ideal impedance (RK4, x_0 held over each
 /// plant step) against the composed loop's x_m; measured 5.6e-5 for the ramp at a 50 us step
 /// (first order in the step, x_0 being held), 1.3e-13 for the steps
 inline constexpr double kReferenceRelTol = 1e-4;

@@ -119,7 +119,7 @@ native, nat = get("BM_PandaNative")
 mine, me = get("BM_RealTime/1/1/0/0")
 if native and mine:
     print("\nThe Panda wall task's first second, DB-IC on MuJoCo: impctl against the same law written over MuJoCo's functions")
-    print(f"  written over MuJoCo {native / 1e6:7.1f} ms   impctl (plant, controller, ideal reference, metrics) {mine / 1e6:7.1f} ms"
+    print(f"  written over MuJoCo {native / 1e6:7.1f} ms   impctl (plant, controller, ideal impedance, metrics) {mine / 1e6:7.1f} ms"
           f"   impctl / written over MuJoCo = {mine / native:.2f}")
     print(f"  the same task: peak contact force {nat['peak_force_N']:.1f} N written over MuJoCo, {me['peak_force_N']:.1f} N impctl")
 

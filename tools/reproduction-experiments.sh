@@ -12,16 +12,16 @@ row() {  # label, scenario, --set arguments...
   local sets=()
   for s in "$@"; do sets+=(--set "$s"); done
   "$impctl" simulate "configs/$scenario" "${sets[@]}" | awk -v label="$label" '
-    $1 == "model" { model = $4 }
+    $1 == "ideal" { ideal = $4 }
     $1 ~ /-IC$/ && $2 ~ /^[0-9.]+$/ { cell[$1] = sprintf("%s / %s", $4, $2); status[$1] = $8 }
     END {
       s = ""
       for (m in status) if (status[m] != "ok") s = s " " m ":diverged"
-      printf "%-52s %-6s %-14s %-14s %-14s%s\n", label, model, cell["DB-IC"], cell["PB-IC"], cell["IM-IC"], s
+      printf "%-52s %-6s %-14s %-14s %-14s%s\n", label, ideal, cell["DB-IC"], cell["PB-IC"], cell["IM-IC"], s
     }'
 }
 
-printf "%-52s %-6s %-14s %-14s %-14s\n" "experiment (losses / rms error [mm])" "model" "DB-IC" "PB-IC" "IM-IC"
+printf "%-52s %-6s %-14s %-14s %-14s\n" "experiment (losses / rms error [mm])" "ideal" "DB-IC" "PB-IC" "IM-IC"
 echo "-- Sec. 5.3, double load (Figs. 6-7)"
 row "as printed (paper-2d-double-load.yaml)" paper-2d-double-load.yaml
 row "control period 10 ms" paper-2d-double-load.yaml simulation.control_period=0.01

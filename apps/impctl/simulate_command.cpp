@@ -60,7 +60,7 @@ void csv_row(std::ostream& os, Method m, const SimulationSample& s) {
   each(s.qdot);
   each(s.x);
   each(s.xdot);
-  each(s.x_model);
+  each(s.x_ideal);
   each(s.x0);
   each(s.force);
   each(s.tau);
@@ -177,8 +177,8 @@ std::string metrics_table(const RobotScenario& s, const std::vector<std::pair<Me
                    "losses   time out [s] peak F [N] steady F [N] status\n";
   if (!runs.empty()) {
     const RunMetrics& first = runs.front().second.metrics;
-    os += metrics_row(rot, "model", "-", "-", "-", first.model_contact_losses, "-", first.model_peak_force,
-                      first.model_steady_force, "the ideal impedance against the wall");
+    os += metrics_row(rot, "ideal", "-", "-", "-", first.ideal_contact_losses, "-", first.ideal_peak_force,
+                      first.ideal_steady_force, "the ideal impedance against the wall");
   }
   for (const auto& [m, r] : runs) {
     const RunMetrics& g = r.metrics;

@@ -341,7 +341,7 @@ ControllerOutput = _impctl.ControllerOutput
 Plant = _impctl.Plant
 PlantState = _impctl.PlantState
 ForceSensor = _impctl.ForceSensor
-IdealReference = _impctl.IdealReference
+IdealImpedance = _impctl.IdealImpedance
 Metrics = _impctl.Metrics
 
 
@@ -375,7 +375,7 @@ Metrics.finish = _finish
 
 
 __all__ = ["ConfigError", "SimulationResult", "RobotModel", "ImpedanceModel", "TaskAxes", "ScenarioParts", "Controller",
-           "ControllerOutput", "Plant", "PlantState", "ForceSensor", "IdealReference", "Metrics", "load_scenario",
+           "ControllerOutput", "Plant", "PlantState", "ForceSensor", "IdealImpedance", "Metrics", "load_scenario",
            "analyze", "analyze_sampled", "closed_loop", "paper", "robot", "scenario_yaml", "scene", "simulate",
            "sweep", "sweep_scenarios", "tune", "SweepTable", "__version__", "git_commit"]
 

@@ -115,7 +115,7 @@ def test_the_impedance_models_exact_step_is_the_closed_form_of_a_damped_oscillat
 
 def test_db_ic_update_is_eq_3_written_out_with_the_models_terms():
     parts = impctl.load_scenario(path("configs", "paper-2d-nominal.yaml"))
-    controller, belief, reference = parts.controller("db"), parts.belief(), parts.reference()
+    controller, belief, reference = parts.controller("db"), parts.belief(), parts.ideal()
     assert (belief.backend, parts.arm().backend) == ("analytic", "analytic")
     panda = impctl.load_scenario(path("configs", "panda-wall.yaml"))
     assert (panda.belief().backend, panda.arm().backend, panda.belief().joint_count) == ("kdl", "kdl", 7)
@@ -192,7 +192,7 @@ def test_the_plants_split_step_is_a_whole_step_and_its_data_its_own():
 
 def test_the_ideal_reference_starts_where_the_end_effector_is_and_settles_on_the_wall():
     parts = impctl.load_scenario(path("configs", "paper-2d-nominal.yaml"))
-    plant, reference = parts.plant(), parts.reference()
+    plant, reference = parts.plant(), parts.ideal()
     plant.reset(parts.q_start)
     s = plant.sense()
     reference.start(s.X_WE)
@@ -213,7 +213,7 @@ def test_the_ideal_reference_starts_where_the_end_effector_is_and_settles_on_the
 
 def test_a_commanded_controller_fed_the_tasks_x0_is_the_scenarios_controller():
     parts = impctl.load_scenario(path("configs", "paper-2d-nominal.yaml"))
-    reference = parts.reference()
+    reference = parts.ideal()
     for method in ("db", "pb", "im"):
         own, commanded = parts.controller(method), parts.controller(method, commanded=True)
         assert (own.commanded, commanded.commanded) == (False, True)
@@ -281,7 +281,7 @@ def test_bad_input_raises_config_error_naming_the_argument():
         (lambda: parts.controller("db", commanded=True).command([0, 0, np.nan, 0, 0, 0]), "x0 = (a vector with NaN or inf): must be finite"),
         (lambda: parts.plant("ode"), "engine = 'ode': must be builtin or mujoco"),
         (lambda: parts.plant().advance(np.zeros(7), steps=0), "steps = 0: must be an integer in [1, 1e8]"),
-        (lambda: parts.reference().start(np.eye(3)), "X_WE = an array of 9 numbers: must be a 4 x 4"),
+        (lambda: parts.ideal().start(np.eye(3)), "X_WE = an array of 9 numbers: must be a 4 x 4"),
         (lambda: impctl.ImpedanceModel([[1.0]], [[-1.0]], [[1.0]], 1e-3), "damping = [-1]: must be positive definite"),
         (lambda: impctl.ImpedanceModel([[1.0]], [[1.0]], [[1.0]], 0.0), "step = 0: must be > 0 [s]"),
         (lambda: impctl.ImpedanceModel(np.eye(2), np.eye(3), np.eye(2), 1e-3), "damping = an array of shape 3 x 3: must be 2 x 2"),
@@ -463,7 +463,7 @@ def test_the_readmes_python_example_runs_as_its_comments_say():
 
 def test_metrics_without_an_output_carry_nothing_over_from_the_sample_before():
     parts = impctl.load_scenario(path("configs", "guarded-nominal.yaml"))
-    plant, reference, c = parts.plant(), parts.reference(), parts.controller("pb")
+    plant, reference, c = parts.plant(), parts.ideal(), parts.controller("pb")
     plant.reset(parts.q_start)
     s = plant.sense()
     reference.start(s.X_WE)
@@ -485,7 +485,7 @@ def test_metrics_refuse_a_sample_off_the_control_instants_or_off_the_references_
     # the counts are over x_0's phases, known by sample index: a loop that skips a control instant
     # or passes an x0_inside that is not its reference's would be counted wrong, so it is refused
     parts = impctl.load_scenario(path("configs", "paper-2d-nominal.yaml"))
-    plant, reference = parts.plant(), parts.reference()
+    plant, reference = parts.plant(), parts.ideal()
     plant.reset(parts.q_start)
     s = plant.sense()
     reference.start(s.X_WE)

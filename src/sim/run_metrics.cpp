@@ -16,20 +16,20 @@ void RunMetricsAccumulator::add(const SimulationSample& s) {
   RunMetrics& m = m_;
   double e = 0.0;
   if (axes_ != nullptr && axes_->has_orientation()) {
-    // x (-) x_model: translation [m] and rotation [rad] apart
-    const TaskVector d = axes_->difference(s.x, s.x_model);
+    // x (-) x_ideal: translation [m] and rotation [rad] apart
+    const TaskVector d = axes_->difference(s.x, s.x_ideal);
     double translation = 0.0, rotation = 0.0;
     for (int a = 0; a < axes_->size(); ++a) (axes_->row(a) < 3 ? translation : rotation) += d(a) * d(a);
     e = std::sqrt(translation);
     sum_sq_rotation_ += rotation;
     m.peak_orientation_error = std::max(m.peak_orientation_error, std::sqrt(rotation));
   } else {
-    e = (s.x - s.x_model).norm();
+    e = (s.x - s.x_ideal).norm();
   }
   sum_sq_ += e * e;
   m.peak_impedance_error = std::max(m.peak_impedance_error, e);
   m.peak_force = std::max(m.peak_force, s.force.norm());
-  m.model_peak_force = std::max(m.model_peak_force, s.force_model.norm());
+  m.ideal_peak_force = std::max(m.ideal_peak_force, s.force_ideal.norm());
   // where sample i lies: in an inside phase of x_0 (phase_), in its hold
   while (phase_ < phases_.size() && i >= phases_[phase_].end) ++phase_;
   const InsidePhase* phase = phase_ < phases_.size() && i >= phases_[phase_].begin ? &phases_[phase_] : nullptr;
@@ -45,9 +45,9 @@ void RunMetricsAccumulator::add(const SimulationSample& s) {
       if (m.contact_losses++ == 0) m.first_contact_loss_at = s.t;
       m.max_phase_contact_losses = std::max(m.max_phase_contact_losses, ++phase_losses_);
     }
-    if (hold && prev_model_ && !s.model_in_contact && model_touched_) ++m.model_contact_losses;
+    if (hold && prev_model_ && !s.ideal_in_contact && model_touched_) ++m.ideal_contact_losses;
     robot_touched_ |= s.in_contact;
-    model_touched_ |= s.model_in_contact;
+    model_touched_ |= s.ideal_in_contact;
     if (hold && robot_touched_ && !s.in_contact) m.time_out_of_contact += dt_;
     const double f = s.force.norm();
     if (robot_touched_) {
@@ -59,13 +59,13 @@ void RunMetricsAccumulator::add(const SimulationSample& s) {
     }
     prev_force_ = f;
   }
-  if (s.model_in_contact) {
-    m.model_contact_time += dt_;
+  if (s.ideal_in_contact) {
+    m.ideal_contact_time += dt_;
     // after the robot's first contact of the phase: a late first touch is the impedance error's
-    if (hold && robot_touched_ && !s.in_contact) m.time_out_of_model_contact += dt_;
+    if (hold && robot_touched_ && !s.in_contact) m.time_out_of_ideal_contact += dt_;
   }
   prev_robot_ = s.in_contact;
-  prev_model_ = s.model_in_contact;
+  prev_model_ = s.ideal_in_contact;
   if (s.guard.fault != Fault::kNone && m.fault == "none") {
     m.fault = fault_name(s.guard.fault);
     m.fault_at = s.t;
@@ -107,7 +107,7 @@ void RunMetricsAccumulator::add(const SimulationSample& s) {
         pending_ = true;
       }
       pending_force_ += s.force.norm();
-      pending_model_ += s.force_model.norm();
+      pending_model_ += s.force_ideal.norm();
       ++pending_count_;
     }
   }
@@ -129,7 +129,7 @@ RunMetrics RunMetricsAccumulator::finish(RunMetrics known) const {
   m.mean_ik_iterations = ik_sum_ / n;
   if (force_count_ > 0) {
     m.steady_force = force_sum_ / static_cast<double>(force_count_);
-    m.model_steady_force = model_sum_ / static_cast<double>(force_count_);
+    m.ideal_steady_force = model_sum_ / static_cast<double>(force_count_);
   }
   return m;
 }

@@ -31,7 +31,7 @@ Simulation::Simulation(const Plant& plant, const TaskAxes& axes, const Wall& wal
 // is const.
 struct Simulation::Run {
   const Simulation& sim;
-  const IdealReference& reference;  // the desired impedance against the wall: the run's x_model
+  const IdealImpedance& reference;  // the desired impedance against the wall: the run's x_ideal
 
   TaskVector external(double t) const { return reference.external(t); }
   // a task vector (a wrench along the task's axes) as a spatial vector of W (zero elsewhere)
@@ -111,7 +111,7 @@ SimulationResult Simulation::run(const ImpedanceController& controller, const Jo
   const auto contact_wrench_W = [&](double t) { return SpatialVector(r.spatial(r.external(t)) + state.contact_W); };
   plant_.reset(q_start, JointVector::Zero(n), *plant_data);
   plant_.sense(*plant_data, state);
-  IdealReferenceState model = reference_.start(state.X_WE);  // x_model, xdot_model
+  IdealImpedanceState model = reference_.start(state.X_WE);  // x_ideal, xdot_ideal
   std::vector<JointVector> pending(static_cast<std::size_t>(s_.computation_delay) + 1,
                                    state.bias);  // torque queue; starts holding gravity
 
@@ -185,11 +185,11 @@ SimulationResult Simulation::run(const ImpedanceController& controller, const Jo
     } else {
       sample.q_d.setConstant(n, ControllerOutput::kNaN);
     }
-    sample.x_model = model.x;
-    sample.xdot_model = model.xdot;
-    sample.force_model = reference_.force(model, t);
+    sample.x_ideal = model.x;
+    sample.xdot_ideal = model.xdot;
+    sample.force_ideal = reference_.force(model, t);
     sample.in_contact = state.in_contact;
-    sample.model_in_contact = reference_.in_contact(model);
+    sample.ideal_in_contact = reference_.in_contact(model);
     sample.x0_depth = reference_.x0_depth(t, model.p_rest_WE);
     const bool finite = state.q.allFinite() && state.qdot.allFinite() && tau.allFinite();
     if (!finite || !(sample.xdot.norm() < s_.divergence_speed)) {

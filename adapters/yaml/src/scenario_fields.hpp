@@ -179,7 +179,7 @@ inline void add_simulation_fields(std::vector<Field>& f) {
                  [member](Ctx& c, const YAML::Node& n) { c.number(n, c.s.simulation.*member); }});
   };
   sim("duration", "s", "simulated time", "> 0", &SimulationSettings::duration);
-  sim("plant_step", "s", "RK4 step of the arm and of the ideal reference", "> 0", &SimulationSettings::plant_step);
+  sim("plant_step", "s", "RK4 step of the arm and of the ideal impedance", "> 0", &SimulationSettings::plant_step);
   sim("control_period", "s", "controller sample time dt, a multiple of plant_step",
       "> 0, a whole multiple of simulation.plant_step (to 1e-9 relative)", &SimulationSettings::control_period);
   f.push_back({{"simulation.computation_delay", "", "whole control periods between measuring and applying", false,

@@ -44,13 +44,13 @@ std::string metric_fields(const RunMetrics& m) {
     r += "," + exact(v);
   }
   r += "," + std::to_string(m.contact_losses) + "," + exact(m.time_out_of_contact);
-  for (double v : {m.peak_force, m.steady_force, m.model_peak_force, m.model_steady_force}) r += "," + exact(v);
-  r += "," + std::to_string(m.model_contact_losses) + "," + field(m.fault) + "," + exact(m.fault_at);
+  for (double v : {m.peak_force, m.steady_force, m.ideal_peak_force, m.ideal_steady_force}) r += "," + exact(v);
+  r += "," + std::to_string(m.ideal_contact_losses) + "," + field(m.fault) + "," + exact(m.fault_at);
   r += "," + std::to_string(m.held_cycles) + "," + std::to_string(m.torque_limited_cycles) + "," +
        std::to_string(m.rate_limited_cycles) + "," + exact(m.peak_torque) + "," + exact(m.peak_torque_rate) + "," +
        std::to_string(m.near_singular_cycles) + "," + exact(m.min_jacobian_sigma) + "," +
        exact(m.mean_ik_iterations) + "," + std::to_string(m.max_ik_iterations) + "," +
-       std::to_string(m.ik_failed_cycles) + "," + exact(m.model_contact_time) + "," + exact(m.time_out_of_model_contact) + "," +
+       std::to_string(m.ik_failed_cycles) + "," + exact(m.ideal_contact_time) + "," + exact(m.time_out_of_ideal_contact) + "," +
        std::to_string(m.max_phase_contact_losses) + "," + exact(m.first_contact_loss_at) + "," +
        exact(m.min_force_after_impact);
   return r;

@@ -14,9 +14,9 @@
 // is planned (the damping on the ramp's velocity pulls the robot off the wall before x_0 crosses
 // it). A hold is completed when a sample follows it (one not at full depth).
 //
-//   rms_impedance_error   sqrt(mean_k |x_k - x_model,k|^2), over every sample; on a task with
-//                         orientation, of the translational part of x_k (-) x_model,k [m]
-//   peak_impedance_error  max_k |x_k - x_model,k|, the same way
+//   rms_impedance_error   sqrt(mean_k |x_k - x_ideal,k|^2), over every sample; on a task with
+//                         orientation, of the translational part of x_k (-) x_ideal,k [m]
+//   peak_impedance_error  max_k |x_k - x_ideal,k|, the same way
 //   *_orientation_error   the same for |log(R_k R_model,k^T)|, the rotational part [rad]
 //   contact_losses        samples k in a hold with in_contact[k-1] and !in_contact[k], after the
 //                         phase's first contact (made in the ramp in or the hold); a departure in
@@ -31,16 +31,16 @@
 //                         (0 if it did; no hold with contact: 0) [N]
 //   time_out_of_contact   dt times the samples in a hold, after the phase's first contact, out of
 //                         contact (contact never made in a phase: 0)
-//   model_contact_time    dt times the samples with the ideal reference in contact
-//   time_out_of_model_contact  dt times the samples in a hold, after the robot's first contact in
-//                         its phase, with the ideal reference in contact and the robot not: "in
+//   ideal_contact_time    dt times the samples with the ideal impedance in contact
+//   time_out_of_ideal_contact  dt times the samples in a hold, after the robot's first contact in
+//                         its phase, with the ideal impedance in contact and the robot not: "in
 //                         contact where the ideal model is" fails for this long (a first touch
 //                         later than the model's is not counted: that is the impedance error)
 //   peak_force            max_k |F_int,k|
 //   steady_force          mean |F_int| over the last floor(n/4) samples of each completed hold of
 //                         n samples (an unfinished hold, as when a run diverges midway, does not
 //                         count; none completed: 0)
-//   model_*               the same for the ideal reference (model_in_contact, force_model)
+//   model_*               the same for the ideal impedance (ideal_in_contact, force_ideal)
 
 #include <algorithm>
 #include <cmath>
@@ -53,7 +53,7 @@
 namespace impctl {
 
 struct RunMetrics {
-  double rms_impedance_error = 0.0;   ///< RMS over samples of |x - x_model| [m]
+  double rms_impedance_error = 0.0;   ///< RMS over samples of |x - x_ideal| [m]
   double peak_impedance_error = 0.0;  ///< [m]
   double rms_orientation_error = 0.0;   ///< a task with orientation: RMS of |log(R R_model^T)| [rad]
   double peak_orientation_error = 0.0;  ///< [rad]
@@ -64,11 +64,11 @@ struct RunMetrics {
   double time_out_of_contact = 0.0;   ///< in the holds, after the phase's first contact [s]
   double peak_force = 0.0;            ///< max |F_int| [N]
   double steady_force = 0.0;          ///< mean |F_int| over the last quarter of the holds [N]
-  double model_peak_force = 0.0;      ///< the same for the ideal reference [N]
-  double model_steady_force = 0.0;    ///< [N]
-  int model_contact_losses = 0;
-  double model_contact_time = 0.0;         ///< the ideal reference in contact [s]
-  double time_out_of_model_contact = 0.0;  ///< after the robot's first contact: the model in contact, it not [s]
+  double ideal_peak_force = 0.0;      ///< the same for the ideal impedance [N]
+  double ideal_steady_force = 0.0;    ///< [N]
+  int ideal_contact_losses = 0;
+  double ideal_contact_time = 0.0;         ///< the ideal impedance in contact [s]
+  double time_out_of_ideal_contact = 0.0;  ///< after the robot's first contact: the model in contact, it not [s]
   bool diverged = false;
   double diverged_at = 0.0;           ///< [s], if diverged
   std::string status = "ok";          ///< "ok" or why the run stopped early

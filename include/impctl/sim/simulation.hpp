@@ -10,7 +10,7 @@
 // Any RobotModel is the plant: H qddot + h = tau - J_WE^T F_int_W (Eq. 1), integrated by RK4,
 // with F_int_W the wall's force at the end effector (a plane in W, wall.hpp) plus the profile's.
 // The controller, the reference and the metrics see the task's coordinates (task_axes.hpp, x and
-// y for the planar task). The ideal reference moves in the task's coordinates; its position in W,
+// y for the planar task). The ideal impedance moves in the task's coordinates; its position in W,
 // where the wall acts on it, is the end effector's start position with the task coordinates
 // replaced by the reference's (the other coordinates held).
 
@@ -28,7 +28,7 @@
 #include "impctl/sim/force_profile.hpp"
 #include "impctl/sim/builtin_plant.hpp"
 #include "impctl/sim/force_sensor.hpp"
-#include "impctl/sim/ideal_reference.hpp"
+#include "impctl/sim/ideal_impedance.hpp"
 #include "impctl/sim/plant.hpp"
 #include "impctl/sim/run_metrics.hpp"
 #include "impctl/sim/sample_observer.hpp"
@@ -130,7 +130,7 @@ class Simulation {
              const VirtualTrajectory& trajectory, const ForceSensorParams& sensor, const SimulationSettings& s,
              const SensorFaultParams& fault = {});
   /// Any plant (plant.hpp: built-in, MuJoCo) whose step is s.plant_step; `wall` is the plane the
-  /// plant's surface is at rest, against which the ideal reference runs and x_0's phases are told.
+  /// plant's surface is at rest, against which the ideal impedance runs and x_0's phases are told.
   Simulation(const Plant& plant, const TaskAxes& axes, const Wall& wall, const ImpedanceParams& impedance,
              const VirtualTrajectory& trajectory, const ForceSensorParams& sensor, const SimulationSettings& s,
              const SensorFaultParams& fault = {});
@@ -179,7 +179,7 @@ class Simulation {
   const Plant& plant_;
   TaskAxes axes_;
   const VirtualTrajectory& trajectory_;
-  IdealReference reference_;  // the ideal reference (ideal_reference.hpp)
+  IdealImpedance reference_;  // the ideal impedance (ideal_impedance.hpp)
   ForceSensorParams sensor_;
   SimulationSettings s_;
   SensorFaultParams fault_;

@@ -11,16 +11,16 @@ struct SimulationSample {
   double t = 0.0;                ///< [s]
   JointVector q, qdot;           ///< [rad, rad/s]
   TaskVector x, xdot;            ///< the robot's end effector [m, m/s]
-  TaskVector x_model, xdot_model;  ///< the ideal reference [m, m/s]
+  TaskVector x_ideal, xdot_ideal;  ///< the ideal impedance [m, m/s]
   TaskVector x0;                 ///< the virtual trajectory [m]
   TaskVector force;              ///< true F_int [N]
-  TaskVector force_model;        ///< the ideal reference's F_int [N]
+  TaskVector force_ideal;        ///< the ideal impedance's F_int [N]
   TaskVector force_measured;     ///< as the controller saw it (after any injected fault) [N]
   JointVector tau;               ///< applied torque [N m]
   TaskVector reference;          ///< the controller's task reference (NaN for DB-IC) [m]
   JointVector q_d;               ///< its joint reference, as output (NaN for DB-IC) [rad]
   bool in_contact = false;        ///< the robot's end effector penetrates the wall
-  bool model_in_contact = false;  ///< the ideal reference penetrates the wall
+  bool ideal_in_contact = false;  ///< the ideal impedance penetrates the wall
   double x0_depth = 0.0;          ///< the virtual trajectory's depth beyond the wall [m] (> 0: inside)
   bool fault_injected = false;    ///< an injected measurement fault acted on this sample
   bool controller_called = true;  ///< false while cycles are dropped (the last torque is held)

@@ -1,54 +1,54 @@
-#include "impctl/sim/ideal_reference.hpp"
+#include "impctl/sim/ideal_impedance.hpp"
 
 namespace impctl {
 
-IdealReference::IdealReference(const TaskAxes& axes, const Wall& wall, const ImpedanceParams& impedance,
+IdealImpedance::IdealImpedance(const TaskAxes& axes, const Wall& wall, const ImpedanceParams& impedance,
                                const VirtualTrajectory& trajectory, double step)
     : axes_(axes), wall_(wall), impedance_(impedance, step, IntegrationScheme::kExact, axes), trajectory_(trajectory) {}
 
-IdealReferenceState IdealReference::start(const Eigen::Isometry3d& X_WE) const {
-  IdealReferenceState s;
+IdealImpedanceState IdealImpedance::start(const Eigen::Isometry3d& X_WE) const {
+  IdealImpedanceState s;
   s.x = axes_.coordinates(X_WE);
   s.xdot = TaskVector::Zero(axes_.size());
   s.p_rest_WE = X_WE.translation();
   return s;
 }
 
-TaskVector IdealReference::external(double t) const noexcept {
+TaskVector IdealImpedance::external(double t) const noexcept {
   return profile_ ? profile_->at(t) : TaskVector(TaskVector::Zero(axes_.size()));
 }
 
 // the wall acts at the reference's position in W (the rest position with the task's coordinates
 // replaced) with its velocity's translational part in W
-TaskVector IdealReference::wall_force(const TaskVector& x, const TaskVector& xdot,
+TaskVector IdealImpedance::wall_force(const TaskVector& x, const TaskVector& xdot,
                                       const Eigen::Vector3d& p_rest_WE) const noexcept {
   SpatialVector w = SpatialVector::Zero();
   w.head<3>() = wall_.force(axes_.position(x, p_rest_WE), axes_.position(xdot, Eigen::Vector3d::Zero()));
   return axes_.select(w);
 }
 
-TaskVector IdealReference::force(const IdealReferenceState& s, double t) const noexcept {
+TaskVector IdealImpedance::force(const IdealImpedanceState& s, double t) const noexcept {
   return wall_force(s.x, s.xdot, s.p_rest_WE) + external(t);
 }
 
-bool IdealReference::in_contact(const IdealReferenceState& s) const noexcept {
+bool IdealImpedance::in_contact(const IdealImpedanceState& s) const noexcept {
   return wall_.in_contact(axes_.position(s.x, s.p_rest_WE));
 }
 
-double IdealReference::x0_depth(double t, const Eigen::Vector3d& p_rest_WE) const noexcept {
+double IdealImpedance::x0_depth(double t, const Eigen::Vector3d& p_rest_WE) const noexcept {
   TaskVector x0, xd0;
   trajectory_.sample(t, x0, xd0);
   return wall_.penetration(axes_.position(x0, p_rest_WE));
 }
 
-std::vector<InsidePhase> IdealReference::inside_phases(const Eigen::Vector3d& p_rest_WE, double control_period,
+std::vector<InsidePhase> IdealImpedance::inside_phases(const Eigen::Vector3d& p_rest_WE, double control_period,
                                                        long samples) const {
   return impctl::inside_phases(
       samples, [&](long k) { return x0_depth(static_cast<double>(k) * control_period, p_rest_WE); });
 }
 
 // M xddot = K (x_0 (-) x) + B (xdot_0 - xdot) - F_wall(x, xdot) - F_ext: RK4 in the chart at x
-void IdealReference::step(IdealReferenceState& s, double t) const noexcept {
+void IdealImpedance::step(IdealImpedanceState& s, double t) const noexcept {
   const double h = impedance_.step();
   TaskVector x0, xd0;
   trajectory_.sample(t, x0, xd0);  // x_0 held over the step

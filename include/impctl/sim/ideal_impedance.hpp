@@ -1,5 +1,5 @@
 #pragma once
-// The ideal reference of a contact run (the "model trajectory" of Fig. 5): the desired impedance
+// The ideal impedance of a contact run (the "model trajectory" of Fig. 5): the desired impedance
 // itself, in contact with the same wall and driven by the same x_0(t), against which a run's
 // impedance error is measured. Simulation integrates it beside the robot; a caller that writes its
 // own loop (the Python building blocks, examples/python_loop.py) integrates it the same way.
@@ -11,7 +11,7 @@
 // the task's coordinates; its position in W, where the wall acts on it, is the end effector's
 // rest position with the task's coordinates replaced (the other coordinates held).
 //
-// Model/State: an IdealReference is constant once made; a run's state is an IdealReferenceState.
+// Model/State: an IdealImpedance is constant once made; a run's state is an IdealImpedanceState.
 
 #include <Eigen/Geometry>
 #include <vector>
@@ -25,34 +25,34 @@
 
 namespace impctl {
 
-struct IdealReferenceState {
+struct IdealImpedanceState {
   TaskVector x, xdot;                                  ///< [m, m/s] (rotational: rad, rad/s)
   Eigen::Vector3d p_rest_WE = Eigen::Vector3d::Zero();  ///< the start position: the other coordinates [m]
 };
 
-class IdealReference {
+class IdealImpedance {
  public:
   /// All references must outlive the reference. Throws std::invalid_argument as ImpedanceModel
   /// does (impedance invalid for axes, step not positive).
-  IdealReference(const TaskAxes& axes, const Wall& wall, const ImpedanceParams& impedance,
+  IdealImpedance(const TaskAxes& axes, const Wall& wall, const ImpedanceParams& impedance,
                  const VirtualTrajectory& trajectory, double step);
 
   /// F_ext(t) beside the wall's (task coordinates; nullptr: none); must outlive the reference.
   void set_force_profile(const ForceProfile* profile) noexcept { profile_ = profile; }
 
   /// At rest at the end effector's start pose X_WE.
-  IdealReferenceState start(const Eigen::Isometry3d& X_WE) const;
+  IdealImpedanceState start(const Eigen::Isometry3d& X_WE) const;
   /// One step of h from t.
-  void step(IdealReferenceState& s, double t) const noexcept;
+  void step(IdealImpedanceState& s, double t) const noexcept;
 
   /// F_int at t: the wall's force on the reference plus F_ext(t) [N]
-  TaskVector force(const IdealReferenceState& s, double t) const noexcept;
+  TaskVector force(const IdealImpedanceState& s, double t) const noexcept;
   /// the wall's force alone at (x, xdot) [N]
   TaskVector wall_force(const TaskVector& x, const TaskVector& xdot, const Eigen::Vector3d& p_rest_WE) const noexcept;
   /// F_ext(t) [N] (zero without a profile)
   TaskVector external(double t) const noexcept;
   /// the reference penetrates the wall
-  bool in_contact(const IdealReferenceState& s) const noexcept;
+  bool in_contact(const IdealImpedanceState& s) const noexcept;
   /// x_0(t)'s depth beyond the wall: its position's penetration (Wall::penetration) [m]
   double x0_depth(double t, const Eigen::Vector3d& p_rest_WE) const noexcept;
   /// x_0(t) is inside the wall: x0_depth > 0
