@@ -183,6 +183,11 @@ def test_the_scene_is_the_runs():
     from_file = impctl.scene({"base": config("paper-2d-nominal.yaml"), "robot": {"model": urdf, "tip": "tip"}})
     assert from_file["robot"] == {"model": urdf, "tip": "tip", "joints": ["joint1", "joint2"]}
     assert from_file["controller_model"] == from_file["robot"]
+    # every scenario has its scene: the Panda's, 7 joints and the full pose
+    panda = impctl.scene(config("panda-wall.yaml"), set={"robot.model": os.path.join(SOURCE, "models", "panda.urdf"),
+                                                          "robot.mjcf": os.path.join(SOURCE, "models", "panda.xml")})
+    assert len(panda["robot"]["joints"]) == 7 and panda["task_axes"] == ["x", "y", "z", "rx", "ry", "rz"]
+    assert panda["wall"]["point"] == [0.338, 0.0, 0.0]
 
 
 def test_robot_equals_the_cli_json():
