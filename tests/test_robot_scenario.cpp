@@ -53,6 +53,44 @@ null_space: {stiffness: [1, 2, 3]}
   EXPECT_NE(all.find("3 x 3 matrix"), std::string::npos) << all;
 }
 
+// start.x on an arm other than the paper's: the Panda's translation task started from a point, its
+// configuration solved from start.q as the seed; the trajectory starts at start.x exactly; and a
+// point reached only outside a joint's range is refused by start.x
+TEST(RobotScenarioConfig, StartXIsSolvedFromStartQAndKeptWithinTheJointsRanges) {
+  std::string text = read("configs/panda-wall.yaml");
+  text.replace(text.find("model: models/"), 14, std::string("model: ") + IMPCTL_SOURCE_DIR + "/models/");
+  const std::vector<yaml::Override> translation = {
+      set("task.axes", "x,y,z"), set("impedance.mass", "5"), set("impedance.damping", "300"),
+      set("impedance.stiffness", "2000"), set("start.x", "[0.30, 0.02, 0.50]")};
+  const yaml::ScenarioLoadResult r = yaml::ScenarioSource::from_string(text, "panda-wall").load(translation);
+  ASSERT_TRUE(r.ok()) << r.errors.front().message();
+  const RobotScenario& s = r.scenario;
+  RobotData d = s.robot_model->make_data();
+  const IkResult start = start_configuration(s);  // from start.q, the file's ready pose, as the seed
+  ASSERT_EQ(start.status, IkStatus::kOk);
+  EXPECT_NE(start.q, s.q_start);
+  s.robot_model->compute_kinematics(start.q, d);
+  EXPECT_LT((d.X_WE.translation() - Eigen::Vector3d(0.30, 0.02, 0.50)).norm(), 1e-9);
+  TaskVector x0, xd0;
+  scenario_trajectory(s).sample(0.0, x0, xd0);
+  EXPECT_EQ(x0, Eigen::Vector3d(0.30, 0.02, 0.50));
+  // the two-link arm from its URDF with joint 2 limited to [-0.1, 0.1] rad: (0.45, 0) needs |q2| ~ 1.9
+  std::string urdf = read("models/two_link.urdf");
+  const std::string joint2 = "<joint name=\"joint2\" type=\"continuous\">";
+  ASSERT_NE(urdf.find(joint2), std::string::npos);
+  urdf.replace(urdf.find(joint2), joint2.size(),
+               "<joint name=\"joint2\" type=\"revolute\"><limit lower=\"-0.1\" upper=\"0.1\" effort=\"100\" velocity=\"10\"/>");
+  const std::string path = testing::TempDir() + "/two_link_narrow.urdf";
+  std::ofstream(path) << urdf;
+  const yaml::ScenarioLoadResult narrow =
+      yaml::ScenarioSource::from_string(test::on_paper_nominal("robot: {model: " + path + ", tip: tip}\nstart: {elbow: null}\n"))
+          .load({set("start.q", "[0, 0.05]")});
+  ASSERT_FALSE(narrow.ok());
+  EXPECT_EQ(narrow.errors.front().field, "start.x") << narrow.errors.front().message();
+  EXPECT_NE(narrow.errors.front().message().find("outside its range [-0.1, 0.1]"), std::string::npos)
+      << narrow.errors.front().message();
+}
+
 TEST(RobotScenarioConfig, TheStartMustBeOutsideTheWallAndInTheJointsRanges) {
   for (const auto& [key, value, field] :
        std::vector<std::tuple<std::string, std::string, std::string>>{{"wall.point", "[0.2, 0, 0]", "start.q"},

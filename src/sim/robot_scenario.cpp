@@ -277,6 +277,17 @@ ParamErrors RobotScenario::validate() const {
                  std::string("must be reachable by the arm") + (start_elbow ? " on the elbow branch start.elbow" : "") +
                      " (IK: " + ik_status_name(start.status) + ", residual " + format_number(start.residual) + " m)");
     }
+    // the configuration solved for it within the joints' ranges (the IK does not bound them)
+    for (int i = 0; i < n && start.status == IkStatus::kOk; ++i) {
+      const JointInfo& j = robot_model->joints()[static_cast<std::size_t>(i)];
+      if (start.q(i) < j.position_min || start.q(i) > j.position_max) {
+        check.fail("start.x", "(the start pose)",
+                   "is reached with joint " + j.name + " at " + format_number(start.q(i)) + ", outside its range [" +
+                       format_number(j.position_min) + ", " + format_number(j.position_max) +
+                       "]: give start.q (a seed nearer the pose wanted), or start.x elsewhere");
+        break;
+      }
+    }
   }
   // H invertible at the start, for the true arm and the believed one: a joint that moves no mass
   // (massless links, no armature) makes H singular, and the plant's qddot = H^-1 (...) nonsense
