@@ -440,9 +440,10 @@ start: {elbow: up}
   ASSERT_FALSE(r.ok());
   const std::pair<const char*, const char*> renamed[] = {{"task.x_outside", "start.x"}, {"task.y_low", "start.x"},
                                                          {"task.x_inside", "task.depth"}, {"task.y_high", "task.slide_length"}};
-  for (const auto& [old_key, new_key] : renamed) {
+  for (const auto& pair : renamed) {
+    const std::string old_key = pair.first, new_key = pair.second;  // (a lambda cannot capture a binding in C++17)
     EXPECT_TRUE(std::any_of(r.errors.begin(), r.errors.end(), [&](const ParamError& e) {
-      return e.field == old_key && e.constraint.find(std::string("give ") + new_key) != std::string::npos;
+      return e.field == old_key && e.constraint.find("give " + new_key) != std::string::npos;
     })) << old_key << ":\n" << all(r.errors);
   }
   // the arm it meant is the paper's, now named
@@ -450,7 +451,8 @@ start: {elbow: up}
     return e.field == "robot.model" && e.constraint.find("paper-two-link") != std::string::npos;
   })) << all(r.errors);
   // as overrides too, and every retired key is in the list the docs print
-  for (const auto& [old_key, new_key] : renamed) {
+  for (const auto& pair : renamed) {
+    const std::string old_key = pair.first;
     const ParamErrors e = ScenarioSource::from_string(test::on_paper_nominal("")).load({{old_key, "0.1"}}).errors;
     EXPECT_TRUE(names(e, old_key)) << old_key << ":\n" << all(e);
     EXPECT_TRUE(std::any_of(retired_scenario_keys().begin(), retired_scenario_keys().end(),
