@@ -447,6 +447,17 @@ TEST(ScenarioConfig, AVariantIsItsBaseWithItsKeysOverIt) {
   EXPECT_EQ(orphan.errors.front().field, "base");
 }
 
+// start.x's seed is start.elbow's or start.q: both given is refused, by start.q (the elbow's seed
+// would silently win); without start.elbow, start.q is the seed, and the same branch results
+TEST(ScenarioConfig, StartQBesideStartElbowIsRefused) {
+  const auto both = yaml::ScenarioSource::from_file(config("paper-2d-nominal.yaml")).load({{"start.q", "[0, -1]"}});
+  ASSERT_FALSE(both.ok());
+  EXPECT_EQ(both.errors.front().field, "start.q");
+  EXPECT_NE(both.errors.front().message().find("conflicts with start.elbow"), std::string::npos) << both.errors.front().message();
+  const RobotScenario seeded = load("paper-2d-nominal.yaml", {{"start.elbow", ""}, {"start.q", "[0, -1]"}});
+  EXPECT_LT((start_configuration(seeded).q - start_configuration(load("paper-2d-nominal.yaml")).q).norm(), 1e-9);
+}
+
 TEST(ScenarioConfig, EveryProblemNamedAtOnce) {
   const auto r = yaml::ScenarioSource::from_string(test::on_paper_nominal(R"(
 impedance: {mass: [[1, 2], [2, 1]], stiffness: [1, -1]}
