@@ -115,6 +115,14 @@ TEST_F(HostileModels, UrdfsThatAreErrorsNamingWhatIsWrong) {
   o.tip_link = "l5000";
   expect_refused("5000 links", urdf(file("many.urdf", many)), "has 5001 links; impctl reads at most 1000");
   expect_refused("a device", urdf("/dev/zero"), "robot.model = /dev/zero: must be a regular file");
+  // a xacro file saved as .urdf: said to be one, not "must name a link" (its links are in macros)
+  o.tip_link = "tip";
+  std::string xacro = good;
+  xacro.replace(xacro.find("<link name=\"tip\"/>"), 18, "<xacro:property name=\"l2\" value=\"0.3\"/><link name=\"tip\"/>");
+  expect_refused("a xacro file", urdf(file("arm.urdf", xacro)), "is a xacro file");
+  std::string expression = good;
+  expression.replace(expression.find("xyz=\"0.4 0 0\""), 13, "xyz=\"${l1} 0 0\"");
+  expect_refused("a xacro expression", urdf(file("expr.urdf", expression)), "expand it first, `xacro FILE > arm.urdf`");
 }
 
 TEST_F(HostileModels, MjcfsThatAreErrorsNamingWhatIsWrong) {

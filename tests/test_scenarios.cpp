@@ -433,6 +433,14 @@ TEST(ScenarioConfig, AVariantIsItsBaseWithItsKeysOverIt) {
                                 .load({{"robot.model", urdf}, {"robot.tip", "tip"}, {"robot.end_mass", "8"}});
   ASSERT_FALSE(contradicted.ok());
   EXPECT_EQ(contradicted.errors.front().field, "robot.end_mass");
+  // the Panda's URDF swapped for its MJCF by overrides: the URDF's tip goes with the URDF, and
+  // robot.site names the MJCF's end effector (no `--set robot.tip=` needed to clear it)
+  const std::string panda_xml = std::string(IMPCTL_SOURCE_DIR) + "/models/panda.xml";
+  const auto mjcf = yaml::ScenarioSource::from_string(test::config_text("configs/panda-wall.yaml"), "panda-wall.yaml")
+                        .load({{"robot.model", panda_xml}, {"robot.site", "panda_link8"}});
+  ASSERT_TRUE(mjcf.ok()) << mjcf.errors.front().message();
+  EXPECT_TRUE(mjcf.scenario.robot_file.tip.empty());
+  EXPECT_EQ(mjcf.scenario.robot_file.site, "panda_link8");
   // a cycle, and a base that is not there
   const std::string dir = testing::TempDir();
   std::ofstream(dir + "/cycle_a.yaml") << "base: cycle_b.yaml\n";

@@ -293,6 +293,14 @@ KdlLoadResult parse_and_load(const std::string& text, const std::string& origin,
                                     std::to_string(kMaxModelBodies) + " (kMaxModelBodies, impctl/robot/model_file.hpp)");
     return r;
   }
+  // a xacro file saved as .urdf: urdfdom would read its macros as unknown elements and report a
+  // missing link; say what it is instead
+  if (text.find("<xacro:") != std::string::npos || text.find("${") != std::string::npos) {
+    ParamChecker(r.errors).fail(prefix + "model", origin,
+                                "is a xacro file (it has <xacro:...> elements or ${...} expressions), not a URDF: "
+                                "expand it first, `xacro FILE > arm.urdf`, and give that");
+    return r;
+  }
   urdf::ModelInterfaceSharedPtr model;
   try {
     model = urdf::parseURDF(text);

@@ -347,7 +347,8 @@ ScenarioSource ScenarioSource::from_string(std::string_view yaml_text, std::stri
 namespace {
 
 // --set S.model=...: a new arm for section S, whose keys for the other kind of model go with the
-// old one (a file's tip and site, paper-two-link's closed forms) unless an override gives them
+// old one (a file's tip and site, paper-two-link's closed forms; a URDF's tip for an MJCF, an
+// MJCF's site for a URDF) unless an override gives them
 std::vector<Override> with_replaced_models(const std::vector<Override>& overrides) {
   std::vector<Override> out;
   const auto overridden = [&](const std::string& key) {
@@ -357,10 +358,17 @@ std::vector<Override> with_replaced_models(const std::vector<Override>& override
     for (const std::string section : {"robot", "controller_model"}) {
       if (o.key != section + ".model") continue;
       std::vector<std::string> dropped;
+      const auto ends = [&](const char* suffix) {
+        const std::string x(suffix);
+        return o.value.size() >= x.size() && o.value.compare(o.value.size() - x.size(), x.size(), x) == 0;
+      };
       if (o.value == robot_files::kPaperTwoLink) {
         dropped = {section + ".tip", section + ".site"};
       } else {
         for (const char* item : kTwoLinkKeys) dropped.push_back(section + "." + item);
+        // an MJCF names its end effector by a site, a URDF by a tip link: the other goes with the old file
+        if (ends(".xml")) dropped.push_back(section + ".tip");
+        if (ends(".urdf")) dropped.push_back(section + ".site");
       }
       for (const std::string& key : dropped) {
         if (!overridden(key)) out.push_back({key, ""});  // no value: as if absent
