@@ -115,6 +115,13 @@ TEST_F(HostileModels, UrdfsThatAreErrorsNamingWhatIsWrong) {
   o.tip_link = "l5000";
   expect_refused("5000 links", urdf(file("many.urdf", many)), "has 5001 links; impctl reads at most 1000");
   expect_refused("a device", urdf("/dev/zero"), "robot.model = /dev/zero: must be a regular file");
+  // no tip, or one the file does not have: the error names the file's leaf links to choose from
+  o.tip_link = "";
+  expect_refused("no tip", urdf(file("good.urdf", good)), "must name the end-effector link of");
+  expect_refused("no tip", urdf(file("good.urdf", good)), "(its leaf links: tip)");
+  o.tip_link = "link9";
+  expect_refused("a tip not in the file", urdf(file("good.urdf", good)), "link9: must name a link of");
+  expect_refused("a tip not in the file", urdf(file("good.urdf", good)), "(its leaf links: tip)");
   // a xacro file saved as .urdf: said to be one, not "must name a link" (its links are in macros)
   o.tip_link = "tip";
   std::string xacro = good;

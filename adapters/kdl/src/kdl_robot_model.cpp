@@ -198,10 +198,25 @@ KdlLoadResult load(const urdf::ModelInterfaceSharedPtr& urdf_model, const std::s
   if (!urdf_model->getLink(base)) {
     check.fail(prefix + "base", base, "must name a link of " + origin);
   }
+  // the file's leaf links (none below them), where an end effector usually is: named in the
+  // tip's errors, so that the user need not read the file to find one
+  const auto leaves = [&]() {
+    std::vector<urdf::LinkSharedPtr> links;
+    urdf_model->getLinks(links);
+    std::vector<std::string> names;
+    for (const auto& link : links) {
+      if (link && link->child_links.empty()) names.push_back(link->name);
+    }
+    std::sort(names.begin(), names.end());
+    std::string text;
+    for (std::size_t i = 0; i < names.size() && i < 8; ++i) text += (i ? ", " : "") + names[i];
+    if (names.size() > 8) text += ", ... (" + std::to_string(names.size()) + " in all)";
+    return names.empty() ? std::string() : " (its leaf links: " + text + ")";
+  };
   if (options.tip_link.empty()) {
-    check.fail(prefix + "tip", "(missing)", "must name the end-effector link of " + origin);
+    check.fail(prefix + "tip", "(missing)", "must name the end-effector link of " + origin + leaves());
   } else if (!urdf_model->getLink(options.tip_link)) {
-    check.fail(prefix + "tip", options.tip_link, "must name a link of " + origin);
+    check.fail(prefix + "tip", options.tip_link, "must name a link of " + origin + leaves());
   }
   if (!r.errors.empty()) return r;
   // the tip must hang below the base: KDL would also build a chain up the tree (its joints
