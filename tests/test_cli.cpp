@@ -1329,6 +1329,9 @@ TEST_F(Cli, AnOutputThatIsOneOfTheInputsIsRefusedAndTheInputKept) {
                             mjcf.string() + "' --csv ";
   fs::create_hard_link(mine, alias);  // a second name of the same file
   std::ofstream(config) << "plant:\n  mass: 1\n";
+  // a variant whose base is `mine`: the base is an input too
+  const fs::path variant = dir_ / "variant.yaml";
+  std::ofstream(variant) << "base: mine.yaml\nwall:\n  stiffness: 2e5\n";
   const std::string scenario = slurp(mine), analysis = slurp(config);
   const auto q = [](const fs::path& p) { return "'" + p.string() + "'"; };
   const struct {
@@ -1342,6 +1345,9 @@ TEST_F(Cli, AnOutputThatIsOneOfTheInputsIsRefusedAndTheInputKept) {
       {"tune --config " + q(config) + " --csv " + q(config), "must not be the run's input --config"},
       {"tune --scenario " + q(mine) + " --validation-csv " + q(mine), "must not be the run's input --scenario"},
       {"sweep " + q(mine) + " --grid wall.stiffness=1e5:2e5:2 --csv " + q(alias), "must not be the run's input scenario"},
+      {"simulate " + q(variant) + " --csv " + q(mine), "must not be the run's input base"},
+      {"sweep " + q(variant) + " --grid wall.stiffness=1e5:2e5:2 --csv " + q(alias), "must not be the run's input base"},
+      {"tune --scenario " + q(variant) + " --csv " + q(mine), "must not be the run's input base"},
   };
   const std::string urdf_text = slurp(urdf), mjcf_text = slurp(mjcf);
   for (const auto& c : cases) {

@@ -19,6 +19,7 @@
 #include "impctl/yaml/scenario_config.hpp"
 #include "output.hpp"
 #include "output_file.hpp"
+#include "scenario_inputs.hpp"
 
 namespace impctl::app {
 
@@ -218,10 +219,10 @@ std::string counter_lines(const RobotScenario& s, const std::vector<std::pair<Me
 // the runs of a loaded scenario: the plant, the CSV as the runs go, then the JSON or the text
 int run_scenario(const SimulateOptions& o, const RobotScenario& s, const std::vector<Method>& methods) {
   ParamErrors errors;
-  refuse_outputs_over_inputs({{"--csv", o.csv_path}},
-                             {{"scenario", o.scenario_path}, {"robot.model", s.robot_file.model},
-                              {"robot.mjcf", s.mujoco_file.model}, {"controller_model.model", s.controller_file.model}},
-                             errors);
+  NamedPaths inputs = scenario_inputs("scenario", o.scenario_path);
+  inputs.insert(inputs.end(), {{"robot.model", s.robot_file.model}, {"robot.mjcf", s.mujoco_file.model},
+                               {"controller_model.model", s.controller_file.model}});
+  refuse_outputs_over_inputs({{"--csv", o.csv_path}}, inputs, errors);
   if (!errors.empty()) return report_errors(errors);
   std::unique_ptr<Plant> plant;
   if (o.plant == "mujoco" && !(plant = make_mujoco_plant(s, errors))) return report_errors(errors);

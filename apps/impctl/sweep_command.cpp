@@ -18,6 +18,7 @@
 #include "impctl/yaml/scenario_sweep.hpp"
 #include "output.hpp"
 #include "output_file.hpp"
+#include "scenario_inputs.hpp"
 #include "plants.hpp"
 #include "run_control.hpp"
 
@@ -132,7 +133,9 @@ yaml::ScenarioSweepSpec sweep_spec(const SweepOptions& o, ParamErrors& errors) {
   spec.plant = o.plant;
   if (!plant_engine_known(o.plant)) errors.push_back({"--plant", "'" + o.plant + "'", "must be builtin or mujoco"});
   spec.plant_maker = plant_maker(o.plant);
-  refuse_outputs_over_inputs({{"--csv", o.csv_path}}, {{"scenario", o.scenario_path}, {"--points", o.points_path}}, errors);
+  NamedPaths inputs = scenario_inputs("scenario", o.scenario_path);
+  inputs.push_back({"--points", o.points_path});
+  refuse_outputs_over_inputs({{"--csv", o.csv_path}}, inputs, errors);
   return spec;
 }
 }  // namespace

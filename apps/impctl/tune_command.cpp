@@ -18,6 +18,7 @@
 #include "impctl/yaml/scenario_tuning.hpp"
 #include "output.hpp"
 #include "output_file.hpp"
+#include "scenario_inputs.hpp"
 #include "tune_scenario.hpp"
 #include "tune_text.hpp"
 
@@ -335,9 +336,12 @@ std::string tune_text_report(const std::string& origin, const Params& p, const T
 
 int run_tune(const TuneOptions& o) {
   ParamErrors errors;
-  refuse_outputs_over_inputs({{"--csv", o.csv_path}, {"--validation-csv", o.validation_csv}},
-                             {{"--config", o.config_path}, {"--robot", o.robot}, {"--scenario", o.scenario}, {"--along", o.along}},
-                             errors);
+  NamedPaths inputs = {{"--config", o.config_path}, {"--robot", o.robot}};
+  for (const auto& [key, path] : {std::pair<std::string, std::string>{"--scenario", o.scenario}, {"--along", o.along}}) {
+    const NamedPaths file = scenario_inputs(key, path);
+    inputs.insert(inputs.end(), file.begin(), file.end());
+  }
+  refuse_outputs_over_inputs({{"--csv", o.csv_path}, {"--validation-csv", o.validation_csv}}, inputs, errors);
   if (!errors.empty()) return report_errors(errors);
   if (!o.scenario.empty()) return run_tune_scenario(o);
   std::vector<yaml::Override> overrides;

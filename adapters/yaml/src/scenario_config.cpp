@@ -266,7 +266,7 @@ constexpr int kMaxBaseDepth = 8;
 // key by key (a section that gives `model` replaces the base's whole); FILE is relative to `dir`. A document that does not parse is left as it is
 // (the loader reports it). `chain`: the files on the way, to refuse a cycle.
 std::string with_base(const std::string& text, const std::filesystem::path& dir, std::vector<std::string> chain,
-                      const std::string& origin, ParamErrors& errors) {
+                      const std::string& origin, std::vector<std::string>& read, ParamErrors& errors) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -294,11 +294,12 @@ std::string with_base(const std::string& text, const std::filesystem::path& dir,
     return text;
   }
   chain.push_back(shown);
+  read.push_back(shown);
   const std::optional<std::string> base_text = detail::read_text_file(shown, "base", errors);
   if (!base_text) return text;
   YAML::Node merged;
   try {
-    merged = YAML::Load(with_base(*base_text, path.parent_path(), chain, shown, errors));
+    merged = YAML::Load(with_base(*base_text, path.parent_path(), chain, shown, read, errors));
   } catch (const YAML::Exception& e) {
     errors.push_back({"base", "'" + shown + "'", "must be a valid YAML document: " + std::string(e.what())});
     return text;
@@ -328,7 +329,8 @@ ScenarioSource ScenarioSource::from_file(const std::string& path) {
   source.origin_ = path;
   if (auto text = detail::read_text_file(path, "scenario", source.source_errors_)) {
     const std::filesystem::path file(path);
-    source.text_ = with_base(*text, file.parent_path(), {file.lexically_normal().string()}, path, source.source_errors_);
+    source.text_ = with_base(*text, file.parent_path(), {file.lexically_normal().string()}, path, source.base_files_,
+                             source.source_errors_);
   }
   return source;
 }
@@ -340,7 +342,7 @@ ScenarioSource ScenarioSource::paper_nominal() {
 ScenarioSource ScenarioSource::from_string(std::string_view yaml_text, std::string origin) {
   ScenarioSource source;
   source.origin_ = std::move(origin);
-  source.text_ = with_base(std::string(yaml_text), ".", {}, source.origin_, source.source_errors_);
+  source.text_ = with_base(std::string(yaml_text), ".", {}, source.origin_, source.base_files_, source.source_errors_);
   return source;
 }
 

@@ -48,11 +48,14 @@ class ScenarioSource {
   const std::string& origin() const { return origin_; }
   /// why the file could not be read (field `scenario`); empty when it was
   const ParamErrors& read_errors() const { return source_errors_; }
+  /// the files its `base:` chain read, nearest first (inputs too: an output must not overwrite them)
+  const std::vector<std::string>& base_files() const { return base_files_; }
 
  private:
   std::string text_;
   std::string origin_;
   ParamErrors source_errors_;
+  std::vector<std::string> base_files_;
 };
 
 /// A scenario as YAML text (every key), readable back by ScenarioSource.
