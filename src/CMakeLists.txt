@@ -47,6 +47,7 @@ add_library(impctl_core
   analysis1d/contact_tuning.cpp
   robot/scaled_dynamics.cpp
   sim/ideal_impedance.cpp
+  sim/initial_scenario.cpp
   build_flags.cpp
 )
 add_library(impctl::core ALIAS impctl_core)

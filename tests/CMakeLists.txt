@@ -90,13 +90,14 @@ add_executable(impctl_tests
   test_simulate_json.cpp
   test_arm_tuning.cpp
   test_scenario_features.cpp
+  test_initial_scenario.cpp
 )
 find_package(nlohmann_json 3.10 REQUIRED)
-target_link_libraries(impctl_tests PRIVATE impctl::core impctl::yaml impctl::json GTest::gtest_main nlohmann_json::nlohmann_json
+target_link_libraries(impctl_tests PRIVATE impctl::core impctl::yaml impctl::json impctl::mujoco impctl::robot_files GTest::gtest_main nlohmann_json::nlohmann_json
                       impctl_warnings)
 target_compile_definitions(impctl_tests PRIVATE IMPCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 impctl_test_program(impctl_tests impctl_core impctl_yaml impctl_json impctl_robot_files impctl_kdl impctl_mujoco)
-impctl_add_gtest_suites(impctl_tests LONG Paper/ScenarioFromFiles PandaWall)
+impctl_add_gtest_suites(impctl_tests LONG Paper/ScenarioFromFiles PandaWall InitialScenario)
 
 find_package(nlohmann_json 3.10 REQUIRED)
 add_executable(impctl_cli_tests test_cli.cpp)
@@ -109,6 +110,7 @@ impctl_test_program(impctl_cli_tests)
 impctl_add_gtest_suites(impctl_cli_tests LONG Cli)
 
 add_test(NAME tools.ensure_deps_without_root COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_ensure_deps.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME tools.robot_models_current COMMAND ${IMPCTL_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/robot-models.py --check)
 add_test(NAME docs.cited_files_exist COMMAND ${IMPCTL_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/check-doc-paths.py ${PROJECT_SOURCE_DIR})
 # the quoted outputs are the same in either build: checked once, in the release build (85 s of
 # the sanitizer build's tests; the CLI's own tests run under the sanitizers)

@@ -694,7 +694,7 @@ TEST_F(Cli, SimulateBadInputExitsTwoAndWritesNothing) {
       {"simulate configs/guarded-nominal.yaml --set fault.kind=nan", "fault.kind = nan"},
       // found by fuzzing: a YAML complex key ("? [a, b]") made yaml-cpp throw (exit 1)
       {"simulate tests/fuzz/corpus/config/regression-complex-key.yaml", "robot = [a, b]: a key must be a plain key name"},
-      {"simulate configs/guarded-nominal.yaml --set guard.max_torque=[1,-1]", "guard.max_torque[1] = -1"},
+      {"simulate configs/guarded-nominal.yaml --set guard.max_torque=[1,-1]", "guard.max_torque[2] = -1"},
       {"simulate configs/guarded-nominal.yaml --set guard.period_tolerance=0.5", "guard.period_tolerance = 0.5"},
   };
   for (const auto& c : cases) {
@@ -844,15 +844,15 @@ TEST_F(Cli, RobotBadInputExitsTwoAndNamesTheField) {
       {"robot models/panda.xml --site nope", "--site = nope: must name a site of models/panda.xml (its sites: panda_link8)"},
       {"robot models/panda.xml --tip panda_link8", "--tip = panda_link8: is for a URDF"},
       {"robot models/panda.urdf --tip panda_link8 --at 1,2", "--at = 1,2: must give 7 joint values"},
-      {"robot models/panda.urdf --tip panda_link8 --at 0,0,0,0.5,0,1,0", "--at[3] = 0.5: must lie within panda_joint4's"},
-      {"robot models/panda.urdf --tip panda_link8 --at 0,0,0,x,0,1,0", "--at[3] = x: must be a finite number"},
+      {"robot models/panda.urdf --tip panda_link8 --at 0,0,0,0.5,0,1,0", "--at[4] = 0.5: must lie within panda_joint4's"},
+      {"robot models/panda.urdf --tip panda_link8 --at 0,0,0,x,0,1,0", "--at[4] = x: must be a finite number"},
       {"robot models/panda.urdf --tip panda_link8 --task x,q", "--task = x,q"},
       {"robot models/panda.urdf --tip panda_link8 --gravity 1,2", "--gravity = 1,2"},
       {"robot models/arm.stl", "model = models/arm.stl: must be a URDF (.urdf), an MJCF (.xml) or paper-two-link"},
       {"robot /nonexistent/arm.urdf --tip t", "model = /nonexistent/arm.urdf: must be a readable file"},
       {"robot /nonexistent/arm.xml --site s", "model = /nonexistent/arm.xml"},
       {"robot models/panda.urdf --tip panda_link8 --armature 0.1,0.1", "--armature = 2 values: must give one value per moving joint (7)"},
-      {"robot models/panda.urdf --tip panda_link8 --armature 0.1,0.1,0.1,-1,0.1,0.1,0.1", "--armature[3] = -1"},
+      {"robot models/panda.urdf --tip panda_link8 --armature 0.1,0.1,0.1,-1,0.1,0.1,0.1", "--armature[4] = -1"},
       {"robot models/panda.xml --site panda_link8 --armature 0.1", "--armature = 1 values: is for a URDF"},
   };
   for (const auto& c : cases) {

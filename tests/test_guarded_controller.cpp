@@ -73,8 +73,8 @@ TEST(Guard, ParamsValidate) {
   ASSERT_EQ(e.size(), 4u);
   EXPECT_EQ(e[0].field, "guard.control_period");
   EXPECT_EQ(e[1].field, "guard.period_tolerance");
-  EXPECT_EQ(e[2].field, "guard.max_torque[1]");
-  EXPECT_EQ(e[3].field, "guard.hold_damping[0]");
+  EXPECT_EQ(e[2].field, "guard.max_torque[2]");
+  EXPECT_EQ(e[3].field, "guard.hold_damping[1]");
 }
 
 TEST(Guard, ValidInputWithinLimitsPassesThroughBitUnchanged) {
@@ -289,9 +289,9 @@ TEST(Guard, AMeasuredJointBeyondItsRangeIsAFault) {
   bad.joint_max(1) = kNaN;
   const ParamErrors e = bad.validate("guard.", 2);
   ASSERT_EQ(e.size(), 3u);  // min not below max names both
-  EXPECT_EQ(e[0].field, "guard.joint_min[0]");
-  EXPECT_EQ(e[1].field, "guard.joint_max[0]");
-  EXPECT_EQ(e[2].field, "guard.joint_max[1]");
+  EXPECT_EQ(e[0].field, "guard.joint_min[1]");
+  EXPECT_EQ(e[1].field, "guard.joint_max[1]");
+  EXPECT_EQ(e[2].field, "guard.joint_max[2]");
 }
 
 // Found by fuzzing: std::clamp(x, c - step, c + step) overshoots by an ulp of c when c is large,

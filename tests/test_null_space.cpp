@@ -123,7 +123,7 @@ TEST(NullSpace, ParamsAreValidatedByName) {
   ASSERT_GE(e.size(), 2u);
   EXPECT_EQ(e[0].field, "null_space.stiffness");
   EXPECT_NE(e[0].message().find("must have 7"), std::string::npos);
-  EXPECT_EQ(e[1].field, "null_space.damping[0]");
+  EXPECT_EQ(e[1].field, "null_space.damping[1]");
   EXPECT_TRUE(NullSpaceParams{}.validate("null_space.", 7).empty());  // off: nothing to check
 }
 

@@ -163,6 +163,47 @@ TEST(RobotModels, PandaKdlAndMujocoAgree) {
   expect_models_agree(*kdl, *mj, 25, kModelAgreementTol, kMujocoInertiaRelTol);
 }
 
+TEST(RobotModels, Ur5eKdlAndMujocoAgree) {
+  // full inertia tensors: MuJoCo's diagonalisation leaves H within kMujocoInertiaRelTol, as on the Panda
+  const auto kdl = kdl_model(model_path("ur5e.urdf"), "tool0");
+  const auto mj = mujoco_model(model_path("ur5e.xml"), "tool0");
+  ASSERT_TRUE(kdl && mj);
+  EXPECT_EQ(kdl->joint_count(), 6);
+  expect_models_agree(*kdl, *mj, 25, kModelAgreementTol, kMujocoInertiaRelTol);
+}
+
+TEST(RobotModels, Iiwa14KdlAndMujocoAgree) {
+  // diagonal inertias in the links' frames: nothing for MuJoCo to diagonalise, so roundoff only
+  const auto kdl = kdl_model(model_path("iiwa14.urdf"), "iiwa_flange");
+  const auto mj = mujoco_model(model_path("iiwa14.xml"), "iiwa_flange");
+  ASSERT_TRUE(kdl && mj);
+  EXPECT_EQ(kdl->joint_count(), 7);
+  expect_models_agree(*kdl, *mj, 25, kModelAgreementTol, kModelAgreementTol);
+}
+
+TEST(RobotModels, Ur5eAndIiwaFlangesAtZeroAreWhereTheirMakersPutThem) {
+  // UR5e, q = 0 (standard DH): the arm stretched along -x, the flange at (a2 + a3, -(d4 + d6), d1 - d5)
+  for (const auto& model : {kdl_model(model_path("ur5e.urdf"), "tool0"), mujoco_model(model_path("ur5e.xml"), "tool0")}) {
+    ASSERT_TRUE(model);
+    RobotData d = model->make_data();
+    model->compute_kinematics(JointVector::Zero(6), d);
+    EXPECT_NEAR(d.X_WE.translation().x(), -0.425 - 0.3922, 1e-12);
+    EXPECT_NEAR(d.X_WE.translation().y(), -(0.1333 + 0.0996), 1e-12);
+    EXPECT_NEAR(d.X_WE.translation().z(), 0.1625 - 0.0997, 1e-12);
+    EXPECT_NEAR(d.X_WE.linear()(1, 2), -1.0, 1e-12);  // the flange faces -y
+  }
+  // iiwa 14, q = 0: upright, the flange 0.36 + 0.42 + 0.40 + 0.126 m above the base, facing up
+  for (const auto& model :
+       {kdl_model(model_path("iiwa14.urdf"), "iiwa_flange"), mujoco_model(model_path("iiwa14.xml"), "iiwa_flange")}) {
+    ASSERT_TRUE(model);
+    RobotData d = model->make_data();
+    model->compute_kinematics(JointVector::Zero(7), d);
+    EXPECT_NEAR(d.X_WE.translation().norm() - d.X_WE.translation().z(), 0.0, 1e-12);
+    EXPECT_NEAR(d.X_WE.translation().z(), 1.306, 1e-12);
+    EXPECT_NEAR(d.X_WE.linear()(2, 2), 1.0, 1e-12);
+  }
+}
+
 /// the Panda with its link inertias' off-diagonal terms set to zero, as URDF and MJCF
 std::pair<std::string, std::string> diagonal_inertia_panda() {
   std::string urdf = read_text(model_path("panda.urdf"));
@@ -259,7 +300,11 @@ std::vector<NamedModel> all_models() {
           {"KDL Panda", kdl_model(model_path("panda.urdf"), "panda_link8")},
           {"MuJoCo Panda", mujoco_model(model_path("panda.xml"), "panda_link8")},
           {"KDL slide arm", kdl_model(slide_and_hinges().first, "tool")},
-          {"MuJoCo slide arm", mujoco_model(slide_and_hinges().second, "tool")}};
+          {"MuJoCo slide arm", mujoco_model(slide_and_hinges().second, "tool")},
+          {"KDL UR5e", kdl_model(model_path("ur5e.urdf"), "tool0")},
+          {"MuJoCo UR5e", mujoco_model(model_path("ur5e.xml"), "tool0")},
+          {"KDL iiwa 14", kdl_model(model_path("iiwa14.urdf"), "iiwa_flange")},
+          {"MuJoCo iiwa 14", mujoco_model(model_path("iiwa14.xml"), "iiwa_flange")}};
 }
 
 /// the rotation vector of R (log map), for the finite differences of the orientation
@@ -671,13 +716,16 @@ TEST(RobotLoaders, MujocoErrorsNameTheField) {
   EXPECT_EQ(r.errors[0].field, "robot.site");
   EXPECT_NE(r.errors[0].constraint.find("its sites: tip"), std::string::npos) << joined(r.errors);
 
-  // today's upstream MJCFs (MuJoCo Menagerie) choose an integrator that 2.2.2 does not know
+  // today's upstream MJCFs (MuJoCo Menagerie) choose an integrator that 2.2.2 does not know: read
+  // without it, with a note naming it (a model's terms do not depend on it)
   std::string newer = read_text(model_path("two_link.xml"));
   newer.replace(newer.find("<default>"), 9, "<option integrator=\"implicitfast\"/><default>");
+  o.site = "tip";
   r = mujoco::load_mjcf(write_temp("implicitfast.xml", newer), o, "robot.");
-  ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.errors[0].field, "robot.model");
-  EXPECT_NE(r.errors[0].constraint.find("invalid keyword: 'implicitfast'"), std::string::npos) << joined(r.errors);
+  ASSERT_TRUE(r.ok()) << joined(r.errors);
+  ASSERT_EQ(r.notes.size(), 1u);
+  EXPECT_NE(r.notes[0].find("integrator 'implicitfast'"), std::string::npos) << r.notes[0];
+  o.site = "flange";
 
   const std::string floating = write_temp(
       "free_body.xml",
@@ -726,6 +774,69 @@ TEST(TaskSpaceInertia, IsTheInverseOfTheMobilityAndItsAxesAreOrthonormal) {
   q << 0.4, 0.0;
   arm.compute(q, qdot, d);
   EXPECT_LT(task_space_inertia(d, TaskAxes::planar_xy()).inverse_condition, 1e-12);
+}
+
+std::string menagerie_iiwa() { return std::string(IMPCTL_SOURCE_DIR) + "/tests/models/menagerie_layout/iiwa14.xml"; }
+
+TEST(PublishedModels, AMenagerieLayoutReadsAsTheSameRobot) {
+  // default classes, collision primitives, position servos, a light, a camera, an integrator 2.2.2
+  // lacks, visual meshes that are not there, a base welded to the world, a keyframe: the same iiwa
+  // 14 as models/iiwa14.xml, to roundoff
+  mujoco::MujocoLoadOptions o;
+  o.site = "attachment_site";
+  const auto r = mujoco::load_mjcf(menagerie_iiwa(), o, "robot.");
+  ASSERT_TRUE(r.ok()) << joined(r.errors);
+  ASSERT_EQ(r.notes.size(), 2u);
+  EXPECT_NE(r.notes[0].find("implicitfast"), std::string::npos) << r.notes[0];
+  EXPECT_NE(r.notes[1].find("8 mesh file(s) are missing"), std::string::npos) << r.notes[1];
+  ASSERT_EQ(r.poses.size(), 1u);
+  EXPECT_EQ(r.poses[0].name, "home");
+  EXPECT_DOUBLE_EQ(r.poses[0].q(3), -1.5708);
+  EXPECT_EQ(r.model->joints()[0].effort_max, 320.0);  // the servo's force range, from its default class
+  EXPECT_EQ(r.model->joints()[6].effort_max, 40.0);
+  double moving = 0.0;
+  for (const BodyInfo& b : r.model->bodies()) moving += b.mass;
+  EXPECT_NEAR(moving, 25.61, 1e-12);  // links 1-7; the 5 kg base does not move
+  const auto shipped = mujoco_model(model_path("iiwa14.xml"), "iiwa_flange");
+  ASSERT_TRUE(shipped);
+  expect_models_agree(*r.model, *shipped, 10, kModelAgreementTol, kModelAgreementTol);
+}
+
+TEST(PublishedModels, AMissingMeshThatDefinesMassIsAnErrorNamingIt) {
+  // link 3 without its <inertial>: MuJoCo would take its mass from the missing mesh's volume
+  std::string text = read_text(menagerie_iiwa());
+  const std::size_t link3 = text.find("<body name=\"link3\"");
+  const std::size_t from = text.find("<inertial", link3);
+  text.erase(from, text.find("/>", from) + 2 - from);
+  const std::string path = write_temp("menagerie_massless.xml", text);
+  mujoco::MujocoLoadOptions o;
+  o.site = "attachment_site";
+  const auto r = mujoco::load_mjcf(path, o, "robot.");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.errors[0].field, "robot.model");
+  EXPECT_NE(r.errors[0].constraint.find("link_3.obj"), std::string::npos) << joined(r.errors);
+  EXPECT_NE(r.errors[0].constraint.find("body 'link3' takes its mass"), std::string::npos) << joined(r.errors);
+}
+
+TEST(PublishedModels, TheMovingMassLeavesOutLinksFixedToTheBase) {
+  // Drake's layout: a root link, a fixed joint to a heavy link 0, then the arm
+  const std::string urdf = replace_all(
+      read_text(model_path("iiwa14.urdf")), R"(<link name="iiwa_link_0"/>)",
+      R"(<link name="world_root"/><joint name="base_weld" type="fixed"><parent link="world_root"/>)"
+      R"(<child link="iiwa_link_0"/></joint><link name="iiwa_link_0"><inertial><origin xyz="-0.1 0 0.07"/>)"
+      R"(<mass value="5"/><inertia ixx="0.05" iyy="0.06" izz="0.03" ixy="0" ixz="0" iyz="0"/></inertial></link>)");
+  const auto heavy_base = kdl_model(write_temp("iiwa_heavy_base.urdf", urdf), "iiwa_flange");
+  const auto plain = kdl_model(model_path("iiwa14.urdf"), "iiwa_flange");
+  ASSERT_TRUE(heavy_base && plain);
+  const auto total = [](const RobotModel& m) {
+    double sum = 0.0;
+    for (const BodyInfo& b : m.bodies()) sum += b.mass;
+    return sum;
+  };
+  EXPECT_NEAR(total(*heavy_base), 25.61, 1e-12);
+  EXPECT_NEAR(total(*plain), 25.61, 1e-12);
+  EXPECT_EQ(heavy_base->bodies().front().name, "iiwa_link_1");
+  expect_models_agree(*heavy_base, *plain, 5, 0.0, 0.0);
 }
 
 }  // namespace

@@ -95,7 +95,7 @@ TEST(RobotScenarioConfig, TheStartMustBeOutsideTheWallAndInTheJointsRanges) {
   for (const auto& [key, value, field] :
        std::vector<std::tuple<std::string, std::string, std::string>>{{"wall.point", "[0.2, 0, 0]", "start.q"},
                                                                       {"start.q", "[0, -0.785, 0, -0.01, 0, 1.571, 0.785]",
-                                                                       "start.q[3]"},
+                                                                       "start.q[4]"},
                                                                       {"task.slide_direction", "[1, 0, 0]",
                                                                        "task.slide_direction"}}) {
     std::string text = read("configs/panda-wall.yaml");

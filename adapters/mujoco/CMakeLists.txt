@@ -7,7 +7,7 @@ find_library(MUJOCO_LIBRARY mujoco REQUIRED)
 find_path(TINYXML2_INCLUDE_DIR tinyxml2.h REQUIRED)
 find_library(TINYXML2_LIBRARY tinyxml2 REQUIRED)
 
-add_library(impctl_mujoco src/mujoco_robot_model.cpp src/mujoco_plant.cpp src/scenario_plant.cpp src/mujoco_messages.cpp)
+add_library(impctl_mujoco src/mjcf_compat.cpp src/mujoco_robot_model.cpp src/mujoco_plant.cpp src/scenario_plant.cpp src/mujoco_messages.cpp)
 add_library(impctl::mujoco ALIAS impctl_mujoco)
 target_include_directories(impctl_mujoco PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

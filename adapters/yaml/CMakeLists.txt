@@ -9,6 +9,7 @@ add_library(impctl_yaml
   src/scenario_sweep.cpp
   src/sweep_points.cpp
   src/scenario_tuning.cpp
+  src/initial_scenario_file.cpp
 )
 find_package(Threads REQUIRED)
 add_library(impctl::yaml ALIAS impctl_yaml)

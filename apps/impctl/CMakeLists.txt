@@ -7,6 +7,7 @@ add_library(impctl_app STATIC
   paper_command.cpp
   simulate_command.cpp
   robot_command.cpp
+  init_command.cpp
   output.cpp
   output_file.cpp
   plants.cpp

@@ -155,6 +155,28 @@ CLI::App* add_paper_command(CLI::App& app, PaperOptions& paper, const Docs& docs
   return p;
 }
 
+// impctl init
+CLI::App* add_init_command(CLI::App& app, InitOptions& init, const Docs& docs) {
+  CLI::App* i = app.add_subcommand("init", "A commented scenario for your arm from its robot file: a start pose, the wall in front of "
+                                           "it, an impedance from its apparent mass, gains and guard from its limits");
+  i->footer(docs("docs/robots.md (\"Your own arm\"), docs/choosing.md"));
+  i->add_option("model", init.model, "A URDF (.urdf, through KDL) or an MJCF (.xml, through MuJoCo)")->required();
+  i->add_option("--tip", init.tip, "URDF: the end-effector link");
+  i->add_option("--site", init.site, "MJCF: the end-effector site");
+  i->add_option("--mjcf", init.mjcf, "A URDF's arm as an MJCF, for --plant mujoco (default: the .xml of the same name beside it; none: no MuJoCo plant)");
+  i->add_option("--mjcf-site", init.mjcf_site, "--mjcf's end-effector site (default: the tip's name)");
+  i->add_option("--task", init.task, "x,y,z or x,y,z,rx,ry,rz (default: x,y,z,rx,ry,rz, the pose held)");
+  i->add_option("--wall-axis", init.wall_axis, "From the end effector to the wall: x, y, z, -x, -y, -z or nx,ny,nz (default: horizontally outward from the base)");
+  i->add_option("--wall-distance", init.wall_distance, "The wall's distance in front of the end effector [m] (default 0.03)");
+  i->add_option("--depth", init.depth, "x_0 beyond the wall [m] (default 0.01)");
+  i->add_option("--slide", init.slide, "x_0's slide along the wall [m] (default 0.1)");
+  i->add_option("--frequency", init.frequency, "The desired impedance's natural frequency w [rad/s] (default 20)");
+  i->add_option("--damping-ratio", init.damping_ratio, "Its damping ratio zeta (default 1)");
+  i->add_option("-o,--output", init.output, "The scenario file (default: <model's name>-wall.yaml; -: stdout)");
+  i->add_flag("--force", init.force, "Replace --output if it exists");
+  return i;
+}
+
 // impctl robot
 CLI::App* add_robot_command(CLI::App& app, RobotOptions& robot, const Docs& docs) {
   CLI::App* r = app.add_subcommand("robot", "A robot model (URDF, MJCF) as impctl reads it: joints, limits, masses, "
@@ -191,21 +213,23 @@ int run_cli(int argc, char** argv) {
   TuneOptions tune;
   PaperOptions paper;
   RobotOptions robot;
+  InitOptions init;
   CLI::App* a = add_analyze_command(app, analyze, docs);
   CLI::App* sim = add_simulate_command(app, simulate, docs);
   CLI::App* sw = add_sweep_command(app, sweep, docs);
   CLI::App* tu = add_tune_command(app, tune, docs);
   CLI::App* p = add_paper_command(app, paper, docs);
   CLI::App* r = add_robot_command(app, robot, docs);
+  CLI::App* in = add_init_command(app, init, docs);
   CLI::App* params = app.add_subcommand("parameters", "Every configurable value as Markdown: docs/parameters.md");
   params->footer(docs("docs/parameters.md"));
 
   // an unknown command gets a message that names it (CLI11 would only say one is required)
   if (argc > 1 && argv[1][0] != '-' && std::string(argv[1]) != "analyze" && std::string(argv[1]) != "paper" &&
       std::string(argv[1]) != "simulate" && std::string(argv[1]) != "parameters" && std::string(argv[1]) != "robot" &&
-      std::string(argv[1]) != "sweep" && std::string(argv[1]) != "tune") {
+      std::string(argv[1]) != "init" && std::string(argv[1]) != "sweep" && std::string(argv[1]) != "tune") {
     std::cerr << "impctl: error: unknown command '" << argv[1]
-              << "': expected analyze, tune, simulate, sweep, paper, robot or parameters\n";
+              << "': expected analyze, tune, simulate, sweep, paper, robot, init or parameters\n";
     return kExitBadInput;
   }
   try {
@@ -236,6 +260,7 @@ int run_cli(int argc, char** argv) {
     if (sim->parsed()) status = run_simulate(simulate);
     if (sw->parsed()) status = run_sweep_command(sweep);
     if (r->parsed()) status = run_robot(robot);
+    if (in->parsed()) status = run_init(init);
     if (params->parsed()) {
       std::cout << impctl::yaml::parameters_markdown();
       status = kExitOk;

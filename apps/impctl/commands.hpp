@@ -131,3 +131,24 @@ struct TuneOptions {
 int run_tune(const TuneOptions& options);
 
 }  // namespace impctl::app
+
+namespace impctl::app {
+
+struct InitOptions {
+  std::string model;             ///< a .urdf or .xml
+  std::string tip, site;         ///< the end effector (URDF link, MJCF site)
+  std::string mjcf, mjcf_site;   ///< the MuJoCo plant's file of a URDF's arm ("" : the .xml beside it; "none")
+  std::string task = "x,y,z,rx,ry,rz";
+  std::string wall_axis;         ///< x, -x, ..., or nx,ny,nz ("" : outward from the base)
+  double wall_distance = 0.03;   ///< [m]
+  double depth = 0.01;           ///< [m]
+  double slide = 0.1;            ///< [m]
+  double frequency = 20.0;       ///< [rad/s]
+  double damping_ratio = 1.0;
+  std::string output;            ///< "" : <model's name>-wall.yaml; "-": stdout
+  bool force = false;
+};
+
+int run_init(const InitOptions& options);
+
+}  // namespace impctl::app

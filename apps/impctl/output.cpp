@@ -34,7 +34,7 @@ std::vector<double> parse_list(const std::string& text, const std::string& field
       if (used != item.size() || !std::isfinite(v)) throw std::invalid_argument(item);
       out.push_back(v);
     } catch (const std::exception&) {
-      errors.push_back({field + "[" + std::to_string(out.size()) + "]", item, "must be a finite number"});
+      errors.push_back({field + "[" + std::to_string(out.size() + 1) + "]", item, "must be a finite number (entries numbered from 1)"});
       out.push_back(0.0);
     }
   }

@@ -202,7 +202,7 @@ def test_robot_equals_the_cli_json():
     assert two["task"]["axes"] == "x,y" and len(two["joints"]) == 2
     with pytest.raises(impctl.ConfigError) as e:
         impctl.robot(urdf, tip="panda_link8", at=[0, 0, 0, 0.5, 0, 1, 0])
-    assert "at[3] = 0.5: must lie within panda_joint4's limits" in str(e.value)
+    assert "at[4] = 0.5: must lie within panda_joint4's limits" in str(e.value)
     with pytest.raises(impctl.ConfigError) as e:
         impctl.robot(urdf)
     assert "tip = (missing)" in str(e.value)

@@ -44,7 +44,7 @@ ParamErrors GuardParams::validate(const std::string& prefix, int joints) const {
   const auto positive_vector = [&](const char* name, const JointVector& v, const char* unit) {
     for (int i = 0; i < v.size(); ++i) {
       if (!(std::isfinite(v(i)) && v(i) > 0.0)) {
-        check.fail(prefix + name + "[" + std::to_string(i) + "]", format_number(v(i)),
+        check.fail(joint_entry(prefix + name, i), format_number(v(i)),
                    std::string("must be a finite number > 0 [") + unit + "]");
       }
     }
@@ -54,10 +54,10 @@ ParamErrors GuardParams::validate(const std::string& prefix, int joints) const {
   positive_vector("max_reference_rate", max_reference_rate, "rad/s");
   for (int i = 0; sized && i < joints; ++i) {
     if (!(std::isfinite(hold_damping(i)) && hold_damping(i) >= 0.0)) {
-      check.fail(prefix + "hold_damping[" + std::to_string(i) + "]", format_number(hold_damping(i)),
+      check.fail(joint_entry(prefix + "hold_damping", i), format_number(hold_damping(i)),
                  "must be a finite number >= 0 [N m s/rad]");
     }
-    const std::string joint = "[" + std::to_string(i) + "]";
+    const std::string joint = joint_entry("", i);
     if (std::isnan(joint_max(i))) {
       check.fail(prefix + "joint_max" + joint, format_number(joint_max(i)), "must be a number [rad] (inf: no limit)");
     } else if (!(joint_min(i) < joint_max(i))) {
@@ -68,7 +68,7 @@ ParamErrors GuardParams::validate(const std::string& prefix, int joints) const {
                  "must be > guard.joint_min" + joint + " = " + format_number(joint_min(i)) + " [rad]");
     }
     if (!(std::isfinite(hold_stiffness(i)) && hold_stiffness(i) >= 0.0)) {
-      check.fail(prefix + "hold_stiffness[" + std::to_string(i) + "]", format_number(hold_stiffness(i)),
+      check.fail(joint_entry(prefix + "hold_stiffness", i), format_number(hold_stiffness(i)),
                  "must be a finite number >= 0 [N m/rad]");
     }
   }

@@ -95,7 +95,7 @@ void validate_start(const RobotScenario& s, int n, ParamErrors& errors) {
   for (int i = 0; i < n; ++i) {
     const JointInfo& j = s.robot_model->joints()[static_cast<std::size_t>(i)];
     if (s.q_start(i) < j.position_min || s.q_start(i) > j.position_max) {
-      check.fail("start.q[" + std::to_string(i) + "]", format_number(s.q_start(i)),
+      check.fail(joint_entry("start.q", i), format_number(s.q_start(i)),
                  "must be within joint " + j.name + "'s range [" + format_number(j.position_min) + ", " +
                      format_number(j.position_max) + "]");
     }

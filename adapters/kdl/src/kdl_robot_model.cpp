@@ -268,7 +268,10 @@ KdlLoadResult load(const urdf::ModelInterfaceSharedPtr& urdf_model, const std::s
     const KDL::RigidBodyInertia& inertia = segment.getInertia();
     const KDL::Vector com = inertia.getCOG();
     check_segment(segment, origin, prefix, check);
-    bodies.push_back(BodyInfo{segment.getName(), inertia.getMass(), Eigen::Vector3d(com.x(), com.y(), com.z())});
+    // a segment before the chain's first moving joint is fixed to the base: not a moving body
+    if (!joints.empty()) {
+      bodies.push_back(BodyInfo{segment.getName(), inertia.getMass(), Eigen::Vector3d(com.x(), com.y(), com.z())});
+    }
   }
   const int n = static_cast<int>(joints.size());
   if (n == 0) {
@@ -283,7 +286,7 @@ KdlLoadResult load(const urdf::ModelInterfaceSharedPtr& urdf_model, const std::s
                "must give one value per moving joint (" + std::to_string(n) + ")");
   }
   for (std::size_t i = 0; i < options.armature.size(); ++i) {
-    check.nonnegative(prefix + "armature[" + std::to_string(i) + "]", options.armature[i], "kg m^2");
+    check.nonnegative(joint_entry(prefix + "armature", static_cast<int>(i)), options.armature[i], "kg m^2");
   }
   const Eigen::Vector3d gravity = options.gravity_W.value_or(Eigen::Vector3d(0.0, 0.0, -9.81));
   for (int i = 0; i < 3; ++i) check.finite(prefix + "gravity", gravity(i), "m/s^2");

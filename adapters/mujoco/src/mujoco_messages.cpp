@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <mutex>
+#include <set>
+#include <string>
 
 namespace impctl::mujoco::detail {
 
@@ -35,6 +37,14 @@ void route_mujoco_messages() {
     mju_user_warning = on_warning;
     mju_user_error = on_error;
   });
+}
+
+void print_note_once(const std::string& note) {
+  static std::mutex mutex;
+  static std::set<std::string> printed;
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (printed.size() < 1000 && !printed.insert(note).second) return;
+  std::fprintf(stderr, "impctl: note: %s\n", note.c_str());
 }
 
 WarningCollector::WarningCollector() : outer_(t_collector) { t_collector = this; }

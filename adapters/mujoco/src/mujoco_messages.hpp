@@ -17,6 +17,10 @@ namespace impctl::mujoco::detail {
 /// Sets MuJoCo's callbacks (once; thread-safe). Every entry point that loads a model calls it.
 void route_mujoco_messages();
 
+/// "impctl: note: <note>" on stderr, once per process for the same text (a robot file read for
+/// the controllers' model and again for the plant says what was left out of it once)
+void print_note_once(const std::string& note);
+
 /// Keeps the MuJoCo warnings raised on this thread while it is alive (nested: the innermost keeps them).
 class WarningCollector {
  public:

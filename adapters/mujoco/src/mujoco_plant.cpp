@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "impctl/robot/model_file.hpp"
+#include "mjcf_compat.hpp"
 #include "mujoco_messages.hpp"
 
 #include <Eigen/Geometry>
@@ -165,18 +166,18 @@ std::unique_ptr<MujocoPlant> MujocoPlant::make(const MujocoPlantSpec& spec, Para
     errors.push_back({prefix + "site", "'" + spec.site + "'", "must name a site on a body of " + origin});
     return nullptr;
   }
-  // meshes and textures relative to the file's folder, as MuJoCo would find them
-  if (!spec.mjcf_path.empty()) {
-    tinyxml2::XMLElement* compiler = root->FirstChildElement("compiler");
-    if (compiler == nullptr) {
-      compiler = doc.NewElement("compiler");
-      root->InsertFirstChild(compiler);
-    }
-    const std::filesystem::path folder = std::filesystem::absolute(spec.mjcf_path).parent_path();
-    for (const char* dir : {"meshdir", "texturedir"}) {
-      const char* given = compiler->Attribute(dir);
-      compiler->SetAttribute(dir, (folder / (given != nullptr ? given : "")).string().c_str());
-    }
+  // the file as it comes (mjcf_compat.hpp): assets relative to its folder, an integrator 2.2.2
+  // lacks and missing visual meshes left out; its keyframes dropped (they set the file's joints,
+  // not the plant's, which adds the wall's slide: the scenario's start sets the state)
+  {
+    std::error_code ec;
+    const std::string folder = spec.mjcf_path.empty() ? std::filesystem::current_path(ec).string()
+                                                      : std::filesystem::absolute(spec.mjcf_path, ec).parent_path().string();
+    const std::size_t had = errors.size();
+    const detail::MjcfAdaptation a = detail::adapt_mjcf(doc, folder, prefix + "model", origin, errors);
+    if (errors.size() > had) return nullptr;
+    for (const std::string& note : a.notes) detail::print_note_once(note);
+    while (tinyxml2::XMLElement* k = root->FirstChildElement("keyframe")) root->DeleteChild(k);
   }
   // the robot: every geom without contacts, every joint without limits, its actuators removed
   found.clear();
@@ -286,22 +287,14 @@ std::unique_ptr<MujocoPlant> MujocoPlant::make(const MujocoPlantSpec& spec, Para
   tinyxml2::XMLPrinter printer;
   doc.Print(&printer);
   impl->xml = printer.CStr();
-  // compiled from memory (a virtual file), so that nothing is written beside the robot's file
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  const char* name = "impctl_plant.xml";
-  mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(impl->xml.size()));
-  const int file = mj_findFileVFS(vfs.get(), name);
-  std::memcpy(vfs->filedata[file], impl->xml.data(), impl->xml.size());
   char error[1000] = "";
   route_mujoco_messages();
   std::string warned;
   {
     const WarningCollector collector;
-    impl->m = mj_loadXML(name, vfs.get(), error, sizeof error);
+    impl->m = detail::load_xml_text(impl->xml, error, sizeof error);
     warned = collector.text();
   }
-  mj_deleteVFS(vfs.get());
   if (impl->m == nullptr) {
     errors.push_back({prefix + "model", "'" + origin + "'",
                       std::string("MuJoCo cannot compile the plant: ") + error +

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "impctl/robot/model_file.hpp"
+#include "mjcf_compat.hpp"
 #include "mujoco_messages.hpp"
 
 namespace impctl::mujoco {
@@ -257,13 +258,36 @@ MujocoLoadResult load_mjcf(const std::string& path, const MujocoLoadOptions& opt
     const std::string folder = std::filesystem::path(path).parent_path().string();
     if (!check_mjcf_files(path, folder, stack, bodies, prefix + "model", r.errors)) return r;
   }
+  // the file as it comes (mjcf_compat.hpp): rewritten, and compiled from memory, only where it must be
+  std::string adapted;
+  {
+    const std::optional<std::string> text = read_model_file(path, prefix + "model", r.errors);
+    if (!text) return r;
+    tinyxml2::XMLDocument doc;
+    doc.Parse(text->data(), text->size());  // well-formed: check_mjcf_files parsed it
+    std::error_code ec;
+    const std::string folder = std::filesystem::absolute(path, ec).parent_path().string();
+    detail::MjcfAdaptation a = detail::adapt_mjcf(doc, folder, prefix + "model", path, r.errors);
+    if (!r.errors.empty()) return r;
+    if (a.changed) {
+      tinyxml2::XMLPrinter printer;
+      doc.Print(&printer);
+      adapted = printer.CStr();
+    }
+    for (const std::string& note : a.notes) detail::print_note_once(note);
+    r.notes = std::move(a.notes);
+  }
   char error[1000] = "";
   route_mujoco_messages();
   std::string warned;
   std::unique_ptr<mjModel, ModelDeleter> m;
   {
     const WarningCollector collector;
-    m.reset(mj_loadXML(path.c_str(), nullptr, error, sizeof error));
+    if (adapted.empty()) {
+      m.reset(mj_loadXML(path.c_str(), nullptr, error, sizeof error));
+    } else {
+      m.reset(detail::load_xml_text(adapted, error, sizeof error));
+    }
     warned = collector.text();
   }
   if (!m) {
@@ -326,8 +350,15 @@ MujocoLoadResult load_mjcf(const std::string& path, const MujocoLoadOptions& opt
   if (!r.errors.empty()) return r;
   std::vector<BodyInfo> bodies;
   for (int b = 1; b < m->nbody; ++b) {  // body 0 is the world
+    if (m->body_weldid[b] == 0) continue;  // welded to the world (a base body): it does not move
     bodies.push_back(BodyInfo{name_of(m.get(), mjOBJ_BODY, b, "body"), m->body_mass[b],
                               Eigen::Vector3d(m->body_ipos[3 * b], m->body_ipos[3 * b + 1], m->body_ipos[3 * b + 2])});
+  }
+  // the keyframes, as poses of the robot's joints (in the model's joint order)
+  for (int k = 0; k < m->nkey; ++k) {
+    NamedPose pose{name_of(m.get(), mjOBJ_KEY, k, "key"), JointVector(m->njnt)};
+    for (int j = 0; j < m->njnt; ++j) pose.q(j) = m->key_qpos[k * m->nq + m->jnt_qposadr[j]];
+    r.poses.push_back(std::move(pose));
   }
   r.model = std::make_unique<MujocoRobotModel>(std::move(m), site, std::move(joints), std::move(bodies), options.site, path);
   return r;

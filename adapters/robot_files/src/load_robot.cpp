@@ -44,6 +44,8 @@ RobotLoadResult load_robot(const RobotSource& source, const std::string& prefix)
     auto loaded = mujoco::load_mjcf(source.model, o, prefix);
     r.errors = std::move(loaded.errors);
     r.model = std::move(loaded.model);
+    r.poses = std::move(loaded.poses);
+    r.notes = std::move(loaded.notes);
     r.backend = "mujoco";
   } else {
     PlanarTwoLinkParams p;

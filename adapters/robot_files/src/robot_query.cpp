@@ -34,9 +34,9 @@ RobotQueryResult resolve_robot_query(const RobotQuery& query, const std::string&
         const JointInfo& j = model.joints()[static_cast<std::size_t>(i)];
         const double v = given[static_cast<std::size_t>(i)];
         if (!std::isfinite(v)) {
-          r.errors.push_back({at + "[" + std::to_string(i) + "]", format_number(v), "must be a finite number"});
+          r.errors.push_back({joint_entry(at, i), format_number(v), "must be a finite number"});
         } else if (v < j.position_min || v > j.position_max) {
-          r.errors.push_back({at + "[" + std::to_string(i) + "]", format_number(v),
+          r.errors.push_back({joint_entry(at, i), format_number(v),
                               "must lie within " + j.name + "'s limits [" + format_number(j.position_min) + ", " +
                                   format_number(j.position_max) + "] " +
                                   (j.type == JointType::kRevolute ? "rad" : "m")});

@@ -56,7 +56,7 @@ struct NullSpaceParams {
       }
       for (int i = 0; i < joints; ++i) {
         if (!std::isfinite(v(i)) || (nonnegative && v(i) < 0.0)) {
-          check.fail(prefix + name + "[" + std::to_string(i) + "]", format_number(v(i)),
+          check.fail(joint_entry(prefix + name, i), format_number(v(i)),
                      std::string(nonnegative ? "must be a finite number >= 0 [" : "must be a finite number [") + unit + "]");
         }
       }

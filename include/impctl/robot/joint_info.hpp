@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <limits>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace impctl {
@@ -31,6 +32,13 @@ struct JointInfo {
 /// difference in count. Limits are not compared (a plant may drop them).
 std::string joint_mismatch(const std::vector<JointInfo>& a, const std::string& a_name, const std::vector<JointInfo>& b,
                            const std::string& b_name);
+
+/// `field`'s entry for the joint at `index` (0-based in code): joints are numbered from 1, as a
+/// robot's makers and `impctl robot` number them, in every message and field a user reads
+/// ("start.q[4]" is joint 4's entry, panda_joint4 on the Panda)
+inline std::string joint_entry(std::string_view field, int index) {
+  return std::string(field) + "[" + std::to_string(index + 1) + "]";
+}
 
 /// A body that moves with the joints (the fixed base is not one).
 struct BodyInfo {

@@ -17,12 +17,19 @@
 //
 // The model may have no free or ball joints (impctl's robots are serial chains of hinges and
 // slides), at most kMaxJoints joints, and the site must exist.
+//
+// A file in MuJoCo Menagerie's layout is read as it comes (mjcf_compat.hpp): an integrator
+// keyword newer than 2.2.2 and missing visual-only meshes are left out, each with a note; a
+// missing mesh that defines a body's mass is an error naming the file. Its keyframes are kept as
+// named poses (`poses`), for `impctl init` to start from the file's own "home".
 
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "impctl/param_error.hpp"
+#include "impctl/robot/named_pose.hpp"
 #include "impctl/robot/robot_model.hpp"
 
 namespace impctl::mujoco {
@@ -36,6 +43,8 @@ struct MujocoLoadOptions {
 struct MujocoLoadResult {
   std::unique_ptr<RobotModel> model;  ///< null when errors is not empty
   ParamErrors errors;                 ///< each names `prefix` + "model" or "site"
+  std::vector<std::string> notes;     ///< what was left out of the file to read it (also printed to stderr)
+  std::vector<NamedPose> poses;       ///< the file's keyframes (<key name qpos>), the robot's joints only
   bool ok() const { return errors.empty(); }
 };
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "impctl/param_error.hpp"
+#include "impctl/robot/named_pose.hpp"
 #include "impctl/robot/robot_model.hpp"
 
 namespace impctl::robot_files {
@@ -33,6 +34,8 @@ struct RobotLoadResult {
   std::shared_ptr<const RobotModel> model;  ///< null when errors is not empty
   std::string backend;                      ///< "kdl", "mujoco" or "analytic"
   ParamErrors errors;                       ///< fields: `prefix` + model, tip, site, base, armature, gravity
+  std::vector<NamedPose> poses;             ///< the file's named poses (an MJCF's keyframes)
+  std::vector<std::string> notes;           ///< what was left out of the file to read it (mjcf_compat.hpp)
   bool ok() const { return errors.empty(); }
 };
 
