@@ -863,6 +863,39 @@ TEST_F(Cli, RobotBadInputExitsTwoAndNamesTheField) {
   }
 }
 
+TEST_F(Cli, InitWritesAScenarioThatSimulatesAndRefusesBadInput) {
+  const std::string out = (dir_ / "ur5e-wall.yaml").string();
+  const CliRun made = run("init models/ur5e.urdf --tip tool0 -o '" + out + "'");
+  ASSERT_EQ(made.status, 0) << made.err;
+  EXPECT_NE(made.out.find("impctl simulate " + out), std::string::npos) << made.out;
+  EXPECT_NE(made.out.find("--plant mujoco"), std::string::npos) << made.out;
+  const CliRun sim = run("simulate '" + out + "' --controller im --set simulation.duration=0.6");
+  EXPECT_EQ(sim.status, 0) << sim.err;
+  EXPECT_NE(sim.out.find(" ok"), std::string::npos) << sim.out;
+  // an existing file is kept unless --force
+  const std::string before = slurp(out);
+  const CliRun again = run("init models/ur5e.urdf --tip tool0 --frequency 10 -o '" + out + "'");
+  EXPECT_EQ(again.status, 2);
+  EXPECT_NE(again.err.find("--output"), std::string::npos) << again.err;
+  EXPECT_EQ(slurp(out), before);
+  EXPECT_EQ(run("init models/ur5e.urdf --tip tool0 --frequency 10 --force -o '" + out + "'").status, 0);
+  EXPECT_NE(slurp(out), before);
+  const BadCase cases[] = {
+      {"init models/ur5e.urdf", "--tip = (missing): must name the end-effector link of models/ur5e.urdf (its leaf links: tool0)"},
+      {"init models/ur5e.urdf --tip tool0 --wall-distance -1 -o -", "--wall-distance = -1"},
+      {"init models/ur5e.urdf --tip tool0 --task x,y -o -", "--task = x,y: must be x,y,z or x,y,z,rx,ry,rz"},
+      {"init models/ur5e.urdf --tip tool0 --wall-axis w -o -", "--wall-axis = w"},
+      {"init models/ur5e.urdf --tip tool0 --wall-distance 3 -o -", "--start = "},
+      {"init models/ur5e.urdf --tip tool0 --mjcf models/panda.xml -o -", "--mjcf = models/panda.xml"},
+  };
+  for (const auto& c : cases) {
+    const CliRun r = run(c.args);
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.field), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_TRUE(r.out.empty()) << c.args;
+  }
+}
+
 TEST_F(Cli, SimulateJsonCarriesTheScene) {
   const CliRun r = run("simulate configs/paper-2d-double-stiffness.yaml --controller im --set simulation.duration=0.2 "
                        "--set wall.point=[0.55,0.1] --set robot.model=models/two_link.xml --set robot.site=tip --json");
