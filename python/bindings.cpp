@@ -6,6 +6,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -26,6 +27,7 @@
 #include "impctl/yaml/scenario_config.hpp"
 #include "impctl/yaml/scenario_sweep.hpp"
 #include "impctl/yaml/scenario_tuning.hpp"
+#include "impctl/yaml/initial_scenario_file.hpp"
 #include "common.hpp"
 
 namespace py = pybind11;
@@ -408,7 +410,54 @@ std::string robot_json(const std::string& model, const std::string& tip, const s
   }
   const robot_files::RobotQueryResult r = robot_files::resolve_robot_query(query, "");
   if (!r.ok()) fail(r.errors);
-  return io::robot_json(*r.model, r.backend, r.q, r.axes).dump();
+  return io::robot_json(*r.model, r.backend, r.q, r.axes, r.poses).dump();
+}
+
+// impctl init, with the options as keyword arguments: the scenario's text and what was chosen
+py::dict init_scenario(const std::string& model, const std::string& tip, const std::string& site, const std::string& mjcf,
+                       const std::string& mjcf_site, const std::string& task,
+                       const std::optional<std::vector<double>>& wall_axis, double wall_distance, double depth,
+                       double slide, double frequency, double damping_ratio) {
+  yaml::InitialScenarioOptions o{model, tip, site, mjcf, mjcf_site, {}};
+  ParamErrors errors;
+  if (const std::optional<TaskAxes> axes = TaskAxes::parse(task)) {
+    o.request.axes = *axes;
+  } else {
+    errors.push_back({"task", task, "must be x,y,z or x,y,z,rx,ry,rz"});
+  }
+  if (wall_axis) {
+    if (wall_axis->size() != 3) {
+      errors.push_back({"wall_axis", std::to_string(wall_axis->size()) + " values", "must be a direction [nx, ny, nz]"});
+    } else {
+      o.request.approach_W = Eigen::Vector3d((*wall_axis)[0], (*wall_axis)[1], (*wall_axis)[2]);
+    }
+  }
+  o.request.wall_distance = wall_distance;
+  o.request.depth = depth;
+  o.request.slide_length = slide;
+  o.request.natural_frequency = frequency;
+  o.request.damping_ratio = damping_ratio;
+  std::optional<yaml::InitialScenarioFile> f;
+  if (errors.empty()) f = yaml::initial_scenario_file(o, errors, "");
+  // the command line's option names (wall-distance) as Python's (wall_distance)
+  for (ParamError& e : errors) std::replace(e.field.begin(), e.field.end(), '-', '_');
+  if (!f) fail(errors);
+  const InitialScenario& s = f->scenario;
+  py::dict d;
+  d["text"] = f->text;
+  d["start_rule"] = s.start_rule;
+  d["q_start"] = std::vector<double>(s.q_start.data(), s.q_start.data() + s.q_start.size());
+  d["sigma_min"] = s.sigma_min;
+  d["sigma_max"] = s.sigma_max;
+  d["wall_point"] = std::vector<double>{s.wall_point_W.x(), s.wall_point_W.y(), s.wall_point_W.z()};
+  d["wall_normal"] = std::vector<double>{s.approach_W.x(), s.approach_W.y(), s.approach_W.z()};
+  d["mass_translation"] = s.mass_translation;
+  d["mass_rotation"] = s.mass_rotation;
+  d["lambda_translation"] = s.lambda_translation;
+  d["lambda_rotation"] = s.lambda_rotation;
+  d["mjcf"] = f->mjcf;
+  d["notes"] = f->notes;
+  return d;
 }
 
 }  // namespace
@@ -516,5 +565,10 @@ PYBIND11_MODULE(_impctl, m) {
   m.def("scene_json", &scene_json, py::arg("scenario"), py::arg("is_text"), py::arg("sets"));
   m.def("robot_json", &robot_json, py::arg("model"), py::arg("tip"), py::arg("site"), py::arg("base"), py::arg("at"),
         py::arg("task"), py::arg("gravity"), py::arg("armature"));
+  const InitialScenarioRequest defaults;  // the library's defaults, not a copy of them
+  m.def("init_scenario", &init_scenario, py::arg("model"), py::arg("tip"), py::arg("site"), py::arg("mjcf"),
+        py::arg("mjcf_site"), py::arg("task"), py::arg("wall_axis"), py::arg("wall_distance") = defaults.wall_distance,
+        py::arg("depth") = defaults.depth, py::arg("slide") = defaults.slide_length,
+        py::arg("frequency") = defaults.natural_frequency, py::arg("damping_ratio") = defaults.damping_ratio);
   python::bind_blocks(m);
 }

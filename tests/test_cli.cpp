@@ -885,7 +885,7 @@ TEST_F(Cli, InitWritesAScenarioThatSimulatesAndRefusesBadInput) {
       {"init models/ur5e.urdf --tip tool0 --wall-distance -1 -o -", "--wall-distance = -1"},
       {"init models/ur5e.urdf --tip tool0 --task x,y -o -", "--task = x,y: must be x,y,z or x,y,z,rx,ry,rz"},
       {"init models/ur5e.urdf --tip tool0 --wall-axis w -o -", "--wall-axis = w"},
-      {"init models/ur5e.urdf --tip tool0 --wall-distance 3 -o -", "--start = "},
+      {"init models/ur5e.urdf --tip tool0 --wall-distance 3 -o -", "carries the task"},
       {"init models/ur5e.urdf --tip tool0 --mjcf models/panda.xml -o -", "--mjcf = models/panda.xml"},
   };
   for (const auto& c : cases) {
@@ -894,6 +894,23 @@ TEST_F(Cli, InitWritesAScenarioThatSimulatesAndRefusesBadInput) {
     EXPECT_NE(r.err.find(c.field), std::string::npos) << c.args << "\n" << r.err;
     EXPECT_TRUE(r.out.empty()) << c.args;
   }
+}
+
+TEST_F(Cli, RobotListsTheFilesNamedPoses) {
+  const std::string file = "tests/models/menagerie_layout/iiwa14.xml --site attachment_site";
+  const CliRun text = run("robot " + file);
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find("named pose home: q = (0.0000, 0.7854, 0.0000, -1.5708, 0.0000, 0.7854, 0.0000)"),
+            std::string::npos) << text.out;
+  EXPECT_NE(text.err.find("impctl: note:"), std::string::npos) << "what was left out of the file is said";
+  const CliRun json = run("robot " + file + " --json");
+  ASSERT_EQ(json.status, 0) << json.err;
+  const auto poses = nlohmann::json::parse(json.out)["poses"];
+  ASSERT_EQ(poses.size(), 1u);
+  EXPECT_EQ(poses[0]["name"], "home");
+  EXPECT_DOUBLE_EQ(poses[0]["q"][3].get<double>(), -1.5708);
+  // a file without keyframes has none
+  EXPECT_FALSE(nlohmann::json::parse(run("robot models/panda.xml --site panda_link8 --json").out).contains("poses"));
 }
 
 TEST_F(Cli, SimulateJsonCarriesTheScene) {

@@ -136,7 +136,8 @@ TEST(InitialScenario, BadRequestsNameTheirOption) {
   o.request.wall_distance = 2.0;
   EXPECT_FALSE(yaml::initial_scenario_file(o, errors));
   ASSERT_FALSE(errors.empty());
-  EXPECT_EQ(errors[0].field, "--start");
+  EXPECT_EQ(errors[0].field, "model");
+  EXPECT_NE(errors[0].constraint.find("carries the task"), std::string::npos) << errors[0].message();
 }
 
 }  // namespace

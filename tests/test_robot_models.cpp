@@ -163,22 +163,23 @@ TEST(RobotModels, PandaKdlAndMujocoAgree) {
   expect_models_agree(*kdl, *mj, 25, kModelAgreementTol, kMujocoInertiaRelTol);
 }
 
-TEST(RobotModels, Ur5eKdlAndMujocoAgree) {
-  // full inertia tensors: MuJoCo's diagonalisation leaves H within kMujocoInertiaRelTol, as on the Panda
-  const auto kdl = kdl_model(model_path("ur5e.urdf"), "tool0");
-  const auto mj = mujoco_model(model_path("ur5e.xml"), "tool0");
-  ASSERT_TRUE(kdl && mj);
-  EXPECT_EQ(kdl->joint_count(), 6);
-  expect_models_agree(*kdl, *mj, 25, kModelAgreementTol, kMujocoInertiaRelTol);
-}
-
-TEST(RobotModels, Iiwa14KdlAndMujocoAgree) {
-  // diagonal inertias in the links' frames: nothing for MuJoCo to diagonalise, so roundoff only
-  const auto kdl = kdl_model(model_path("iiwa14.urdf"), "iiwa_flange");
-  const auto mj = mujoco_model(model_path("iiwa14.xml"), "iiwa_flange");
-  ASSERT_TRUE(kdl && mj);
-  EXPECT_EQ(kdl->joint_count(), 7);
-  expect_models_agree(*kdl, *mj, 25, kModelAgreementTol, kModelAgreementTol);
+TEST(RobotModels, Ur5eAndIiwaKdlAndMujocoAgree) {
+  // the UR5e's inertia tensors are full: MuJoCo's diagonalisation leaves H within
+  // kMujocoInertiaRelTol, as on the Panda; the iiwa's are diagonal in the links' frames, so
+  // nothing is diagonalised and the two agree to roundoff
+  const struct {
+    const char* name;
+    const char* flange;
+    int joints;
+    double dynamics_tol;
+  } arms[] = {{"ur5e", "tool0", 6, kMujocoInertiaRelTol}, {"iiwa14", "iiwa_flange", 7, kModelAgreementTol}};
+  for (const auto& arm : arms) {
+    const auto kdl = kdl_model(model_path(std::string(arm.name) + ".urdf"), arm.flange);
+    const auto mj = mujoco_model(model_path(std::string(arm.name) + ".xml"), arm.flange);
+    ASSERT_TRUE(kdl && mj) << arm.name;
+    EXPECT_EQ(kdl->joint_count(), arm.joints) << arm.name;
+    expect_models_agree(*kdl, *mj, 25, kModelAgreementTol, arm.dynamics_tol);
+  }
 }
 
 TEST(RobotModels, Ur5eAndIiwaFlangesAtZeroAreWhereTheirMakersPutThem) {

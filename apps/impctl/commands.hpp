@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "impctl/yaml/initial_scenario_file.hpp"
+
 namespace impctl::app {
 
 struct AnalyzeOptions {
@@ -135,16 +137,11 @@ int run_tune(const TuneOptions& options);
 namespace impctl::app {
 
 struct InitOptions {
-  std::string model;             ///< a .urdf or .xml
-  std::string tip, site;         ///< the end effector (URDF link, MJCF site)
-  std::string mjcf, mjcf_site;   ///< the MuJoCo plant's file of a URDF's arm ("" : the .xml beside it; "none")
+  /// the model, its end effector, its MJCF twin and the request's numbers (their defaults are the
+  /// library's, initial_scenario.hpp); the request's axes and approach come from the two texts below
+  yaml::InitialScenarioOptions scenario;
   std::string task = "x,y,z,rx,ry,rz";
   std::string wall_axis;         ///< x, -x, ..., or nx,ny,nz ("" : outward from the base)
-  double wall_distance = 0.03;   ///< [m]
-  double depth = 0.01;           ///< [m]
-  double slide = 0.1;            ///< [m]
-  double frequency = 20.0;       ///< [rad/s]
-  double damping_ratio = 1.0;
   std::string output;            ///< "" : <model's name>-wall.yaml; "-": stdout
   bool force = false;
 };

@@ -36,12 +36,7 @@ std::optional<Eigen::Vector3d> parse_axis(const std::string& text, ParamErrors& 
 
 int run_init(const InitOptions& o) {
   ParamErrors errors;
-  yaml::InitialScenarioOptions options;
-  options.model = o.model;
-  options.tip = o.tip;
-  options.site = o.site;
-  options.mjcf = o.mjcf;
-  options.mjcf_site = o.mjcf_site;
+  yaml::InitialScenarioOptions options = o.scenario;
   InitialScenarioRequest& req = options.request;
   if (const std::optional<TaskAxes> axes = TaskAxes::parse(o.task)) {
     req.axes = *axes;
@@ -49,12 +44,8 @@ int run_init(const InitOptions& o) {
     errors.push_back({"--task", o.task, "must be x,y,z or x,y,z,rx,ry,rz"});
   }
   req.approach_W = parse_axis(o.wall_axis, errors);
-  req.wall_distance = o.wall_distance;
-  req.depth = o.depth;
-  req.slide_length = o.slide;
-  req.natural_frequency = o.frequency;
-  req.damping_ratio = o.damping_ratio;
-  const std::string output = o.output.empty() ? std::filesystem::path(o.model).stem().string() + "-wall.yaml" : o.output;
+  const std::string output =
+      o.output.empty() ? std::filesystem::path(options.model).stem().string() + "-wall.yaml" : o.output;
   std::error_code ec;
   if (!o.force && output != "-" && std::filesystem::exists(output, ec)) {
     errors.push_back({"--output", output, "exists: give another name, or --force to replace it"});
@@ -72,11 +63,11 @@ int run_init(const InitOptions& o) {
   const InitialScenario& s = f->scenario;
   std::string q;
   for (int i = 0; i < s.q_start.size(); ++i) q += (i ? "," : "") + format_number(s.q_start(i));
-  std::cout << "wrote " << output << ": " << o.model << " pressing a wall " << format_number(req.wall_distance)
+  std::cout << "wrote " << output << ": " << options.model << " pressing a wall " << format_number(req.wall_distance)
             << " m in front of its end effector\n"
             << "start: " << s.start_rule << "\n"
-            << "       q = (" << q << "), J_task's singular values " << format_number(s.sigma_min) << " to "
-            << format_number(s.sigma_max) << " m\n"
+            << "       q = (" << q << "), J_task's singular values " << fixed(s.sigma_min, 3) << " to "
+            << fixed(s.sigma_max, 3) << " m\n"
             << "impedance: M = " << format_number(s.mass_translation) << " kg"
             << (req.axes.has_orientation() ? " and " + format_number(s.mass_rotation) + " kg m^2" : "")
             << " (the arm's apparent mass, rounded up), w = " << format_number(req.natural_frequency)
@@ -85,7 +76,7 @@ int run_init(const InitOptions& o) {
             << "  impctl simulate " << output << "                   # DB-IC, PB-IC, IM-IC on the built-in plant\n";
   if (!f->mjcf.empty()) std::cout << "  impctl simulate " << output << " --plant mujoco    # on MuJoCo\n";
   const std::string end = f->tip.empty() ? " --site " + f->site : " --tip " + f->tip;
-  std::cout << "  impctl robot " << o.model << end << " --at " << q << " --task " << req.axes.to_string()
+  std::cout << "  impctl robot " << options.model << end << " --at " << q << " --task " << req.axes.to_string()
             << "   # the arm at the start: J, H, Lambda\n"
             << "  impctl tune --scenario " << output
             << " --uncertainty eps_M=-0.3:0.3   # each method's gains, proven stable over a 30 % mass error\n";

@@ -65,7 +65,7 @@ int run_robot(const RobotOptions& o) {
   const TaskAxes& axes = resolved.axes;
 
   if (o.json) {
-    std::cout << robot_json(model, resolved.backend, q, axes).dump(2) << "\n";
+    std::cout << robot_json(model, resolved.backend, q, axes, resolved.poses).dump(2) << "\n";
     return kExitOk;
   }
 
@@ -94,6 +94,11 @@ int run_robot(const RobotOptions& o) {
     std::cout << line;
   }
   std::cout << "(limits in rad, rad/s, N m for revolute joints; m, m/s, N for prismatic; - : none given)\n\n";
+  // the file's named poses (an MJCF's keyframes): --at takes one, impctl init starts from "home"
+  for (const NamedPose& pose : resolved.poses) {
+    std::cout << "named pose " << pose.name << ": q = " << vector_text(pose.q) << "\n";
+  }
+  if (!resolved.poses.empty()) std::cout << "\n";
   std::snprintf(line, sizeof line, "%-16s %10s   %s\n", "body", "mass [kg]", "centre of mass in the body's frame [m]");
   std::cout << line;
   for (const BodyInfo& b : model.bodies()) {

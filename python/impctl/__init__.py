@@ -326,6 +326,32 @@ def robot(model: str, tip: str = None, site: str = None, base: str = None, at=No
                             gravity_list, armature_list))
 
 
+def init_scenario(model: str, tip: str = None, site: str = None, mjcf: str = None, mjcf_site: str = None,
+                  task: str = "x,y,z,rx,ry,rz", wall_axis=None, **numbers) -> dict:
+    """A first scenario for an arm from its robot file, as ``impctl init`` writes it (docs/robots.md,
+    "Your own arm"; the rules are in include/impctl/sim/initial_scenario.hpp).
+
+    Args:
+        model: a URDF (``.urdf``) or an MJCF (``.xml``); tip: the URDF's end-effector link; site:
+            the MJCF's site.
+        mjcf, mjcf_site: a URDF's arm as an MJCF for the MuJoCo plant (default: the ``.xml`` of the
+            same name beside it; ``"none"``: no MuJoCo plant).
+        task: ``"x,y,z"`` or ``"x,y,z,rx,ry,rz"``; wall_axis: [nx, ny, nz] from the end effector to the
+            wall (default: horizontally outward from the base).
+        numbers: ``wall_distance`` [m], ``depth`` [m], ``slide`` [m], ``frequency`` [rad/s],
+            ``damping_ratio``, each with the command line's default.
+
+    Returns:
+        A dict: ``text`` (the scenario's YAML, to write to a file for :func:`simulate` and
+        :func:`load_scenario`), ``start_rule``, ``q_start``, ``sigma_min``, ``sigma_max``,
+        ``wall_point``, ``wall_normal``, ``mass_translation``, ``mass_rotation``, ``lambda_translation``,
+        ``lambda_rotation``, ``mjcf`` and ``notes``.
+    """
+    axis = None if wall_axis is None else [float(v) for v in np.ravel(wall_axis)]
+    return dict(_impctl.init_scenario(str(model), tip or "", site or "", mjcf or "", mjcf_site or "", task, axis,
+                                      **{k: float(v) for k, v in numbers.items()}))
+
+
 # ---- the building blocks ------------------------------------------------------------------------
 # The C++ objects themselves, each owning its data (made once): a loop over them runs the code
 # ``impctl simulate`` runs. Arrays in and out are numpy arrays; a wrong size or value raises
@@ -376,7 +402,7 @@ Metrics.finish = _finish
 
 __all__ = ["ConfigError", "SimulationResult", "RobotModel", "ImpedanceModel", "TaskAxes", "ScenarioParts", "Controller",
            "ControllerOutput", "Plant", "PlantState", "ForceSensor", "IdealImpedance", "Metrics", "load_scenario",
-           "analyze", "analyze_sampled", "closed_loop", "paper", "robot", "scenario_yaml", "scene", "simulate",
+           "analyze", "analyze_sampled", "closed_loop", "init_scenario", "paper", "robot", "scenario_yaml", "scene", "simulate",
            "sweep", "sweep_scenarios", "tune", "SweepTable", "__version__", "git_commit"]
 
 

@@ -190,6 +190,23 @@ def test_the_scene_is_the_runs():
     assert panda["wall"]["point"] == [0.338, 0.0, 0.0]
 
 
+def test_init_scenario_is_the_cli_init(tmp_path):
+    urdf = os.path.join(SOURCE, "models", "ur5e.urdf")
+    mine = impctl.init_scenario(urdf, tip="tool0")
+    assert mine["text"] == cli("init", urdf, "--tip", "tool0", "-o", "-")
+    assert mine["mass_translation"] >= mine["lambda_translation"] > 0
+    assert len(mine["q_start"]) == 6 and mine["sigma_min"] > 0.1
+    path = tmp_path / "ur5e-wall.yaml"
+    path.write_text(mine["text"])
+    parts = impctl.load_scenario(str(path))
+    assert np.array_equal(parts.q_start, mine["q_start"])  # the pose written is the pose chosen
+    softer = impctl.init_scenario(urdf, tip="tool0", frequency=10.0)
+    assert "w = 10 rad/s" in softer["text"] and softer["q_start"] == mine["q_start"]
+    with pytest.raises(impctl.ConfigError) as e:
+        impctl.init_scenario(urdf, tip="tool0", wall_distance=-1.0)
+    assert "wall_distance = -1" in str(e.value)
+
+
 def test_robot_equals_the_cli_json():
     urdf = os.path.join(SOURCE, "models", "panda.urdf")
     mine = impctl.robot(urdf, tip="panda_link8", at=[0, -0.5, 0, -2, 0, 1.5, 0.8])

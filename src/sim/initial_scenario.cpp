@@ -111,7 +111,7 @@ std::string lower(std::string s) {
 ParamErrors InitialScenarioRequest::validate(const std::string& prefix) const {
   ParamErrors errors;
   ParamChecker check(errors);
-  if (!robot) check.fail(prefix + "model", "(none)", "must name a robot model");
+  if (!robot) check.fail("model", "(none)", "must name a robot model");
   bool x = false, y = false, z = false;
   for (int i = 0; i < axes.size(); ++i) {
     x = x || axes.row(i) == 0;
@@ -223,7 +223,7 @@ std::optional<InitialScenario> make_initial_scenario(const InitialScenarioReques
     s.redundant = n > req.axes.size();
     return s;
   }
-  errors.push_back({prefix + "start", model.source(),
+  errors.push_back({"model", model.source(),
                     "no pose of the file's or of the rule's " + std::to_string(req.candidates) +
                         " carries the task (approach, depth and slide within the joints' ranges, away from "
                         "singularities): give a shorter --slide or --wall-distance, or another --wall-axis"});

@@ -30,7 +30,7 @@ nlohmann::json vector_json(const Eigen::VectorXd& v) {
 }  // namespace
 
 nlohmann::json robot_json(const RobotModel& model, const std::string& backend, const JointVector& q,
-                          const TaskAxes& axes) {
+                          const TaskAxes& axes, const std::vector<NamedPose>& poses) {
   RobotData d = model.make_data();
   model.compute(q, JointVector::Zero(model.joint_count()), d);
   const TaskSpaceInertia lambda = task_space_inertia(d, axes);
@@ -51,6 +51,7 @@ nlohmann::json robot_json(const RobotModel& model, const std::string& backend, c
     j["bodies"].push_back({{"name", b.name}, {"mass", b.mass}, {"com_B", vector_json(b.com_B)}});
   }
   j["total_mass"] = total_mass;
+  for (const NamedPose& p : poses) j["poses"].push_back({{"name", p.name}, {"q", vector_json(p.q)}});
   j["q"] = vector_json(q);
   j["p_WE"] = vector_json(d.X_WE.translation());
   j["R_WE"] = matrix_json(d.X_WE.linear());

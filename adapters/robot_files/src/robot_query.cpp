@@ -15,6 +15,7 @@ RobotQueryResult resolve_robot_query(const RobotQuery& query, const std::string&
   if (!r.errors.empty()) return r;
   r.model = loaded.model;
   r.backend = loaded.backend;
+  r.poses = loaded.poses;
   const RobotModel& model = *r.model;
   const int n = model.joint_count();
   r.q = JointVector(n);

@@ -36,10 +36,12 @@ std::string list(const Eigen::VectorXd& v, int decimals) {
 
 std::string three(const Eigen::Vector3d& v, int decimals) { return list(Eigen::VectorXd(v), decimals); }
 
-// three significant figures
+// three significant figures, written out (4400, not 4.4e+03)
 std::string figures(double v) {
+  if (v == 0.0 || !std::isfinite(v)) return format_number(v);
+  const double unit = std::pow(10.0, std::floor(std::log10(std::abs(v))) - 2.0);
   char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.3g", v);
+  std::snprintf(buffer, sizeof buffer, "%.10g", std::round(v / unit) * unit);
   return buffer;
 }
 

@@ -76,7 +76,7 @@ struct InitialScenario {
 };
 
 /// The rules above. Errors name the request's fields by the command line's options (prefix +
-/// "wall-axis", ...) and "start" when no pose carries the task.
+/// "wall-axis", ...), and "model" when no pose of the model carries the task.
 std::optional<InitialScenario> make_initial_scenario(const InitialScenarioRequest& request, ParamErrors& errors,
                                                      const std::string& prefix);
 

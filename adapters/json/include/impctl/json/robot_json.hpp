@@ -4,7 +4,9 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
+#include "impctl/robot/named_pose.hpp"
 #include "impctl/robot/robot_model.hpp"
 #include "impctl/robot/task_axes.hpp"
 
@@ -14,8 +16,9 @@ namespace impctl::io {
 /// largest eigenvalue is the inverse of roundoff.
 inline constexpr double kSingularInverseCondition = 1e-10;
 
-/// The joints, bodies and the terms at q (qdot = 0): p_WE, R_WE, J_WE, H, h (gravity), Lambda.
+/// The joints, bodies and the terms at q (qdot = 0): p_WE, R_WE, J_WE, H, h (gravity), Lambda;
+/// and the file's named poses (`poses`: [{name, q}], an MJCF's keyframes), when it has any.
 nlohmann::json robot_json(const RobotModel& model, const std::string& backend, const JointVector& q,
-                          const TaskAxes& axes);
+                          const TaskAxes& axes, const std::vector<NamedPose>& poses = {});
 
 }  // namespace impctl::io

@@ -24,6 +24,7 @@ struct RobotQueryResult {
   std::string backend;
   JointVector q;
   TaskAxes axes = TaskAxes::translation();
+  std::vector<NamedPose> poses;  ///< the file's named poses (an MJCF's keyframes)
   ParamErrors errors;  ///< fields: "model", or `option_prefix` + tip, site, base, armature, gravity, at, at[i], task
   bool ok() const { return errors.empty(); }
 };
