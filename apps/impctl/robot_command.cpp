@@ -42,6 +42,26 @@ void print_matrix(const std::string& title, const Eigen::MatrixXd& m, const std:
   }
 }
 
+// the joints' table, numbered from 1, and the file's named poses (an MJCF's keyframes: --at takes
+// one, impctl init starts from "home")
+void print_joints(const RobotModel& model, const std::vector<NamedPose>& poses) {
+  char line[256];
+  std::snprintf(line, sizeof line, "%-3s %-16s %-10s %12s %12s %12s %12s\n", "#", "joint", "type", "min", "max",
+                "velocity", "effort");
+  std::cout << line;
+  for (int i = 0; i < model.joint_count(); ++i) {
+    const JointInfo& ji = model.joints()[static_cast<std::size_t>(i)];
+    const auto limit = [](double v) { return std::isfinite(v) ? fixed(v, 4) : std::string("-"); };
+    std::snprintf(line, sizeof line, "%-3d %-16s %-10s %12s %12s %12s %12s\n", i + 1, ji.name.c_str(),
+                  joint_type_name(ji.type), limit(ji.position_min).c_str(), limit(ji.position_max).c_str(),
+                  limit(ji.velocity_max).c_str(), limit(ji.effort_max).c_str());
+    std::cout << line;
+  }
+  std::cout << "(limits in rad, rad/s, N m for revolute joints; m, m/s, N for prismatic; - : none given)\n\n";
+  for (const NamedPose& pose : poses) std::cout << "named pose " << pose.name << ": q = " << vector_text(pose.q) << "\n";
+  if (!poses.empty()) std::cout << "\n";
+}
+
 }  // namespace
 
 int run_robot(const RobotOptions& o) {
@@ -81,24 +101,8 @@ int run_robot(const RobotOptions& o) {
             << ", end effector " << model.tip_frame() << ", " << n << " joints\n";
   std::cout << "gravity_W = " << vector_text(model.gravity_W(), 2) << " m/s^2; moving mass " << fixed(total_mass, 3)
             << " kg\n\n";
+  print_joints(model, resolved.poses);
   char line[256];
-  std::snprintf(line, sizeof line, "%-3s %-16s %-10s %12s %12s %12s %12s\n", "#", "joint", "type", "min", "max",
-                "velocity", "effort");
-  std::cout << line;
-  for (int i = 0; i < n; ++i) {
-    const JointInfo& ji = model.joints()[static_cast<std::size_t>(i)];
-    const auto limit = [](double v) { return std::isfinite(v) ? fixed(v, 4) : std::string("-"); };
-    std::snprintf(line, sizeof line, "%-3d %-16s %-10s %12s %12s %12s %12s\n", i + 1, ji.name.c_str(),
-                  joint_type_name(ji.type), limit(ji.position_min).c_str(), limit(ji.position_max).c_str(),
-                  limit(ji.velocity_max).c_str(), limit(ji.effort_max).c_str());
-    std::cout << line;
-  }
-  std::cout << "(limits in rad, rad/s, N m for revolute joints; m, m/s, N for prismatic; - : none given)\n\n";
-  // the file's named poses (an MJCF's keyframes): --at takes one, impctl init starts from "home"
-  for (const NamedPose& pose : resolved.poses) {
-    std::cout << "named pose " << pose.name << ": q = " << vector_text(pose.q) << "\n";
-  }
-  if (!resolved.poses.empty()) std::cout << "\n";
   std::snprintf(line, sizeof line, "%-16s %10s   %s\n", "body", "mass [kg]", "centre of mass in the body's frame [m]");
   std::cout << line;
   for (const BodyInfo& b : model.bodies()) {
