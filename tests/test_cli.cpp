@@ -59,6 +59,17 @@ class Cli : public ::testing::Test {
     return r;
   }
 
+  // each case (args, field) exits 2 with its field on stderr and nothing on stdout
+  template <typename Cases>
+  void expect_refused(const Cases& cases) {
+    for (const auto& c : cases) {
+      const CliRun r = run(c.args);
+      EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
+      EXPECT_NE(r.err.find(c.field), std::string::npos) << c.args << "\n" << r.err;
+      EXPECT_TRUE(r.out.empty()) << c.args;
+    }
+  }
+
   fs::path dir_;
 };
 
@@ -302,12 +313,7 @@ TEST_F(Cli, BadInputExitsTwoAndNamesTheField) {
       {"analyze --csv out.csv", "--csv"},
       {"frobnicate", "frobnicate"},
   };
-  for (const auto& c : cases) {
-    const CliRun r = run(c.args);
-    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
-    EXPECT_NE(r.err.find(c.field), std::string::npos) << c.args << "\n" << r.err;
-    EXPECT_TRUE(r.out.empty()) << c.args;
-  }
+  expect_refused(cases);
   // a config with several problems: one line each
   const CliRun r = run("analyze " + bad_yaml);
   EXPECT_EQ(r.status, 2);
@@ -855,12 +861,7 @@ TEST_F(Cli, RobotBadInputExitsTwoAndNamesTheField) {
       {"robot models/panda.urdf --tip panda_link8 --armature 0.1,0.1,0.1,-1,0.1,0.1,0.1", "--armature[4] = -1"},
       {"robot models/panda.xml --site panda_link8 --armature 0.1", "--armature = 1 values: is for a URDF"},
   };
-  for (const auto& c : cases) {
-    const CliRun r = run(c.args);
-    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
-    EXPECT_NE(r.err.find(c.field), std::string::npos) << c.args << "\n" << r.err;
-    EXPECT_TRUE(r.out.empty()) << c.args;
-  }
+  expect_refused(cases);
 }
 
 TEST_F(Cli, InitWritesAScenarioThatSimulatesAndRefusesBadInput) {
@@ -888,12 +889,7 @@ TEST_F(Cli, InitWritesAScenarioThatSimulatesAndRefusesBadInput) {
       {"init models/ur5e.urdf --tip tool0 --wall-distance 3 -o -", "carries the task"},
       {"init models/ur5e.urdf --tip tool0 --mjcf models/panda.xml -o -", "--mjcf = models/panda.xml"},
   };
-  for (const auto& c : cases) {
-    const CliRun r = run(c.args);
-    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
-    EXPECT_NE(r.err.find(c.field), std::string::npos) << c.args << "\n" << r.err;
-    EXPECT_TRUE(r.out.empty()) << c.args;
-  }
+  expect_refused(cases);
 }
 
 TEST_F(Cli, RobotListsTheFilesNamedPoses) {
