@@ -881,6 +881,14 @@ TEST_F(Cli, InitWritesAScenarioThatSimulatesAndRefusesBadInput) {
   EXPECT_EQ(slurp(out), before);
   EXPECT_EQ(run("init models/ur5e.urdf --tip tool0 --frequency 10 --force -o '" + out + "'").status, 0);
   EXPECT_NE(slurp(out), before);
+  // the shipped configs of the UR5e and the iiwa are what init writes for them (rewrite them with
+  // the same command, run from the repository: `impctl init models/ur5e.urdf --tip tool0 -o configs/ur5e-wall.yaml --force`)
+  for (const auto& [model, tip, config] : {std::tuple<std::string, std::string, std::string>{"ur5e", "tool0", "ur5e-wall"},
+                                           {"iiwa14", "iiwa_flange", "iiwa14-wall"}}) {
+    const CliRun shipped = run("init models/" + model + ".urdf --tip " + tip + " -o -");
+    ASSERT_EQ(shipped.status, 0) << shipped.err;
+    EXPECT_EQ(shipped.out, slurp(fs::path(IMPCTL_SOURCE_DIR) / "configs" / (config + ".yaml"))) << config;
+  }
   const BadCase cases[] = {
       {"init models/ur5e.urdf", "--tip = (missing): must name the end-effector link of models/ur5e.urdf (its leaf links: tool0)"},
       {"init models/ur5e.urdf --tip tool0 --wall-distance -1 -o -", "--wall-distance = -1"},

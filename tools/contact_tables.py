@@ -6,6 +6,9 @@
                                           plant
   tools/contact_tables.py IMPCTL plants   docs/plants.md: the built-in plant beside MuJoCo on the
                                           paper's task and the Panda's
+  tools/contact_tables.py IMPCTL arms     docs/robots.md: each shipped arm's wall task (the Panda's
+                                          config, and the UR5e's and the iiwa's that impctl init
+                                          writes), guarded, on both plants
 
 Run from the repository root (tools/panda-table.sh and tools/plant-table.sh do, for
 tools/doc-outputs.sh). The runs go two at a time (this machine's two cores); the output does not
@@ -88,11 +91,30 @@ def plants(impctl):
     print_table(["scenario", "method", "rms err [mm] built-in / MuJoCo", "peak F [N]", "steady F [N]", "losses"], rows)
 
 
+ARMS = [("panda-wall.yaml", "Panda"), ("ur5e-wall.yaml", "UR5e"), ("iiwa14-wall.yaml", "iiwa 14")]
+
+
+def arms(impctl):
+    jobs = {(config, plant): (impctl, config, [], plant, "all") for config, _ in ARMS for plant in ("builtin", "mujoco")}
+    results = run_all(jobs)
+    rows = []
+    for config, label in ARMS:
+        for m in METHODS:
+            b, j = results[(config, "builtin")][m], results[(config, "mujoco")][m]
+            rows.append([label, m, f"{1e3 * b['rms_impedance_error']:.3f} / {1e3 * j['rms_impedance_error']:.3f}",
+                         f"{1e3 * b['rms_orientation_error']:.2f} / {1e3 * j['rms_orientation_error']:.2f}",
+                         f"{b['peak_force']:.1f} / {j['peak_force']:.1f}",
+                         f"{b['steady_force']:.2f} / {j['steady_force']:.2f} ({b['model_steady_force']:.2f})",
+                         f"{b['contact_losses']} / {j['contact_losses']}", f"{b['status']} / {j['status']}"])
+    print_table(["arm", "method", "rms err [mm] built-in / MuJoCo", "rms rot [mrad]", "peak F [N]",
+                 "steady F [N] (model)", "losses", "status"], rows)
+
+
 def main(argv):
-    if len(argv) != 3 or argv[2] not in ("panda", "plants"):
-        print("usage: tools/contact_tables.py IMPCTL panda|plants", file=sys.stderr)
+    if len(argv) != 3 or argv[2] not in ("panda", "plants", "arms"):
+        print("usage: tools/contact_tables.py IMPCTL panda|plants|arms", file=sys.stderr)
         return 2
-    {"panda": panda, "plants": plants}[argv[2]](argv[1])
+    {"panda": panda, "plants": plants, "arms": arms}[argv[2]](argv[1])
     return 0
 
 
